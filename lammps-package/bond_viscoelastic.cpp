@@ -1,0 +1,250 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   bond_style viscoelastic: F = -k (r - r0) - gamma (v_ij . u_ij) along the
+   bond, E = k (r - r0)^2 / 2; r0 = 0 is the isotropic zero-length spring
+   F_i = -k (x_i - x_j) - gamma (v_i - v_j). See doc/bond_viscoelastic.rst.
+------------------------------------------------------------------------- */
+
+#include "bond_viscoelastic.h"
+
+#include "viscoelastic_link.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neighbor.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using CementKernel::ViscoelasticLink;
+
+/* ---------------------------------------------------------------------- */
+
+BondViscoelastic::BondViscoelastic(LAMMPS *_lmp) :
+    Bond(_lmp), k(nullptr), r0(nullptr), gamma(nullptr)
+{
+  born_matrix_enable = 1;
+  writedata = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+BondViscoelastic::~BondViscoelastic()
+{
+  if (allocated && !copymode) {
+    memory->destroy(setflag);
+    memory->destroy(k);
+    memory->destroy(r0);
+    memory->destroy(gamma);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondViscoelastic::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+
+  double dx[3], dv[3] = {0.0, 0.0, 0.0}, fi[3];
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
+    const int type = bondlist[n][2];
+
+    const ViscoelasticLink law{k[type], r0[type], gamma[type]};
+    for (int d = 0; d < 3; d++) dx[d] = x[i1][d] - x[i2][d];
+    if (law.gamma != 0.0)
+      for (int d = 0; d < 3; d++) dv[d] = v[i1][d] - v[i2][d];
+    else
+      dv[0] = dv[1] = dv[2] = 0.0;
+
+    const double ebond = CementKernel::link_compute(law, dx, dv, fi);
+
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += fi[0];
+      f[i1][1] += fi[1];
+      f[i1][2] += fi[2];
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= fi[0];
+      f[i2][1] -= fi[1];
+      f[i2][2] -= fi[2];
+    }
+
+    // the isotropic damping of a zero-length link is not central: tally the force vector
+    if (evflag)
+      ev_tally_xyz(i1, i2, nlocal, newton_bond, eflag ? ebond : 0.0, fi[0], fi[1], fi[2], dx[0],
+                   dx[1], dx[2]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondViscoelastic::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->nbondtypes + 1;
+
+  memory->create(k, np1, "bond:k");
+  memory->create(r0, np1, "bond:r0");
+  memory->create(gamma, np1, "bond:gamma");
+  memory->create(setflag, np1, "bond:setflag");
+  for (int i = 1; i < np1; i++) setflag[i] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   bond_coeff T k r0 [gamma]
+------------------------------------------------------------------------- */
+
+void BondViscoelastic::coeff(int narg, char **arg)
+{
+  if (narg < 3 || narg > 4)
+    error->all(FLERR, "Incorrect number of args for bond_coeff viscoelastic: expected "
+               "'bond_coeff T k r0 [gamma]', got {} args", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+
+  const double k_one = utils::numeric(FLERR, arg[1], false, lmp);
+  const double r0_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double gamma_one = (narg == 4) ? utils::numeric(FLERR, arg[3], false, lmp) : 0.0;
+
+  if (!std::isfinite(k_one) || k_one < 0.0)
+    error->all(FLERR, "Bond_coeff viscoelastic {}: k = {} is out of range (must be finite and >= 0)",
+               arg[0], arg[1]);
+  if (!std::isfinite(r0_one) || r0_one < 0.0)
+    error->all(FLERR, "Bond_coeff viscoelastic {}: r0 = {} is out of range (must be finite and >= 0)",
+               arg[0], arg[2]);
+  if (!std::isfinite(gamma_one) || gamma_one < 0.0)
+    error->all(FLERR,
+               "Bond_coeff viscoelastic {}: gamma = {} is out of range (must be finite and >= 0)",
+               arg[0], arg[3]);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    k[i] = k_one;
+    r0[i] = r0_one;
+    gamma[i] = gamma_one;
+    setflag[i] = 1;
+    count++;
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for bond_coeff viscoelastic: no bond types in {}", arg[0]);
+}
+
+/* ----------------------------------------------------------------------
+   damping needs the velocities of ghost atoms
+------------------------------------------------------------------------- */
+
+void BondViscoelastic::init_style()
+{
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && gamma[i] > 0.0 && !comm->ghost_velocity)
+      error->all(FLERR,
+                 "Bond style viscoelastic with gamma > 0 (bond type {}) needs the velocities of "
+                 "ghost atoms: use 'comm_modify vel yes'", i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondViscoelastic::equilibrium_distance(int i)
+{
+  return r0[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondViscoelastic::write_restart(FILE *fp)
+{
+  fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&r0[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&gamma[1], sizeof(double), atom->nbondtypes, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondViscoelastic::read_restart(FILE *fp)
+{
+  allocate();
+
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &k[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    utils::sfread(FLERR, &r0[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    utils::sfread(FLERR, &gamma[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+  }
+  MPI_Bcast(&k[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&r0[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&gamma[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+
+  for (int i = 1; i <= atom->nbondtypes; i++) setflag[i] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   full precision, so that a data-file round trip gives the same forces
+------------------------------------------------------------------------- */
+
+void BondViscoelastic::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    fprintf(fp, "%d %.17g %.17g %.17g\n", i, k[i], r0[i], gamma[i]);
+}
+
+/* ----------------------------------------------------------------------
+   fforce is the central part of the force (F_i = fforce * dx); for a
+   zero-length link with damping this is the projection of the isotropic
+   damping onto the bond
+------------------------------------------------------------------------- */
+
+double BondViscoelastic::single(int type, double rsq, int i, int j, double &fforce)
+{
+  const ViscoelasticLink law{k[type], r0[type], gamma[type]};
+  const double r = sqrt(rsq);
+  fforce = 0.0;
+  if (r > 0.0) {
+    double vr = 0.0;
+    if (law.gamma != 0.0) {
+      double **x = atom->x;
+      double **v = atom->v;
+      double dot = 0.0;
+      for (int d = 0; d < 3; d++) dot += (x[i][d] - x[j][d]) * (v[i][d] - v[j][d]);
+      vr = dot / r;
+    }
+    fforce = CementKernel::link_force(law, r, vr) / r;
+  } else if (law.r0 == 0.0) {
+    fforce = -law.k;
+  }
+  return CementKernel::link_energy(law, r);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondViscoelastic::born_matrix(int type, double rsq, int, int, double &du, double &du2)
+{
+  du = k[type] * (sqrt(rsq) - r0[type]);
+  du2 = k[type];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *BondViscoelastic::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "k") == 0) return (void *) k;
+  if (strcmp(str, "r0") == 0) return (void *) r0;
+  if (strcmp(str, "gamma") == 0) return (void *) gamma;
+  return nullptr;
+}

@@ -1,0 +1,44 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(viscoelastic,BondViscoelastic);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_VISCOELASTIC_H
+#define LMP_BOND_VISCOELASTIC_H
+
+#include "bond.h"
+
+namespace LAMMPS_NS {
+
+// The unbreakable visco-elastic links inside an atom (paper section 4, SPEC 1.1).
+// The law itself is CementKernel::link_compute() in kernels/viscoelastic_link.h.
+class BondViscoelastic : public Bond {
+ public:
+  BondViscoelastic(class LAMMPS *);
+  ~BondViscoelastic() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void born_matrix(int, double, int, int, double &, double &) override;
+  void *extract(const char *, int &) override;
+
+ protected:
+  double *k, *r0, *gamma;
+
+  void allocate();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

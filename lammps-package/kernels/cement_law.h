@@ -1,0 +1,202 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package: the immaterial cement of Luciani & Godard (1997), Fig. 10.
+   Header-only, no LAMMPS: used by bond_style cement, by the foundations of
+   fix ground, by the builders and by the kernel tests.
+
+   Force along the bond, positive = repulsive, as a function of the distance r.
+   With r1 = r0 + z2 and r2 = r1 + z3 (SPEC 1.2):
+
+     zone 1  r <  r0        F = k1 (r0 - r)                       stop: repels
+     zone 2  r0 <= r < r1   tent, F = -k2 (r - r0) down to
+                            -k2 z2/2 at the middle, back to 0     cohesion: attracts
+     zone 3  r1 <= r < r2   tent, F = +k3 (r - r1) up to
+                            +k3 z3/2 at the middle, back to 0     anti-reassembly
+     zone 4  r >= r2        F = 0                                 free: broken
+
+   The force is continuous, so the energy E(r) = integral_r^r2 F(s) ds is exact
+   and E(r2) = 0: breaking at r2 takes no energy out of the system.
+     cohesive strength     k2 z2 / 2
+     energy to break       k2 z2^2 / 4 - k3 z3^2 / 4   (from rest, r = r0)
+
+   CementNodes is the general piecewise-linear law of nodes (d_i, F_i), with
+   d = r - r0 the extension from the rest length, for other readings of
+   Figure 10 (a ramp with a jump, ...). Two nodes at the same d make a jump.
+   Below the first node the first segment is extended; at and beyond the last
+   node the force is 0 (the bond is broken there).
+------------------------------------------------------------------------- */
+
+#ifndef CEMENT_KERNEL_CEMENT_LAW_H
+#define CEMENT_KERNEL_CEMENT_LAW_H
+
+#include <cmath>
+
+namespace CementKernel {
+
+enum CementZone { ZONE_STOP = 1, ZONE_COHESION = 2, ZONE_ANTIREASSEMBLY = 3, ZONE_FREE = 4 };
+
+/* ---------------------------------------------------------------------- */
+// The 4-zone law. Widths are absolute lengths here; relative widths (fractions of r0,
+// as the paper gives them) are converted by the caller with cement_zones_relative().
+
+struct CementZones {
+  double r0 = 0.0;    // rest length: end of the stop zone (length)
+  double z2 = 0.0;    // width of the cohesion zone (length)
+  double z3 = 0.0;    // width of the anti-reassembly zone (length)
+  double k1 = 0.0;    // slope of the stop zone (force/length)
+  double k2 = 0.0;    // slope of the cohesion tent (force/length)
+  double k3 = 0.0;    // slope of the anti-reassembly tent (force/length)
+};
+
+inline CementZones cement_zones_relative(double r0, double z2_frac, double z3_frac, double k1,
+                                         double k2, double k3)
+{
+  return CementZones{r0, z2_frac * r0, z3_frac * r0, k1, k2, k3};
+}
+
+inline double cement_break_distance(const CementZones &p)
+{
+  return p.r0 + p.z2 + p.z3;
+}
+
+inline double cement_strength(const CementZones &p)
+{
+  return 0.5 * p.k2 * p.z2;
+}
+
+inline double cement_break_energy(const CementZones &p)
+{
+  return 0.25 * (p.k2 * p.z2 * p.z2 - p.k3 * p.z3 * p.z3);
+}
+
+inline int cement_zone(const CementZones &p, double r)
+{
+  if (r < p.r0) return ZONE_STOP;
+  if (r < p.r0 + p.z2) return ZONE_COHESION;
+  if (r < p.r0 + p.z2 + p.z3) return ZONE_ANTIREASSEMBLY;
+  return ZONE_FREE;
+}
+
+// area under a symmetric tent of width w and slope k, from its start to s (0 <= s <= w)
+inline double tent_area(double k, double w, double s)
+{
+  const double h = 0.5 * w;
+  if (s <= h) return 0.5 * k * s * s;
+  const double t = w - s;
+  return 0.25 * k * w * w - 0.5 * k * t * t;
+}
+
+// Force (positive = repulsive) and energy at distance r; zone receives the zone of r.
+inline double cement_force(const CementZones &p, double r, double &energy, int &zone)
+{
+  const double r1 = p.r0 + p.z2;
+  const double r2 = r1 + p.z3;
+  const double e3 = 0.25 * p.k3 * p.z3 * p.z3;    // energy of the whole zone-3 tent
+  const double e2 = -0.25 * p.k2 * p.z2 * p.z2;   // energy of the whole zone-2 tent
+  if (r >= r2) {
+    zone = ZONE_FREE;
+    energy = 0.0;
+    return 0.0;
+  }
+  if (r >= r1) {
+    zone = ZONE_ANTIREASSEMBLY;
+    const double s = r - r1;
+    energy = e3 - tent_area(p.k3, p.z3, s);
+    return (s <= 0.5 * p.z3) ? p.k3 * s : p.k3 * (p.z3 - s);
+  }
+  if (r >= p.r0) {
+    zone = ZONE_COHESION;
+    const double s = r - p.r0;
+    energy = e3 + e2 + tent_area(p.k2, p.z2, s);
+    return (s <= 0.5 * p.z2) ? -p.k2 * s : -p.k2 * (p.z2 - s);
+  }
+  zone = ZONE_STOP;
+  const double s = p.r0 - r;
+  energy = e3 + e2 + 0.5 * p.k1 * s * s;
+  return p.k1 * s;
+}
+
+/* ---------------------------------------------------------------------- */
+// The general node law.
+
+constexpr int CEMENT_MAX_NODES = 32;
+
+struct CementNodes {
+  int n = 0;                          // number of nodes (>= 2)
+  double d[CEMENT_MAX_NODES] = {};    // extension r - r0 of each node, non-decreasing (length)
+  double f[CEMENT_MAX_NODES] = {};    // force at each node, positive = repulsive (force)
+  double e[CEMENT_MAX_NODES] = {};    // energy at each node, e[n-1] = 0 (filled by finalize)
+};
+
+// Checks the nodes and fills the energies. Returns nullptr when the law is usable,
+// else a message saying what is wrong.
+inline const char *cement_nodes_finalize(CementNodes &p)
+{
+  if (p.n < 2) return "a node law needs at least 2 nodes";
+  if (p.n > CEMENT_MAX_NODES) return "too many nodes (at most 32)";
+  for (int i = 0; i < p.n; ++i)
+    if (!std::isfinite(p.d[i]) || !std::isfinite(p.f[i])) return "node values must be finite";
+  for (int i = 1; i < p.n; ++i)
+    if (p.d[i] < p.d[i - 1]) return "node distances must not decrease";
+  if (p.d[p.n - 1] <= p.d[0]) return "the last node must lie beyond the first";
+  p.e[p.n - 1] = 0.0;
+  for (int i = p.n - 2; i >= 0; --i)
+    p.e[i] = p.e[i + 1] + 0.5 * (p.f[i] + p.f[i + 1]) * (p.d[i + 1] - p.d[i]);
+  return nullptr;
+}
+
+inline double cement_nodes_break_extension(const CementNodes &p)
+{
+  return p.d[p.n - 1];
+}
+
+// Force and energy at extension d = r - r0; segment receives the index i of the segment
+// [d_i, d_i+1] (-1 below the first node, n-1 when broken).
+inline double cement_nodes_force(const CementNodes &p, double d, double &energy, int &segment)
+{
+  const int last = p.n - 1;
+  if (d >= p.d[last]) {
+    segment = last;
+    energy = 0.0;
+    return 0.0;
+  }
+  int i = 0;
+  // first segment whose right end lies beyond d (jumps: right-continuous)
+  while (i < last - 1 && d >= p.d[i + 1]) ++i;
+  segment = (d < p.d[0]) ? -1 : i;
+  const double w = p.d[i + 1] - p.d[i];
+  const double slope = (w > 0.0) ? (p.f[i + 1] - p.f[i]) / w : 0.0;
+  const double s = d - p.d[i];
+  const double force = p.f[i] + slope * s;
+  // E(d) = E(d_i) - integral_{d_i}^{d} F
+  energy = p.e[i] - (p.f[i] * s + 0.5 * slope * s * s);
+  return force;
+}
+
+// The zone (1..4) of an extension for a node law: 1 below the rest length, 4 at or beyond the
+// last node, 3 where the force repels beyond the rest length, 2 elsewhere.
+inline int cement_nodes_zone(double d, double force, const CementNodes &p)
+{
+  if (d >= p.d[p.n - 1]) return ZONE_FREE;
+  if (d < 0.0) return ZONE_STOP;
+  return (force > 0.0) ? ZONE_ANTIREASSEMBLY : ZONE_COHESION;
+}
+
+// The 4-zone law as nodes (for comparisons and tables): zone 1 is the segment from d = -r0
+// (r = 0) to d = 0.
+inline CementNodes cement_zones_as_nodes(const CementZones &p)
+{
+  CementNodes q;
+  const double dd[6] = {-p.r0, 0.0, 0.5 * p.z2, p.z2, p.z2 + 0.5 * p.z3, p.z2 + p.z3};
+  const double ff[6] = {p.k1 * p.r0, 0.0, -0.5 * p.k2 * p.z2, 0.0, 0.5 * p.k3 * p.z3, 0.0};
+  q.n = 6;
+  for (int i = 0; i < 6; ++i) {
+    q.d[i] = dd[i];
+    q.f[i] = ff[i];
+  }
+  cement_nodes_finalize(q);
+  return q;
+}
+
+}    // namespace CementKernel
+
+#endif

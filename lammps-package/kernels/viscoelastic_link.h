@@ -1,0 +1,74 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package: the unbreakable visco-elastic link inside an atom.
+   Header-only, no LAMMPS: used by bond_style viscoelastic, the builders
+   and the kernel tests.
+
+   With dx = x_i - x_j, dv = v_i - v_j, r = |dx|, u = dx / r:
+     r0 > 0:  F_i = [-k (r - r0) - gamma (dv . u)] u        (along the link)
+     r0 = 0:  F_i = -k dx - gamma dv                        (isotropic, no 1/r)
+     E = k (r - r0)^2 / 2,  F_j = -F_i.
+   k is the slope (force per length) as in the paper, so the harmonic
+   equivalent is bond_style harmonic with K = k/2.
+------------------------------------------------------------------------- */
+
+#ifndef CEMENT_KERNEL_VISCOELASTIC_LINK_H
+#define CEMENT_KERNEL_VISCOELASTIC_LINK_H
+
+#include <cmath>
+
+namespace CementKernel {
+
+struct ViscoelasticLink {
+  double k = 0.0;        // stiffness (force/length)
+  double r0 = 0.0;       // rest length (length); 0 = zero-length isotropic spring
+  double gamma = 0.0;    // damping (force*time/length)
+};
+
+// Elastic energy at distance r.
+inline double link_energy(const ViscoelasticLink &p, double r)
+{
+  const double dr = r - p.r0;
+  return 0.5 * p.k * dr * dr;
+}
+
+// Scalar force along the link at distance r, with radial speed vr = dv . u
+// (positive = repulsive, i.e. pushing i away from j).
+inline double link_force(const ViscoelasticLink &p, double r, double vr)
+{
+  return -p.k * (r - p.r0) - p.gamma * vr;
+}
+
+// Force on i (fi), given dx = x_i - x_j and dv = v_i - v_j; returns the elastic energy.
+// Coincident masses give a finite answer: for r0 = 0 the law is isotropic; for r0 > 0 the
+// direction is undefined at r = 0 and the force is 0 there (as bond_style harmonic does).
+inline double link_compute(const ViscoelasticLink &p, const double dx[3], const double dv[3],
+                           double fi[3])
+{
+  const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+  if (p.r0 == 0.0) {
+    for (int d = 0; d < 3; ++d) fi[d] = -p.k * dx[d] - p.gamma * dv[d];
+    return 0.5 * p.k * rsq;
+  }
+  const double r = std::sqrt(rsq);
+  if (r == 0.0) {
+    fi[0] = fi[1] = fi[2] = 0.0;
+    return link_energy(p, r);
+  }
+  const double rinv = 1.0 / r;
+  const double vr = (dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2]) * rinv;
+  const double fbond = link_force(p, r, vr) * rinv;
+  for (int d = 0; d < 3; ++d) fi[d] = fbond * dx[d];
+  return link_energy(p, r);
+}
+
+// Largest stable velocity-Verlet timestep of one undamped link between masses m1 and m2:
+// dt < 2 / omega, omega = sqrt(k / m_eff), m_eff = m1 m2 / (m1 + m2).
+inline double link_dt_limit(double k, double m1, double m2)
+{
+  const double meff = m1 * m2 / (m1 + m2);
+  return 2.0 / std::sqrt(k / meff);
+}
+
+}    // namespace CementKernel
+
+#endif

@@ -1,0 +1,105 @@
+# lammps-cement tests. Every test is found by its file name, so adding a test needs no edit here:
+#   unit/test_*.cpp          kernel tests (GoogleTest, no LAMMPS)
+#   lammps/test_*.cpp        LAMMPS-driven tests through the library interface (GoogleTest)
+#   lammps/mpi_*.cpp         the same, run on 2 MPI ranks (serial reference on rank 0 alone)
+#   tools/test_*.cpp         builder tests (GoogleTest)
+#   force-styles/*-*.yaml    LAMMPS's own unittest/force-styles harness, compiled from the LAMMPS
+#                            source tree, on our styles (newton on/off, restart, data file,
+#                            single() vs compute(), extract(), forces against numerical -dE/dx)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+
+set(CEMENT_TEST_ENV
+  "LAMMPS_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials"
+  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1"
+  "OMP_NUM_THREADS=1"
+  # auto-load the plugin at start-up and after every `clear`, as a user with the env file would
+  "LAMMPS_PLUGIN_PATH=${PROJECT_BINARY_DIR}")
+
+# ---- kernel tests --------------------------------------------------------------------------
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+foreach(src IN LISTS UNIT_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(unit_${name} ${src})
+  target_link_libraries(unit_${name} PRIVATE cement_kernels GTest::gtest GTest::gtest_main)
+  add_test(NAME unit.${name} COMMAND unit_${name})
+endforeach()
+
+# ---- the LAMMPS library we were built against ---------------------------------------------------
+if(NOT LAMMPS_BUILD_DIR OR NOT EXISTS "${LAMMPS_BUILD_DIR}/lmp")
+  message(WARNING "LAMMPS_BUILD_DIR not set (or has no lmp): only the kernel tests are built")
+  return()
+endif()
+find_library(LIBLAMMPS NAMES lammps PATHS ${LAMMPS_BUILD_DIR} NO_DEFAULT_PATH REQUIRED)
+add_library(lammps SHARED IMPORTED)
+set_target_properties(lammps PROPERTIES IMPORTED_LOCATION ${LIBLAMMPS}
+  INTERFACE_INCLUDE_DIRECTORIES "${LAMMPS_SOURCE_DIR}/src")
+target_link_libraries(lammps INTERFACE MPI::MPI_CXX)
+set(LMP_EXECUTABLE ${LAMMPS_BUILD_DIR}/lmp)
+
+add_library(cement_lammps_test STATIC lammps/cement_test.cpp)
+target_include_directories(cement_lammps_test PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lammps)
+target_link_libraries(cement_lammps_test PUBLIC lammps cement_kernels GTest::gtest GTest::gmock)
+target_compile_definitions(cement_lammps_test PUBLIC
+  CEMENT_PLUGIN="$<TARGET_FILE:cementplugin>"
+  CEMENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CEMENT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  LMP_EXECUTABLE="${LMP_EXECUTABLE}")
+add_dependencies(cement_lammps_test cementplugin)
+
+file(GLOB LAMMPS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_*.cpp)
+foreach(src IN LISTS LAMMPS_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(lammps_${name} ${src})
+  target_link_libraries(lammps_${name} PRIVATE cement_lammps_test)
+  add_test(NAME lammps.${name} COMMAND lammps_${name})
+  set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${CEMENT_TEST_ENV}"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+file(GLOB MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/mpi_*.cpp)
+foreach(src IN LISTS MPI_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(lammps_${name} ${src})
+  target_link_libraries(lammps_${name} PRIVATE cement_lammps_test)
+  add_test(NAME lammps.${name}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lammps_${name}>)
+  set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${CEMENT_TEST_ENV}"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+# ---- LAMMPS's force-style harness on our styles --------------------------------------------------
+set(FS ${LAMMPS_SOURCE_DIR}/unittest/force-styles)
+if(EXISTS ${FS}/test_bond_style.cpp)
+  add_library(style_tests STATIC ${FS}/yaml_writer.cpp ${FS}/error_stats.cpp
+    ${FS}/test_config_reader.cpp ${FS}/test_main.cpp)
+  target_compile_definitions(style_tests PRIVATE
+    TEST_INPUT_FOLDER=${CMAKE_CURRENT_SOURCE_DIR}/force-styles)
+  target_include_directories(style_tests PUBLIC ${FS} ${LAMMPS_SOURCE_DIR}/src)
+  target_link_libraries(style_tests PUBLIC GTest::gmock GTest::gtest PkgConfig::YAML lammps)
+  foreach(kind bond pair fix)
+    if(kind STREQUAL "fix")
+      set(tester test_fix_timestep)
+      set(prefix fix-timestep)
+    else()
+      set(tester test_${kind}_style)
+      set(prefix ${kind})
+    endif()
+    file(GLOB YAMLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/${prefix}-*.yaml)
+    if(NOT YAMLS)
+      continue()
+    endif()
+    add_executable(cement_${tester} ${FS}/${tester}.cpp)
+    target_link_libraries(cement_${tester} PRIVATE style_tests)
+    add_dependencies(cement_${tester} cementplugin)
+    foreach(yaml IN LISTS YAMLS)
+      get_filename_component(tname ${yaml} NAME_WE)
+      add_test(NAME force-styles.${tname} COMMAND cement_${tester} ${yaml})
+      # the plugin is loaded at start-up from LAMMPS_PLUGIN_PATH, as users may load it
+      set_tests_properties(force-styles.${tname} PROPERTIES
+        ENVIRONMENT "${CEMENT_TEST_ENV}"
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endforeach()
+  endforeach()
+endif()

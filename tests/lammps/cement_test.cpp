@@ -1,0 +1,119 @@
+/* ----------------------------------------------------------------------
+   lammps-cement test fixture and the MPI-aware GoogleTest main().
+------------------------------------------------------------------------- */
+
+#include "cement_test.h"
+
+#include "exceptions.h"
+#include "input.h"
+#include "library.h"
+#include "variable.h"
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+
+namespace CementTest {
+
+LAMMPS *make_lammps(MPI_Comm comm, bool load_plugin)
+{
+  const bool verbose = std::getenv("CEMENT_TEST_VERBOSE") != nullptr;
+  LAMMPS::argv args = {"cement_test", "-log", "none", "-nocite", "-echo", verbose ? "screen" : "none"};
+  if (!verbose) {
+    args.emplace_back("-screen");
+    args.emplace_back("none");
+  }
+  auto *lmp = new LAMMPS(args, comm);
+  if (load_plugin) command(lmp, std::string("plugin load ") + CEMENT_PLUGIN);
+  return lmp;
+}
+
+void command(LAMMPS *lmp, const std::string &line)
+{
+  lmp->input->one(line);
+}
+
+void commands(LAMMPS *lmp, const std::string &block)
+{
+  std::istringstream in(block);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line[start] == '#') continue;
+    lmp->input->one(line);
+  }
+}
+
+double equal(LAMMPS *lmp, const std::string &formula)
+{
+  return lmp->input->variable->compute_equal(formula);
+}
+
+std::string error_of(LAMMPS *lmp, const std::string &block)
+{
+  try {
+    commands(lmp, block);
+  } catch (LAMMPSAbortException &e) {
+    return e.what();
+  } catch (LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::vector<double> gather(LAMMPS *lmp, const char *name, int count)
+{
+  const auto natoms = static_cast<int>(lammps_get_natoms(lmp));
+  std::vector<double> data(static_cast<size_t>(natoms) * count);
+  lammps_gather_atoms(lmp, const_cast<char *>(name), 1, count, data.data());
+  return data;
+}
+
+std::string source_path(const std::string &rel)
+{
+  return std::string(CEMENT_SOURCE_DIR) + "/" + rel;
+}
+
+int run_lmp(const std::string &input, std::string &output, const std::string &extra_env, int nprocs)
+{
+  char tmpl[] = "/tmp/cement_test_XXXXXX";
+  const int fd = mkstemp(tmpl);
+  if (fd < 0) return -1;
+  FILE *fp = fdopen(fd, "w");
+  fputs(input.c_str(), fp);
+  fclose(fp);
+  std::string cmd = extra_env + " ";
+  if (nprocs > 1) cmd += "mpirun -np " + std::to_string(nprocs) + " ";
+  cmd += std::string(LMP_EXECUTABLE) + " -nocite -log none -in " + tmpl + " 2>&1";
+  FILE *pipe = popen(cmd.c_str(), "r");
+  output.clear();
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  std::remove(tmpl);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}    // namespace CementTest
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  // only rank 0 reports, as LAMMPS's own MPI tests do
+  if (me != 0) {
+    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  const int rv = RUN_ALL_TESTS();
+  int any = rv, all = 0;
+  MPI_Allreduce(&any, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return all;
+}

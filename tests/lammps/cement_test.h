@@ -1,0 +1,68 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-cement test fixture: a LAMMPS instance with the CEMENT plugin
+   loaded, driven through the C++ library interface, in the spirit of
+   LAMMPS's own unittest/testing/core.h.
+------------------------------------------------------------------------- */
+
+#ifndef CEMENT_TEST_H
+#define CEMENT_TEST_H
+
+#include "lammps.h"
+
+#include "gtest/gtest.h"
+
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+namespace CementTest {
+
+// A LAMMPS instance on `comm` with the plugin loaded (unless load_plugin is false);
+// output goes nowhere unless CEMENT_TEST_VERBOSE is set in the environment.
+LAMMPS_NS::LAMMPS *make_lammps(MPI_Comm comm = MPI_COMM_WORLD, bool load_plugin = true);
+
+// Run one command, or a block of commands one per line ('#' comments and blank lines allowed).
+void command(LAMMPS_NS::LAMMPS *lmp, const std::string &line);
+void commands(LAMMPS_NS::LAMMPS *lmp, const std::string &block);
+
+// Evaluate an equal-style formula, e.g. "pe", "c_broken", "v_x".
+double equal(LAMMPS_NS::LAMMPS *lmp, const std::string &formula);
+
+// Run the block and return the LAMMPS error message it raised ("" if none).
+std::string error_of(LAMMPS_NS::LAMMPS *lmp, const std::string &block);
+
+// Per-atom quantity ("x", "v", "f") of every atom, ordered by atom ID, on every rank.
+std::vector<double> gather(LAMMPS_NS::LAMMPS *lmp, const char *name, int count = 3);
+
+// Run the lmp executable (with the plugin path set) on an input text; returns its exit code
+// and fills `output` with what it printed.
+int run_lmp(const std::string &input, std::string &output, const std::string &extra_env = "",
+            int nprocs = 1);
+
+// Path of a file in the source tree, e.g. source_path("potentials/cement.fig11").
+std::string source_path(const std::string &rel);
+
+class LammpsTest : public ::testing::Test {
+ protected:
+  LAMMPS_NS::LAMMPS *lmp = nullptr;
+  void SetUp() override { lmp = make_lammps(); }
+  void TearDown() override
+  {
+    delete lmp;
+    lmp = nullptr;
+  }
+  void command(const std::string &line) { CementTest::command(lmp, line); }
+  void commands(const std::string &block) { CementTest::commands(lmp, block); }
+  double equal(const std::string &formula) { return CementTest::equal(lmp, formula); }
+  std::string error_of(const std::string &block) { return CementTest::error_of(lmp, block); }
+  // a fresh instance (after an error the old one is not trusted)
+  void restart_instance()
+  {
+    delete lmp;
+    lmp = make_lammps();
+  }
+};
+
+}    // namespace CementTest
+
+#endif

@@ -1,0 +1,115 @@
+// Kernel tests for the atoms' visco-elastic link (SPEC 1.1), no LAMMPS involved.
+#include "viscoelastic_link.h"
+
+#include "gtest/gtest.h"
+
+#include <array>
+#include <cmath>
+
+using namespace CementKernel;
+
+namespace {
+
+// force on i from the energy by central differences along each axis
+void numeric_force(const ViscoelasticLink &p, const double dx[3], double f[3])
+{
+  const double h = 1e-6;
+  for (int d = 0; d < 3; ++d) {
+    double xp[3] = {dx[0], dx[1], dx[2]}, xm[3] = {dx[0], dx[1], dx[2]};
+    xp[d] += h;
+    xm[d] -= h;
+    const double rp = std::sqrt(xp[0] * xp[0] + xp[1] * xp[1] + xp[2] * xp[2]);
+    const double rm = std::sqrt(xm[0] * xm[0] + xm[1] * xm[1] + xm[2] * xm[2]);
+    f[d] = -(link_energy(p, rp) - link_energy(p, rm)) / (2 * h);
+  }
+}
+
+}    // namespace
+
+TEST(ViscoelasticLink, ForceIsMinusGradientOfEnergy)
+{
+  const double zero[3] = {0, 0, 0};
+  for (double r0 : {0.0, 0.5, 2.0}) {
+    const ViscoelasticLink p{500.0, r0, 0.0};
+    for (const auto &dx : {std::array<double, 3>{1.3, -0.2, 0.7}, {0.01, 0.02, -0.03},
+                           {2.5, 0.0, 0.0}, {-0.4, 3.0, 1.0}}) {
+      double f[3], fn[3];
+      link_compute(p, dx.data(), zero, f);
+      numeric_force(p, dx.data(), fn);
+      for (int d = 0; d < 3; ++d) EXPECT_NEAR(f[d], fn[d], 1e-6 * (1 + std::fabs(fn[d]))) << "r0=" << r0;
+    }
+  }
+}
+
+TEST(ViscoelasticLink, RestLengthIsEquilibrium)
+{
+  const ViscoelasticLink p{1e3, 2.0, 0.0};
+  const double dx[3] = {2.0, 0.0, 0.0}, zero[3] = {0, 0, 0};
+  double f[3];
+  EXPECT_DOUBLE_EQ(link_compute(p, dx, zero, f), 0.0);
+  EXPECT_DOUBLE_EQ(f[0], 0.0);
+  // stretched: pulls i back towards j (negative x), compressed: pushes away
+  const double dxs[3] = {2.1, 0, 0}, dxc[3] = {1.9, 0, 0};
+  link_compute(p, dxs, zero, f);
+  EXPECT_NEAR(f[0], -100.0, 1e-9);
+  link_compute(p, dxc, zero, f);
+  EXPECT_NEAR(f[0], 100.0, 1e-9);
+  EXPECT_NEAR(link_energy(p, 2.1), 0.5 * 1e3 * 0.01, 1e-12);
+}
+
+TEST(ViscoelasticLink, ZeroLengthIsIsotropicVectorSpring)
+{
+  const ViscoelasticLink p{200.0, 0.0, 3.0};
+  const double dx[3] = {0.1, -0.2, 0.3}, dv[3] = {1.0, 0.5, -2.0};
+  double f[3];
+  const double e = link_compute(p, dx, dv, f);
+  for (int d = 0; d < 3; ++d) EXPECT_DOUBLE_EQ(f[d], -200.0 * dx[d] - 3.0 * dv[d]);
+  EXPECT_DOUBLE_EQ(e, 0.5 * 200.0 * (0.01 + 0.04 + 0.09));
+}
+
+TEST(ViscoelasticLink, CoincidentMassesGiveNoNaN)
+{
+  const double zero[3] = {0, 0, 0}, dv[3] = {1, 2, 3};
+  for (double r0 : {0.0, 1.0}) {
+    const ViscoelasticLink p{100.0, r0, 5.0};
+    double f[3];
+    const double e = link_compute(p, zero, dv, f);
+    EXPECT_TRUE(std::isfinite(e));
+    for (double c : f) EXPECT_TRUE(std::isfinite(c));
+    EXPECT_DOUBLE_EQ(e, 0.5 * 100.0 * r0 * r0);
+  }
+  // r0 = 0: still the isotropic damping at coincidence
+  const ViscoelasticLink p{100.0, 0.0, 5.0};
+  double f[3];
+  link_compute(p, zero, dv, f);
+  EXPECT_DOUBLE_EQ(f[2], -15.0);
+}
+
+TEST(ViscoelasticLink, DampingOpposesRelativeRadialMotion)
+{
+  const ViscoelasticLink p{0.0, 1.0, 2.0};
+  const double dx[3] = {1.0, 0.0, 0.0};
+  double f[3];
+  const double separating[3] = {0.5, 0.0, 0.0};    // i moving away from j
+  link_compute(p, dx, separating, f);
+  EXPECT_DOUBLE_EQ(f[0], -1.0);    // pulls i back
+  const double approaching[3] = {-0.5, 0.0, 0.0};
+  link_compute(p, dx, approaching, f);
+  EXPECT_DOUBLE_EQ(f[0], 1.0);
+  // tangential relative motion is not damped by a link of finite length
+  const double sideways[3] = {0.0, 3.0, 0.0};
+  link_compute(p, dx, sideways, f);
+  EXPECT_DOUBLE_EQ(f[0], 0.0);
+  EXPECT_DOUBLE_EQ(f[1], 0.0);
+  // power dissipated is never positive
+  for (const auto &dv : {std::array<double, 3>{0.3, -1, 2}, {-5, 0.1, 0.2}}) {
+    link_compute(p, dx, dv.data(), f);
+    EXPECT_LE(f[0] * dv[0] + f[1] * dv[1] + f[2] * dv[2], 0.0);
+  }
+}
+
+TEST(ViscoelasticLink, StableTimestepLimit)
+{
+  // two unit masses on a k = 100 spring: m_eff = 0.5, omega = sqrt(200), dt_max = 2/omega
+  EXPECT_NEAR(link_dt_limit(100.0, 1.0, 1.0), 2.0 / std::sqrt(200.0), 1e-15);
+}

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The main job: set everything up on a fresh machine, then run the main scene end to end.
+#   tools/run-main.sh [input.in] [extra lmp args...]     (default: the scene named below)
+# Pictures and logs go to inputs/out/<scene>/.
+set -euo pipefail
+REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+MAIN_SCENE=inputs/hanging_cubes.in
+bash "$REPO/tools/setup.sh"
+# shellcheck source=/dev/null
+source "$REPO/build/lammps.env"
+cd "$REPO"
+input=${1:-$MAIN_SCENE}
+[ $# -gt 0 ] && shift
+scene=$(basename "$input" .in)
+mkdir -p "inputs/out/$scene"
+rc=0
+"$LMP" -in "$input" -log "inputs/out/$scene/log.lammps" -screen none "$@" || rc=$?
+grep -E '^(SUMMARY|ERROR|WARNING)' "inputs/out/$scene/log.lammps" || true
+[ "$rc" -eq 0 ] || { echo "the scene failed (exit $rc): see inputs/out/$scene/log.lammps" >&2; exit 1; }
+echo "pictures and log: $REPO/inputs/out/$scene/"

@@ -1,0 +1,188 @@
+#!/usr/bin/env bash
+# lammps-cement set-up: the one path both README commands go through.
+#
+#   tools/setup.sh            install what is missing, provide a LAMMPS, build the plugin and tests
+#
+# Where LAMMPS comes from, in order:
+#   1. LAMMPS_SOURCE_DIR=/path/to/lammps   a user's own source tree (it is built into the cache,
+#      unless LAMMPS_BUILD_DIR names a build of that tree with liblammps.so and lmp in it);
+#   2. Debian's `lammps` source package 20250204+dfsg.1 (suite trixie), fetched with `apt-get source`
+#      through a private, temporary deb-src list whose URI is read from this machine's own apt
+#      sources, its tarball checked against a pinned SHA256.
+# The LAMMPS build is cached outside the clone in ${LAMMPS_CEMENT_CACHE:-/var/cache/lammps-cement},
+# keyed by LAMMPS version and configuration; it is rebuilt only when that key changes.
+#
+# On success it writes build/lammps.env (LMP, LAMMPS_SOURCE_DIR, LAMMPS_BUILD_DIR, LAMMPS_PLUGIN_PATH,
+# LAMMPS_POTENTIALS, MPIRUN) for the other scripts to source.
+set -euo pipefail
+
+REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+CACHE=${LAMMPS_CEMENT_CACHE:-/var/cache/lammps-cement}
+JOBS=${JOBS:-$(nproc)}
+
+# The Debian source package we build when the user brings no LAMMPS of their own.
+DEB_PKG=lammps
+DEB_VERSION=20250204+dfsg.1-2
+DEB_SUITE=trixie
+DEB_TARBALL=lammps_20250204+dfsg.1.orig.tar.xz
+DEB_SHA256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
+DEB_TOPDIR=lammps-4Feb2025
+
+# The LAMMPS configuration. Changing anything here changes the cache key.
+LAMMPS_CMAKE_FLAGS=(
+  -D CMAKE_BUILD_TYPE=Release
+  -D BUILD_SHARED_LIBS=on
+  -D BUILD_MPI=on
+  -D BUILD_OMP=off
+  -D LAMMPS_EXCEPTIONS=on
+  -D WITH_PNG=on -D WITH_JPEG=on -D WITH_GZIP=on -D WITH_FFMPEG=off
+  -D DOWNLOAD_POTENTIALS=off
+  -D PKG_PLUGIN=on -D PKG_MOLECULE=on -D PKG_GRANULAR=on -D PKG_BPM=on
+  -D PKG_EXTRA-PAIR=on -D PKG_RIGID=on -D PKG_MC=on -D PKG_EXTRA-FIX=on
+)
+
+# Debian packages the project needs (build, MPI, tests, pictures and plots).
+DEB_PACKAGES=(build-essential cmake pkg-config xz-utils ca-certificates
+  libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev libgmock-dev libyaml-dev
+  libpng-dev libjpeg-dev zlib1g-dev gnuplot-nox python3)
+
+say() { printf '[setup] %s\n' "$*" >&2; }
+die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
+
+ensure_packages() {
+  local missing=() p
+  for p in "${DEB_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  say "installing with apt-get: ${missing[*]}"
+  command -v apt-get >/dev/null || die "apt-get not found; install by hand: ${missing[*]}"
+  local sudo=""; [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -q >/dev/null || die "apt-get update failed"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null \
+    || die "apt-get install failed for: ${missing[*]}"
+}
+
+# The first Debian archive URI (not the security archive) configured on this machine.
+debian_uri() {
+  local f
+  {
+    for f in /etc/apt/sources.list.d/*.sources; do
+      [ -r "$f" ] && awk '
+        /^[[:space:]]*$/ { if (uri != "" && suites !~ /security/ && types ~ /deb/) print uri; uri=""; suites=""; types=""; next }
+        /^Types:/ { types=$0 } /^URIs:/ { uri=$2 } /^Suites:/ { suites=$0 }
+        END { if (uri != "" && suites !~ /security/ && types ~ /deb/) print uri }' "$f"
+    done
+    for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+      [ -r "$f" ] && awk '$1 ~ /^deb(-src)?$/ { u=$2; if ($2 ~ /^\[/) { for (i=2;i<=NF;i++) if ($i ~ /\]$/) { u=$(i+1); break } }
+        if (u !~ /security/) print u }' "$f"
+    done
+  } 2>/dev/null | grep -E '^(https?|file|mirror[^:]*):' | grep -v -i -E 'security|nodesource|google' | sed -n 1p
+}
+
+fetch_debian_source() {
+  local dest=$1 tmp uri
+  uri=$(debian_uri || true)
+  [ -n "$uri" ] || die "no Debian archive found in /etc/apt/sources*: cannot fetch the LAMMPS source.
+  Bring your own LAMMPS tree instead: LAMMPS_SOURCE_DIR=/path/to/lammps $0"
+  tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' RETURN
+  mkdir -p "$tmp/lists/partial"
+  echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] $uri $DEB_SUITE main" >"$tmp/sources.list"
+  local aptopts=(-o "Dir::Etc::SourceList=$tmp/sources.list" -o Dir::Etc::SourceParts=/dev/null
+                 -o "Dir::State::Lists=$tmp/lists" -o Debug::NoLocking=1)
+  say "fetching Debian source package $DEB_PKG=$DEB_VERSION ($DEB_SUITE) through a temporary deb-src list"
+  apt-get "${aptopts[@]}" update -q >"$tmp/update.log" 2>&1 \
+    || die "could not read the $DEB_SUITE source index: $(tail -n 2 "$tmp/update.log")"
+  # apt-get source may fail on the .dsc and exit non-zero while the tarball arrived intact:
+  # the SHA256 below is what we trust, not the exit code.
+  (cd "$tmp" && apt-get "${aptopts[@]}" source --download-only "$DEB_PKG=$DEB_VERSION" >"$tmp/source.log" 2>&1) || true
+  [ -f "$tmp/$DEB_TARBALL" ] || die "apt-get source did not deliver $DEB_TARBALL: $(tail -n 3 "$tmp/source.log")"
+  echo "$DEB_SHA256  $tmp/$DEB_TARBALL" | sha256sum -c --quiet - \
+    || die "$DEB_TARBALL does not match its pinned SHA256; refusing to build it"
+  say "unpacking $DEB_TARBALL"
+  mkdir -p "$dest.partial"
+  tar -xJf "$tmp/$DEB_TARBALL" -C "$dest.partial"
+  mv "$dest.partial/$DEB_TOPDIR" "$dest"
+  rmdir "$dest.partial"
+}
+
+lammps_version() { # the LAMMPS_VERSION string of a source tree, e.g. "4 Feb 2025"
+  sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$1/src/version.h"
+}
+
+main() {
+  ensure_packages
+  mkdir -p "$CACHE"
+
+  local src
+  if [ -n "${LAMMPS_SOURCE_DIR:-}" ]; then
+    src=$(cd "$LAMMPS_SOURCE_DIR" 2>/dev/null && pwd) || die "LAMMPS_SOURCE_DIR=$LAMMPS_SOURCE_DIR does not exist"
+    [ -f "$src/src/lammps.h" ] && [ -f "$src/cmake/CMakeLists.txt" ] \
+      || die "LAMMPS_SOURCE_DIR=$src is not a LAMMPS source tree (no src/lammps.h or cmake/CMakeLists.txt)"
+  else
+    src="$CACHE/src/$DEB_TOPDIR"
+    if [ ! -f "$src/src/lammps.h" ]; then
+      mkdir -p "$CACHE/src"
+      rm -rf "$src" "$src.partial"
+      fetch_debian_source "$src"
+    fi
+  fi
+  local version; version=$(lammps_version "$src")
+  [ -n "$version" ] || die "cannot read LAMMPS_VERSION from $src/src/version.h"
+  if [ "$version" != "4 Feb 2025" ]; then
+    say "note: LAMMPS '$version' (tested with '4 Feb 2025')"
+  fi
+
+  local build
+  if [ -n "${LAMMPS_BUILD_DIR:-}" ]; then
+    build=$(cd "$LAMMPS_BUILD_DIR" && pwd) || die "LAMMPS_BUILD_DIR=$LAMMPS_BUILD_DIR does not exist"
+    [ -x "$build/lmp" ] && ls "$build"/liblammps*.so >/dev/null 2>&1 \
+      || die "LAMMPS_BUILD_DIR=$build has no lmp and liblammps.so (build LAMMPS with -D BUILD_SHARED_LIBS=on -D PKG_PLUGIN=on)"
+  else
+    local key
+    key=$( { echo "$src"; echo "$version"; printf '%s\n' "${LAMMPS_CMAKE_FLAGS[@]}"; c++ --version | head -n 1; mpicxx --showme:version 2>/dev/null || true; } \
+           | sha256sum | cut -c1-12)
+    build="$CACHE/build-${version// /}-$key"
+    if [ ! -f "$build/.complete" ]; then
+      say "building LAMMPS '$version' into $build (about 6 minutes on 2 cores; cached afterwards)"
+      rm -rf "$build"
+      cmake -S "$src/cmake" -B "$build" "${LAMMPS_CMAKE_FLAGS[@]}" >"$CACHE/configure-$key.log" 2>&1 \
+        || die "LAMMPS configuration failed, see $CACHE/configure-$key.log"
+      cmake --build "$build" -j "$JOBS" >"$CACHE/build-$key.log" 2>&1 \
+        || die "LAMMPS build failed, see $CACHE/build-$key.log"
+      touch "$build/.complete"
+    fi
+  fi
+  local pkgs  # (read whole: `lmp -h | grep -q` would die of SIGPIPE under pipefail)
+  pkgs=$("$build/lmp" -h 2>/dev/null | sed -n '/^Installed packages:/,/^List of/p')
+  for pkg in PLUGIN MOLECULE GRANULAR BPM EXTRA-PAIR RIGID; do
+    grep -q -w -- "$pkg" <<<"$pkgs" || die "the LAMMPS in $build lacks package $pkg"
+  done
+
+  say "building the CEMENT plugin and tests in $REPO/build"
+  cmake -S "$REPO" -B "$REPO/build" -D CMAKE_BUILD_TYPE=Release \
+        -D LAMMPS_SOURCE_DIR="$src" -D LAMMPS_BUILD_DIR="$build" >"$REPO/build-configure.log" 2>&1 \
+    || { tail -n 30 "$REPO/build-configure.log" >&2; die "configuring the plugin failed"; }
+  rm -f "$REPO/build-configure.log"
+  if ! cmake --build "$REPO/build" -j "$JOBS" >"$REPO/build/build.log" 2>&1; then
+    grep -E -A5 ': (error|fatal error):' "$REPO/build/build.log" | head -n 60 >&2 || tail -n 40 "$REPO/build/build.log" >&2
+    die "building the plugin failed: see $REPO/build/build.log"
+  fi
+  grep -E ': warning:' "$REPO/build/build.log" >&2 || true
+
+  cat >"$REPO/build/lammps.env" <<EOF
+# written by tools/setup.sh
+export LAMMPS_SOURCE_DIR="$src"
+export LAMMPS_BUILD_DIR="$build"
+export LMP="$build/lmp"
+export LAMMPS_PLUGIN_PATH="$REPO/build"
+export LAMMPS_POTENTIALS="$REPO/potentials"
+export MPIRUN="mpirun"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_rmaps_base_oversubscribe=1
+EOF
+  say "ready: source $REPO/build/lammps.env, then \$LMP -in your.in"
+}
+
+main "$@"
