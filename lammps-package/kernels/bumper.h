@@ -1,0 +1,126 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package: the visco-elastic bumper ("butee visco-elastique",
+   paper 5.2, SPEC 1.3) between two masses closer than a threshold L.
+   Header-only, no LAMMPS: used by pair_style bumper and the kernel tests.
+
+   With dx = x_i - x_j, dv = v_i - v_j, r = |dx|, u = dx / r and the
+   normal speed v_n = dv . u (positive when the masses separate):
+     r < L:   F_i = max(0, k (L - r) - gamma v_n) u,  E = k (L - r)^2 / 2
+     r >= L:  F_i = 0,                                E = 0
+   F_j = -F_i. The clamp at 0 keeps the damped bumper from ever pulling
+   (as LAMMPS's granular normal models with limit_damping do). At r = 0 the
+   direction is undefined: the force is 0 (the energy stays k L^2 / 2).
+------------------------------------------------------------------------- */
+
+#ifndef CEMENT_KERNEL_BUMPER_H
+#define CEMENT_KERNEL_BUMPER_H
+
+#include <cmath>
+
+namespace CementKernel {
+
+struct Bumper {
+  double k = 0.0;        // stiffness (force/length)
+  double L = 0.0;        // threshold: the bumper acts for r < L (length)
+  double gamma = 0.0;    // damping (force*time/length)
+};
+
+// Elastic energy at distance r.
+inline double bumper_energy(const Bumper &p, double r)
+{
+  if (r >= p.L) return 0.0;
+  const double d = p.L - r;
+  return 0.5 * p.k * d * d;
+}
+
+// The elastic and damped force before the clamp (may be negative).
+inline double bumper_force_unclamped(const Bumper &p, double r, double vn)
+{
+  if (r >= p.L) return 0.0;
+  return p.k * (p.L - r) - p.gamma * vn;
+}
+
+// Scalar force along the line of centres (positive = repulsive) at distance r with normal
+// speed vn (positive = separating); never negative.
+inline double bumper_force(const Bumper &p, double r, double vn)
+{
+  const double f = bumper_force_unclamped(p, r, vn);
+  return f > 0.0 ? f : 0.0;
+}
+
+// Force on i (fi), given dx = x_i - x_j and dv = v_i - v_j; returns the elastic energy.
+// fpair (optional) receives the central factor F_i = fpair * dx, as LAMMPS pair styles tally it.
+inline double bumper_compute(const Bumper &p, const double dx[3], const double dv[3],
+                             double fi[3], double *fpair = nullptr)
+{
+  fi[0] = fi[1] = fi[2] = 0.0;
+  if (fpair) *fpair = 0.0;
+  const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+  if (rsq >= p.L * p.L) return 0.0;
+  const double r = std::sqrt(rsq);
+  if (r == 0.0) return bumper_energy(p, r);
+  const double rinv = 1.0 / r;
+  const double vn = (dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2]) * rinv;
+  const double f = bumper_force(p, r, vn) * rinv;
+  for (int d = 0; d < 3; ++d) fi[d] = f * dx[d];
+  if (fpair) *fpair = f;
+  return bumper_energy(p, r);
+}
+
+// ---- mixing for unlike types (used by pair_style bumper's init_one) ------------------------
+// Each mass carries a shell; the bumper between i and j is the two shells in series, each of
+// stiffness 2 k_i so that like pairs give back k_i: k_ij = 2 k_i k_j / (k_i + k_j) (harmonic
+// mean; 0 if either is 0: a type without bumpers bumps nothing). Dashpots in series likewise.
+inline double bumper_mix_series(double a, double b)
+{
+  return (a + b > 0.0) ? 2.0 * a * b / (a + b) : 0.0;
+}
+
+// The threshold is a contact distance, like that of two spheres of diameters L_i and L_j.
+inline double bumper_mix_threshold(double a, double b)
+{
+  return 0.5 * (a + b);
+}
+
+// ---- the head-on collision of two masses (analytic, for docs and tests) ---------------------
+// damping ratio zeta = gamma / (2 sqrt(k m_eff))
+inline double bumper_damping_ratio(double k, double gamma, double meff)
+{
+  return gamma / (2.0 * std::sqrt(k * meff));
+}
+
+// Duration of an undamped contact: half a period, pi / sqrt(k / m_eff).
+inline double bumper_contact_time(double k, double meff)
+{
+  return M_PI / std::sqrt(k / meff);
+}
+
+// Restitution of the linear spring-dashpot without the clamp, the textbook formula
+// e = exp(-pi zeta / sqrt(1 - zeta^2)) (zeta < 1).
+inline double bumper_restitution_linear(double k, double gamma, double meff)
+{
+  const double z = bumper_damping_ratio(k, gamma, meff);
+  return std::exp(-M_PI * z / std::sqrt(1.0 - z * z));
+}
+
+// Restitution of the clamped bumper (zeta < 1): the overlap d(t) = (v0/w) e^{-b t} sin(w t),
+// b = gamma / (2 m_eff), w = sqrt(k/m_eff - b^2), while k d + gamma d' > 0; the masses leave
+// with the speed they have when that force reaches 0, at w t* = atan2(w, b - k/gamma) wrapped
+// into (0, pi) -- before the overlap closes, so the clamped bumper loses a little less energy
+// than the textbook one (Schwager & Poeschel, Phys Rev E 75, 051304, 2007).
+inline double bumper_restitution_clamped(double k, double gamma, double meff)
+{
+  if (gamma == 0.0) return 1.0;
+  const double b = gamma / (2.0 * meff);
+  const double w = std::sqrt(k / meff - b * b);
+  // k d + gamma d' = 0  <=>  w cot(w t) = b - k / gamma
+  double wt = std::atan2(w, b - k / gamma);    // in (0, pi): cot(wt) = (b - k/gamma)/w
+  if (wt <= 0.0) wt += M_PI;
+  const double t = wt / w;
+  // d'(t) / v0 = e^{-b t} (cos(w t) - (b / w) sin(w t))
+  return -std::exp(-b * t) * (std::cos(wt) - (b / w) * std::sin(wt));
+}
+
+}    // namespace CementKernel
+
+#endif

@@ -1,0 +1,410 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   pair_style bumper: the visco-elastic bumpers between masses (paper 5.2,
+   SPEC 1.3). For r < L: F = max(0, k (L - r) - gamma v_n) along the line of
+   centres, E = k (L - r)^2 / 2; nothing beyond L. See doc/pair_bumper.rst.
+------------------------------------------------------------------------- */
+
+#include "pair_bumper.h"
+
+#include "bumper.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using CementKernel::Bumper;
+
+/* ---------------------------------------------------------------------- */
+
+PairBumper::PairBumper(LAMMPS *_lmp) :
+    Pair(_lmp), cut_global(0.0), k(nullptr), L(nullptr), gamma(nullptr), cut(nullptr)
+{
+  born_matrix_enable = 1;
+  writedata = 1;
+  // compute pair/local: p1 = overlap L - r (0 if none), p2 = normal speed v_n
+  single_extra = 2;
+  svector = new double[single_extra];
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairBumper::~PairBumper()
+{
+  if (copymode) return;
+  delete[] svector;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(k);
+    memory->destroy(L);
+    memory->destroy(gamma);
+    memory->destroy(cut);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double *special_lj = force->special_lj;
+  const int newton_pair = force->newton_pair;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  double dx[3], dv[3], fi[3], fpair;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double fxtmp = 0.0, fytmp = 0.0, fztmp = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const double factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+      if (factor_lj == 0.0) continue;
+
+      const int jtype = type[j];
+      const Bumper law{k[itype][jtype], L[itype][jtype], gamma[itype][jtype]};
+      for (int d = 0; d < 3; d++) dx[d] = x[i][d] - x[j][d];
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      if (rsq >= law.L * law.L) continue;
+
+      if (law.gamma != 0.0)
+        for (int d = 0; d < 3; d++) dv[d] = v[i][d] - v[j][d];
+      else
+        dv[0] = dv[1] = dv[2] = 0.0;
+
+      const double ebump = factor_lj * CementKernel::bumper_compute(law, dx, dv, fi, &fpair);
+      fpair *= factor_lj;
+
+      fxtmp += dx[0] * fpair;
+      fytmp += dx[1] * fpair;
+      fztmp += dx[2] * fpair;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= dx[0] * fpair;
+        f[j][1] -= dx[1] * fpair;
+        f[j][2] -= dx[2] * fpair;
+      }
+
+      if (evflag) ev_tally(i, j, nlocal, newton_pair, ebump, 0.0, fpair, dx[0], dx[1], dx[2]);
+    }
+    f[i][0] += fxtmp;
+    f[i][1] += fytmp;
+    f[i][2] += fztmp;
+  }
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->ntypes + 1;
+
+  memory->create(setflag, np1, np1, "pair:setflag");
+  for (int i = 1; i < np1; i++)
+    for (int j = i; j < np1; j++) setflag[i][j] = 0;
+
+  memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(k, np1, np1, "pair:k");
+  memory->create(L, np1, np1, "pair:L");
+  memory->create(gamma, np1, np1, "pair:gamma");
+  memory->create(cut, np1, np1, "pair:cut");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style bumper Rc
+------------------------------------------------------------------------- */
+
+void PairBumper::settings(int narg, char **arg)
+{
+  if (narg != 1)
+    error->all(FLERR, "Illegal pair_style bumper command: expected 'pair_style bumper Rc', got {} "
+               "args", narg);
+
+  const double cut_one = utils::numeric(FLERR, arg[0], false, lmp);
+  if (!std::isfinite(cut_one) || cut_one <= 0.0)
+    error->all(FLERR, "Pair_style bumper: cutoff Rc = {} is out of range (must be finite and > 0)",
+               arg[0]);
+  cut_global = cut_one;
+
+  // a new global cutoff applies to the pairs already set, as pair_style lj/cut does;
+  // a pair whose threshold no longer fits is reported by init_one()
+  if (allocated)
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++)
+        if (setflag[i][j]) cut[i][j] = cut_global;
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J k L [gamma [cutoff]]
+------------------------------------------------------------------------- */
+
+void PairBumper::coeff(int narg, char **arg)
+{
+  if (narg < 4 || narg > 6)
+    error->all(FLERR, "Incorrect number of args for pair_coeff bumper: expected "
+               "'pair_coeff I J k L [gamma [cutoff]]', got {} args", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const double k_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double L_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double gamma_one = (narg > 4) ? utils::numeric(FLERR, arg[4], false, lmp) : 0.0;
+  const double cut_one = (narg > 5) ? utils::numeric(FLERR, arg[5], false, lmp) : cut_global;
+
+  if (!std::isfinite(k_one) || k_one < 0.0)
+    error->all(FLERR, "Pair_coeff bumper {} {}: k = {} is out of range (must be finite and >= 0)",
+               arg[0], arg[1], arg[2]);
+  if (!std::isfinite(L_one) || L_one <= 0.0)
+    error->all(FLERR, "Pair_coeff bumper {} {}: L = {} is out of range (must be finite and > 0)",
+               arg[0], arg[1], arg[3]);
+  if (!std::isfinite(gamma_one) || gamma_one < 0.0)
+    error->all(FLERR,
+               "Pair_coeff bumper {} {}: gamma = {} is out of range (must be finite and >= 0)",
+               arg[0], arg[1], arg[4]);
+  if (narg > 5 && (!std::isfinite(cut_one) || cut_one <= 0.0))
+    error->all(FLERR,
+               "Pair_coeff bumper {} {}: cutoff = {} is out of range (must be finite and > 0)",
+               arg[0], arg[1], arg[5]);
+  if (cut_one < L_one)
+    error->all(FLERR,
+               "Pair_coeff bumper {} {}: the cutoff {} is smaller than the threshold L = {}: "
+               "the bumper would be cut off (use a cutoff >= L)",
+               arg[0], arg[1], cut_one, L_one);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      k[i][j] = k_one;
+      L[i][j] = L_one;
+      gamma[i][j] = gamma_one;
+      cut[i][j] = cut_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0)
+    error->all(FLERR, "Incorrect args for pair_coeff bumper: no type pairs in {} {}", arg[0],
+               arg[1]);
+}
+
+/* ----------------------------------------------------------------------
+   damping needs the velocities of ghost atoms
+------------------------------------------------------------------------- */
+
+void PairBumper::init_style()
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && gamma[i][j] > 0.0 && !comm->ghost_velocity)
+        error->all(FLERR,
+                   "Pair style bumper with gamma > 0 (types {} {}) needs the velocities of ghost "
+                   "atoms: use 'comm_modify vel yes'", i, j);
+  neighbor->add_request(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::check_cutoff(int i, int j, const char *what)
+{
+  if (cut[i][j] < L[i][j])
+    error->all(FLERR,
+               "Pair bumper types {} {}: the cutoff {} is smaller than the threshold L = {} ({}): "
+               "the bumper would be cut off", i, j, cut[i][j], L[i][j], what);
+}
+
+/* ----------------------------------------------------------------------
+   unlike types: series springs and dashpots, mean threshold (kernels/bumper.h);
+   pair_modify mix does not apply. The mean of the cutoffs is never smaller
+   than the mean of the thresholds.
+------------------------------------------------------------------------- */
+
+double PairBumper::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    k[i][j] = CementKernel::bumper_mix_series(k[i][i], k[j][j]);
+    gamma[i][j] = CementKernel::bumper_mix_series(gamma[i][i], gamma[j][j]);
+    L[i][j] = CementKernel::bumper_mix_threshold(L[i][i], L[j][j]);
+    cut[i][j] = 0.5 * (cut[i][i] + cut[j][j]);
+    check_cutoff(i, j, "mixed");
+  } else {
+    check_cutoff(i, j, "after a change of the global cutoff or by fix adapt");
+  }
+
+  k[j][i] = k[i][j];
+  L[j][i] = L[i][j];
+  gamma[j][i] = gamma[i][j];
+  cut[j][i] = cut[i][j];
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        fwrite(&k[i][j], sizeof(double), 1, fp);
+        fwrite(&L[i][j], sizeof(double), 1, fp);
+        fwrite(&gamma[i][j], sizeof(double), 1, fp);
+        fwrite(&cut[i][j], sizeof(double), 1, fp);
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) {
+          utils::sfread(FLERR, &k[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &L[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &gamma[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &cut[i][j], sizeof(double), 1, fp, nullptr, error);
+        }
+        MPI_Bcast(&k[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&L[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&gamma[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&cut[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::write_restart_settings(FILE *fp)
+{
+  fwrite(&cut_global, sizeof(double), 1, fp);
+  fwrite(&offset_flag, sizeof(int), 1, fp);
+  fwrite(&mix_flag, sizeof(int), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &cut_global, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &offset_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&cut_global, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&offset_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
+}
+
+/* ----------------------------------------------------------------------
+   full precision, so that a data-file round trip gives the same forces
+------------------------------------------------------------------------- */
+
+void PairBumper::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    fprintf(fp, "%d %.17g %.17g %.17g %.17g\n", i, k[i][i], L[i][i], gamma[i][i], cut[i][i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fprintf(fp, "%d %d %.17g %.17g %.17g %.17g\n", i, j, k[i][j], L[i][j], gamma[i][j],
+              cut[i][j]);
+}
+
+/* ----------------------------------------------------------------------
+   fforce: F_i = fforce * (x_i - x_j); the damping uses the atoms' velocities
+------------------------------------------------------------------------- */
+
+double PairBumper::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
+                          double factor_lj, double &fforce)
+{
+  const Bumper law{k[itype][jtype], L[itype][jtype], gamma[itype][jtype]};
+  fforce = 0.0;
+  svector[0] = svector[1] = 0.0;
+  if (rsq >= law.L * law.L) return 0.0;
+
+  double dx[3], dv[3] = {0.0, 0.0, 0.0}, fi[3], fpair;
+  double **x = atom->x;
+  for (int d = 0; d < 3; d++) dx[d] = x[i][d] - x[j][d];
+  if (law.gamma != 0.0) {
+    double **v = atom->v;
+    for (int d = 0; d < 3; d++) dv[d] = v[i][d] - v[j][d];
+  }
+  // the caller's rsq decides, as in compute(); the direction comes from the positions
+  const double r = sqrt(rsq);
+  const double ebump = CementKernel::bumper_energy(law, r);
+  CementKernel::bumper_compute(law, dx, dv, fi, &fpair);
+  fforce = factor_lj * fpair;
+  svector[0] = law.L - r;
+  svector[1] = (r > 0.0) ? (dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2]) / r : 0.0;
+  return factor_lj * ebump;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBumper::born_matrix(int /*i*/, int /*j*/, int itype, int jtype, double rsq,
+                             double /*factor_coul*/, double factor_lj, double &dupair,
+                             double &du2pair)
+{
+  dupair = du2pair = 0.0;
+  const double r = sqrt(rsq);
+  if (r >= L[itype][jtype]) return;
+  dupair = -factor_lj * k[itype][jtype] * (L[itype][jtype] - r);
+  du2pair = factor_lj * k[itype][jtype];
+}
+
+/* ----------------------------------------------------------------------
+   fix adapt: k, L, gamma (per type pair); L may not grow beyond the cutoff
+------------------------------------------------------------------------- */
+
+void *PairBumper::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "k") == 0) return (void *) k;
+  if (strcmp(str, "L") == 0) return (void *) L;
+  if (strcmp(str, "gamma") == 0) return (void *) gamma;
+  return nullptr;
+}

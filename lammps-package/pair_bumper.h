@@ -1,0 +1,50 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(bumper,PairBumper);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_BUMPER_H
+#define LMP_PAIR_BUMPER_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+// The visco-elastic bumpers between masses (paper 5.2, SPEC 1.3).
+// The law itself is CementKernel::bumper_compute() in kernels/bumper.h.
+class PairBumper : public Pair {
+ public:
+  PairBumper(class LAMMPS *);
+  ~PairBumper() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void born_matrix(int, int, int, int, double, double, double, double &, double &) override;
+  void *extract(const char *, int &) override;
+
+ protected:
+  double cut_global;
+  double **k, **L, **gamma, **cut;
+
+  virtual void allocate();
+  void check_cutoff(int, int, const char *);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
