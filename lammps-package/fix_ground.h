@@ -1,0 +1,83 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(ground,FixGround);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_GROUND_H
+#define LMP_FIX_GROUND_H
+
+#include "fix.h"
+
+#include "cement_law.h"
+#include "ground_contact.h"
+
+namespace LAMMPS_NS {
+
+// The ground of the paper (SPEC 1.4): visco-elastic contact with stick/slip dry friction on a
+// plane or the hollow sphere, breakable foundations. The laws are in kernels/ground_contact.h
+// and kernels/cement_law.h; see doc/fix_ground.rst.
+class FixGround : public Fix {
+ public:
+  FixGround(class LAMMPS *, int, char **);
+  ~FixGround() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+ private:
+  enum { PLANE, SPHERE };
+  // per-atom history columns
+  enum { XI0, XI1, XI2, STATE, FC0, FC1, FC2, EPREV, AN0, AN1, AN2, FOUND, NHIST };
+  enum { FOUND_NONE = 0, FOUND_HOLD = 1, FOUND_BROKEN = 2 };
+
+  int geometry;
+  int dim, side_lo;
+  double coord, center[3], radius;
+  CementKernel::GroundContact law;
+  int foundation_flag, foundation_groupbit;
+  CementKernel::CementZones cement;
+  double cement_rbreak;
+
+  double **hist;    // per-atom history, NHIST columns
+  int started;      // 1 once a first set-up has been done (saved in restarts)
+
+  // ledgers: local parts since the fix was defined (summed over ranks on output)
+  double dissip_fric_local, dissip_damp_local;
+  double nbroken_local;
+  // this step's local sums: contact, stick, sum Fn, sum |Ft|, energy, foundations holding
+  double step_local[6];
+  double step_all[6], dissip_all[2], nbroken_all;
+  int reduced;
+
+  void ground_forces(bool setup);
+  void reduce_output();
+  void warn_inside();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,159 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package: the ground of Luciani & Godard (1997), sections 5.2, 6.2.
+   Header-only, no LAMMPS: used by fix ground and by the kernel tests.
+
+   A point mass meets the ground with penetration delta (> 0 in contact) and
+   unit normal n pointing out of the ground. With vn = v.n, vt = v - vn n:
+
+     normal      Fn = max(kn delta - gamma_n vn, 0)          never pulls
+     tangential  xi += vt dt   (spring anchored where contact began)
+                 Ft' = -kt xi - gamma_t vt                   trial force
+                 sticking: stays stuck while |Ft'| <= mu_s Fn
+                 sliding:  Ft = mu_d Fn Ft'/|Ft'|, anchor moved so that
+                           xi = -(Ft + gamma_t vt)/kt; keeps sliding while
+                           |Ft'| > mu_d Fn, sticks again below
+     energy      kn delta^2/2 + kt |xi|^2/2
+   The history (xi, state) is reset when contact is lost. The kernel is
+   stateless: the caller passes the history in and receives it back.
+------------------------------------------------------------------------- */
+
+#ifndef CEMENT_KERNEL_GROUND_CONTACT_H
+#define CEMENT_KERNEL_GROUND_CONTACT_H
+
+#include <cmath>
+
+namespace CementKernel {
+
+enum GroundState { GROUND_FREE = 0, GROUND_STICK = 1, GROUND_SLIDE = 2 };
+
+struct GroundContact {
+  double kn = 0.0;         // normal stiffness (force/length)
+  double gamma_n = 0.0;    // normal damping (force*time/length)
+  double kt = 0.0;         // tangential spring stiffness (force/length)
+  double gamma_t = 0.0;    // tangential damping (force*time/length)
+  double mu_s = 0.0;       // static friction coefficient
+  double mu_d = 0.0;       // dynamic friction coefficient, <= mu_s
+};
+
+// What one contact gives back besides the updated history.
+struct GroundForce {
+  double f[3] = {0.0, 0.0, 0.0};    // force on the mass (normal + tangential)
+  double fn = 0.0;                  // normal force, >= 0
+  double ft = 0.0;                  // magnitude of the tangential force
+  double energy = 0.0;              // elastic energy kn delta^2/2 + kt |xi|^2/2
+  double pdamp = 0.0;               // power dissipated by the dashpots (>= 0)
+  int state = GROUND_FREE;          // state after this call
+};
+
+inline double dot3(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// The contact of one mass. delta: penetration; n: unit normal out of the ground; v: velocity
+// of the mass; dt: timestep. xi (3) and state are the history, read and (if update) written.
+// With update = false (the set-up of a run) the force is computed from the stored history
+// without advancing it. Returns the state (GROUND_FREE when not in contact).
+inline int ground_contact(const GroundContact &p, double delta, const double n[3],
+                          const double v[3], double dt, bool update, double xi[3], int &state,
+                          GroundForce &out)
+{
+  out = GroundForce();
+  if (!(delta > 0.0)) {
+    if (update) {
+      xi[0] = xi[1] = xi[2] = 0.0;
+      state = GROUND_FREE;
+    }
+    return GROUND_FREE;
+  }
+
+  // normal: spring-dashpot clamped at 0
+  const double vn = dot3(v, n);
+  const double felastic = p.kn * delta;
+  double fn = felastic - p.gamma_n * vn;
+  if (fn < 0.0) fn = 0.0;
+  // power of the dashpot part (fn - felastic) taken out of the mass; with the clamp the
+  // dashpot cancels the spring and the stored energy is lost as delta shrinks
+  out.pdamp = -(fn - felastic) * vn;
+
+  double vt[3];
+  for (int d = 0; d < 3; ++d) vt[d] = v[d] - vn * n[d];
+
+  // tangential spring: keep it in the tangent plane, with its length
+  double s[3] = {xi[0], xi[1], xi[2]};
+  if (state == GROUND_FREE) s[0] = s[1] = s[2] = 0.0;
+  const double len0 = std::sqrt(dot3(s, s));
+  const double sn = dot3(s, n);
+  if (sn != 0.0) {
+    for (int d = 0; d < 3; ++d) s[d] -= sn * n[d];
+    const double len1 = std::sqrt(dot3(s, s));
+    if (len1 > 0.0)
+      for (int d = 0; d < 3; ++d) s[d] *= len0 / len1;
+  }
+  if (update && p.kt > 0.0)
+    for (int d = 0; d < 3; ++d) s[d] += vt[d] * dt;
+  if (p.kt == 0.0) s[0] = s[1] = s[2] = 0.0;
+
+  double ft[3];
+  for (int d = 0; d < 3; ++d) ft[d] = -p.kt * s[d] - p.gamma_t * vt[d];
+  const double ftrial = std::sqrt(dot3(ft, ft));
+  const double mu = (state == GROUND_SLIDE) ? p.mu_d : p.mu_s;
+  int newstate;
+  if (ftrial > mu * fn) {
+    newstate = GROUND_SLIDE;
+    const double scale = (ftrial > 0.0) ? p.mu_d * fn / ftrial : 0.0;
+    for (int d = 0; d < 3; ++d) {
+      ft[d] *= scale;
+      if (p.kt > 0.0) s[d] = -(ft[d] + p.gamma_t * vt[d]) / p.kt;
+    }
+  } else {
+    newstate = GROUND_STICK;
+    out.pdamp += p.gamma_t * dot3(vt, vt);
+  }
+
+  for (int d = 0; d < 3; ++d) out.f[d] = fn * n[d] + ft[d];
+  out.fn = fn;
+  out.ft = std::sqrt(dot3(ft, ft));
+  out.energy = 0.5 * p.kn * delta * delta + 0.5 * p.kt * dot3(s, s);
+  out.state = newstate;
+  if (update) {
+    for (int d = 0; d < 3; ++d) xi[d] = s[d];
+    state = newstate;
+  }
+  return newstate;
+}
+
+// Penetration and outward normal of a plane ground across dimension dim at coord:
+// side_lo = true: the ground fills x[dim] < coord.
+inline double ground_plane(const double x[3], int dim, double coord, bool side_lo, double n[3])
+{
+  n[0] = n[1] = n[2] = 0.0;
+  n[dim] = side_lo ? 1.0 : -1.0;
+  return side_lo ? coord - x[dim] : x[dim] - coord;
+}
+
+// Penetration and normal of the paper's hollow sphere (centre c, radius R): a mass farther
+// than R from c is in contact; the normal points back to the centre. At the centre itself
+// (never in contact for R > 0) the normal is arbitrary.
+inline double ground_sphere(const double x[3], const double c[3], double radius, double n[3])
+{
+  double d[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
+  const double r = std::sqrt(dot3(d, d));
+  if (r > 0.0) {
+    for (int k = 0; k < 3; ++k) n[k] = -d[k] / r;
+  } else {
+    n[0] = n[1] = 0.0;
+    n[2] = 1.0;
+  }
+  return r - radius;
+}
+
+// Largest stable velocity-Verlet timestep of a mass m on a contact spring k: 2/sqrt(k/m).
+inline double ground_dt_limit(double k, double m)
+{
+  return 2.0 / std::sqrt(k / m);
+}
+
+}    // namespace CementKernel
+
+#endif

@@ -1,0 +1,197 @@
+// Kernel tests of the ground contact and its stick/slip update (SPEC 1.4; issue 5).
+#include "ground_contact.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+
+using namespace CementKernel;
+
+namespace {
+
+GroundContact law(double kn, double gn, double kt, double gt, double mus, double mud)
+{
+  GroundContact p;
+  p.kn = kn;
+  p.gamma_n = gn;
+  p.kt = kt;
+  p.gamma_t = gt;
+  p.mu_s = mus;
+  p.mu_d = mud;
+  return p;
+}
+
+const double UP[3] = {0.0, 0.0, 1.0};
+
+}    // namespace
+
+TEST(GroundContact, NoContactResetsHistory)
+{
+  const auto p = law(100, 1, 50, 1, 0.5, 0.4);
+  double xi[3] = {0.1, 0.2, 0.0};
+  int state = GROUND_SLIDE;
+  GroundForce out;
+  const double v[3] = {1, 0, 0};
+  EXPECT_EQ(ground_contact(p, -0.01, UP, v, 1e-3, true, xi, state, out), GROUND_FREE);
+  EXPECT_EQ(state, GROUND_FREE);
+  EXPECT_EQ(xi[0], 0.0);
+  EXPECT_EQ(xi[1], 0.0);
+  EXPECT_EQ(out.f[0], 0.0);
+  EXPECT_EQ(out.f[2], 0.0);
+  EXPECT_EQ(out.energy, 0.0);
+  // delta = 0 exactly is not a contact either
+  EXPECT_EQ(ground_contact(p, 0.0, UP, v, 1e-3, true, xi, state, out), GROUND_FREE);
+}
+
+TEST(GroundContact, NormalSpringDashpotNeverPulls)
+{
+  const auto p = law(1000, 20, 0, 0, 0, 0);
+  double xi[3] = {0, 0, 0};
+  int state = GROUND_FREE;
+  GroundForce out;
+  const double vin[3] = {0, 0, -0.5};    // moving into the ground
+  ground_contact(p, 0.01, UP, vin, 1e-3, true, xi, state, out);
+  EXPECT_DOUBLE_EQ(out.fn, 1000 * 0.01 + 20 * 0.5);
+  EXPECT_DOUBLE_EQ(out.f[2], out.fn);
+  EXPECT_DOUBLE_EQ(out.energy, 0.5 * 1000 * 0.01 * 0.01);
+  EXPECT_DOUBLE_EQ(out.pdamp, 20 * 0.5 * 0.5);
+  // leaving fast: the dashpot would pull, the force is clamped at 0
+  const double vout[3] = {0, 0, 2.0};
+  ground_contact(p, 0.01, UP, vout, 1e-3, true, xi, state, out);
+  EXPECT_EQ(out.fn, 0.0);
+  EXPECT_EQ(out.f[2], 0.0);
+  // the clamp dissipates the spring's power kn delta vn
+  EXPECT_DOUBLE_EQ(out.pdamp, 1000 * 0.01 * 2.0);
+}
+
+TEST(GroundContact, SphereAndPlaneGeometry)
+{
+  double n[3];
+  const double x[3] = {0.3, -0.2, -0.05};
+  EXPECT_DOUBLE_EQ(ground_plane(x, 2, 0.0, true, n), 0.05);
+  EXPECT_EQ(n[2], 1.0);
+  EXPECT_DOUBLE_EQ(ground_plane(x, 0, 0.5, false, n), -0.2);
+  EXPECT_EQ(n[0], -1.0);
+  const double c[3] = {0, 0, 0};
+  const double far[3] = {3, 4, 0};
+  EXPECT_DOUBLE_EQ(ground_sphere(far, c, 4.0, n), 1.0);
+  EXPECT_DOUBLE_EQ(n[0], -0.6);
+  EXPECT_DOUBLE_EQ(n[1], -0.8);
+  const double centre[3] = {0, 0, 0};
+  EXPECT_DOUBLE_EQ(ground_sphere(centre, c, 4.0, n), -4.0);
+  EXPECT_TRUE(std::isfinite(n[0] + n[1] + n[2]));
+}
+
+TEST(GroundContact, SticksWithinStaticLimitThenSlidesAtDynamic)
+{
+  // Fn = kn delta = 10; mu_s Fn = 5, mu_d Fn = 4; kt = 100: stick until |xi| = 0.05
+  const auto p = law(1000, 0, 100, 0, 0.5, 0.4);
+  const double delta = 0.01, dt = 1e-3, vx = 1.1;
+  double xi[3] = {0, 0, 0};
+  int state = GROUND_FREE;
+  GroundForce out;
+  const double v[3] = {vx, 0, 0};
+  int nstick = 0;
+  for (;;) {
+    ground_contact(p, delta, UP, v, dt, true, xi, state, out);
+    if (state != GROUND_STICK) break;
+    ++nstick;
+    EXPECT_NEAR(out.f[0], -p.kt * xi[0], 1e-12);
+    EXPECT_NEAR(out.energy, 0.5 * p.kn * delta * delta + 0.5 * p.kt * xi[0] * xi[0], 1e-12);
+    ASSERT_LT(nstick, 1000);
+  }
+  // xi grows by v dt per step: it slips on the step where kt xi first exceeds mu_s Fn = 5
+  EXPECT_EQ(nstick, 45);    // kt xi = 4.95 after 45 steps, 5.06 after 46
+  EXPECT_EQ(state, GROUND_SLIDE);
+  EXPECT_NEAR(out.f[0], -4.0, 1e-12);    // mu_d Fn, against the motion
+  EXPECT_NEAR(out.ft, 4.0, 1e-12);
+  EXPECT_NEAR(xi[0], 0.04, 1e-12);    // anchor moved: the spring holds mu_d Fn
+  EXPECT_EQ(xi[2], 0.0);
+  // keeps sliding at mu_d Fn while it moves
+  for (int s = 0; s < 10; ++s) {
+    ground_contact(p, delta, UP, v, dt, true, xi, state, out);
+    EXPECT_EQ(state, GROUND_SLIDE);
+    EXPECT_NEAR(out.ft, 4.0, 1e-12);
+  }
+  // stops: the trial force is back within mu_d Fn, it sticks again
+  const double rest[3] = {0, 0, 0};
+  ground_contact(p, delta, UP, rest, dt, true, xi, state, out);
+  EXPECT_EQ(state, GROUND_STICK);
+  EXPECT_NEAR(out.f[0], -4.0, 1e-12);
+}
+
+TEST(GroundContact, SetupDoesNotAdvanceHistory)
+{
+  const auto p = law(1000, 0, 100, 0, 0.5, 0.4);
+  double xi[3] = {0.01, 0, 0};
+  int state = GROUND_STICK;
+  GroundForce out;
+  const double v[3] = {1, 0, 0};
+  ground_contact(p, 0.01, UP, v, 1e-3, false, xi, state, out);
+  EXPECT_EQ(xi[0], 0.01);
+  EXPECT_EQ(state, GROUND_STICK);
+  EXPECT_NEAR(out.f[0], -1.0, 1e-12);
+  // and a free atom's stale history is ignored (a new contact starts from its anchor)
+  double stale[3] = {0.3, 0, 0};
+  int fresh = GROUND_FREE;
+  ground_contact(p, 0.01, UP, v, 1e-3, false, stale, fresh, out);
+  EXPECT_NEAR(out.f[0], 0.0, 1e-12);
+}
+
+TEST(GroundContact, TangentialDampingInsideCoulombCap)
+{
+  // a large gamma_t alone hits the cap: the total stays mu_d Fn
+  const auto p = law(1000, 0, 100, 1e4, 0.5, 0.4);
+  double xi[3] = {0, 0, 0};
+  int state = GROUND_FREE;
+  GroundForce out;
+  const double v[3] = {0, 1, 0};
+  ground_contact(p, 0.01, UP, v, 1e-3, true, xi, state, out);
+  EXPECT_EQ(state, GROUND_SLIDE);
+  EXPECT_NEAR(out.f[1], -4.0, 1e-12);
+  // the anchor is set so that spring + dashpot give the capped force
+  EXPECT_NEAR(-p.kt * xi[1] - p.gamma_t * v[1], -4.0, 1e-9);
+  // below the cap the dashpot acts and its power is counted
+  const auto q = law(1000, 0, 100, 1.0, 0.5, 0.4);
+  double xj[3] = {0, 0, 0};
+  int sj = GROUND_FREE;
+  const double slow[3] = {0.5, 0, 0};
+  ground_contact(q, 0.01, UP, slow, 1e-3, true, xj, sj, out);
+  EXPECT_EQ(sj, GROUND_STICK);
+  EXPECT_NEAR(out.pdamp, 1.0 * 0.25, 1e-12);
+}
+
+TEST(GroundContact, HistoryRotatedIntoNewTangentPlaneKeepsLength)
+{
+  const auto p = law(1000, 0, 100, 0, 10, 10);
+  double xi[3] = {0.02, 0, 0};
+  int state = GROUND_STICK;
+  GroundForce out;
+  const double tilt = 0.1;
+  const double n[3] = {-std::sin(tilt), 0, std::cos(tilt)};
+  const double v[3] = {0, 0, 0};
+  ground_contact(p, 0.01, n, v, 1e-3, true, xi, state, out);
+  const double len = std::sqrt(dot3(xi, xi));
+  EXPECT_NEAR(len, 0.02, 1e-14);
+  EXPECT_NEAR(dot3(xi, n), 0.0, 1e-14);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(out.f[d], out.fn * n[d] - p.kt * xi[d], 1e-12);
+}
+
+TEST(GroundContact, FrictionlessHasNoTangentialForce)
+{
+  const auto p = law(1000, 5, 0, 0, 0, 0);
+  double xi[3] = {0, 0, 0};
+  int state = GROUND_FREE;
+  GroundForce out;
+  const double v[3] = {3, -2, -0.1};
+  ground_contact(p, 0.01, UP, v, 1e-3, true, xi, state, out);
+  EXPECT_EQ(out.f[0], 0.0);
+  EXPECT_EQ(out.f[1], 0.0);
+  EXPECT_GT(out.f[2], 0.0);
+  EXPECT_EQ(out.ft, 0.0);
+}
+
+TEST(GroundContact, DtLimit)
+{
+  EXPECT_DOUBLE_EQ(ground_dt_limit(400.0, 1.0), 0.1);
+}
