@@ -1,0 +1,368 @@
+// LAMMPS-driven tests of fix ground (SPEC 1.4; issue 5): the analytic slides, slopes and
+// bounces, the energy ledger, restarts, foundations and bad input.
+#include "cement_test.h"
+
+#include "gmock/gmock.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace CementTest;
+using ::testing::HasSubstr;
+
+namespace {
+
+const double G = 9.81;
+
+std::string num(double v)
+{
+  char buf[64];
+  snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+// one unit mass a little above the plane z = 0, in a box periodic along x and y
+std::string box(const std::string &atom_style = "atomic")
+{
+  return "units si\natom_style " + atom_style +
+      "\natom_modify map array\nboundary p p f\n"
+      "region box block -5 5 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
+      "create_atoms 1 single 0 0 1e-6 units box\n";
+}
+
+// gravity g along (gx, 0, gz); the ground with these friction and damping values
+std::string ground(double gx, double gz, const std::string &fixargs)
+{
+  return "fix g all gravity " + num(G) + " vector " + num(gx) + " 0 " + num(gz) +
+      "\nfix_modify g energy yes\nfix floor all ground plane z 0 " + fixargs +
+      "\nfix_modify floor energy yes\nfix 1 all nve\n";
+}
+
+const char *SLIDE_LAW = "kn 1e5 gamma_n 632 kt 1e5 gamma_t 20 mu_s 0.6 mu_d 0.5";
+const double MU_S = 0.6, MU_D = 0.5;
+
+}    // namespace
+
+class FixGround : public LammpsTest {};
+
+TEST_F(FixGround, SlidingMassStopsAfterAnalyticDistance)
+{
+  // v0^2 / (2 mu_d g) = 0.40775 m for v0 = 2 m/s, mu_d = 0.5
+  const double v0 = 2.0;
+  commands(box() + ground(0, -1, SLIDE_LAW) + "timestep 1e-4\nrun 2000 post no");
+  const double x0 = equal("x[1]");
+  EXPECT_EQ(equal("f_floor[1]"), 1.0);    // in contact,
+  EXPECT_EQ(equal("f_floor[2]"), 1.0);    // at rest: sticking
+  EXPECT_NEAR(equal("f_floor[3]"), G, 1e-6 * G);    // carrying its weight
+  commands("velocity all set " + num(v0) + " 0 0\nrun 1000 post no");
+  EXPECT_EQ(equal("f_floor[2]"), 0.0);    // sliding
+  EXPECT_NEAR(equal("f_floor[4]"), MU_D * G, 1e-6);
+  command("run 4000 post no");    // stops at t = v0/(mu_d g) = 0.41 s
+  EXPECT_EQ(equal("f_floor[2]"), 1.0);
+  // stuck, it rings on its tangential spring: |vx| <= mu_d g / sqrt(kt / m)
+  EXPECT_LT(std::fabs(equal("vx[1]")), MU_D * G / std::sqrt(1e5));
+  const double dist = equal("x[1]") - x0, expect = v0 * v0 / (2 * MU_D * G);
+  EXPECT_NEAR(dist, expect, 0.01 * expect);
+  EXPECT_NEAR(dist, expect, 1e-3 * expect);    // measured: 7e-5 relative
+  // the kinetic energy went into friction (the dashpots only took the small stick phase)
+  EXPECT_NEAR(equal("f_floor[5]"), 0.5 * v0 * v0, 0.01 * 0.5 * v0 * v0);
+}
+
+TEST_F(FixGround, SlopeSticksWhileTanThetaBelowMuS)
+{
+  // critically damped contact (gamma = 2 sqrt(k m)) so that settling does not overshoot
+  const double theta = std::atan(0.9 * MU_S);
+  commands(box() + ground(std::sin(theta), -std::cos(theta),
+                          "kn 1e5 gamma_n 632 kt 1e5 gamma_t 632 mu_s 0.6 mu_d 0.5") +
+           "timestep 1e-4\nrun 3000 post no");
+  const double x1 = equal("x[1]");
+  command("run 5000 post no");
+  EXPECT_EQ(equal("f_floor[2]"), 1.0);
+  EXPECT_NEAR(equal("x[1]"), x1, 1e-9);
+  EXPECT_NEAR(equal("vx[1]"), 0.0, 1e-9);
+  // the stuck spring carries the downhill weight
+  EXPECT_NEAR(equal("f_floor[4]"), G * std::sin(theta), 1e-6);
+}
+
+TEST_F(FixGround, SlopeSlidesWithAnalyticAcceleration)
+{
+  for (double ratio : {1.2, 1.5}) {
+    restart_instance();
+    const double theta = std::atan(ratio * MU_S);
+    commands(box() + ground(std::sin(theta), -std::cos(theta),
+                            "kn 1e5 gamma_n 632 kt 1e5 gamma_t 632 mu_s 0.6 mu_d 0.5") +
+             "timestep 1e-4\nrun 2000 post no");
+    const double v1 = equal("vx[1]");
+    command("run 3000 post no");
+    EXPECT_EQ(equal("f_floor[2]"), 0.0);
+    const double a = (equal("vx[1]") - v1) / 0.3;
+    const double expect = G * (std::sin(theta) - MU_D * std::cos(theta));
+    EXPECT_NEAR(a, expect, 0.01 * expect) << "tan(theta) = " << ratio << " mu_s";
+    EXPECT_NEAR(a, expect, 1e-4 * expect);
+  }
+}
+
+namespace {
+
+// The clamped spring-dashpot bounce: delta(t) = (v0/wd) exp(-zeta w0 t) sin(wd t) until the
+// force kn delta + gamma delta' first vanishes; the mass leaves with speed -delta'(t*).
+double clamped_rebound(double kn, double gamma, double m, double v0)
+{
+  const double w0 = std::sqrt(kn / m), zeta = gamma / (2 * std::sqrt(kn * m));
+  const double wd = w0 * std::sqrt(1 - zeta * zeta), s = zeta * w0;
+  auto delta = [&](double t) { return v0 / wd * std::exp(-s * t) * std::sin(wd * t); };
+  auto ddelta = [&](double t) {
+    return v0 * std::exp(-s * t) * (std::cos(wd * t) - s / wd * std::sin(wd * t));
+  };
+  auto force = [&](double t) { return kn * delta(t) + gamma * ddelta(t); };
+  double lo = 0.5 * M_PI / wd, hi = M_PI / wd;    // force > 0 at lo, < 0 at hi
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (force(mid) > 0 ? lo : hi) = mid;
+  }
+  return -ddelta(0.5 * (lo + hi));
+}
+
+}    // namespace
+
+TEST_F(FixGround, BounceLosesTheEnergyTheDampingPredicts)
+{
+  const double kn = 1e4, m = 1.0, v0 = 1.0;
+  for (double zeta : {0.05, 0.2}) {
+    restart_instance();
+    const double gamma = 2 * zeta * std::sqrt(kn * m);
+    commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+             "region box block -1 1 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
+             "create_atoms 1 single 0 0 0.01 units box\nvelocity all set 0 0 -1\n"
+             "fix floor all ground plane z 0 kn 1e4 gamma_n " + num(gamma) +
+             "\nfix 1 all nve\ntimestep 1e-5\nrun 6000 post no");
+    EXPECT_EQ(equal("f_floor[1]"), 0.0);    // it has left
+    const double vout = equal("vz[1]");
+    const double expect = clamped_rebound(kn, gamma, m, v0);
+    EXPECT_NEAR(vout, expect, 0.002 * expect) << "zeta " << zeta;
+    // close to, but above, the unclamped restitution exp(-pi zeta / sqrt(1 - zeta^2))
+    EXPECT_GT(vout, v0 * std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)));
+    // and the loss is booked as damping, not friction
+    const double lost = 0.5 * m * (v0 * v0 - vout * vout);
+    EXPECT_NEAR(equal("f_floor[6]"), lost, 1e-3 * lost);
+    EXPECT_NEAR(equal("f_floor[5]"), 0.0, 1e-3 * lost);
+  }
+}
+
+TEST_F(FixGround, EnergyLedgerConstantWithFriction)
+{
+  // thrown onto the ground: bounces, slides, stops; KE + PE + contact + dissipated constant
+  commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+           "region box block -5 5 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
+           "create_atoms 1 single 0 0 0.05 units box\nvelocity all set 1.5 0 0.3\n" +
+           ground(0, -1, "kn 1e4 gamma_n 10 kt 1e4 gamma_t 10 mu_s 0.5 mu_d 0.4") +
+           "compute ke all ke\nvariable ledger equal c_ke+pe+f_floor[5]+f_floor[6]\n"
+           "thermo_style custom step c_ke pe v_ledger\ntimestep 1e-4\nrun 0 post no");
+  const double l0 = equal("v_ledger");
+  const double erest = -G * 0.0;    // PE of the mass resting at z = 0 (penetration aside)
+  const double e0 = l0 - erest;     // what can be dissipated
+  double maxdev = 0.0, maxfree = 0.0;
+  int nfree = 0;
+  for (int k = 0; k < 100; ++k) {
+    command("run 100 post no");
+    const double dev = std::fabs(equal("v_ledger") - l0);
+    maxdev = std::max(maxdev, dev);
+    if (equal("f_floor[1]") == 0.0) {
+      maxfree = std::max(maxfree, dev);
+      ++nfree;
+    }
+  }
+  EXPECT_LT(maxdev, 1e-4 * e0);    // measured: 8e-6, at the deepest point of the first bounce
+  // that is velocity-Verlet's bounded |F|^2 dt^2 / (8 m) at full steps, not a drift: between
+  // bounces (no contact force) the ledger is back to its start (measured: 4e-8 relative)
+  ASSERT_GT(nfree, 10);
+  EXPECT_LT(maxfree, 1e-7 * e0);
+  // a run where most of the energy went: both channels worked
+  EXPECT_GT(equal("f_floor[5]"), 0.3 * e0);
+  EXPECT_GT(equal("f_floor[6]"), 0.01 * e0);
+  EXPECT_NEAR(equal("f_floor"), equal("pe") - equal("f_g"), 1e-12);
+  std::fprintf(stderr, "ledger: max deviation %.3g, between contacts %.3g, of %.6g J\n", maxdev,
+               maxfree, e0);
+}
+
+TEST_F(FixGround, RestartMidSlideContinuesExactly)
+{
+  const std::string restart = std::string(CEMENT_BINARY_DIR) + "/fix_ground_slide.restart";
+  const std::string fixes = ground(0, -1, SLIDE_LAW);
+  commands(box() + fixes + "timestep 1e-4\nrun 2000 post no\nvelocity all set 2 0 0\n"
+           "run 1000 post no");
+  ASSERT_EQ(equal("f_floor[2]"), 0.0);    // mid-slide
+  command("write_restart " + restart);
+  command("run 1500 post no");
+  const double x = equal("x[1]"), vx = equal("vx[1]"), fr = equal("f_floor[5]"),
+               dm = equal("f_floor[6]"), e = equal("f_floor");
+  restart_instance();
+  command("read_restart " + restart);
+  commands(fixes + "run 1500 post no");
+  EXPECT_DOUBLE_EQ(equal("x[1]"), x);
+  EXPECT_DOUBLE_EQ(equal("vx[1]"), vx);
+  EXPECT_DOUBLE_EQ(equal("f_floor[5]"), fr);
+  EXPECT_DOUBLE_EQ(equal("f_floor[6]"), dm);
+  EXPECT_DOUBLE_EQ(equal("f_floor"), e);
+  std::remove(restart.c_str());
+}
+
+TEST_F(FixGround, RunsInARowAndStartStopMatchOneRun)
+{
+  commands(box() + ground(0, -1, SLIDE_LAW) + "timestep 1e-4\nrun 2000 post no\n"
+           "velocity all set 2 0 0\nrun 3000 post no");
+  const double x = equal("x[1]"), fr = equal("f_floor[5]");
+  restart_instance();
+  commands(box() + ground(0, -1, SLIDE_LAW) + "timestep 1e-4\nrun 2000 post no\n"
+           "velocity all set 2 0 0\n"
+           "run 1000 start 2000 stop 5000 post no\nrun 1000 start 2000 stop 5000 post no\n"
+           "run 1000 start 2000 stop 5000 post no");
+  // a set-up recomputes the force from the stored history without advancing it, but with the
+  // full-step velocity in the dashpots: not bit-identical (measured: 7e-8 m of 0.38 m)
+  EXPECT_NEAR(equal("x[1]"), x, 1e-6 * x);
+  EXPECT_NEAR(equal("f_floor[5]"), fr, 1e-6 * fr);
+}
+
+TEST_F(FixGround, HollowSphereHoldsTheMassInside)
+{
+  // the paper's ground: a mass falling inside the sphere rests at R + m g / kn from its centre
+  commands("units si\natom_style atomic\natom_modify map array\nboundary f f f\n"
+           "region box block -2 2 -2 2 -2 2\ncreate_box 1 box\nmass 1 1.0\n"
+           "create_atoms 1 single 0.001 0 -0.9 units box\n"
+           "fix g all gravity 9.81 vector 0 0 -1\n"
+           "fix floor all ground sphere 0 0 0 1.0 kn 1e4 gamma_n 200 kt 1e4 gamma_t 200 "
+           "mu_s 0.5\nfix 1 all nve\ntimestep 1e-4\nrun 20000 post no");
+  const double r = std::sqrt(std::pow(equal("x[1]"), 2) + std::pow(equal("z[1]"), 2));
+  EXPECT_NEAR(r, 1.0 + G / 1e4, 1e-6);
+  EXPECT_EQ(equal("f_floor[2]"), 1.0);
+  EXPECT_NEAR(equal("vz[1]"), 0.0, 1e-6);
+}
+
+TEST_F(FixGround, SideHiIsACeiling)
+{
+  commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+           "region box block -1 1 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
+           "create_atoms 1 single 0 0 0.49 units box\nvelocity all set 0 0 1\n"
+           "fix floor all ground plane z 0.5 side hi kn 1e4\nfix 1 all nve\ntimestep 1e-5\n"
+           "run 5000 post no");
+  EXPECT_NEAR(equal("vz[1]"), -1.0, 1e-3);    // elastic: bounced back down
+  EXPECT_LT(equal("z[1]"), 0.5);
+}
+
+TEST_F(FixGround, FoundationBreaksAtTheCementStrength)
+{
+  // a 2x2 block of 10 g masses cemented to the ground, pulled up by a slowly rising force:
+  // it lets go when the force reaches 4 k2 z2 / 2
+  const double k2 = 1000, z2 = 0.01, rate = 10.0;    // N/s on the whole block
+  commands("units si\natom_style bond\natom_modify map array\nboundary p p f\n"
+           "region box block -1 1 -1 1 -0.1 1\n"
+           "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 6\n"
+           "mass 1 0.01\n"
+           "create_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 0.1 0 0 units box\n"
+           "create_atoms 1 single 0 0.1 0 units box\ncreate_atoms 1 single 0.1 0.1 0 units box\n"
+           "comm_modify vel yes\nbond_style viscoelastic\nbond_coeff 1 1e4 0.1 1.0\n"
+           "create_bonds single/bond 1 1 2\ncreate_bonds single/bond 1 3 4\n"
+           "create_bonds single/bond 1 1 3\ncreate_bonds single/bond 1 2 4\n"
+           "group bottom id 1:4\n"
+           "fix floor all ground plane z 0 kn 1e5 kt 1e5 mu_s 0.5 foundation bottom " +
+           num(k2) + " 100 " + num(z2) + " 0.002\n"
+           "variable f equal " + num(rate / 4) + "*time\nfix pull all addforce 0 0 v_f\n"
+           "fix 1 all nve\ntimestep 1e-4\nrun 0 post no");
+  EXPECT_EQ(equal("f_floor[8]"), 4.0);
+  double fbreak = -1;
+  for (int k = 0; k < 400 && fbreak < 0; ++k) {
+    command("run 100 post no");
+    if (equal("f_floor[7]") > 0) fbreak = 4 * equal("v_f");
+  }
+  ASSERT_GT(fbreak, 0.0);
+  EXPECT_EQ(equal("f_floor[7]"), 4.0);    // all four went together
+  EXPECT_EQ(equal("f_floor[8]"), 0.0);
+  const double strength = 4 * 0.5 * k2 * z2;
+  EXPECT_NEAR(fbreak, strength, 0.02 * strength);
+  std::fprintf(stderr, "foundation: pulled off at %.4f N, cement strength %.4f N\n", fbreak,
+               strength);
+  // broken for ever: pushed back onto its anchor it is not held again
+  commands("unfix pull\nvelocity all set 0 0 0\nset group all z 0.0\nrun 100 post no");
+  EXPECT_EQ(equal("f_floor[7]"), 4.0);
+  EXPECT_EQ(equal("f_floor[8]"), 0.0);
+}
+
+TEST_F(FixGround, OutputWorksWithFixAveTime)
+{
+  commands(box() + ground(0, -1, SLIDE_LAW) +
+           "fix av all ave/time 10 10 100 f_floor[1] f_floor[3] f_floor mode scalar\n"
+           "timestep 1e-4\nrun 2000 post no");
+  EXPECT_EQ(equal("f_av[1]"), 1.0);
+  EXPECT_NEAR(equal("f_av[2]"), G, 1e-3);
+  EXPECT_NEAR(equal("f_av[3]"), 0.5 * G * G / 1e5, 1e-3 * G * G / 1e5);
+}
+
+TEST_F(FixGround, BadInputClearErrors)
+{
+  const std::string setup = box();
+  commands(setup);
+  const std::string fix = "fix floor all ground plane z 0 ";
+  EXPECT_THAT(error_of(fix + "kn -1"), HasSubstr("kn = -1 is out of range (must be > 0)"));
+  EXPECT_THAT(error_of(fix + "kn 0"), HasSubstr("kn = 0 is out of range (must be > 0)"));
+  EXPECT_THAT(error_of(fix + "kn 1e4 gamma_n -2"), HasSubstr("gamma_n = -2 is out of range"));
+  EXPECT_THAT(error_of(fix + "kn 1e4 kt -5"), HasSubstr("kt = -5 is out of range"));
+  EXPECT_THAT(error_of(fix + "kn 1e4 kt 1 gamma_t -1"), HasSubstr("gamma_t = -1 is out of range"));
+  EXPECT_THAT(error_of(fix + "kn 1e4 kt 1 mu_s -0.1"), HasSubstr("mu_s = -0.1 is out of range"));
+  EXPECT_THAT(error_of(fix + "kn 1e4 kt 1 mu_s 0.6 mu_d 0.7"),
+              HasSubstr("mu_d = 0.7 exceeds mu_s = 0.6"));
+  EXPECT_THAT(error_of(fix + "kn 1e4 mu_s 0.5"), HasSubstr("mu_s = 0.5 > 0 needs kt > 0"));
+  EXPECT_THAT(error_of(fix + "gamma_n 3"), HasSubstr("the keyword kn is required"));
+  EXPECT_THAT(error_of(fix + "kn 1e4 bogus 3"), HasSubstr("unknown keyword bogus"));
+  EXPECT_THAT(error_of(fix + "kn"), HasSubstr("missing value for kn"));
+  EXPECT_THAT(error_of(fix + "kn abc"), HasSubstr("Expected floating point"));
+  EXPECT_THAT(error_of("fix floor all ground plane w 0 kn 1"),
+              HasSubstr("plane dimension w must be x, y or z"));
+  EXPECT_THAT(error_of("fix floor all ground plane z 0 side up kn 1"),
+              HasSubstr("side up must be lo or hi"));
+  EXPECT_THAT(error_of("fix floor all ground cube 0 kn 1"), HasSubstr("unknown geometry cube"));
+  EXPECT_THAT(error_of("fix floor all ground sphere 0 0 0 0 kn 1"),
+              HasSubstr("R = 0 is out of range (must be > 0)"));
+  EXPECT_THAT(error_of(fix + "kn 1 foundation nobody 1 1 1 1"),
+              HasSubstr("foundation group nobody does not exist"));
+  EXPECT_THAT(error_of(fix + "kn 1 foundation all 1 1 0 1"),
+              HasSubstr("foundation z2 = 0 is out of range (must be > 0)"));
+  EXPECT_THAT(error_of(fix + "kn 1 foundation all -1 1 1 1"),
+              HasSubstr("foundation k2 = -1 is out of range"));
+  // a plane across a periodic axis
+  EXPECT_THAT(error_of("fix floor all ground plane x 0 kn 1e4"),
+              HasSubstr("plane x lies across a periodic dimension"));
+}
+
+TEST(FixGroundLmp, WarnsAboutAtomsStartingInsideTheGround)
+{
+  std::string out;
+  const std::string input = "units si\natom_style atomic\nboundary p p f\n"
+                            "region box block -1 1 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
+                            "create_atoms 1 single 0 0 -0.01 units box\n"
+                            "create_atoms 1 single 0.5 0 0.2 units box\n"
+                            "fix floor all ground plane z 0 kn 1e4 gamma_n 10\nfix 1 all nve\n"
+                            "run 10\nrun 10\n";
+  ASSERT_EQ(run_lmp(input, out), 0) << out;
+  EXPECT_THAT(out, HasSubstr("Fix ground: 1 atoms of group all start inside the ground "
+                             "(deepest by 0.01, normal force up to 100)"));
+  // once, at the first run only
+  EXPECT_EQ(out.find("start inside the ground"), out.rfind("start inside the ground"));
+}
+
+TEST(FixGroundLmp, SideBySideWithFixWallGranExample)
+{
+  // inputs/ground_slide_vs_wallgran.in: the same slide with fix ground on a point mass and
+  // fix wall/gran hooke/history on a non-rotating sphere; both stop at v0^2 / (2 mu g)
+  std::string out;
+  const std::string input = "include " + source_path("inputs/ground_slide_vs_wallgran.in") + "\n";
+  ASSERT_EQ(run_lmp(input, out), 0) << out;
+  double dground = 0, dgran = 0, expect = 0;
+  const auto pos = out.find("STOP ground");
+  ASSERT_NE(pos, std::string::npos) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + pos, "STOP ground %lf wall/gran %lf analytic %lf", &dground,
+                        &dgran, &expect),
+            3);
+  EXPECT_NEAR(dground, expect, 0.01 * expect);
+  EXPECT_NEAR(dgran, expect, 0.01 * expect);
+}
