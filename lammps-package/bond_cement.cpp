@@ -1,0 +1,810 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   bond_style cement: the breakable, instant-set cement of Luciani & Godard
+   (AFIG 1997, section 5, Figure 10). A 4-zone piecewise-linear law (stop,
+   cohesion, anti-reassembly, free) or a general node law, force along the
+   bond, exact energy E(r) = integral_r^r2 F. Irreversible breaking sets the
+   bond type to 0 (as bond_style quartic does); a stateless mode keeps the
+   law a pure function of distance. With r0 = set, each bond takes its rest
+   length from its own length when first computed, kept per bond by LAMMPS's
+   FixBondHistory (as the BPM bond styles do). See doc/bond_cement.rst.
+------------------------------------------------------------------------- */
+
+#include "bond_cement.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_bond_history.h"
+#include "fix_store_local.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "potential_file_reader.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace CementKernel;
+
+static constexpr int NRECORD = 8;    // step time id1 id2 x y z zone
+
+/* ---------------------------------------------------------------------- */
+
+BondCement::BondCement(LAMMPS *_lmp) :
+    Bond(_lmp), law(nullptr), stateless(0), r0_max_set(0.0), id_fix_dummy_history(nullptr),
+    id_fix_bond_history(nullptr), fix_bond_history(nullptr), id_fix_store_local(nullptr),
+    store_local_freq(0), fix_store_local(nullptr)
+{
+  writedata = 1;
+  single_extra = 4;
+  svector = new double[single_extra];
+  for (double &c : nbreaks_local) c = 0.0;
+
+  // the per-bond rest length and zone live in a FixBondHistory. It can only be made once
+  // the bonds exist, so a placeholder keeps its place in the fix list (as BondBPM does);
+  // its ID is fixed so that a restart file finds its per-atom data again
+  id_fix_bond_history = utils::strdup("BOND_CEMENT_HISTORY");
+  id_fix_dummy_history = utils::strdup(fmt::format("BOND_CEMENT_DUMMY_{}", instance_total));
+  modify->add_fix(fmt::format("{} all DUMMY ", id_fix_dummy_history));
+}
+
+/* ---------------------------------------------------------------------- */
+
+BondCement::~BondCement()
+{
+  delete[] svector;
+  if (modify->nfix) {
+    if (id_fix_dummy_history) modify->delete_fix(id_fix_dummy_history);
+    if (fix_bond_history) modify->delete_fix(id_fix_bond_history);
+  }
+  delete[] id_fix_dummy_history;
+  delete[] id_fix_bond_history;
+  delete[] id_fix_store_local;
+  if (allocated && !copymode) {
+    memory->destroy(setflag);
+    delete[] law;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondCement::law_force(int type, double r0, double r, double &energy, int &zone) const
+{
+  const Law &p = law[type];
+  if (p.kind == ZONES) {
+    CementZones z = p.zones;
+    z.r0 = r0;
+    if (p.relative) {
+      z.z2 *= r0;
+      z.z3 *= r0;
+    }
+    return cement_force(z, r, energy, zone);
+  }
+  // node law; relative: d and F/(force per length) in units of r0, so the slopes are kept
+  const double scale = p.relative ? r0 : 1.0;
+  if (scale <= 0.0) {
+    zone = ZONE_FREE;
+    energy = 0.0;
+    return 0.0;
+  }
+  int segment;
+  const double d = (r - r0) / scale;
+  const double f = cement_nodes_force(p.nodes, d, energy, segment);
+  zone = cement_nodes_zone(d, f, p.nodes);
+  energy *= scale * scale;
+  return f * scale;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondCement::break_distance(int type, double r0) const
+{
+  const Law &p = law[type];
+  const double scale = p.relative ? r0 : 1.0;
+  if (p.kind == ZONES) return r0 + scale * (p.zones.z2 + p.zones.z3);
+  return r0 + scale * cement_nodes_break_extension(p.nodes);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (!fix_bond_history) return;    // no bonds can exist
+
+  int hybrid = 0;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (!setflag[i]) hybrid = 1;
+  if (hybrid) fix_bond_history->compress_history();
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  tagint *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  double **bondstore = fix_bond_history->bondstore;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;    // broken
+
+    // order the pair by atom ID, so that two processors holding a copy of this bond
+    // compute the very same distance and take the same decision
+    int i1 = bondlist[n][0];
+    int i2 = bondlist[n][1];
+    if (tag[i2] < tag[i1]) std::swap(i1, i2);
+
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double r = sqrt(rsq);
+
+    const Law &p = law[type];
+    const int previous = static_cast<int>(bondstore[n][1]);    // 0: never computed
+    double r0 = p.set ? bondstore[n][0] : p.r0;
+    if (p.set && previous == 0) r0 = r;    // instant set: the bond is at rest when it appears
+
+    double ebond;
+    int zone;
+    const double force_r = law_force(type, r0, r, ebond, zone);
+    if (zone != previous) store_state(n, i1, i2, type, r0, zone);
+
+    if (zone == ZONE_FREE && !stateless) {
+      bondlist[n][2] = 0;
+      break_bond(i1, i2, type, previous ? previous : ZONE_FREE);
+      continue;
+    }
+
+    double fbond = (r > 0.0) ? force_r / r : 0.0;
+    if (p.gamma > 0.0 && zone != ZONE_FREE && r > 0.0) {
+      const double dot = delx * (v[i1][0] - v[i2][0]) + dely * (v[i1][1] - v[i2][1]) +
+          delz * (v[i1][2] - v[i2][2]);
+      fbond -= p.gamma * dot / rsq;
+    }
+
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += delx * fbond;
+      f[i1][1] += dely * fbond;
+      f[i1][2] += delz * fbond;
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= delx * fbond;
+      f[i2][1] -= dely * fbond;
+      f[i2][2] -= delz * fbond;
+    }
+
+    if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+  }
+
+  if (hybrid) fix_bond_history->uncompress_history();
+}
+
+/* ----------------------------------------------------------------------
+   remember rest length and zone of bond n, in the list and in the per-atom
+   arrays of the owned copies of both atoms (so they travel with the atoms);
+   called only when they change, which is rare
+------------------------------------------------------------------------- */
+
+void BondCement::store_state(int n, int i1, int i2, int type, double r0, int zone)
+{
+  double **bondstore = fix_bond_history->bondstore;
+  bondstore[n][0] = r0;
+  bondstore[n][1] = zone;
+
+  tagint *tag = atom->tag;
+  const tagint t[2] = {tag[i1], tag[i2]};
+  for (int k = 0; k < 2; k++) {
+    const int a = atom->map(t[k]);
+    if (a < 0 || a >= atom->nlocal) continue;
+    const tagint other = t[1 - k];
+    for (int m = 0; m < atom->num_bond[a]; m++)
+      if (atom->bond_atom[a][m] == other && atom->bond_type[a][m] == type) {
+        fix_bond_history->update_atom_value(a, m, 0, r0);
+        fix_bond_history->update_atom_value(a, m, 1, zone);
+      }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   break the bond i1-i2 (tag[i1] < tag[i2]) for ever: type 0 in the owned
+   copies on this processor; counted and recorded once over all processors:
+   at the copy of the atom with the lower ID (newton_bond off: both atoms
+   hold the bond) or at the only copy (newton_bond on)
+------------------------------------------------------------------------- */
+
+void BondCement::break_bond(int i1, int i2, int type, int from_zone)
+{
+  tagint *tag = atom->tag;
+  const tagint t[2] = {tag[i1], tag[i2]};
+  int counted = 0;
+  for (int k = 0; k < 2; k++) {
+    const int a = atom->map(t[k]);
+    if (a < 0 || a >= atom->nlocal) continue;
+    const tagint other = t[1 - k];
+    for (int m = 0; m < atom->num_bond[a]; m++)
+      if (atom->bond_atom[a][m] == other && atom->bond_type[a][m] == type) {
+        atom->bond_type[a][m] = 0;
+        if (force->newton_bond || k == 0) counted = 1;
+        break;
+      }
+  }
+  if (!counted) return;
+
+  nbreaks_local[from_zone] += 1.0;
+  if (fix_store_local) {
+    double **x = atom->x;
+    double data[NRECORD];
+    data[0] = update->ntimestep;
+    data[1] = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    data[2] = t[0];
+    data[3] = t[1];
+    for (int d = 0; d < 3; d++) data[4 + d] = 0.5 * (x[i1][d] + x[i2][d]);
+    data[7] = from_zone;
+    fix_store_local->add_data(data, i1, i2);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->nbondtypes + 1;
+  law = new Law[np1];
+  memory->create(setflag, np1, "bond:setflag");
+  for (int i = 1; i < np1; i++) setflag[i] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   bond_style cement [mode irreversible|stateless] [store/local fix-ID N]
+------------------------------------------------------------------------- */
+
+void BondCement::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "mode") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style cement mode", error);
+      if (strcmp(arg[iarg + 1], "irreversible") == 0)
+        stateless = 0;
+      else if (strcmp(arg[iarg + 1], "stateless") == 0)
+        stateless = 1;
+      else
+        error->all(FLERR,
+                   "Bond_style cement mode {} is unknown (must be irreversible or stateless)",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "store/local") == 0) {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "bond_style cement store/local", error);
+      delete[] id_fix_store_local;
+      id_fix_store_local = utils::strdup(arg[iarg + 1]);
+      store_local_freq = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      if (store_local_freq <= 0)
+        error->all(FLERR, "Bond_style cement store/local N = {} is out of range (must be > 0)",
+                   arg[iarg + 2]);
+      iarg += 3;
+    } else {
+      error->all(FLERR,
+                 "Bond_style cement keyword {} is unknown (expected mode irreversible|stateless "
+                 "or store/local fix-ID N)", arg[iarg]);
+    }
+  }
+  if (id_fix_store_local && domain->box_exist) add_store_local_fix();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::add_store_local_fix()
+{
+  auto *ifix = modify->get_fix_by_id(id_fix_store_local);
+  if (!ifix)
+    ifix = modify->add_fix(
+        fmt::format("{} all STORE/LOCAL {} {}", id_fix_store_local, store_local_freq, NRECORD));
+  if (strcmp(ifix->style, "STORE/LOCAL") != 0)
+    error->all(FLERR, "Bond_style cement store/local: fix {} exists and is not a fix STORE/LOCAL",
+               id_fix_store_local);
+  fix_store_local = dynamic_cast<FixStoreLocal *>(ifix);
+  fix_store_local->nvalues = NRECORD;
+}
+
+/* ----------------------------------------------------------------------
+   keywords after the law: r0 VALUE|set, widths absolute|relative, gamma G
+------------------------------------------------------------------------- */
+
+int BondCement::parse_keywords(Law &p, int narg, char **arg, int iarg, bool allow_r0,
+                               bool allow_widths)
+{
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg)
+      error->all(FLERR, "Bond_coeff cement {}: keyword {} needs a value", arg[0], key);
+    const char *val = arg[iarg + 1];
+    if (key == "r0" && allow_r0) {
+      if (strcmp(val, "set") == 0) {
+        p.set = 1;
+        p.r0 = 0.0;
+      } else {
+        p.set = 0;
+        p.r0 = utils::numeric(FLERR, val, false, lmp);
+        if (!std::isfinite(p.r0) || p.r0 < 0.0)
+          error->all(FLERR,
+                     "Bond_coeff cement {}: r0 = {} is out of range (must be >= 0 or 'set')",
+                     arg[0], val);
+      }
+    } else if (key == "widths" && allow_widths) {
+      if (strcmp(val, "absolute") == 0)
+        p.relative = 0;
+      else if (strcmp(val, "relative") == 0)
+        p.relative = 1;
+      else
+        error->all(FLERR,
+                   "Bond_coeff cement {}: widths {} is unknown (must be absolute or relative)",
+                   arg[0], val);
+    } else if (key == "gamma") {
+      p.gamma = utils::numeric(FLERR, val, false, lmp);
+      if (!std::isfinite(p.gamma) || p.gamma < 0.0)
+        error->all(FLERR,
+                   "Bond_coeff cement {}: gamma = {} is out of range (must be finite and >= 0)",
+                   arg[0], val);
+    } else {
+      error->all(FLERR,
+                 "Bond_coeff cement {}: keyword {} is unknown or not allowed here (allowed: {}{}"
+                 "gamma)", arg[0], key, allow_r0 ? "r0, " : "", allow_widths ? "widths, " : "");
+    }
+    iarg += 2;
+  }
+  return iarg;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::check_law(const Law &p, const char *type)
+{
+  if (p.kind == ZONES) {
+    const CementZones &z = p.zones;
+    if (!std::isfinite(z.k1) || z.k1 < 0.0)
+      error->all(FLERR, "Bond_coeff cement {}: k1 = {} is out of range (must be finite and >= 0)",
+                 type, z.k1);
+    if (!std::isfinite(z.k2) || z.k2 < 0.0)
+      error->all(FLERR, "Bond_coeff cement {}: k2 = {} is out of range (must be finite and >= 0)",
+                 type, z.k2);
+    if (!std::isfinite(z.k3) || z.k3 < 0.0)
+      error->all(FLERR, "Bond_coeff cement {}: k3 = {} is out of range (must be finite and >= 0)",
+                 type, z.k3);
+    if (!std::isfinite(z.z2) || z.z2 <= 0.0)
+      error->all(FLERR, "Bond_coeff cement {}: z2 = {} is out of range (must be finite and > 0)",
+                 type, z.z2);
+    if (!std::isfinite(z.z3) || z.z3 < 0.0)
+      error->all(FLERR, "Bond_coeff cement {}: z3 = {} is out of range (must be finite and >= 0)",
+                 type, z.z3);
+  } else {
+    CementNodes q = p.nodes;
+    const char *msg = cement_nodes_finalize(q);
+    if (msg) error->all(FLERR, "Bond_coeff cement {}: bad node law: {}", type, msg);
+    if (q.d[q.n - 1] <= 0.0)
+      error->all(FLERR,
+                 "Bond_coeff cement {}: the last node d = {} must lie beyond the rest length "
+                 "(d > 0), else the bond is born broken", type, q.d[q.n - 1]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bond_coeff T zones k1 k2 k3 r0|set z2 z3 [widths absolute|relative] [gamma G]
+   bond_coeff T nodes N d1 F1 ... dN FN [r0 VALUE|set] [widths ...] [gamma G]
+   bond_coeff T file FILE ENTRY [r0 VALUE|set] [gamma G]
+------------------------------------------------------------------------- */
+
+void BondCement::coeff(int narg, char **arg)
+{
+  if (narg < 2)
+    error->all(FLERR, "Incorrect number of args for bond_coeff cement: expected 'bond_coeff T "
+               "zones k1 k2 k3 r0 z2 z3 ...', 'bond_coeff T nodes N d1 F1 ...' or 'bond_coeff T "
+               "file FILE ENTRY ...'");
+  if (!allocated) allocate();
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+
+  Law p;
+  p.relative = 0;
+  p.set = 0;
+  p.r0 = 0.0;
+  p.gamma = 0.0;
+  const std::string kind = arg[1];
+  if (kind == "zones") {
+    if (narg < 8)
+      error->all(FLERR, "Incorrect number of args for bond_coeff cement {} zones: expected "
+                 "'bond_coeff T zones k1 k2 k3 r0 z2 z3 [widths absolute|relative] [gamma G]', "
+                 "got {} args", arg[0], narg);
+    p.kind = ZONES;
+    p.zones.k1 = utils::numeric(FLERR, arg[2], false, lmp);
+    p.zones.k2 = utils::numeric(FLERR, arg[3], false, lmp);
+    p.zones.k3 = utils::numeric(FLERR, arg[4], false, lmp);
+    if (strcmp(arg[5], "set") == 0) {
+      p.set = 1;
+    } else {
+      p.r0 = utils::numeric(FLERR, arg[5], false, lmp);
+      if (!std::isfinite(p.r0) || p.r0 < 0.0)
+        error->all(FLERR, "Bond_coeff cement {}: r0 = {} is out of range (must be >= 0 or 'set')",
+                   arg[0], arg[5]);
+    }
+    p.zones.z2 = utils::numeric(FLERR, arg[6], false, lmp);
+    p.zones.z3 = utils::numeric(FLERR, arg[7], false, lmp);
+    parse_keywords(p, narg, arg, 8, false, true);
+  } else if (kind == "nodes") {
+    if (narg < 3)
+      error->all(FLERR, "Incorrect number of args for bond_coeff cement {} nodes: expected "
+                 "'bond_coeff T nodes N d1 F1 ... dN FN [r0 VALUE|set] [widths ...] [gamma G]'",
+                 arg[0]);
+    const int nnodes = utils::inumeric(FLERR, arg[2], false, lmp);
+    if (nnodes < 2 || nnodes > CEMENT_MAX_NODES)
+      error->all(FLERR, "Bond_coeff cement {}: N = {} nodes is out of range (must be 2 to {})",
+                 arg[0], arg[2], CEMENT_MAX_NODES);
+    if (narg < 3 + 2 * nnodes)
+      error->all(FLERR, "Incorrect number of args for bond_coeff cement {} nodes: {} nodes need "
+                 "{} values, got {}", arg[0], nnodes, 2 * nnodes, narg - 3);
+    p.kind = NODES;
+    p.set = 1;    // default: instant set
+    p.nodes.n = nnodes;
+    for (int i = 0; i < nnodes; i++) {
+      p.nodes.d[i] = utils::numeric(FLERR, arg[3 + 2 * i], false, lmp);
+      p.nodes.f[i] = utils::numeric(FLERR, arg[4 + 2 * i], false, lmp);
+    }
+    parse_keywords(p, narg, arg, 3 + 2 * nnodes, true, true);
+  } else if (kind == "file") {
+    if (narg < 4)
+      error->all(FLERR, "Incorrect number of args for bond_coeff cement {} file: expected "
+                 "'bond_coeff T file FILE ENTRY [r0 VALUE|set] [gamma G]'", arg[0]);
+    read_file_entry(p, arg[2], arg[3]);
+    p.set = 1;    // default: instant set
+    parse_keywords(p, narg, arg, 4, true, false);
+  } else {
+    error->all(FLERR, "Bond_coeff cement {}: law {} is unknown (must be zones, nodes or file)",
+               arg[0], kind);
+  }
+
+  check_law(p, arg[0]);
+  if (p.kind == NODES) cement_nodes_finalize(p.nodes);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    law[i] = p;
+    setflag[i] = 1;
+    count++;
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for bond_coeff cement: no bond types in {}", arg[0]);
+}
+
+/* ----------------------------------------------------------------------
+   one named entry of a cement parameter file, read on proc 0 with LAMMPS's
+   PotentialFileReader (UNITS: tag, comments, LAMMPS_POTENTIALS), then sent
+     NAME zones k1 k2 k3 z2 z3 relative|absolute
+     NAME nodes N relative|absolute   + N lines "d F"
+------------------------------------------------------------------------- */
+
+void BondCement::read_file_entry(Law &p, const char *file, const char *entry)
+{
+  std::string problem;
+  if (comm->me == 0) {
+    PotentialFileReader reader(lmp, file, "cement");
+    bool found = false;
+    try {
+      char *line;
+      while ((line = reader.next_line())) {
+        ValueTokenizer values(line);
+        const std::string name = values.next_string();
+        if (!values.has_next()) throw TokenizerException("entry without a law", name);
+        const std::string kind = values.next_string();
+        if (kind == "zones") {
+          if (values.count() != 8)
+            throw TokenizerException("a zones entry needs 'NAME zones k1 k2 k3 z2 z3 "
+                                     "relative|absolute'", name);
+          CementZones z;
+          z.k1 = values.next_double();
+          z.k2 = values.next_double();
+          z.k3 = values.next_double();
+          z.z2 = values.next_double();
+          z.z3 = values.next_double();
+          const std::string widths = values.next_string();
+          if (widths != "relative" && widths != "absolute")
+            throw TokenizerException("widths must be relative or absolute", widths);
+          if (name == entry) {
+            p.kind = ZONES;
+            p.zones = z;
+            p.relative = (widths == "relative");
+            found = true;
+            break;
+          }
+        } else if (kind == "nodes") {
+          if (values.count() != 4)
+            throw TokenizerException("a nodes entry needs 'NAME nodes N relative|absolute'", name);
+          const int n = values.next_int();
+          const std::string widths = values.next_string();
+          if (widths != "relative" && widths != "absolute")
+            throw TokenizerException("widths must be relative or absolute", widths);
+          if (n < 2 || n > CEMENT_MAX_NODES)
+            throw TokenizerException("the number of nodes must be 2 to 32", std::to_string(n));
+          CementNodes q;
+          q.n = n;
+          for (int i = 0; i < n; i++) {
+            ValueTokenizer node = reader.next_values(2);
+            if (node.count() != 2)
+              throw TokenizerException("a node line needs 'd F'", name);
+            q.d[i] = node.next_double();
+            q.f[i] = node.next_double();
+          }
+          if (name == entry) {
+            p.kind = NODES;
+            p.nodes = q;
+            p.relative = (widths == "relative");
+            found = true;
+            break;
+          }
+        } else {
+          throw TokenizerException("the law of an entry must be zones or nodes", kind);
+        }
+      }
+    } catch (std::exception &e) {
+      problem = fmt::format("Bond_coeff cement: error reading cement file {}: {}", file, e.what());
+    }
+    if (problem.empty() && !found)
+      problem = fmt::format("Bond_coeff cement: entry {} not found in cement file {}", entry, file);
+  }
+
+  int len = problem.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  if (len > 0) {
+    problem.resize(len);
+    MPI_Bcast(&problem[0], len, MPI_CHAR, 0, world);
+    error->all(FLERR, problem);
+  }
+  MPI_Bcast(&p, sizeof(Law), MPI_BYTE, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::init_style()
+{
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && law[i].gamma > 0.0 && !comm->ghost_velocity)
+      error->all(FLERR,
+                 "Bond style cement with gamma > 0 (bond type {}) needs the velocities of ghost "
+                 "atoms: use 'comm_modify vel yes'", i);
+
+  if (id_fix_store_local) add_store_local_fix();
+
+  if (!fix_bond_history && atom->bond_per_atom > 0) {
+    auto *newfix = modify->replace_fix(
+        id_fix_dummy_history, fmt::format("{} all BOND_HISTORY 0 2", id_fix_bond_history), 1);
+    fix_bond_history = dynamic_cast<FixBondHistory *>(newfix);
+    delete[] id_fix_dummy_history;
+    id_fix_dummy_history = nullptr;
+  }
+  if (fix_bond_history) fix_bond_history->setflag = setflag;
+
+  // the largest rest length of the set bonds: captured, or their length now
+  r0_max_set = 0.0;
+  int anyset = 0;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && law[i].set) anyset = 1;
+  if (anyset && fix_bond_history) {
+    double **x = atom->x;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < atom->num_bond[i]; m++) {
+        const int type = atom->bond_type[i][m];
+        if (type <= 0 || !setflag[type] || !law[type].set) continue;
+        double r0;
+        if (fix_bond_history->get_atom_value(i, m, 1) != 0.0) {
+          r0 = fix_bond_history->get_atom_value(i, m, 0);
+        } else {
+          const int j = atom->map(atom->bond_atom[i][m]);
+          if (j < 0) continue;
+          double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+          domain->minimum_image(del);
+          r0 = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+        }
+        r0_max_set = MAX(r0_max_set, r0);
+      }
+    double all;
+    MPI_Allreduce(&r0_max_set, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    r0_max_set = all;
+  }
+
+  // a bond must not go missing before it breaks: its partner must stay within the ghost cutoff
+  if (comm->nprocs > 1 || domain->xperiodic || domain->yperiodic || domain->zperiodic) {
+    double r2max = 0.0;
+    int tmax = 0;
+    for (int i = 1; i <= atom->nbondtypes; i++) {
+      if (!setflag[i]) continue;
+      const double r2 = break_distance(i, law[i].set ? r0_max_set : law[i].r0);
+      if (r2 > r2max) {
+        r2max = r2;
+        tmax = i;
+      }
+    }
+    const double cut = ghost_cutoff();
+    if (r2max > cut)
+      error->all(FLERR,
+                 "Bond style cement: bond type {} breaks at r2 = {:.8g}, beyond the ghost atom "
+                 "cutoff {:.8g}: bonds would go missing before they break; use "
+                 "'comm_modify cutoff {:.8g}' (or larger)", tmax, r2max, cut,
+                 r2max + neighbor->skin);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the ghost cutoff Comm will use (Comm::get_comm_cutoff(), with the neighbor
+   cutoff taken from the pair style since Neighbor is not yet initialised)
+------------------------------------------------------------------------- */
+
+double BondCement::ghost_cutoff()
+{
+  double cutneigh = 0.0;
+  if (force->pair && force->pair->cutforce > 0.0) cutneigh = force->pair->cutforce + neighbor->skin;
+  double cut = MAX(comm->cutghostuser, cutneigh);
+  if (!force->pair && comm->cutghostuser == 0.0) {
+    double maxbond = 0.0;
+    for (int i = 1; i <= atom->nbondtypes; i++)
+      maxbond = MAX(maxbond, force->bond->equilibrium_distance(i));
+    double factor = 1.5;
+    if (force->dihedral || force->improper)
+      factor = force->newton_bond ? 2.25 : 3.125;
+    else if (force->angle && !force->newton_bond)
+      factor = 2.25;
+    cut = MAX(cut, maxbond * factor + neighbor->skin);
+  }
+  return cut;
+}
+
+/* ----------------------------------------------------------------------
+   LAMMPS sizes the ghost cutoff from 1.5 x this when no pair style is
+   defined: return at least r2/1.5 so that bonds cannot go missing before
+   they break
+------------------------------------------------------------------------- */
+
+double BondCement::equilibrium_distance(int i)
+{
+  if (!setflag || !setflag[i]) return 0.0;
+  const double r0 = law[i].set ? r0_max_set : law[i].r0;
+  return MAX(r0, break_distance(i, r0) / 1.5);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::write_restart_settings(FILE *fp)
+{
+  fwrite(&stateless, sizeof(int), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &stateless, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&stateless, 1, MPI_INT, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  fwrite(&law[1], sizeof(Law), atom->nbondtypes, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondCement::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  if (comm->me == 0)
+    utils::sfread(FLERR, &law[1], sizeof(Law), atom->nbondtypes, fp, nullptr, error);
+  MPI_Bcast(&law[1], sizeof(Law) * atom->nbondtypes, MPI_BYTE, 0, world);
+  for (int i = 1; i <= atom->nbondtypes; i++) setflag[i] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   full precision; a file law is written as the zones or nodes it holds
+------------------------------------------------------------------------- */
+
+void BondCement::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    const Law &p = law[i];
+    const std::string r0 = p.set ? std::string("set") : fmt::format("{:.17g}", p.r0);
+    const char *widths = p.relative ? "relative" : "absolute";
+    if (p.kind == ZONES) {
+      utils::print(fp, "{} zones {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} widths {} gamma {:.17g}\n",
+                   i, p.zones.k1, p.zones.k2, p.zones.k3, r0, p.zones.z2, p.zones.z3, widths,
+                   p.gamma);
+    } else {
+      std::string line = fmt::format("{} nodes {}", i, p.nodes.n);
+      for (int k = 0; k < p.nodes.n; k++)
+        line += fmt::format(" {:.17g} {:.17g}", p.nodes.d[k], p.nodes.f[k]);
+      line += fmt::format(" r0 {} widths {} gamma {:.17g}\n", r0, widths, p.gamma);
+      fputs(line.c_str(), fp);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   rest length of the bond i-j of this type: the captured one, or (not yet
+   computed) the length it has now
+------------------------------------------------------------------------- */
+
+double BondCement::rest_length_of(int i, int j, int type)
+{
+  if (fix_bond_history) {
+    tagint *tag = atom->tag;
+    const tagint t[2] = {tag[i], tag[j]};
+    for (int k = 0; k < 2; k++) {
+      const int a = atom->map(t[k]);
+      if (a < 0 || a >= atom->nlocal) continue;
+      for (int m = 0; m < atom->num_bond[a]; m++)
+        if (atom->bond_atom[a][m] == t[1 - k] && atom->bond_type[a][m] == type &&
+            fix_bond_history->get_atom_value(a, m, 1) != 0.0)
+          return fix_bond_history->get_atom_value(a, m, 0);
+    }
+  }
+  double **x = atom->x;
+  double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  return sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+}
+
+/* ----------------------------------------------------------------------
+   svector: r0, zone, extension r - r0, strain (r - r0)/r0
+------------------------------------------------------------------------- */
+
+double BondCement::single(int type, double rsq, int i, int j, double &fforce)
+{
+  const Law &p = law[type];
+  const double r = sqrt(rsq);
+  const double r0 = p.set ? rest_length_of(i, j, type) : p.r0;
+  double energy;
+  int zone;
+  const double force_r = law_force(type, r0, r, energy, zone);
+  fforce = 0.0;
+  if (r > 0.0 && (zone != ZONE_FREE || stateless)) {
+    fforce = force_r / r;
+    if (p.gamma > 0.0 && zone != ZONE_FREE) {
+      double **x = atom->x;
+      double **v = atom->v;
+      double dot = 0.0;
+      for (int d = 0; d < 3; d++) dot += (x[i][d] - x[j][d]) * (v[i][d] - v[j][d]);
+      fforce -= p.gamma * dot / rsq;
+    }
+  }
+  svector[0] = r0;
+  svector[1] = zone;
+  svector[2] = r - r0;
+  svector[3] = (r0 > 0.0) ? (r - r0) / r0 : 0.0;
+  return energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *BondCement::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "stateless") == 0) return (void *) &stateless;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondCement::memory_usage()
+{
+  return (double) (atom->nbondtypes + 1) * (sizeof(Law) + sizeof(int));
+}

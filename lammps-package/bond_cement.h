@@ -1,0 +1,87 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(cement,BondCement);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_CEMENT_H
+#define LMP_BOND_CEMENT_H
+
+#include "bond.h"
+
+#include "cement_law.h"
+
+namespace LAMMPS_NS {
+
+// The breakable, instant-set cement of Luciani & Godard (1997), section 5 and Figure 10
+// (SPEC 1.2). The laws themselves are CementKernel::cement_force() and cement_nodes_force()
+// in kernels/cement_law.h; this class adds the per-bond rest length (instant set, kept by
+// LAMMPS's FixBondHistory), irreversible breaking (bond type 0) and the break records.
+class BondCement : public Bond {
+ public:
+  BondCement(class LAMMPS *);
+  ~BondCement() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  enum { ZONES = 0, NODES = 1 };
+
+  // one cement law per bond type
+  struct Law {
+    int kind;          // ZONES or NODES
+    int relative;      // widths (and node extensions) are fractions of r0
+    int set;           // instant set: each bond takes r0 from its own length
+    double r0;         // rest length when not set
+    double gamma;      // damping along the bond while bonded
+    CementKernel::CementZones zones;    // k1 k2 k3 z2 z3 (zones.r0 unused)
+    CementKernel::CementNodes nodes;
+  };
+
+  // breaks counted on this processor, by the zone the bond came from (index 1..4)
+  double nbreaks_local[5];
+
+  // force (positive = repulsive), energy and zone of law `type` at distance r, rest length r0
+  double law_force(int type, double r0, double r, double &energy, int &zone) const;
+  double break_distance(int type, double r0) const;
+
+ protected:
+  Law *law;
+  int stateless;
+  double r0_max_set;    // largest rest length of a set bond at the last init (estimate)
+
+  char *id_fix_dummy_history, *id_fix_bond_history;
+  class FixBondHistory *fix_bond_history;
+  char *id_fix_store_local;
+  int store_local_freq;
+  class FixStoreLocal *fix_store_local;
+
+  void allocate();
+  void read_file_entry(Law &, const char *file, const char *entry);
+  int parse_keywords(Law &, int narg, char **arg, int iarg, bool allow_r0, bool allow_widths);
+  void check_law(const Law &, const char *type);
+  void store_state(int n, int i1, int i2, int type, double r0, int zone);
+  double rest_length_of(int i, int j, int type);
+  void break_bond(int i1, int i2, int type, int from_zone);
+  void add_store_local_fix();
+  double ghost_cutoff();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

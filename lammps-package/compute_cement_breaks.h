@@ -1,0 +1,37 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(cement/breaks,ComputeCementBreaks);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_CEMENT_BREAKS_H
+#define LMP_COMPUTE_CEMENT_BREAKS_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+// The running count of the cement bonds broken by bond_style cement: scalar = all breaks,
+// vector = breaks by the zone the bond came from (1 stop, 2 cohesion, 3 anti-reassembly,
+// 4 made beyond r2).
+class ComputeCementBreaks : public Compute {
+ public:
+  ComputeCementBreaks(class LAMMPS *, int, char **);
+  ~ComputeCementBreaks() override;
+  void init() override;
+  double compute_scalar() override;
+  void compute_vector() override;
+
+ private:
+  class BondCement *bond;
+  void sum(double *all);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,257 @@
+// Kernel tests for the cement law (SPEC 1.2; issue 3), no LAMMPS involved.
+#include "cement_law.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace CementKernel;
+
+namespace {
+
+const CementZones FIG11 = cement_zones_relative(1.0, 0.20, 0.02, 500.0, 500.0, 500.0);
+const CementZones ODD{0.7, 0.13, 0.05, 900.0, 350.0, 120.0};    // all slopes and widths differ
+
+double F(const CementZones &p, double r)
+{
+  double e;
+  int z;
+  return cement_force(p, r, e, z);
+}
+double E(const CementZones &p, double r)
+{
+  double e;
+  int z;
+  cement_force(p, r, e, z);
+  return e;
+}
+int Z(const CementZones &p, double r)
+{
+  double e;
+  int z;
+  cement_force(p, r, e, z);
+  return z;
+}
+
+// integral_r^r2 F by composite Simpson, far finer than the law's features
+double integral_to_break(const CementZones &p, double r)
+{
+  const double r2 = cement_break_distance(p);
+  const int n = 200000;
+  const double h = (r2 - r) / n;
+  double s = F(p, r) + F(p, r2);
+  for (int i = 1; i < n; ++i) s += F(p, r + i * h) * ((i % 2) ? 4.0 : 2.0);
+  return s * h / 3.0;
+}
+
+}    // namespace
+
+TEST(CementLaw, ForceAtEveryNodeAndZoneBoundary)
+{
+  for (const auto &p : {FIG11, ODD}) {
+    const double r1 = p.r0 + p.z2, r2 = r1 + p.z3;
+    EXPECT_DOUBLE_EQ(F(p, p.r0), 0.0);
+    EXPECT_NEAR(F(p, p.r0 + 0.5 * p.z2), -0.5 * p.k2 * p.z2, 1e-12);
+    EXPECT_NEAR(F(p, r1), 0.0, 1e-12);
+    EXPECT_NEAR(F(p, r1 + 0.5 * p.z3), 0.5 * p.k3 * p.z3, 1e-12);
+    EXPECT_DOUBLE_EQ(F(p, r2), 0.0);
+    EXPECT_DOUBLE_EQ(F(p, r2 + 1.0), 0.0);
+    EXPECT_NEAR(F(p, 0.5 * p.r0), 0.5 * p.k1 * p.r0, 1e-12);
+    // slopes inside each half tent
+    const double h = 1e-3 * p.z3;
+    EXPECT_NEAR((F(p, p.r0 + 2 * h) - F(p, p.r0 + h)) / h, -p.k2, 1e-6 * p.k2);
+    EXPECT_NEAR((F(p, r1 - h) - F(p, r1 - 2 * h)) / h, p.k2, 1e-6 * p.k2);
+    EXPECT_NEAR((F(p, r1 + 2 * h) - F(p, r1 + h)) / h, p.k3, 1e-6 * p.k3);
+    EXPECT_NEAR((F(p, r2 - h) - F(p, r2 - 2 * h)) / h, -p.k3, 1e-6 * p.k3);
+    EXPECT_NEAR((F(p, p.r0 - h) - F(p, p.r0 - 2 * h)) / h, -p.k1, 1e-6 * p.k1);
+  }
+}
+
+TEST(CementLaw, ZonesAreTheSpecsRanges)
+{
+  const auto &p = ODD;
+  const double r1 = p.r0 + p.z2, r2 = r1 + p.z3;
+  EXPECT_EQ(Z(p, 0.0), ZONE_STOP);
+  EXPECT_EQ(Z(p, std::nextafter(p.r0, 0.0)), ZONE_STOP);
+  EXPECT_EQ(Z(p, p.r0), ZONE_COHESION);
+  EXPECT_EQ(Z(p, std::nextafter(r1, 0.0)), ZONE_COHESION);
+  EXPECT_EQ(Z(p, r1), ZONE_ANTIREASSEMBLY);
+  EXPECT_EQ(Z(p, std::nextafter(r2, 0.0)), ZONE_ANTIREASSEMBLY);
+  EXPECT_EQ(Z(p, r2), ZONE_FREE);
+  EXPECT_EQ(cement_zone(p, p.r0), ZONE_COHESION);
+  EXPECT_EQ(cement_zone(p, r2), ZONE_FREE);
+}
+
+TEST(CementLaw, ContinuousEverywhere)
+{
+  for (const auto &p : {FIG11, ODD}) {
+    const double r1 = p.r0 + p.z2, r2 = r1 + p.z3;
+    for (double rb : {p.r0, p.r0 + 0.5 * p.z2, r1, r1 + 0.5 * p.z3, r2}) {
+      const double eps = 1e-10;
+      EXPECT_NEAR(F(p, rb - eps), F(p, rb + eps), 1e-6) << "rb=" << rb;
+      EXPECT_NEAR(E(p, rb - eps), E(p, rb + eps), 1e-8) << "rb=" << rb;
+    }
+  }
+}
+
+TEST(CementLaw, EnergyIsTheIntegralOfForceToTheBreak)
+{
+  for (const auto &p : {FIG11, ODD}) {
+    const double r2 = cement_break_distance(p);
+    for (double r : {0.0, 0.3 * p.r0, p.r0, p.r0 + 0.3 * p.z2, p.r0 + 0.5 * p.z2, p.r0 + 0.9 * p.z2,
+                     p.r0 + p.z2 + 0.25 * p.z3, p.r0 + p.z2 + 0.75 * p.z3})
+      EXPECT_NEAR(E(p, r), integral_to_break(p, r), 1e-9 * (1 + std::fabs(E(p, r)))) << "r=" << r;
+    EXPECT_EQ(E(p, r2), 0.0);
+    EXPECT_EQ(E(p, r2 + 5.0), 0.0);
+  }
+}
+
+TEST(CementLaw, ForceIsMinusDerivativeOfEnergy)
+{
+  for (const auto &p : {FIG11, ODD}) {
+    const double r2 = cement_break_distance(p);
+    const double h = 1e-7;
+    for (int i = 1; i < 400; ++i) {
+      const double r = r2 * 1.2 * i / 400.0;
+      const double num = -(E(p, r + h) - E(p, r - h)) / (2 * h);
+      // away from the kinks the central difference is exact to rounding
+      EXPECT_NEAR(F(p, r), num, 1e-5 * (1 + std::fabs(num)) + 2 * p.k1 * h) << "r=" << r;
+    }
+  }
+}
+
+TEST(CementLaw, StrengthAndBreakEnergyOfSpec)
+{
+  for (const auto &p : {FIG11, ODD}) {
+    EXPECT_DOUBLE_EQ(cement_strength(p), 0.5 * p.k2 * p.z2);
+    // the strength is the largest pull of the curve
+    double fmin = 0.0;
+    for (int i = 0; i <= 10000; ++i) fmin = std::min(fmin, F(p, p.r0 + p.z2 * i / 10000.0));
+    EXPECT_NEAR(-fmin, cement_strength(p), 1e-12);
+    // energy to break from rest: E(r0) = -(k2 z2^2/4 - k3 z3^2/4)
+    EXPECT_NEAR(-E(p, p.r0), cement_break_energy(p), 1e-12);
+    EXPECT_NEAR(cement_break_energy(p), 0.25 * (p.k2 * p.z2 * p.z2 - p.k3 * p.z3 * p.z3), 1e-15);
+  }
+  // Figure 11 (r0 = 1): strength 50, break energy 5 - 0.05
+  EXPECT_NEAR(cement_strength(FIG11), 50.0, 1e-12);
+  EXPECT_NEAR(cement_break_energy(FIG11), 4.95, 1e-12);
+  EXPECT_NEAR(cement_break_distance(FIG11), 1.22, 1e-15);
+}
+
+TEST(CementLaw, RelativeWidthsAreFractionsOfR0)
+{
+  const auto p = cement_zones_relative(0.02, 0.1, 0.02, 100, 200, 300);
+  EXPECT_DOUBLE_EQ(p.z2, 0.002);
+  EXPECT_DOUBLE_EQ(p.z3, 0.0004);
+  EXPECT_DOUBLE_EQ(p.k1, 100);
+  EXPECT_DOUBLE_EQ(p.k2, 200);
+  EXPECT_DOUBLE_EQ(p.k3, 300);
+}
+
+TEST(CementLaw, DegenerateZones)
+{
+  // z3 = 0: zone 3 is empty, the bond goes from cohesion straight to free at r1 = r2
+  const CementZones noz3{1.0, 0.1, 0.0, 500, 500, 500};
+  EXPECT_EQ(Z(noz3, 1.0999), ZONE_COHESION);
+  EXPECT_EQ(Z(noz3, 1.1), ZONE_FREE);
+  EXPECT_NEAR(-E(noz3, 1.0), 0.25 * 500 * 0.01, 1e-12);
+  EXPECT_NEAR(E(noz3, 1.05), integral_to_break(noz3, 1.05), 1e-10);
+  // k3 = 0: zone 3 exists but is flat
+  const CementZones nok3{1.0, 0.1, 0.05, 500, 500, 0};
+  EXPECT_EQ(Z(nok3, 1.12), ZONE_ANTIREASSEMBLY);
+  EXPECT_EQ(F(nok3, 1.12), 0.0);
+  EXPECT_EQ(E(nok3, 1.12), 0.0);
+  EXPECT_NEAR(-E(nok3, 1.0), 1.25, 1e-12);
+  // r = 0: finite, the full stop force and energy
+  for (const auto &p : {FIG11, ODD, noz3, nok3}) {
+    EXPECT_NEAR(F(p, 0.0), p.k1 * p.r0, 1e-12);
+    EXPECT_TRUE(std::isfinite(E(p, 0.0)));
+    EXPECT_NEAR(E(p, 0.0), 0.5 * p.k1 * p.r0 * p.r0 - cement_break_energy(p), 1e-12);
+  }
+  // r0 = 0 with absolute widths: no stop zone, the bond attracts from r = 0
+  const CementZones zero{0.0, 0.1, 0.02, 500, 500, 500};
+  EXPECT_EQ(Z(zero, 0.0), ZONE_COHESION);
+  EXPECT_EQ(F(zero, 0.0), 0.0);
+}
+
+TEST(CementNodes, ZonesAsNodesGiveTheSameLaw)
+{
+  for (const auto &p : {FIG11, ODD}) {
+    const CementNodes q = cement_zones_as_nodes(p);
+    const double r2 = cement_break_distance(p);
+    for (int i = 0; i <= 1000; ++i) {
+      const double r = 1.1 * r2 * i / 1000.0;
+      double e, en;
+      int z, seg;
+      const double f = cement_force(p, r, e, z);
+      const double fn = cement_nodes_force(q, r - p.r0, en, seg);
+      EXPECT_NEAR(fn, f, 1e-9 * (1 + std::fabs(f))) << "r=" << r;
+      EXPECT_NEAR(en, e, 1e-9 * (1 + std::fabs(e))) << "r=" << r;
+      EXPECT_EQ(cement_nodes_zone(r - p.r0, fn, q), z) << "r=" << r;
+    }
+  }
+}
+
+TEST(CementNodes, JumpIsRightContinuousAndEnergyExact)
+{
+  // a cohesive ramp that jumps to a repulsive step, then free
+  CementNodes q;
+  const double d[6] = {-1.0, 0.0, 0.1, 0.1, 0.12, 0.12};
+  const double f[6] = {500.0, 0.0, -50.0, 2.0, 2.0, 0.0};
+  q.n = 6;
+  for (int i = 0; i < 6; ++i) {
+    q.d[i] = d[i];
+    q.f[i] = f[i];
+  }
+  ASSERT_EQ(cement_nodes_finalize(q), nullptr);
+  double e;
+  int seg;
+  EXPECT_NEAR(cement_nodes_force(q, 0.0999999, e, seg), -50.0, 1e-3);
+  EXPECT_DOUBLE_EQ(cement_nodes_force(q, 0.1, e, seg), 2.0);
+  EXPECT_DOUBLE_EQ(cement_nodes_force(q, 0.11, e, seg), 2.0);
+  EXPECT_NEAR(e, 2.0 * 0.01, 1e-14);
+  EXPECT_DOUBLE_EQ(cement_nodes_force(q, 0.12, e, seg), 0.0);
+  EXPECT_EQ(e, 0.0);
+  EXPECT_EQ(seg, 5);
+  // at rest: E = 2*0.02 - 50*0.1/2
+  cement_nodes_force(q, 0.0, e, seg);
+  EXPECT_NEAR(e, 0.04 - 2.5, 1e-12);
+  // below the first node the first segment is extended
+  EXPECT_NEAR(cement_nodes_force(q, -1.5, e, seg), 750.0, 1e-9);
+  EXPECT_EQ(seg, -1);
+  EXPECT_NEAR(e, 0.04 - 2.5 + 0.5 * 500 * 1.5 * 1.5, 1e-9);
+  // -dE/dd = F away from the jump
+  const double h = 1e-7;
+  for (double x : {-0.7, -0.2, 0.03, 0.07, 0.105, 0.115}) {
+    double ep, em;
+    const double fx = cement_nodes_force(q, x, e, seg);
+    cement_nodes_force(q, x + h, ep, seg);
+    cement_nodes_force(q, x - h, em, seg);
+    EXPECT_NEAR(-(ep - em) / (2 * h), fx, 1e-5 * (1 + std::fabs(fx))) << "d=" << x;
+  }
+  EXPECT_EQ(cement_nodes_zone(0.05, -25.0, q), ZONE_COHESION);
+  EXPECT_EQ(cement_nodes_zone(0.11, 2.0, q), ZONE_ANTIREASSEMBLY);
+  EXPECT_EQ(cement_nodes_zone(-0.1, 50.0, q), ZONE_STOP);
+  EXPECT_EQ(cement_nodes_zone(0.12, 0.0, q), ZONE_FREE);
+}
+
+TEST(CementNodes, FinalizeRejectsBadLaws)
+{
+  CementNodes q;
+  q.n = 1;
+  EXPECT_NE(cement_nodes_finalize(q), nullptr);
+  q.n = 33;
+  EXPECT_NE(cement_nodes_finalize(q), nullptr);
+  q.n = 3;
+  q.d[0] = 0.0, q.d[1] = 0.2, q.d[2] = 0.1;
+  EXPECT_STREQ(cement_nodes_finalize(q), "node distances must not decrease");
+  q.d[2] = 0.3;
+  q.f[1] = NAN;
+  EXPECT_STREQ(cement_nodes_finalize(q), "node values must be finite");
+  q.f[1] = -1.0;
+  EXPECT_EQ(cement_nodes_finalize(q), nullptr);
+  q.n = 2;
+  q.d[0] = q.d[1] = 0.1;
+  EXPECT_STREQ(cement_nodes_finalize(q), "the last node must lie beyond the first");
+}
