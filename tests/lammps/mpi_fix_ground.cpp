@@ -1,0 +1,87 @@
+// fix ground on 1 and 2 MPI ranks (issue 5): sliders that cross the processor boundary carry
+// their friction history with them and stop where the serial run stops, v0^2 / (2 mu_d g).
+// Run as `mpirun -np 2`: rank 0 first runs the scene alone (MPI_COMM_SELF), then both ranks
+// run it together.
+#include "cement_test.h"
+
+#include "comm.h"
+
+#include <cmath>
+#include <string>
+
+using namespace CementTest;
+
+namespace {
+
+// four sliders launched along +x or -x across x = 0 (the boundary between the two ranks'
+// halves with `processors 2 1 1`); atom 2 crosses at the end of its slide, slowly, where the
+// tangential spring (kt v dt < mu_d Fn) and so the migrated history decide the motion (a
+// history lost on migration makes the test fail); the run is split in two runs
+const char *SCENE = R"(
+units si
+atom_style atomic
+atom_modify map array
+boundary p p f
+processors * 1 1
+region box block -2 2 -1 1 -1 1
+create_box 1 box
+mass 1 1.0
+create_atoms 1 single -0.20 -0.6 1e-6 units box
+create_atoms 1 single -0.40 -0.2 1e-6 units box
+create_atoms 1 single  0.10  0.2 1e-6 units box
+create_atoms 1 single  0.25  0.6 1e-6 units box
+fix g all gravity 9.81 vector 0 0 -1
+fix floor all ground plane z 0 kn 1e5 gamma_n 632 kt 1e4 gamma_t 20 mu_s 0.6 mu_d 0.5
+fix 1 all nve
+timestep 1e-4
+run 2000 post no
+velocity all set 2 0 0
+set atom 3 vx -1.5
+set atom 4 vx -2.5
+run 2500 post no
+run 3500 post no
+)";
+
+std::vector<double> run_scene(MPI_Comm comm, int &nprocs, double &fric)
+{
+  auto *lmp = make_lammps(comm);
+  commands(lmp, SCENE);
+  nprocs = lmp->comm->nprocs;
+  fric = equal(lmp, "f_floor[5]");
+  auto x = gather(lmp, "x");
+  delete lmp;
+  return x;
+}
+
+}    // namespace
+
+TEST(FixGroundMPI, SlidersCrossingRanksStopAtTheSerialDistance)
+{
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  ASSERT_EQ(np, 2) << "run this test with mpirun -np 2";
+  std::vector<double> serial;
+  int nserial = 0, nparallel = 0;
+  double fs = 0, fp = 0;
+  if (me == 0) serial = run_scene(MPI_COMM_SELF, nserial, fs);
+  MPI_Barrier(MPI_COMM_WORLD);
+  const auto parallel = run_scene(MPI_COMM_WORLD, nparallel, fp);
+  if (me == 0) {
+    EXPECT_EQ(nserial, 1);
+    EXPECT_EQ(nparallel, 2);
+    ASSERT_EQ(serial.size(), 12u);
+    ASSERT_EQ(parallel.size(), 12u);
+    const double x0[4] = {-0.20, -0.40, 0.10, 0.25}, v0[4] = {2.0, 2.0, -1.5, -2.5};
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(parallel[3 * i], serial[3 * i], 1e-12) << "atom " << i + 1;
+      EXPECT_NEAR(parallel[3 * i + 2], serial[3 * i + 2], 1e-12) << "atom " << i + 1;
+      // every slider crossed x = 0 and stopped after v0^2 / (2 mu_d g)
+      EXPECT_LT(x0[i] * parallel[3 * i], 0.0) << "atom " << i + 1 << " did not cross";
+      const double d = std::fabs(parallel[3 * i] - x0[i]);
+      const double expect = v0[i] * v0[i] / (2 * 0.5 * 9.81);
+      EXPECT_NEAR(d, expect, 0.01 * expect) << "atom " << i + 1;
+    }
+    EXPECT_NEAR(fp, fs, 1e-10 * fs);
+  }
+}
