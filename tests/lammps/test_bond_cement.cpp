@@ -1,0 +1,613 @@
+// LAMMPS-driven tests of bond_style cement and compute cement/breaks (SPEC 1.2; issue 3).
+#include "cement_test.h"
+
+#include "cement_law.h"
+
+#include "gmock/gmock.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace CementTest;
+using namespace CementKernel;
+using ::testing::HasSubstr;
+
+namespace {
+
+std::string num(double x)
+{
+  char buf[64];
+  snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// two unit masses on the x axis, `r` apart, one cement bond of type 1
+std::string pair_of_masses(double r, const std::string &style, const std::string &coeff)
+{
+  return "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+         "region box block -3 3 -1 1 -1 1\n"
+         "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"
+         "create_atoms 1 single " + num(-0.5 * r) + " 0 0\ncreate_atoms 1 single " +
+         num(0.5 * r) + " 0 0\n" + "bond_style " + style + "\nbond_coeff 1 " + coeff +
+         "\ncreate_bonds single/bond 1 1 2\n"
+         "compute nb all cement/breaks\ncompute ct all count/type bond\n"
+         "variable r equal x[2]-x[1]\nvariable f equal fx[2]\n"
+         "thermo_style custom step pe ke etotal c_nb c_ct\ntimestep 1e-3\n";
+}
+
+// a jiggled simple-cubic block nx x ny x nz of unit masses, nearest neighbours cemented
+std::string block(int nx, int ny, int nz, const std::string &boundary, const std::string &coeffs)
+{
+  return "units si\natom_style bond\natom_modify map array\nboundary " + boundary + "\n"
+         "lattice sc 1.0\nregion box block 0 " + std::to_string(nx) + " 0 " + std::to_string(ny) +
+         " 0 " + std::to_string(nz) + "\n"
+         "create_box 1 box bond/types 2 extra/bond/per/atom 6 extra/special/per/atom 12\n"
+         "create_atoms 1 box\nmass 1 1.0\npair_style zero 1.1\npair_coeff * *\ncomm_modify cutoff 2.5\n" + coeffs +
+         "special_bonds lj/coul 0 1 1\n"
+         "create_bonds many all all 1 0.99 1.01\ncompute ct all count/type bond\n" +
+      (coeffs.find("bond_style cement") != std::string::npos
+           ? "compute nb all cement/breaks\nthermo_style custom step pe c_nb c_ct\n"
+           : "thermo_style custom step pe c_ct\n");
+}
+
+const double R0 = 1.0, K = 500.0;
+const CementZones FIG11 = cement_zones_relative(R0, 0.20, 0.02, K, K, K);
+
+double law(const CementZones &p, double r)
+{
+  double e;
+  int z;
+  return cement_force(p, r, e, z);
+}
+
+}    // namespace
+
+class BondCement : public LammpsTest {
+ protected:
+  double r() { return equal("v_r"); }
+  double fx2() { return equal("v_f"); }
+};
+
+// ---------------------------------------------------------------------------------------------
+// two masses pulled apart at constant speed, then pushed back
+
+TEST_F(BondCement, PulledApartFollowsLawBreaksOnceAtR2NeverReforms)
+{
+  const double v = 0.4, dt = 1e-3, r2 = cement_break_distance(FIG11);
+  commands(pair_of_masses(0.9, "cement", "zones 500 500 500 1.0 0.2 0.02 widths relative"));
+  commands("fix pull all move variable NULL NULL NULL NULL NULL NULL\nunfix pull\n"
+           "group a1 id 1\ngroup a2 id 2\n"
+           "fix m1 a1 move linear " + num(-v / 2) + " 0 0\nfix m2 a2 move linear " + num(v / 2) +
+           " 0 0\nrun 0 post no");
+  int broke_at = -1;
+  double rprev = r();
+  for (int s = 1; s <= 1100; ++s) {
+    command("run 1 pre no post no");
+    const double rs = r();
+    if (broke_at < 0 && rs >= r2) {
+      broke_at = s;
+      EXPECT_LT(rprev, r2);    // the first step at or beyond r2
+    }
+    if (broke_at < 0) {
+      ASSERT_NEAR(fx2(), law(FIG11, rs), 1e-9 * K) << "step " << s << " r=" << rs;
+      ASSERT_EQ(equal("c_nb"), 0.0);
+    } else {
+      ASSERT_EQ(fx2(), 0.0) << "step " << s;
+      ASSERT_EQ(equal("c_nb"), 1.0);
+      ASSERT_EQ(equal("c_ct"), 1.0);    // one type-0 bond
+      ASSERT_EQ(equal("pe"), 0.0);
+    }
+    rprev = rs;
+  }
+  ASSERT_GT(broke_at, 0);
+  EXPECT_NEAR(0.9 + v * dt * broke_at, r2, v * dt);
+  // push back through every zone: no force, no re-forming
+  commands("unfix m1\nunfix m2\nfix m1 a1 move linear " + num(v) + " 0 0\nfix m2 a2 move linear " +
+           num(-v) + " 0 0\nrun 0 post no");
+  for (int s = 1; s <= 600; ++s) {
+    command("run 1 pre no post no");
+    ASSERT_EQ(fx2(), 0.0) << "r=" << r();
+  }
+  EXPECT_LT(r(), 0.9);
+  EXPECT_EQ(equal("c_nb"), 1.0);
+  EXPECT_EQ(equal("c_ct"), 1.0);
+}
+
+TEST_F(BondCement, StatelessFeelsZoneThreeBarrierAndNeverBreaks)
+{
+  const double v = 0.4;
+  commands(pair_of_masses(0.9, "cement mode stateless",
+                          "zones 500 500 500 1.0 0.2 0.02 widths relative"));
+  commands("group a1 id 1\ngroup a2 id 2\nthermo_modify lost/bond ignore\n"
+           "fix m1 a1 move linear " + num(-v / 2) + " 0 0\nfix m2 a2 move linear " + num(v / 2) +
+           " 0 0\nrun 0 post no");
+  for (int s = 1; s <= 1100; ++s) {
+    command("run 1 pre no post no");
+    ASSERT_NEAR(fx2(), law(FIG11, r()), 1e-9 * K);
+  }
+  EXPECT_GT(r(), 1.3);
+  commands("unfix m1\nunfix m2\nfix m1 a1 move linear " + num(v / 2) + " 0 0\nfix m2 a2 move linear " +
+           num(-v / 2) + " 0 0\nrun 0 post no");
+  double fmax3 = 0.0;
+  for (int s = 1; s <= 1100; ++s) {
+    command("run 1 pre no post no");
+    const double rs = r(), fs = fx2();
+    ASSERT_NEAR(fs, law(FIG11, rs), 1e-9 * K) << "r=" << rs;
+    if (rs > 1.2 && rs < 1.22) fmax3 = std::max(fmax3, fs);
+  }
+  // the barrier: repulsive, up to k3 z3 / 2 = 5 N
+  EXPECT_NEAR(fmax3, 0.5 * K * 0.02, 0.5 * K * 0.02 * 0.05);
+  EXPECT_EQ(equal("c_nb"), 0.0);
+  EXPECT_EQ(equal("c_ct"), 0.0);
+}
+
+TEST_F(BondCement, InstantSetTakesTheBondsOwnLength)
+{
+  // set: a bond made at 0.95 is at rest there, zero force, energy -(break energy)
+  commands(pair_of_masses(0.95, "cement", "zones 500 500 500 set 0.2 0.02 widths relative"));
+  commands("compute bl all bond/local dist engpot force b1 b2 b3 b4\n"
+           "compute r0 all reduce max c_bl[4] inputs local\ncompute zn all reduce max c_bl[5] inputs local\n"
+           "thermo_style custom step pe c_r0 c_zn\nrun 0 post no");
+  EXPECT_NEAR(fx2(), 0.0, 1e-12);
+  const CementZones p = cement_zones_relative(0.95, 0.2, 0.02, K, K, K);
+  EXPECT_NEAR(equal("pe"), -cement_break_energy(p), 1e-12);
+  EXPECT_NEAR(equal("c_r0"), 0.95, 1e-14);
+  EXPECT_EQ(equal("c_zn"), 2.0);
+  // the rest length stays: moved to 1.0 the bond pulls with the law of r0 = 0.95
+  commands("set atom 2 x 0.525\nrun 0 post no");
+  EXPECT_NEAR(fx2(), law(p, 1.0), 1e-9 * K);
+  EXPECT_NEAR(equal("c_r0"), 0.95, 1e-14);
+}
+
+// ---------------------------------------------------------------------------------------------
+// a jiggled periodic block: every zone present, some bonds broken on the first evaluation
+
+namespace {
+const char *BLOCK_COEFFS = "bond_style cement\n"
+                           "bond_coeff 1 zones 800 500 300 set 0.2 0.05 widths relative\n"
+                           "bond_coeff 2 zones 500 500 500 1.0 0.2 0.02\n";
+const char *JIGGLE = "run 0 post no\ndisplace_atoms all random 0.15 0.15 0.15 48213 units box\n"
+                     "change_box all x scale 1.1 y scale 1.1 z scale 1.1 remap\n";
+}    // namespace
+
+TEST_F(BondCement, NewtonBondOnOffAgree)
+{
+  std::vector<double> f[2];
+  double pe[2], nb[2], ct[2];
+  for (int newton = 0; newton < 2; ++newton) {
+    restart_instance();
+    command(newton ? "newton on on" : "newton on off");
+    commands(block(4, 3, 3, "p p p", BLOCK_COEFFS));
+    commands(JIGGLE);
+    command("run 0 post no");
+    f[newton] = gather(lmp, "f");
+    pe[newton] = equal("pe");
+    nb[newton] = equal("c_nb");
+    ct[newton] = equal("c_ct");
+  }
+  ASSERT_EQ(f[0].size(), 36u * 3);
+  double fmax = 0.0;
+  for (size_t i = 0; i < f[0].size(); ++i) {
+    EXPECT_NEAR(f[0][i], f[1][i], 1e-10);
+    fmax = std::max(fmax, std::fabs(f[0][i]));
+  }
+  EXPECT_GT(fmax, 1.0);
+  EXPECT_NEAR(pe[0], pe[1], 1e-10);
+  EXPECT_GT(nb[0], 0.0);    // the jiggle broke some bonds
+  EXPECT_EQ(nb[0], nb[1]);
+  EXPECT_EQ(nb[0], ct[0]);  // the running count is the number of type-0 bonds
+  EXPECT_EQ(nb[1], ct[1]);
+}
+
+TEST_F(BondCement, SingleMatchesComputeAndReportsZones)
+{
+  commands(block(4, 3, 3, "p p p", BLOCK_COEFFS));
+  commands(JIGGLE);
+  commands("compute bl all bond/local engpot dist b1 b2 b3 b4\n"
+           "compute esum all reduce sum c_bl[1] inputs local\n"
+           "thermo_style custom step pe c_esum\nrun 0 post no\nrun 0 post no");
+  EXPECT_NEAR(equal("c_esum"), equal("pe"), 1e-12 * std::fabs(equal("pe")));
+  EXPECT_LT(equal("pe"), 0.0);
+  // each bond's zone and extension agree with its distance and captured r0 (= 1.0)
+  auto *lmp_ = lmp;
+  (void) lmp_;
+  command("dump d all local 1 " CEMENT_BINARY_DIR "/tests/cement_single.dump c_bl[*]");
+  command("dump_modify d format float %.17g");
+  command("run 0 post no");
+  command("undump d");
+  std::ifstream in(CEMENT_BINARY_DIR "/tests/cement_single.dump");
+  std::string line;
+  int nrows = 0, zones_seen[5] = {0, 0, 0, 0, 0};
+  bool body = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: ENTRIES", 0) == 0) {
+      body = true;
+      continue;
+    }
+    if (!body) continue;
+    std::istringstream ss(line);
+    double e, d, r0, zone, ext, strain;
+    ss >> e >> d >> r0 >> zone >> ext >> strain;
+    EXPECT_NEAR(r0, 1.0, 1e-12);
+    const CementZones p = cement_zones_relative(r0, 0.2, 0.05, 800, 500, 300);
+    double ek;
+    int zk;
+    cement_force(p, d, ek, zk);
+    EXPECT_EQ(zone, zk);
+    EXPECT_NEAR(e, ek, 1e-12);
+    EXPECT_NEAR(ext, d - r0, 1e-12);
+    EXPECT_NEAR(strain, (d - r0) / r0, 1e-12);
+    zones_seen[zk]++;
+    ++nrows;
+  }
+  EXPECT_GT(nrows, 50);
+  EXPECT_GT(zones_seen[1], 0);
+  EXPECT_GT(zones_seen[2], 0);
+  EXPECT_GT(zones_seen[3], 0);
+}
+
+TEST_F(BondCement, RestartKeepsCapturedRestLengthsAndBrokenBonds)
+{
+  const std::string file = CEMENT_BINARY_DIR "/tests/cement_restart.bin";
+  commands(block(4, 3, 3, "p p p", BLOCK_COEFFS));
+  // set at the jiggled positions (rest lengths differ per bond), then stretch the block by 8%
+  commands("displace_atoms all random 0.12 0.12 0.12 48213 units box\nrun 0 post no\n"
+           "change_box all x scale 1.15 y scale 1.15 z scale 1.15 remap\n"
+           "displace_atoms all random 0.1 0.1 0.1 7781 units box\nrun 0 post no");
+  const auto f_before = gather(lmp, "f");
+  const double pe = equal("pe"), ct = equal("c_ct");
+  EXPECT_GT(ct, 0.0);
+  command("write_restart " + file);
+  restart_instance();
+  commands("read_restart " + file + "\ncompute ct all count/type bond\n"
+           "thermo_style custom step pe c_ct\nrun 0 post no");
+  const auto f_after = gather(lmp, "f");
+  ASSERT_EQ(f_before.size(), f_after.size());
+  for (size_t i = 0; i < f_before.size(); ++i) EXPECT_NEAR(f_before[i], f_after[i], 1e-12);
+  EXPECT_NEAR(equal("pe"), pe, 1e-12 * std::fabs(pe));
+  EXPECT_EQ(equal("c_ct"), ct);
+  std::remove(file.c_str());
+}
+
+TEST_F(BondCement, DataFileKeepsCoefficientsDropsBrokenBonds)
+{
+  const std::string file = CEMENT_BINARY_DIR "/tests/cement_roundtrip.data";
+  commands(block(4, 3, 3, "p p p",
+                 "bond_style cement\nbond_coeff 1 zones 800 500 300 1.0 0.2 0.05\n"
+                 "bond_coeff 2 nodes 4 -1 800 0 0 0.1 -20 0.3 0 r0 1.1 widths relative gamma 0\n"));
+  commands(JIGGLE);
+  command("run 0 post no");
+  const auto f_before = gather(lmp, "f");
+  const double pe = equal("pe"), ct = equal("c_ct");
+  const double nbonds = equal("bonds");
+  EXPECT_GT(ct, 0.0);
+  command("write_data " + file);
+  restart_instance();
+  commands("units si\natom_style bond\natom_modify map array\nboundary p p p\n"
+           "bond_style cement\npair_style zero 1.1\ncomm_modify cutoff 2.5\nread_data " + file + "\n"
+           "compute ct all count/type bond\nthermo_style custom step pe c_ct\nrun 0 post no");
+  const auto f_after = gather(lmp, "f");
+  ASSERT_EQ(f_before.size(), f_after.size());
+  for (size_t i = 0; i < f_before.size(); ++i) EXPECT_NEAR(f_before[i], f_after[i], 1e-10);
+  EXPECT_NEAR(equal("pe"), pe, 1e-10 * std::fabs(pe));
+  EXPECT_EQ(equal("c_ct"), 0.0);                 // broken bonds are not written ...
+  EXPECT_EQ(equal("bonds"), nbonds - ct);           // ... they are gone, for ever
+  std::remove(file.c_str());
+}
+
+TEST_F(BondCement, UndampedVibratingPairNoSecularDrift)
+{
+  // k1 != k2: the pair crosses the kink at r0 every half period
+  commands(pair_of_masses(0.97, "cement", "zones 800 500 500 1.0 0.2 0.02"));
+  commands("fix 1 all nve\nvariable etot equal etotal\n"
+           "fix avg all ave/time 1 10000 10000 v_etot\nthermo 10000\nrun 10000 post no");
+  const double first = equal("f_avg");
+  command("run 80000 post no");
+  command("run 10000 post no");
+  const double last = equal("f_avg");
+  // velocity-Verlet across the kink: the mean energy wanders by ~1e-5 of the vibration
+  // energy over 1e5 steps at omega dt = 0.04 (measured 6e-6), without a trend
+  const double scale = 0.5 * 800 * 0.03 * 0.03;    // the vibration energy
+  EXPECT_NEAR(last, first, 3e-5 * scale);
+  EXPECT_EQ(equal("c_nb"), 0.0);
+  // it did vibrate, through both zones
+  EXPECT_NEAR(first, -cement_break_energy({1.0, 0.2, 0.02, 800, 500, 500}) + scale, 1e-3 * scale);
+}
+
+TEST_F(BondCement, DampingDissipatesWhileBonded)
+{
+  commands(pair_of_masses(0.97, "cement", "zones 800 500 500 1.0 0.2 0.02 gamma 2.0"));
+  commands("comm_modify vel yes\nfix 1 all nve\nrun 2000 post no");
+  const CementZones p{1.0, 0.2, 0.02, 800, 500, 500};
+  // decays towards rest: the energy approaches -(break energy)
+  EXPECT_NEAR(equal("etotal"), -cement_break_energy(p), 1e-3);
+  EXPECT_NEAR(r(), 1.0, 1e-3);
+}
+
+// ---------------------------------------------------------------------------------------------
+// against the built-ins
+
+TEST_F(BondCement, EqualsHarmonicWithHalfKNearR0)
+{
+  // k1 = k2 = k, |r - r0| < z2/2: F = -k (r - r0), as harmonic with K = k/2
+  std::vector<double> f[2];
+  double pe[2], p[2];
+  for (int pass = 0; pass < 2; ++pass) {
+    restart_instance();
+    commands(block(4, 3, 3, "p p p",
+                   pass == 0 ? "bond_style cement\nbond_coeff * zones 500 500 80 1.0 0.5 0.05\n"
+                             : "bond_style harmonic\nbond_coeff * 250 1.0\n"));
+    commands("displace_atoms all random 0.05 0.05 0.05 9921 units box\n"
+             "compute p all pressure NULL virial\nthermo_style custom step pe c_p\nrun 0 post no");
+    f[pass] = gather(lmp, "f");
+    pe[pass] = equal("pe");
+    p[pass] = equal("c_p");
+  }
+  double fmax = 0.0;
+  for (size_t i = 0; i < f[0].size(); ++i) {
+    EXPECT_NEAR(f[0][i], f[1][i], 1e-11 * K);
+    fmax = std::max(fmax, std::fabs(f[1][i]));
+  }
+  EXPECT_GT(fmax, 5.0);
+  EXPECT_NEAR(p[0], p[1], 1e-10 * std::fabs(p[1]));
+  // energies differ by the constant -(break energy) per bond
+  const double eb = cement_break_energy({1.0, 0.5, 0.05, 500, 500, 80});
+  EXPECT_NEAR(pe[0] - pe[1], -108 * eb, 1e-9);
+}
+
+TEST_F(BondCement, NodeLawEqualsBondStyleTable)
+{
+  // the node law: a stop, a cohesive ramp, a jump to a repulsive step, free at d = 0.2
+  const double dn[5] = {-0.5, 0.0, 0.1, 0.15, 0.2};
+  const double fn[5] = {300.0, 0.0, -40.0, 6.0, 0.0};
+  CementNodes q;
+  q.n = 5;
+  for (int i = 0; i < 5; ++i) q.d[i] = dn[i], q.f[i] = fn[i];
+  ASSERT_EQ(cement_nodes_finalize(q), nullptr);
+  const double rlo = 0.6, rhi = 1.19;
+  const int npts = 2000;
+  const std::string table = CEMENT_BINARY_DIR "/tests/cement_nodes.table";
+  {
+    std::ofstream out(table);
+    out << "# node law of NodeLawEqualsBondStyleTable\n\nCEMENT\nN " << npts << "\n\n";
+    out.precision(17);
+    for (int i = 0; i < npts; ++i) {
+      const double rr = rlo + (rhi - rlo) * i / (npts - 1);
+      double e;
+      int seg;
+      const double ff = cement_nodes_force(q, rr - 1.0, e, seg);
+      out << i + 1 << " " << rr << " " << e << " " << ff << "\n";
+    }
+  }
+  std::string coeffs = "bond_coeff * nodes 5";
+  for (int i = 0; i < 5; ++i) coeffs += " " + num(dn[i]) + " " + num(fn[i]);
+  coeffs += " r0 1.0";
+  std::vector<double> f[2];
+  double pe[2];
+  for (int pass = 0; pass < 2; ++pass) {
+    restart_instance();
+    commands(block(4, 3, 3, "p p p",
+                   pass == 0 ? "bond_style cement\n" + coeffs + "\n"
+                             : "bond_style table linear 20000\nbond_coeff * " + table + " CEMENT\n"));
+    commands("displace_atoms all random 0.06 0.06 0.06 733 units box\nrun 0 post no");
+    f[pass] = gather(lmp, "f");
+    pe[pass] = equal("pe");
+  }
+  // the table resamples the curve: equal to its resolution, except next to the jump
+  double fmax = 0.0, dmax = 0.0;
+  for (size_t i = 0; i < f[0].size(); ++i) {
+    fmax = std::max(fmax, std::fabs(f[0][i]));
+    dmax = std::max(dmax, std::fabs(f[0][i] - f[1][i]));
+  }
+  EXPECT_GT(fmax, 5.0);
+  EXPECT_LT(dmax, 2e-3 * fmax);
+  EXPECT_NEAR(pe[0], pe[1], 2e-4 * std::fabs(pe[0]));
+  std::remove(table.c_str());
+}
+
+namespace {
+// two masses pulled apart at 0.4 m/s with `style`; returns the separation at the step the
+// bond broke (bond count dropped / type-0 count rose), -1 if it never did
+double break_separation(LAMMPS_NS::LAMMPS *lmp, const std::string &setup, const std::string &broken)
+{
+  commands(lmp, setup);
+  commands(lmp, "group a1 id 1\ngroup a2 id 2\nfix m1 a1 move linear -0.2 0 0\n"
+                "fix m2 a2 move linear 0.2 0 0\nvariable r equal x[2]-x[1]\ntimestep 1e-3\n"
+                "thermo_style custom step v_r\nrun 0 post no");
+  for (int s = 1; s <= 1500; ++s) {
+    command(lmp, "run 1 pre no post no");
+    if (equal(lmp, broken) > 0.5) return equal(lmp, "v_r");
+  }
+  return -1.0;
+}
+const std::string TWO = "units si\natom_modify map array\nboundary f f f\n"
+                        "region box block -3 3 -3 3 -3 3\n";
+}    // namespace
+
+TEST_F(BondCement, QuarticAndBpmSpringBreakAtTheirOwnStrains)
+{
+  // the same pull, three styles (inputs/cement_tension.in shows them side by side)
+  const double dr = 0.4e-3;
+  const double rc_cement = break_separation(
+      lmp,
+      TWO + "atom_style bond\ncreate_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1\n"
+            "create_atoms 1 single -0.5 0 0\ncreate_atoms 1 single 0.5 0 0\nbond_style cement\n"
+            "bond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative\n"
+            "create_bonds single/bond 1 1 2\ncompute ct all count/type bond\n",
+      "c_ct");
+  EXPECT_NEAR(rc_cement, 1.22, dr * 1.01);
+  restart_instance();
+  const double rc_quartic = break_separation(
+      lmp,
+      TWO + "atom_style bond\ncreate_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1\n"
+            "create_atoms 1 single -0.5 0 0\ncreate_atoms 1 single 0.5 0 0\n"
+            "pair_style lj/cut 1.1224620483\npair_coeff * * 1.0 1.0\n"
+            "special_bonds lj/coul 1 1 1\nbond_style quartic\nbond_coeff 1 1200 -0.55 0.25 1.3 34.6878\n"
+            "create_bonds single/bond 1 1 2 special no\ncompute ct all count/type bond\n",
+      "c_ct");
+  EXPECT_NEAR(rc_quartic, 1.3, dr * 1.01);
+  restart_instance();
+  const double rc_bpm = break_separation(
+      lmp,
+      TWO + "atom_style bond\nnewton on off\ncomm_modify vel yes\n"
+            "create_box 1 box bond/types 1 extra/bond/per/atom 1 extra/special/per/atom 1\n"
+            "mass 1 1\ncreate_atoms 1 single -0.5 0 0\ncreate_atoms 1 single 0.5 0 0\n"
+            "special_bonds lj 0 1 1 coul 1 1 1\nbond_style bpm/spring\nbond_coeff 1 500 0.15 0\n"
+            "create_bonds single/bond 1 1 2\ncompute nb all nbond/atom\n"
+            "compute nbs all reduce sum c_nb\nvariable gone equal 2-c_nbs\n",
+      "v_gone");
+  EXPECT_NEAR(rc_bpm, 1.15, dr * 1.01);
+}
+
+// ---------------------------------------------------------------------------------------------
+// files, records, ghosts, errors
+
+TEST_F(BondCement, PaperCementsFromPotentialFile)
+{
+  commands(pair_of_masses(1.0, "cement", "zones 1 1 1 1 1 1"));
+  for (const auto &c : {std::make_tuple("fig11", 500.0, 0.2), std::make_tuple("fig12", 500.0, 0.1),
+                        std::make_tuple("fig13", 100.0, 0.1)}) {
+    command(std::string("bond_coeff 1 file luciani_godard_1997.cement ") + std::get<0>(c) +
+            " r0 0.8");
+    command("run 0 post no");
+    const auto p = cement_zones_relative(0.8, std::get<2>(c), 0.02, std::get<1>(c),
+                                         std::get<1>(c), std::get<1>(c));
+    EXPECT_NEAR(fx2(), law(p, 1.0), 1e-12 * K) << std::get<0>(c);
+    EXPECT_NEAR(equal("pe"), [&] {
+      double e;
+      int z;
+      cement_force(p, 1.0, e, z);
+      return e;
+    }(), 1e-12) << std::get<0>(c);
+  }
+  // the fig12 nodes entry is the same law as fig12, for any r0
+  for (double r0 : {0.8, 0.95}) {
+    command("bond_coeff 1 file luciani_godard_1997.cement fig12 r0 " + num(r0));
+    command("run 0 post no");
+    const double fz = fx2(), ez = equal("pe");
+    command("bond_coeff 1 file luciani_godard_1997.cement fig12_nodes r0 " + num(r0));
+    command("run 0 post no");
+    EXPECT_NEAR(fx2(), fz, 1e-12 * K);
+    EXPECT_NEAR(equal("pe"), ez, 1e-12);
+  }
+}
+
+TEST_F(BondCement, BreakRecordsThroughDumpLocal)
+{
+  const std::string file = CEMENT_BINARY_DIR "/tests/cement_breaks.dump";
+  commands(block(4, 3, 3, "p p p", BLOCK_COEFFS));
+  commands("bond_style cement store/local brk 1\n"
+           "bond_coeff 1 zones 800 500 300 set 0.2 0.05 widths relative\n"
+           "bond_coeff 2 zones 500 500 500 1.0 0.2 0.02\n"
+           "dump d all local 1 " + file + " f_brk[1] f_brk[2] f_brk[3] f_brk[4] f_brk[5] "
+           "f_brk[6] f_brk[7] f_brk[8]\ndump_modify d first yes\n");
+  commands(JIGGLE);
+  commands("timestep 1e-3\nfix 1 all nve\nrun 5 post no\nundump d");
+  const double nb = equal("c_nb");
+  EXPECT_GT(nb, 0.0);
+  EXPECT_EQ(nb, equal("c_ct"));
+  std::ifstream in(file);
+  std::string line;
+  int rows = 0;
+  bool body = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM:", 0) == 0) {
+      body = line.rfind("ITEM: ENTRIES", 0) == 0;
+      continue;
+    }
+    if (!body) continue;
+    std::istringstream ss(line);
+    double step, time, id1, id2, x, y, z, zone;
+    ss >> step >> time >> id1 >> id2 >> x >> y >> z >> zone;
+    EXPECT_LT(id1, id2);
+    EXPECT_GE(id1, 1);
+    EXPECT_LE(id2, 36);
+    EXPECT_NEAR(time, step * 1e-3, 1e-12);
+    EXPECT_GE(zone, 1);
+    EXPECT_LE(zone, 4);
+    ++rows;
+  }
+  EXPECT_EQ(rows, nb);    // one record per break
+  std::remove(file.c_str());
+}
+
+TEST_F(BondCement, GhostCutoffTooShortSaysWhichCommModifyCutoff)
+{
+  // periodic: bonds cross the boundary, r2 = 1.5 must fit in the ghost cutoff
+  commands("units si\natom_style bond\natom_modify map array\nboundary p p p\nlattice sc 1.0\n"
+           "region box block 0 4 0 4 0 4\ncreate_box 1 box bond/types 1 extra/bond/per/atom 6 "
+           "extra/special/per/atom 12\ncreate_atoms 1 box\nmass 1 1\n"
+           "pair_style zero 1.05\npair_coeff * *\nneighbor 0.1 bin\ncomm_modify cutoff 1.2\n"
+           "bond_style cement\nbond_coeff 1 zones 500 500 500 1.0 0.4 0.1\n"
+           "special_bonds lj/coul 0 1 1\n");
+  const auto err = error_of("create_bonds many all all 1 0.99 1.01");
+  EXPECT_THAT(err, HasSubstr("breaks at r2 = 1.5"));
+  EXPECT_THAT(err, HasSubstr("comm_modify cutoff 1.6"));
+  restart_instance();
+  commands("units si\natom_style bond\natom_modify map array\nboundary p p p\nlattice sc 1.0\n"
+           "region box block 0 4 0 4 0 4\ncreate_box 1 box bond/types 1 extra/bond/per/atom 6 "
+           "extra/special/per/atom 12\ncreate_atoms 1 box\nmass 1 1\n"
+           "pair_style zero 1.05\npair_coeff * *\nneighbor 0.1 bin\ncomm_modify cutoff 1.6\n"
+           "bond_style cement\nbond_coeff 1 zones 500 500 500 1.0 0.4 0.1\n"
+           "special_bonds lj/coul 0 1 1\ncreate_bonds many all all 1 0.99 1.01\n");
+  EXPECT_EQ(error_of("run 0 post no"), "");
+  EXPECT_EQ(equal("bonds"), 192.0);
+}
+
+TEST_F(BondCement, BadInputClearErrors)
+{
+  commands(pair_of_masses(1.0, "cement", "zones 500 500 500 1.0 0.2 0.02"));
+  const auto E = [&](const std::string &c) { return error_of(c); };
+  EXPECT_THAT(E("bond_coeff 1"), HasSubstr("expected 'bond_coeff T zones"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 500 1.0 0.2"), HasSubstr("got 7 args"));
+  EXPECT_THAT(E("bond_coeff 1 zones -1 500 500 1.0 0.2 0.02"), HasSubstr("k1 = -1 is out of range"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 -2 500 1.0 0.2 0.02"), HasSubstr("k2 = -2 is out of range"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 -3 1.0 0.2 0.02"), HasSubstr("k3 = -3 is out of range"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 500 -1 0.2 0.02"), HasSubstr("r0 = -1 is out of range"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 500 1.0 0 0.02"), HasSubstr("z2 = 0 is out of range"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 500 1.0 0.2 -0.1"), HasSubstr("z3 = -0.1 is out of range"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 500 1.0 0.2 0.02 gamma -1"),
+              HasSubstr("gamma = -1 is out of range"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 500 1.0 0.2 0.02 widths fraction"),
+              HasSubstr("widths fraction is unknown"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 500 1.0 0.2 0.02 r0 1"),
+              HasSubstr("keyword r0 is unknown or not allowed here"));
+  EXPECT_THAT(E("bond_coeff 1 zones 500 500 500 1.0 0.2 0.02 gamma"),
+              HasSubstr("keyword gamma needs a value"));
+  EXPECT_THAT(E("bond_coeff 1 zones x 500 500 1.0 0.2 0.02"), HasSubstr("Expected floating point"));
+  EXPECT_THAT(E("bond_coeff 2 zones 500 500 500 1.0 0.2 0.02"), HasSubstr("Numeric index 2 is out of bounds"));
+  EXPECT_THAT(E("bond_coeff 1 spline 1 2"), HasSubstr("law spline is unknown"));
+  EXPECT_THAT(E("bond_coeff 1 nodes 1 0 0"), HasSubstr("N = 1 nodes is out of range (must be 2 to 32)"));
+  EXPECT_THAT(E("bond_coeff 1 nodes 3 0 0 0.2 -1"), HasSubstr("3 nodes need 6 values, got 4"));
+  EXPECT_THAT(E("bond_coeff 1 nodes 3 -0.1 5 0.2 -1 0.1 0"),
+              HasSubstr("bad node law: node distances must not decrease"));
+  EXPECT_THAT(E("bond_coeff 1 nodes 2 -0.2 5 -0.1 0"), HasSubstr("must lie beyond the rest length"));
+  EXPECT_THAT(E("bond_coeff 1 nodes 2 -0.2 5 0.1 0 r0 -2"), HasSubstr("r0 = -2 is out of range"));
+  EXPECT_THAT(E("bond_coeff 1 file luciani_godard_1997.cement fig14"),
+              HasSubstr("entry fig14 not found in cement file luciani_godard_1997.cement"));
+  EXPECT_THAT(E("bond_coeff 1 file no_such_file.cement fig11"), HasSubstr("no_such_file.cement"));
+  EXPECT_THAT(E("bond_coeff 1 file luciani_godard_1997.cement fig11 widths absolute"),
+              HasSubstr("keyword widths is unknown or not allowed here"));
+  EXPECT_THAT(E("bond_style cement mode sticky"), HasSubstr("mode sticky is unknown"));
+  EXPECT_THAT(E("bond_style cement store/local brk 0"), HasSubstr("N = 0 is out of range"));
+  EXPECT_THAT(E("bond_style cement flavour 1"), HasSubstr("keyword flavour is unknown"));
+  // damping without ghost velocities
+  restart_instance();
+  commands(pair_of_masses(1.0, "cement", "zones 500 500 500 1.0 0.2 0.02 gamma 0.5"));
+  EXPECT_THAT(error_of("run 0"), HasSubstr("use 'comm_modify vel yes'"));
+  // a file in other units
+  restart_instance();
+  commands("units lj\natom_style bond\nregion box block -3 3 -1 1 -1 1\n"
+           "create_box 1 box bond/types 1 extra/bond/per/atom 1\nbond_style cement\n");
+  EXPECT_THAT(error_of("bond_coeff 1 file luciani_godard_1997.cement fig11"), HasSubstr("si"));
+  // compute without the bond style
+  restart_instance();
+  commands("units si\natom_style bond\nregion box block -3 3 -1 1 -1 1\n"
+           "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1\nbond_style harmonic\n"
+           "bond_coeff 1 1 1\ncompute nb all cement/breaks\nthermo_style custom step c_nb\n");
+  EXPECT_THAT(error_of("run 0"), HasSubstr("needs bond_style cement"));
+}
