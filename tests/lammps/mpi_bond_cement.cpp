@@ -1,0 +1,165 @@
+// bond_style cement on 1 and 2 MPI ranks (issue 3): a bar in tension breaks the same bonds at
+// the same steps, with newton_bond on and off, and also when the bar (and its weak plane)
+// straddles the periodic boundary. Run as `mpirun -np 2`: rank 0 first runs each scene alone
+// (MPI_COMM_SELF), then both ranks run it together; the break records are compared.
+#include "cement_test.h"
+
+#include "comm.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace CementTest;
+
+namespace {
+
+using Record = std::array<double, 8>;    // step time id1 id2 x y z zone
+
+struct Outcome {
+  std::vector<Record> records;
+  double nbreaks = -1, ntype0 = -1;
+  int nprocs = 0;
+};
+
+// a 10 x 2 x 2 bar of unit masses, cemented (instant set) to its nearest neighbours; the bonds
+// across the middle plane are weaker (type 2). Both end layers are pulled apart at 0.1 m/s.
+// `shift` moves the bar along x in a periodic box so that the middle plane lies on the boundary.
+std::string scene(int newton, double shift, const std::string &dump)
+{
+  const bool periodic = shift != 0.0;
+  std::string s = std::string("newton on ") + (newton ? "on" : "off") + "\n";
+  s += "units si\natom_style bond\natom_modify map array\n";
+  s += periodic ? "boundary p p p\n" : "boundary f f f\n";
+  s += "comm_modify vel yes cutoff 2.0\nprocessors * 1 1\nlattice sc 1.0\n"
+       "region box block -2 18 -2 4 -2 4\n"
+       "create_box 1 box bond/types 2 extra/bond/per/atom 6 extra/special/per/atom 12\n"
+       "mass 1 1.0\npair_style zero 1.1\npair_coeff * *\n"
+       "bond_style cement store/local brk 1\n"
+       "bond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative gamma 0.5\n"
+       "bond_coeff 2 zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5\n"
+       "special_bonds lj/coul 0 1 1\n";
+  // one by one, so that the atom IDs do not depend on the number of processors
+  for (int iz = 0; iz < 2; ++iz)
+    for (int iy = 0; iy < 2; ++iy)
+      for (int ix = 0; ix < 10; ++ix)
+        s += "create_atoms 1 single " + std::to_string(ix) + " " + std::to_string(iy) + " " +
+            std::to_string(iz) + " units box\n";
+  s += "region left block -0.1 4.5 -0.1 1.1 -0.1 1.1 units box\n"
+       "region right block 4.5 9.1 -0.1 1.1 -0.1 1.1 units box\n"
+       "group left region left\ngroup right region right\n"
+       "create_bonds many left left 1 0.99 1.01\ncreate_bonds many right right 1 0.99 1.01\n"
+       "create_bonds many left right 2 0.99 1.01\n"
+       "region e0 block -0.1 0.1 -0.1 1.1 -0.1 1.1 units box\n"
+       "region e1 block 8.9 9.1 -0.1 1.1 -0.1 1.1 units box\n"
+       "group e0 region e0\ngroup e1 region e1\ngroup inner subtract all e0 e1\n";
+  if (periodic) s += "displace_atoms all move " + std::to_string(shift) + " 0 0 units box\n";
+  s += "compute nb all cement/breaks\ncompute ct all count/type bond\n"
+       "thermo_style custom step pe c_nb c_ct\nthermo 500\n"
+       "dump d all local 1 " + dump + " f_brk[*]\ndump_modify d format float %.17g\n"
+       "fix m0 e0 move linear -0.1 0 0\nfix m1 e1 move linear 0.1 0 0\nfix 1 inner nve\n"
+       "timestep 1e-3\nrun 2500 post no\n";
+  return s;
+}
+
+Outcome run_scene(MPI_Comm comm, int newton, double shift, const std::string &dump)
+{
+  Outcome out;
+  auto *lmp = make_lammps(comm);
+  commands(lmp, scene(newton, shift, dump));
+  out.nprocs = lmp->comm->nprocs;
+  out.nbreaks = equal(lmp, "c_nb");
+  out.ntype0 = equal(lmp, "c_ct");
+  delete lmp;    // closes the dump
+  int me;
+  MPI_Comm_rank(comm, &me);
+  if (me == 0) {
+    std::ifstream in(dump);
+    std::string line;
+    bool body = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("ITEM:", 0) == 0) {
+        body = line.rfind("ITEM: ENTRIES", 0) == 0;
+        continue;
+      }
+      if (!body) continue;
+      std::istringstream ss(line);
+      Record r;
+      for (double &c : r) ss >> c;
+      out.records.push_back(r);
+    }
+    std::remove(dump.c_str());
+    std::sort(out.records.begin(), out.records.end(), [](const Record &a, const Record &b) {
+      return std::make_tuple(a[0], a[2], a[3]) < std::make_tuple(b[0], b[2], b[3]);
+    });
+  }
+  return out;
+}
+
+std::string dump_name(int np, int newton, double shift)
+{
+  return std::string(CEMENT_BINARY_DIR) + "/tests/mpi_cement_" + std::to_string(np) + "_" +
+      std::to_string(newton) + "_" + std::to_string(static_cast<int>(shift)) + ".dump";
+}
+
+}    // namespace
+
+class BondCementMPI : public ::testing::TestWithParam<std::tuple<int, double>> {};
+
+TEST_P(BondCementMPI, SameBreaksOnOneAndTwoRanks)
+{
+  const int newton = std::get<0>(GetParam());
+  const double shift = std::get<1>(GetParam());
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  ASSERT_EQ(np, 2) << "run this test with mpirun -np 2";
+  Outcome serial;
+  if (me == 0) serial = run_scene(MPI_COMM_SELF, newton, shift, dump_name(1, newton, shift));
+  MPI_Barrier(MPI_COMM_WORLD);
+  const Outcome parallel = run_scene(MPI_COMM_WORLD, newton, shift, dump_name(2, newton, shift));
+  if (me != 0) return;
+  EXPECT_EQ(serial.nprocs, 1);
+  EXPECT_EQ(parallel.nprocs, 2);
+  // the weak middle plane (4 bonds) broke, and only it
+  ASSERT_EQ(serial.records.size(), 4u);
+  EXPECT_EQ(serial.nbreaks, 4.0);
+  EXPECT_EQ(serial.ntype0, 4.0);
+  EXPECT_EQ(parallel.nbreaks, 4.0);
+  EXPECT_EQ(parallel.ntype0, 4.0);
+  ASSERT_EQ(parallel.records.size(), serial.records.size());
+  for (size_t i = 0; i < serial.records.size(); ++i) {
+    const auto &a = serial.records[i], &b = parallel.records[i];
+    EXPECT_EQ(a[0], b[0]) << "break " << i << ": step";
+    EXPECT_EQ(a[2], b[2]) << "break " << i << ": id1";
+    EXPECT_EQ(a[3], b[3]) << "break " << i << ": id2";
+    EXPECT_EQ(a[7], b[7]) << "break " << i << ": zone";
+    // the bond across the middle plane: ids of x = 4 and x = 5 atoms
+    EXPECT_NEAR(std::fmod(a[4] + 40.0, 20.0), std::fmod(4.5 + shift + 40.0, 20.0), 0.5);
+    EXPECT_GT(a[0], 100);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(NewtonAndPeriodicBoundary, BondCementMPI,
+                         ::testing::Combine(::testing::Values(0, 1), ::testing::Values(0.0, 15.0)));
+
+TEST(BondCementMPIPeriodic, BarAcrossBoundaryBreaksLikeTheFreeBar)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const Outcome free_bar = run_scene(MPI_COMM_WORLD, 0, 0.0, dump_name(2, 0, 0) + ".free");
+  const Outcome wrapped = run_scene(MPI_COMM_WORLD, 0, 15.0, dump_name(2, 0, 15) + ".wrap");
+  if (me != 0) return;
+  ASSERT_EQ(free_bar.records.size(), 4u);
+  ASSERT_EQ(wrapped.records.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(free_bar.records[i][0], wrapped.records[i][0], 1.0);    // same step (rounding)
+    EXPECT_EQ(free_bar.records[i][2], wrapped.records[i][2]);
+    EXPECT_EQ(free_bar.records[i][3], wrapped.records[i][3]);
+  }
+}
