@@ -32,6 +32,7 @@ add_library(cement_kernels INTERFACE)
 target_include_directories(cement_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/lammps-package/kernels)
 
 add_subdirectory(lammps-package)
+add_subdirectory(tools)
 
 include(CTest)
 if(BUILD_TESTING)

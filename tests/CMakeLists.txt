@@ -103,3 +103,20 @@ if(EXISTS ${FS}/test_bond_style.cpp)
     endforeach()
   endforeach()
 endif()
+
+# ---- builder tests (tools/builders, cement-build) ------------------------------------------------
+# test_*.cpp in tests/tools: GoogleTest on the builder library; the *_lammps ones also run the
+# cement-build executable and read its files back with the lmp executable (plugin from
+# LAMMPS_PLUGIN_PATH).
+file(GLOB TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_*.cpp)
+foreach(src IN LISTS TOOL_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(tools_${name} ${src})
+  target_link_libraries(tools_${name} PRIVATE cement_builders cement_kernels GTest::gtest GTest::gtest_main)
+  target_compile_definitions(tools_${name} PRIVATE LMP_EXECUTABLE="${LMP_EXECUTABLE}"
+    CEMENT_BUILD_EXE="$<TARGET_FILE:cement-build>" CEMENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(tools_${name} cement-build cementplugin)
+  add_test(NAME tools.${name} COMMAND tools_${name})
+  set_tests_properties(tools.${name} PROPERTIES ENVIRONMENT "${CEMENT_TEST_ENV}"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

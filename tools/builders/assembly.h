@@ -1,0 +1,36 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-cement builders: assemblies of copies of one (relaxed) atom,
+   each copy with its own molecule ID: columns and walls.
+------------------------------------------------------------------------- */
+
+#ifndef CEMENT_BUILD_ASSEMBLY_H
+#define CEMENT_BUILD_ASSEMBLY_H
+
+#include "atom.h"
+
+namespace CementBuild {
+
+// Translate the atom so that its lowest corner (min x, min y, min z) is at the origin.
+void move_to_origin(Atom &a);
+
+// Distances between copies of an atom in a wall: along x (side by side, faces a gap apart) and
+// along z (stacked, the Lego studs / hexagonal nesting masses in the hollows of the atom above,
+// bottom face a gap above the top face, or the nesting layer a gap below the hcp site above).
+struct Pitch {
+  double x = 0.0, z = 0.0;
+};
+Pitch wall_pitch(const Atom &a, double gap);
+
+struct WallParams {
+  int rows = 1, columns = 1;
+  double gap = 0.002;        // clearance between neighbouring atoms (m)
+  bool stagger = false;      // odd rows shifted by half a pitch along x (brick bond)
+};
+
+// rows x columns copies of `a` in the x-z plane, molecule ID = row * columns + column + 1
+// (bottom row first). Throws BuildError for impossible sizes or gaps.
+Atom make_wall(const Atom &a, const WallParams &w);
+
+}    // namespace CementBuild
+
+#endif

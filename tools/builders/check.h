@@ -1,0 +1,36 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-cement builders, stage 3: check an atom before it is written.
+------------------------------------------------------------------------- */
+
+#ifndef CEMENT_BUILD_CHECK_H
+#define CEMENT_BUILD_CHECK_H
+
+#include "atom.h"
+#include "network.h"
+
+#include <string>
+
+namespace CementBuild {
+
+struct AtomReport {
+  int masses = 0, links = 0;
+  ModeReport modes;             // of the tangent stiffness at the written positions
+  double max_force = 0.0;       // largest residual force at the written positions
+  double energy = 0.0;          // elastic energy at rest: the prestress only
+  double min_distance = 0.0;    // closest pair of masses
+  Timestep dt;
+};
+
+// Analyse one atom (not an assembly): stiffness modes, residual force, energy, timestep bounds.
+AtomReport analyse_atom(const Atom &a);
+
+// Throw BuildError unless the atom is sound: no coincident masses, links between existing
+// masses, a volumetric atom rigid (exactly 6 zero modes, none negative), residual forces small.
+void check_atom(const Atom &a, const AtomReport &r);
+
+// One-paragraph human summary (counts vs the paper's, zero modes, energy, timestep).
+std::string describe(const Atom &a, const AtomReport &r);
+
+}    // namespace CementBuild
+
+#endif

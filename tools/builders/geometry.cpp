@@ -1,0 +1,403 @@
+/* ----------------------------------------------------------------------
+   lammps-cement builders: the paper's atoms (Luciani & Godard 1997, section 4).
+   Our reading of each construction is in SPEC section 2 and doc/builders.md.
+------------------------------------------------------------------------- */
+
+#include "geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace CementBuild {
+
+namespace {
+
+// Collects masses and links; merges masses that fall on the same place (within tol) and drops
+// duplicated links, so blocks can be glued by "merging the masses that coincide".
+class NetworkBuilder {
+ public:
+  explicit NetworkBuilder(double tol) : tol_(tol) {}
+
+  int add_type(const std::string &name, bool prestressed)
+  {
+    LinkType t;
+    t.name = name;
+    t.prestressed = prestressed;
+    types_.push_back(t);
+    return static_cast<int>(types_.size()) - 1;
+  }
+
+  // index of the mass at x (an existing one if it coincides)
+  int mass(const Vec3 &x)
+  {
+    for (size_t i = 0; i < x_.size(); ++i)
+      if ((x_[i] - x).norm() < tol_) return static_cast<int>(i);
+    x_.push_back(x);
+    return static_cast<int>(x_.size()) - 1;
+  }
+
+  // link i-j of the given type; a link that already exists (either order) is kept once
+  void link(int i, int j, int type)
+  {
+    if (i == j) throw BuildError("internal: a link joins a mass to itself");
+    const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+    if (seen_.count(key)) return;
+    seen_[key] = type;
+    links_.push_back({key.first, key.second, type});
+  }
+
+  Atom finish(const std::string &kind, double mass, double spacing) const
+  {
+    Atom a;
+    a.kind = kind;
+    a.x = x_;
+    a.molecule.assign(x_.size(), 1);
+    a.links = links_;
+    a.types = types_;
+    a.mass = mass;
+    a.spacing = spacing;
+    return a;
+  }
+
+ private:
+  double tol_;
+  std::vector<Vec3> x_;
+  std::vector<Link> links_;
+  std::vector<LinkType> types_;
+  std::map<std::pair<int, int>, int> seen_;
+};
+
+// a box of nx*ny*nz cubic cells of edge a, min corner at the origin: 12 edges per cell (shared)
+// and 4 body diagonals per cell (prestressed)
+void add_cell_grid(NetworkBuilder &b, int nx, int ny, int nz, double a, int edge, int diag,
+                   std::vector<int> &node)
+{
+  node.assign((nx + 1) * (ny + 1) * (nz + 1), -1);
+  auto id = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) node[id(i, j, k)] = b.mass(Vec3(i * a, j * a, k * a));
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        if (i < nx) b.link(node[id(i, j, k)], node[id(i + 1, j, k)], edge);
+        if (j < ny) b.link(node[id(i, j, k)], node[id(i, j + 1, k)], edge);
+        if (k < nz) b.link(node[id(i, j, k)], node[id(i, j, k + 1)], edge);
+      }
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        b.link(node[id(i, j, k)], node[id(i + 1, j + 1, k + 1)], diag);
+        b.link(node[id(i + 1, j, k)], node[id(i, j + 1, k + 1)], diag);
+        b.link(node[id(i, j + 1, k)], node[id(i + 1, j, k + 1)], diag);
+        b.link(node[id(i + 1, j + 1, k)], node[id(i, j, k + 1)], diag);
+      }
+}
+
+Atom cell_block(const std::string &kind, const AtomParams &p, int nx, int ny, int nz, bool studs)
+{
+  const double a = p.spacing;
+  NetworkBuilder b(1e-6 * a);
+  const int edge = b.add_type("edge", false);
+  const int diag = b.add_type("body diagonal", true);
+  std::vector<int> node;
+  add_cell_grid(b, nx, ny, nz, a, edge, diag, node);
+  if (studs) {
+    // one square pyramid of edge a on each top cell: apex at height a / sqrt(2), 4 links of
+    // length a (the same length as the edges, so the same bond type)
+    auto id = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int apex = b.mass(Vec3((i + 0.5) * a, (j + 0.5) * a, nz * a + a / std::sqrt(2.0)));
+        b.link(apex, node[id(i, j, nz)], edge);
+        b.link(apex, node[id(i + 1, j, nz)], edge);
+        b.link(apex, node[id(i, j + 1, nz)], edge);
+        b.link(apex, node[id(i + 1, j + 1, nz)], edge);
+      }
+  }
+  Atom atom = b.finish(kind, p.mass, a);
+  set_link_coefficients(atom, p);
+  return atom;
+}
+
+// The hcp prism of nearest-neighbour distance a, height c = a sqrt(8/3), centred on
+// (cx, cy) with its bottom layer at z0. Hexagon corners at 30 + 60 m degrees, so that prisms
+// placed sqrt(3) a apart along x share a vertical side face. Layers: A (z0: 6 corners + centre),
+// B (z0 + c/2: 3 masses over alternate triangles), A (z0 + c). If nest, 3 more masses in the
+// B sites above the top face (z0 + 3c/2), each linked to its 3 neighbours of the top layer.
+struct HexTypes {
+  int nn, vertical, diagonal;
+};
+
+void add_hcp_prism(NetworkBuilder &b, double a, double cx, double cy, double z0, bool nest,
+                   const HexTypes &t)
+{
+  const double c = hcp_height(a);
+  const double pi = std::acos(-1.0);
+  auto corner = [&](int m, double z) {
+    const double th = pi / 6.0 + m * pi / 3.0;
+    return Vec3(cx + a * std::cos(th), cy + a * std::sin(th), z);
+  };
+  auto bsite = [&](int j, double z) {    // centroid of triangle (centre, corner 2j, corner 2j+1)
+    const double th = pi / 3.0 + j * 2.0 * pi / 3.0;
+    return Vec3(cx + a / std::sqrt(3.0) * std::cos(th), cy + a / std::sqrt(3.0) * std::sin(th), z);
+  };
+  int lo[6], hi[6], mid[3], top_b[3];
+  const int clo = b.mass(Vec3(cx, cy, z0));
+  const int chi = b.mass(Vec3(cx, cy, z0 + c));
+  for (int m = 0; m < 6; ++m) {
+    lo[m] = b.mass(corner(m, z0));
+    hi[m] = b.mass(corner(m, z0 + c));
+  }
+  for (int j = 0; j < 3; ++j) mid[j] = b.mass(bsite(j, z0 + 0.5 * c));
+  // nearest neighbours (length a): 45
+  for (int m = 0; m < 6; ++m) {
+    b.link(lo[m], lo[(m + 1) % 6], t.nn);    // hexagon sides
+    b.link(hi[m], hi[(m + 1) % 6], t.nn);
+    b.link(lo[m], clo, t.nn);                // spokes
+    b.link(hi[m], chi, t.nn);
+  }
+  for (int j = 0; j < 3; ++j) {
+    for (int layer = 0; layer < 2; ++layer) {
+      const int *ring = layer ? hi : lo;
+      const int centre = layer ? chi : clo;
+      b.link(mid[j], centre, t.nn);
+      b.link(mid[j], ring[2 * j], t.nn);
+      b.link(mid[j], ring[2 * j + 1], t.nn);
+    }
+    b.link(mid[j], mid[(j + 1) % 3], t.nn);
+  }
+  // vertical edges of the prism and its axis (length c): 7
+  for (int m = 0; m < 6; ++m) b.link(lo[m], hi[m], t.vertical);
+  b.link(clo, chi, t.vertical);
+  // prestressed body diagonals (struts) through the centre, bottom corner m to top corner m+3: 6
+  for (int m = 0; m < 6; ++m) b.link(lo[m], hi[(m + 3) % 6], t.diagonal);
+  if (nest) {
+    for (int j = 0; j < 3; ++j) {
+      top_b[j] = b.mass(bsite(j, z0 + 1.5 * c));
+      b.link(top_b[j], chi, t.nn);
+      b.link(top_b[j], hi[2 * j], t.nn);
+      b.link(top_b[j], hi[2 * j + 1], t.nn);
+    }
+  }
+}
+
+Atom hex_block(const std::string &kind, const AtomParams &p, int nprisms, bool nest)
+{
+  const double a = p.spacing;
+  NetworkBuilder b(1e-6 * a);
+  HexTypes t;
+  t.nn = b.add_type("nearest neighbour", false);
+  t.vertical = b.add_type("vertical edge", false);
+  t.diagonal = b.add_type("body diagonal", true);
+  for (int n = 0; n < nprisms; ++n) add_hcp_prism(b, a, n * std::sqrt(3.0) * a, 0.0, 0.0, nest, t);
+  Atom atom = b.finish(kind, p.mass, a);
+  set_link_coefficients(atom, p);
+  return atom;
+}
+
+}    // namespace
+
+double hcp_height(double a)
+{
+  return a * std::sqrt(8.0 / 3.0);
+}
+
+double default_prestress(const std::string &name)
+{
+  return (name == "slat" || name == "helix") ? 0.0 : 0.02;
+}
+
+const std::vector<std::string> &atom_names()
+{
+  static const std::vector<std::string> names = {
+      "cube", "parallelepiped", "lego", "hexagonal-compact", "hexagonal-stackable",
+      "triple-hexagonal", "slat", "helix"};
+  return names;
+}
+
+void check_params(const AtomParams &p)
+{
+  auto positive = [](double v, const char *what) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      std::ostringstream s;
+      s << what << " must be a positive number, got " << v;
+      throw BuildError(s.str());
+    }
+  };
+  positive(p.spacing, "--spacing");
+  positive(p.mass, "--mass");
+  positive(p.k, "--k");
+  if (!(p.gamma >= 0.0) || !std::isfinite(p.gamma))
+    throw BuildError("--gamma must be >= 0, got " + std::to_string(p.gamma));
+  if (!(p.prestress >= 0.0 && p.prestress < 0.5))
+    throw BuildError("--prestress must be in [0, 0.5) (fraction by which the prestressed links "
+                     "are longer than built), got " + std::to_string(p.prestress));
+  if (p.nx < 1 || p.ny < 1 || p.nz < 1)
+    throw BuildError("--cells needs three integers >= 1, got " + std::to_string(p.nx) + " " +
+                     std::to_string(p.ny) + " " + std::to_string(p.nz));
+  if (p.helix_masses < 5 || p.helix_masses > 1000)
+    throw BuildError("--masses (helix) must be in [5, 1000], got " +
+                     std::to_string(p.helix_masses));
+}
+
+void set_link_coefficients(Atom &a, const AtomParams &p)
+{
+  std::vector<int> seen(a.types.size(), 0);
+  for (const Link &l : a.links) {
+    const double r = (a.x[l.i] - a.x[l.j]).norm();
+    LinkType &t = a.types[l.type];
+    if (!seen[l.type]) {
+      t.built = r;
+      seen[l.type] = 1;
+    } else if (std::abs(r - t.built) > 1e-9 * a.spacing) {
+      std::ostringstream s;
+      s << "internal: links of type '" << t.name << "' have different built lengths (" << t.built
+        << " and " << r << ")";
+      throw BuildError(s.str());
+    }
+  }
+  for (size_t n = 0; n < a.types.size(); ++n) {
+    if (!seen[n]) throw BuildError("internal: link type '" + a.types[n].name + "' is unused");
+    LinkType &t = a.types[n];
+    t.k = p.k;
+    t.gamma = p.gamma;
+    t.r0 = t.prestressed ? (1.0 + p.prestress) * t.built : t.built;
+  }
+}
+
+Atom make_cube(const AtomParams &p)
+{
+  Atom a = cell_block("cube", p, 1, 1, 1, false);
+  a.paper_masses = 8;
+  a.paper_links = 16;
+  return a;
+}
+
+Atom make_parallelepiped(const AtomParams &p)
+{
+  Atom a = cell_block("parallelepiped", p, p.nx, p.ny, p.nz, false);
+  if (p.nx == 4 && p.ny == 2 && p.nz == 2) {
+    a.paper_masses = 45;
+    a.paper_links = 160;
+  }
+  return a;
+}
+
+Atom make_lego(const AtomParams &p)
+{
+  Atom a = cell_block("lego", p, p.nx, p.ny, p.nz, true);
+  if (p.nx == 4 && p.ny == 2 && p.nz == 2) {
+    a.paper_masses = 53;
+    a.paper_links = 192;
+  }
+  return a;
+}
+
+Atom make_hexagonal_compact(const AtomParams &p)
+{
+  Atom a = hex_block("hexagonal-compact", p, 1, false);
+  a.paper_masses = 17;
+  a.paper_links = 61;
+  return a;
+}
+
+Atom make_hexagonal_stackable(const AtomParams &p)
+{
+  Atom a = hex_block("hexagonal-stackable", p, 1, true);
+  a.paper_masses = 20;
+  a.paper_links = 70;
+  return a;
+}
+
+Atom make_triple_hexagonal(const AtomParams &p)
+{
+  Atom a = hex_block("triple-hexagonal", p, 3, true);
+  a.paper_masses = 52;
+  a.paper_links = 191;
+  return a;
+}
+
+Atom make_slat(const AtomParams &p)
+{
+  // flat 2 x 6 grid of side a in the x-y plane: 16 sides, 10 diagonals sqrt2, 8 sqrt5, 4 sqrt17
+  const double a = p.spacing;
+  NetworkBuilder b(1e-6 * a);
+  const int side = b.add_type("side", false);
+  const int d2 = b.add_type("diagonal sqrt2 (X1)", false);
+  const int d5 = b.add_type("diagonal sqrt5 (X2)", false);
+  const int d17 = b.add_type("diagonal sqrt17 (X4)", false);
+  int n[2][6];
+  for (int r = 0; r < 2; ++r)
+    for (int i = 0; i < 6; ++i) n[r][i] = b.mass(Vec3(i * a, r * a, 0.0));
+  for (int i = 0; i < 6; ++i) {
+    b.link(n[0][i], n[1][i], side);
+    if (i < 5) {
+      b.link(n[0][i], n[0][i + 1], side);
+      b.link(n[1][i], n[1][i + 1], side);
+      b.link(n[0][i], n[1][i + 1], d2);
+      b.link(n[1][i], n[0][i + 1], d2);
+    }
+    if (i < 4) {
+      b.link(n[0][i], n[1][i + 2], d5);
+      b.link(n[1][i], n[0][i + 2], d5);
+    }
+    if (i < 2) {
+      b.link(n[0][i], n[1][i + 4], d17);
+      b.link(n[1][i], n[0][i + 4], d17);
+    }
+  }
+  Atom atom = b.finish("slat", p.mass, a);
+  atom.volumetric = false;
+  atom.paper_masses = 12;
+  atom.paper_links = 38;
+  set_link_coefficients(atom, p);
+  return atom;
+}
+
+Atom make_helix(const AtomParams &p)
+{
+  // The Boerdijk-Coxeter helix: masses n, n+1, n+2, n+3 form a regular tetrahedron of edge c,
+  // which is what the paper's recurrence (n+1 linked to n, n-1, n-2 at length c) builds;
+  // i and i+4 are then c 2 sqrt(6)/3 apart, the paper's (prestress) link that removes the
+  // ambiguity of the mirror position (the mirror of n+1 across (n, n-1, n-2) is n-3 itself).
+  const double c = p.spacing;
+  const int N = p.helix_masses;
+  const double theta = std::acos(-2.0 / 3.0);
+  const double radius = 3.0 * std::sqrt(3.0) / 10.0 * c;
+  const double rise = c / std::sqrt(10.0);
+  NetworkBuilder b(1e-6 * c);
+  const int edge = b.add_type("triangle side", false);
+  const int pre = b.add_type("i to i+4 (prestress)", true);
+  std::vector<int> m(N);
+  for (int n = 0; n < N; ++n)
+    m[n] = b.mass(Vec3(radius * std::cos(n * theta), radius * std::sin(n * theta), n * rise));
+  for (int n = 1; n < N; ++n)
+    for (int back = 1; back <= 3 && n - back >= 0; ++back) b.link(m[n], m[n - back], edge);
+  for (int i = 0; i + 4 < N; ++i) b.link(m[i], m[i + 4], pre);
+  Atom atom = b.finish("helix", p.mass, c);
+  atom.paper_masses = N;
+  atom.paper_links = 3 * N - 6 + (N - 4);
+  set_link_coefficients(atom, p);
+  return atom;
+}
+
+Atom make_atom(const std::string &name, const AtomParams &p)
+{
+  check_params(p);
+  if (name == "cube") return make_cube(p);
+  if (name == "parallelepiped") return make_parallelepiped(p);
+  if (name == "lego") return make_lego(p);
+  if (name == "hexagonal-compact") return make_hexagonal_compact(p);
+  if (name == "hexagonal-stackable") return make_hexagonal_stackable(p);
+  if (name == "triple-hexagonal") return make_triple_hexagonal(p);
+  if (name == "slat") return make_slat(p);
+  if (name == "helix") return make_helix(p);
+  std::string known;
+  for (const auto &n : atom_names()) known += (known.empty() ? "" : ", ") + n;
+  throw BuildError("unknown atom '" + name + "' (known: " + known + ")");
+}
+
+}    // namespace CementBuild
