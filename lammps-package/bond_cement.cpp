@@ -29,6 +29,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace CementKernel;
@@ -38,7 +39,7 @@ static constexpr int NRECORD = 8;    // step time id1 id2 x y z zone
 /* ---------------------------------------------------------------------- */
 
 BondCement::BondCement(LAMMPS *_lmp) :
-    Bond(_lmp), law(nullptr), stateless(0), r0_max_set(0.0), id_fix_dummy_history(nullptr),
+    Bond(_lmp), law(nullptr), stateless(0), r0_max_set(nullptr), id_fix_dummy_history(nullptr),
     id_fix_bond_history(nullptr), fix_bond_history(nullptr), id_fix_store_local(nullptr),
     store_local_freq(0), fix_store_local(nullptr)
 {
@@ -69,6 +70,7 @@ BondCement::~BondCement()
   delete[] id_fix_store_local;
   if (allocated && !copymode) {
     memory->destroy(setflag);
+    memory->destroy(r0_max_set);
     delete[] law;
   }
 }
@@ -263,7 +265,9 @@ void BondCement::allocate()
   const int np1 = atom->nbondtypes + 1;
   law = new Law[np1];
   memory->create(setflag, np1, "bond:setflag");
-  for (int i = 1; i < np1; i++) setflag[i] = 0;
+  memory->create(r0_max_set, np1, "bond:r0_max_set");
+  for (int i = 0; i < np1; i++) setflag[i] = 0;
+  for (int i = 0; i < np1; i++) r0_max_set[i] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -594,7 +598,8 @@ void BondCement::init_style()
   if (fix_bond_history) fix_bond_history->setflag = setflag;
 
   // the largest rest length of the set bonds: captured, or their length now
-  r0_max_set = 0.0;
+  const int ntypes = atom->nbondtypes;
+  for (int i = 0; i <= ntypes; i++) r0_max_set[i] = 0.0;
   int anyset = 0;
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i] && law[i].set) anyset = 1;
@@ -614,11 +619,11 @@ void BondCement::init_style()
           domain->minimum_image(del);
           r0 = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
         }
-        r0_max_set = MAX(r0_max_set, r0);
+        r0_max_set[type] = MAX(r0_max_set[type], r0);
       }
-    double all;
-    MPI_Allreduce(&r0_max_set, &all, 1, MPI_DOUBLE, MPI_MAX, world);
-    r0_max_set = all;
+    std::vector<double> all(ntypes + 1);
+    MPI_Allreduce(r0_max_set, all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+    for (int i = 0; i <= ntypes; i++) r0_max_set[i] = all[i];
   }
 
   // a bond must not go missing before it breaks: its partner must stay within the ghost cutoff
@@ -627,7 +632,7 @@ void BondCement::init_style()
     int tmax = 0;
     for (int i = 1; i <= atom->nbondtypes; i++) {
       if (!setflag[i]) continue;
-      const double r2 = break_distance(i, law[i].set ? r0_max_set : law[i].r0);
+      const double r2 = break_distance(i, law[i].set ? r0_max_set[i] : law[i].r0);
       if (r2 > r2max) {
         r2max = r2;
         tmax = i;
@@ -676,7 +681,7 @@ double BondCement::ghost_cutoff()
 double BondCement::equilibrium_distance(int i)
 {
   if (!setflag || !setflag[i]) return 0.0;
-  const double r0 = law[i].set ? r0_max_set : law[i].r0;
+  const double r0 = law[i].set ? r0_max_set[i] : law[i].r0;
   return MAX(r0, break_distance(i, r0) / 1.5);
 }
 
@@ -740,27 +745,33 @@ void BondCement::write_data(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   rest length of the bond i-j of this type: the captured one, or (not yet
-   computed) the length it has now
+   the bond i-j of this type as stored on an owned copy of i or j: returns
+   0 if broken (type 0 there), else 1 and its rest length: the captured one,
+   the coefficient, or (set, not yet computed) the length it has now
 ------------------------------------------------------------------------- */
 
-double BondCement::rest_length_of(int i, int j, int type)
+int BondCement::rest_length_of(int i, int j, int type, double &r0)
 {
-  if (fix_bond_history) {
-    tagint *tag = atom->tag;
-    const tagint t[2] = {tag[i], tag[j]};
-    for (int k = 0; k < 2; k++) {
-      const int a = atom->map(t[k]);
-      if (a < 0 || a >= atom->nlocal) continue;
-      for (int m = 0; m < atom->num_bond[a]; m++)
-        if (atom->bond_atom[a][m] == t[1 - k] && atom->bond_type[a][m] == type &&
-            fix_bond_history->get_atom_value(a, m, 1) != 0.0)
-          return fix_bond_history->get_atom_value(a, m, 0);
-    }
-  }
+  const Law &p = law[type];
   double **x = atom->x;
   double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  return sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+  r0 = p.set ? sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]) : p.r0;
+
+  tagint *tag = atom->tag;
+  const tagint t[2] = {tag[i], tag[j]};
+  for (int k = 0; k < 2; k++) {
+    const int a = atom->map(t[k]);
+    if (a < 0 || a >= atom->nlocal) continue;
+    for (int m = 0; m < atom->num_bond[a]; m++) {
+      if (atom->bond_atom[a][m] != t[1 - k]) continue;
+      const int btype = atom->bond_type[a][m];
+      if (btype != type && btype != 0) continue;
+      if (fix_bond_history && fix_bond_history->get_atom_value(a, m, 1) != 0.0 && p.set)
+        r0 = fix_bond_history->get_atom_value(a, m, 0);
+      return btype == 0 ? 0 : 1;
+    }
+  }
+  return 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -771,10 +782,11 @@ double BondCement::single(int type, double rsq, int i, int j, double &fforce)
 {
   const Law &p = law[type];
   const double r = sqrt(rsq);
-  const double r0 = p.set ? rest_length_of(i, j, type) : p.r0;
-  double energy;
-  int zone;
-  const double force_r = law_force(type, r0, r, energy, zone);
+  double r0;
+  const int bonded = rest_length_of(i, j, type, r0);
+  double energy = 0.0;
+  int zone = ZONE_FREE;
+  const double force_r = bonded ? law_force(type, r0, r, energy, zone) : 0.0;
   fforce = 0.0;
   if (r > 0.0 && (zone != ZONE_FREE || stateless)) {
     fforce = force_r / r;

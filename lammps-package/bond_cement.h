@@ -62,7 +62,7 @@ class BondCement : public Bond {
  protected:
   Law *law;
   int stateless;
-  double r0_max_set;    // largest rest length of a set bond at the last init (estimate)
+  double *r0_max_set;    // per type: largest rest length of a set bond at the last init
 
   char *id_fix_dummy_history, *id_fix_bond_history;
   class FixBondHistory *fix_bond_history;
@@ -75,7 +75,7 @@ class BondCement : public Bond {
   int parse_keywords(Law &, int narg, char **arg, int iarg, bool allow_r0, bool allow_widths);
   void check_law(const Law &, const char *type);
   void store_state(int n, int i1, int i2, int type, double r0, int zone);
-  double rest_length_of(int i, int j, int type);
+  int rest_length_of(int i, int j, int type, double &r0);
   void break_bond(int i1, int i2, int type, int from_zone);
   void add_store_local_fix();
   double ghost_cutoff();
