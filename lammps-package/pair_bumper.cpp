@@ -199,7 +199,7 @@ void PairBumper::coeff(int narg, char **arg)
     error->all(FLERR,
                "Pair_coeff bumper {} {}: the cutoff {} is smaller than the threshold L = {}: "
                "the bumper would be cut off (use a cutoff >= L)",
-               arg[0], arg[1], cut_one, L_one);
+               arg[0], arg[1], cut_one, arg[3]);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
