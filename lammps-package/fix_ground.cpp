@@ -17,6 +17,7 @@
 #include "error.h"
 #include "group.h"
 #include "memory.h"
+#include "respa.h"
 #include "update.h"
 
 #include <algorithm>
@@ -35,7 +36,8 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), geometry(PLANE), dim(2), side_lo(1), coord(0.0), center{0.0, 0.0, 0.0},
     radius(0.0), foundation_flag(0), foundation_groupbit(0), cement_rbreak(0.0), hist(nullptr),
     started(0), dissip_fric_local(0.0), dissip_damp_local(0.0), nbroken_local(0.0),
-    step_local{}, step_all{}, dissip_all{}, nbroken_all(0.0), reduced(0)
+    step_local{}, step_all{}, dissip_all{}, nbroken_all(0.0), reduced(0), ilevel_respa(0),
+    dt_ground(0.0)
 {
   const std::string usage =
       "fix ID group ground plane dim coord [side lo|hi] | sphere cx cy cz R  kn KN "
@@ -183,6 +185,7 @@ int FixGround::setmask()
 {
   int mask = 0;
   mask |= POST_FORCE;
+  mask |= POST_FORCE_RESPA;
   mask |= MIN_POST_FORCE;
   return mask;
 }
@@ -194,11 +197,33 @@ void FixGround::init()
   if (geometry == PLANE && domain->periodicity[dim])
     error->all(FLERR, "Fix ground: plane lies across a periodic dimension ({}); use a non-periodic "
                "boundary along it", "xyz"[dim]);
+  // with r-RESPA the ground, a stiff contact, acts at the innermost level with its timestep:
+  // its dashpots then see the same half-step velocity as with velocity-Verlet
+  ilevel_respa = 0;
+  dt_ground = update->dt;
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    dt_ground = (dynamic_cast<Respa *>(update->integrate))->step[ilevel_respa];
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGround::setup(int vflag)
+{
+  if (!started) warn_inside();
+  if (utils::strmatch(update->integrate_style, "^verlet")) {
+    post_force(vflag);
+  } else {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    respa->copy_flevel_f(ilevel_respa);
+    post_force_respa(vflag, ilevel_respa, 0);
+    respa->copy_f_flevel(ilevel_respa);
+  }
+  started = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGround::min_setup(int vflag)
 {
   if (!started) warn_inside();
   post_force(vflag);
@@ -207,16 +232,16 @@ void FixGround::setup(int vflag)
 
 /* ---------------------------------------------------------------------- */
 
-void FixGround::min_setup(int vflag)
+void FixGround::post_force(int /*vflag*/)
 {
-  setup(vflag);
+  ground_forces(update->setupflag != 0);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixGround::post_force(int /*vflag*/)
+void FixGround::post_force_respa(int vflag, int ilevel, int /*iloop*/)
 {
-  ground_forces(update->setupflag != 0);
+  if (ilevel == ilevel_respa) post_force(vflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -243,7 +268,7 @@ void FixGround::ground_forces(bool setup)
   int *mask = atom->mask;
   imageint *image = atom->image;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
+  const double dt = dt_ground;
 
   for (double &s : step_local) s = 0.0;
   reduced = 0;

@@ -30,6 +30,7 @@ class FixGround : public Fix {
   void setup(int) override;
   void min_setup(int) override;
   void post_force(int) override;
+  void post_force_respa(int, int, int) override;
   void min_post_force(int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
@@ -71,6 +72,8 @@ class FixGround : public Fix {
   double step_local[6];
   double step_all[6], dissip_all[2], nbroken_all;
   int reduced;
+  int ilevel_respa;
+  double dt_ground;    // timestep of the level the ground acts on
 
   void ground_forces(bool setup);
   void reduce_output();
