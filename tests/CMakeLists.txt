@@ -65,8 +65,9 @@ foreach(src IN LISTS MPI_TESTS)
   target_link_libraries(lammps_${name} PRIVATE cement_lammps_test)
   add_test(NAME lammps.${name}
     COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lammps_${name}>)
+  # an exception on one rank leaves the other waiting: the timeout turns a hang into a failure
   set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${CEMENT_TEST_ENV}"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 300)
 endforeach()
 
 # ---- LAMMPS's force-style harness on our styles --------------------------------------------------

@@ -1,0 +1,61 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(dt/advisor,FixDtAdvisor);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_DT_ADVISOR_H
+#define LMP_FIX_DT_ADVISOR_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+// The largest stable timestep of a scene from its stiffnesses and masses (bonds, pairs, and
+// fixes that expose a per-atom stiffness "kn"), a warning when the run's timestep is above it,
+// and a guard that stops a run with a clear error naming the atom when a position, velocity or
+// force stops being finite. See doc/fix_dt_advisor.rst and kernels/stability.h.
+class FixDtAdvisor : public Fix {
+ public:
+  FixDtAdvisor(class LAMMPS *, int, char **);
+  ~FixDtAdvisor() override;
+  int setmask() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup(int) override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+ private:
+  double warn_fraction;        // warn when dt > warn_fraction * limit
+  int check_every;             // guard against non-finite values every this many steps (0: never)
+  int nfixes;
+  char **fix_ids;              // fixes asked for a per-atom stiffness "kn"
+  class NeighList *list;
+  int nmax;
+  double *diag, *off;          // Gershgorin rows (per atom, local + ghost)
+  double dt_limit, omega_max;  // last evaluation
+  tagint limiting_tag;
+  bigint last_eval;
+  int warned_step_valid;
+
+  void evaluate();
+  void add_bonds();
+  void add_pairs();
+  void add_fixes();
+  double mass_of(int) const;
+  void guard();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,115 @@
+// fix dt/advisor: the stable-timestep advisor and the non-finite guard (issue 7).
+#include "cement_test.h"
+
+#include "gmock/gmock.h"
+
+#include <cmath>
+#include <string>
+
+using namespace CementTest;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+// two unit masses on one link of stiffness k, stretched by 0.1
+std::string pair_of_masses(double k, const std::string &bond = "viscoelastic")
+{
+  std::string s = "units si\natom_style bond\natom_modify map array\nboundary m m m\n"
+                  "region box block -5 5 -5 5 -5 5\n"
+                  "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"
+                  "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.1 0 0\n";
+  const double kk = (bond == "harmonic") ? k / 2 : k;
+  s += "bond_style " + bond + "\nbond_coeff 1 " + std::to_string(kk) + " 1.0\n";
+  s += "create_bonds single/bond 1 1 2\n";
+  return s;
+}
+
+}    // namespace
+
+class FixDtAdvisor : public LammpsTest {};
+
+TEST_F(FixDtAdvisor, TwoMassesExactLimit)
+{
+  const double k = 400.0, limit = 2.0 / std::sqrt(k / 0.5);
+  for (const char *style : {"viscoelastic", "harmonic"}) {
+    restart_instance();
+    commands(pair_of_masses(k, style));
+    commands("fix adv all dt/advisor\nthermo_style custom step f_adv f_adv[2] f_adv[3]\nrun 0 post no");
+    EXPECT_NEAR(equal("f_adv"), limit, 1e-9 * limit) << style;
+    EXPECT_NEAR(equal("f_adv[2]"), std::sqrt(k / 0.5), 1e-6) << style;
+  }
+}
+
+TEST_F(FixDtAdvisor, ChainIsConservativeAndClose)
+{
+  // 12 unit masses in a line, nearest neighbours linked: true limit 2/omega_max with
+  // omega_max^2 = 2 k/m (1 + cos(pi/N)); the advisor's bound is below it and within 2 %
+  const int N = 12;
+  const double k = 100.0;
+  std::string s = "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+                  "region box block -1 20 -5 5 -5 5\n"
+                  "create_box 1 box bond/types 1 extra/bond/per/atom 2\nmass 1 1.0\n";
+  for (int i = 0; i < N; ++i) s += "create_atoms 1 single " + std::to_string(i) + " 0 0\n";
+  s += "bond_style viscoelastic\nbond_coeff 1 100.0 1.0\n";
+  for (int i = 1; i < N; ++i)
+    s += "create_bonds single/bond 1 " + std::to_string(i) + " " + std::to_string(i + 1) + "\n";
+  commands(s + "fix adv all dt/advisor\nrun 0 post no");
+  const double exact = 2.0 / std::sqrt(2 * k * (1 + std::cos(M_PI / N)));
+  EXPECT_LE(equal("f_adv"), exact);
+  EXPECT_GT(equal("f_adv"), 0.98 * exact);
+}
+
+TEST_F(FixDtAdvisor, PairsInRangeCountAsContacts)
+{
+  // pair_style harmonic/cut, E = k (rc - r)^2: stiffness 2k for every pair within the cutoff
+  commands("units si\natom_style atomic\natom_modify map array\nregion box block -5 5 -5 5 -5 5\n"
+           "create_box 1 box\nmass 1 1.0\ncreate_atoms 1 single 0 0 0\n"
+           "create_atoms 1 single 0.9 0 0\npair_style harmonic/cut\npair_coeff 1 1 50.0 1.0\n"
+           "fix adv all dt/advisor\nrun 0 post no");
+  EXPECT_NEAR(equal("f_adv"), 2.0 / std::sqrt(100.0 / 0.5), 1e-6);
+}
+
+TEST(FixDtAdvisorRuns, StableBelowLimitWarnedAndStoppedAbove)
+{
+  const double k = 400.0, limit = 2.0 / std::sqrt(k / 0.5);
+  auto scene = [&](double factor) {
+    return "plugin load " + std::string(CEMENT_PLUGIN) + "\n" + pair_of_masses(k) +
+        "timestep " + std::to_string(factor * limit) +
+        "\nfix 1 all nve\nfix adv all dt/advisor check 1\n"
+        "variable e equal etotal\nthermo_style custom step etotal\nthermo 1000\nrun 0\n"
+        "variable e0 equal $e\nrun 5000\nprint \"ENERGY_RATIO $(v_e/v_e0)\"\n";
+  };
+  std::string out;
+  // 0.9 x the limit: no warning, energy bounded (velocity-Verlet's shadow-energy oscillation only)
+  int rc = run_lmp(scene(0.9), out, "env -u LAMMPS_PLUGIN_PATH");
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_THAT(out, Not(HasSubstr("above the stable limit")));
+  const auto pos = out.find("ENERGY_RATIO ");
+  ASSERT_NE(pos, std::string::npos) << out;
+  const double ratio = std::stod(out.substr(pos + 13));
+  EXPECT_GT(ratio, 0.2);
+  EXPECT_LT(ratio, 5.0);
+  // 1.1 x the limit: the warning at set-up, then a clear error naming the atom, not a NaN run
+  rc = run_lmp(scene(1.1), out, "env -u LAMMPS_PLUGIN_PATH");
+  EXPECT_NE(rc, 0);
+  EXPECT_THAT(out, HasSubstr("is above the stable limit"));
+  EXPECT_THAT(out, ::testing::ContainsRegex("ERROR: Atom [12] has a speed that carries it further than "
+                                            "the ghost cutoff in one step"));
+}
+
+TEST_F(FixDtAdvisor, BadInput)
+{
+  commands(pair_of_masses(100.0));
+  EXPECT_THAT(error_of("fix a all dt/advisor warn 0"), HasSubstr("warn = 0 is out of range"));
+  EXPECT_THAT(error_of("fix a all dt/advisor check -3"), HasSubstr("check = -3 is out of range"));
+  EXPECT_THAT(error_of("fix a all dt/advisor every 3"), HasSubstr("Unknown fix dt/advisor keyword: every"));
+  EXPECT_THAT(error_of("fix a all dt/advisor warn"), HasSubstr("Illegal fix dt/advisor warn"));
+  restart_instance();
+  commands(pair_of_masses(100.0));
+  EXPECT_THAT(error_of("fix a all dt/advisor fix nope\nrun 0"), HasSubstr("fix ID nope does not exist"));
+  restart_instance();
+  commands(pair_of_masses(100.0));
+  EXPECT_THAT(error_of("fix n all nve\nfix a all dt/advisor fix n\nrun 0"),
+              HasSubstr("does not expose a stiffness 'kn'"));
+}
