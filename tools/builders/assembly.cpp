@@ -55,13 +55,14 @@ bool is_hexagonal(const Atom &a)
 
 Pitch wall_pitch(const Atom &a, double gap)
 {
-  double xmin = a.x.front()[0], xmax = xmin;
+  Vec3 lo = a.x.front(), hi = lo;
   for (const Vec3 &p : a.x) {
-    xmin = std::min(xmin, p[0]);
-    xmax = std::max(xmax, p[0]);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
   }
   Pitch pt;
-  pt.x = xmax - xmin + gap;
+  pt.x = hi[0] - lo[0] + gap;
+  pt.y = hi[1] - lo[1] + gap;
   const double z0 = zmin_of(a);
   if (is_hexagonal(a)) {
     // hcp stacking: the next block's bottom layer is one prism height c above this top layer

@@ -13,11 +13,11 @@ namespace CementBuild {
 // Translate the atom so that its lowest corner (min x, min y, min z) is at the origin.
 void move_to_origin(Atom &a);
 
-// Distances between copies of an atom in a wall: along x (side by side, faces a gap apart) and
+// Distances between copies of an atom in a wall: along x and y (side by side, faces a gap apart) and
 // along z (stacked, the Lego studs / hexagonal nesting masses in the hollows of the atom above,
 // bottom face a gap above the top face, or the nesting layer a gap below the hcp site above).
 struct Pitch {
-  double x = 0.0, z = 0.0;
+  double x = 0.0, y = 0.0, z = 0.0;
 };
 Pitch wall_pitch(const Atom &a, double gap);
 

@@ -135,7 +135,10 @@ Request parse(const std::vector<std::string> &args)
     else if (a == "--rows") q.wall.rows = to_int(a, value(a));
     else if (a == "--columns") q.wall.columns = to_int(a, value(a));
     else if (a == "--of") q.of = value(a);
-    else if (a == "--gap") q.wall.gap = to_double(a, value(a));
+    else if (a == "--gap") {
+      q.wall.gap = to_double(a, value(a));
+      if (!(q.wall.gap >= 0.0)) throw BuildError("--gap must be >= 0 (atoms would overlap), got " + args[i]);
+    }
     else if (a == "--stagger") q.wall.stagger = true;
     else if (a == "--cement-types") q.write.cement_types = to_int(a, value(a));
     else if (a == "--extra-bonds") q.write.extra_bonds = to_int(a, value(a));
@@ -173,6 +176,7 @@ int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostrea
       out << usage();
       return 0;
     }
+    q.write.gap = q.wall.gap;
     q.write.command = "cement-build";
     for (const auto &a : args) q.write.command += " " + a;
 

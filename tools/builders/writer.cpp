@@ -4,6 +4,9 @@
 
 #include "writer.h"
 
+#include "assembly.h"
+#include "network.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -147,12 +150,36 @@ std::string coeff_file_text(const Atom &a, const WriteOptions &w)
   s << "variable cb_cement_type equal " << (w.cement_types > 0 ? cement_bond_type(a) : 0) << "\n";
   s << "variable cb_bond_types equal " << a.types.size() + w.cement_types << "\n";
   s << "variable cb_masses equal " << a.nmasses() << "\n";
+  s << "variable cb_links equal " << a.nlinks() << "\n";
+  double longest = 0.0;
+  for (const LinkType &t : a.types) longest = std::max({longest, t.built, t.r0});
+  s << "variable cb_max_length equal " << num(longest)
+    << "    # longest link (the ghost cutoff must reach it)\n";
+  std::vector<int> degree(a.nmasses(), 0);
+  for (const Link &l : a.links) {
+    ++degree[l.i];
+    ++degree[l.j];
+  }
+  s << "variable cb_max_links equal "
+    << (degree.empty() ? 0 : *std::max_element(degree.begin(), degree.end()))
+    << "    # most links at one mass (for extra/bond/per/atom, extra/special/per/atom)\n";
+  s << "variable cb_prestress equal " << num(network_energy(a, positions(a)))
+    << "    # elastic energy at rest\n";
   s << "variable cb_molecules equal " << nmolecules(a) << "\n";
   s << "variable cb_mass equal " << num(a.mass) << "\n";
   s << "variable cb_spacing equal " << num(a.spacing) << "\n";
+  const Pitch pt = wall_pitch(a, w.gap);
+  s << "variable cb_gap equal " << num(w.gap) << "\n";
+  s << "variable cb_pitch_x equal " << num(pt.x) << "\n";
+  s << "variable cb_pitch_y equal " << num(pt.y) << "\n";
+  s << "variable cb_pitch_z equal " << num(pt.z) << "\n";
+  // the sizes above may be read before create_box (bond_coeff may not): set cb_vars_only to 1
+  // for that first include, as inputs/large_wall.in does
+  s << "variable cb_vars_only index 0\n";
+  s << "if \"${cb_vars_only} == 0\" then &\n";
   for (size_t t = 0; t < a.types.size(); ++t)
-    s << "bond_coeff " << t + 1 << (w.hybrid ? " viscoelastic " : " ") << coeff_args(a.types[t])
-      << "\n";
+    s << "  \"bond_coeff " << t + 1 << (w.hybrid ? " viscoelastic " : " ") << coeff_args(a.types[t])
+      << "\"" << (t + 1 < a.types.size() ? " &" : "") << "\n";
   return s.str();
 }
 

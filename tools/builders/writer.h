@@ -20,6 +20,7 @@ struct WriteOptions {
   int extra_specials = 6;    // "extra special per atom" headroom
   double margin = 0.0;       // box margin around the masses (0: 2 link lengths)
   bool hybrid = false;       // bond_coeff lines name the sub-style (bond_style hybrid)
+  double gap = 0.002;        // clearance used for the cb_pitch_* variables of the coeffs file
   std::string command;       // the command line, recorded in the files
 };
 
@@ -29,7 +30,9 @@ int cement_bond_type(const Atom &a);
 std::string data_file_text(const Atom &a, const WriteOptions &w);
 std::string molecule_file_text(const Atom &a, const WriteOptions &w);
 // bond_coeff lines of the link types and variables describing the numbering:
-//   cb_link_types, cb_cement_type, cb_bond_types, cb_molecules, cb_masses
+//   cb_link_types, cb_cement_type, cb_bond_types, cb_molecules, cb_masses, cb_mass,
+//   cb_spacing, cb_gap and cb_pitch_x/y/z (distance between neighbouring copies in a wall,
+//   faces cb_gap apart; z: stacked, studs / nesting masses in the atom above)
 std::string coeff_file_text(const Atom &a, const WriteOptions &w);
 
 // Write every (path, text) or none: each text goes to a temporary file in its target folder,

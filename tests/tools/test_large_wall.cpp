@@ -1,0 +1,101 @@
+/* ----------------------------------------------------------------------
+   lammps-cement: inputs/large_wall.in at a small size (10,600 masses), on
+   1 and 2 MPI ranks: the wall is built in LAMMPS from the molecule
+   template (create_atoms mol on a lattice, create_bonds many for the
+   cement). Counts against the geometry, energy at rest, and the committed
+   template is what cement-build writes today.
+------------------------------------------------------------------------- */
+
+#include "gtest/gtest.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+int run(const std::string &cmd, std::string &output)
+{
+  FILE *pipe = popen((cmd + " 2>&1").c_str(), "r");
+  output.clear();
+  if (!pipe) return -1;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+double value(const std::string &out, const std::string &key)
+{
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("LARGE_WALL ", 0) != 0) continue;
+    std::istringstream w(line);
+    std::string tok;
+    while (w >> tok)
+      if (tok == key && (w >> tok)) return std::strtod(tok.c_str(), nullptr);
+  }
+  ADD_FAILURE() << "no '" << key << "' in:\n" << out;
+  return NAN;
+}
+
+// the file without its comment lines
+std::string body(const std::string &path)
+{
+  std::ifstream in(path);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.rfind("#", 0) != 0) out += line + "\n";
+  return out;
+}
+
+}    // namespace
+
+TEST(LargeWall, TemplateIsCurrent)
+{
+  char tmpl[] = "/tmp/cement_large_wall_XXXXXX";
+  const std::string dir = mkdtemp(tmpl);
+  std::string out;
+  ASSERT_EQ(run(std::string(CEMENT_BUILD_EXE) + " lego --format molecule --hybrid --quiet -o " + dir +
+                    "/lego.mol", out), 0) << out;
+  const std::string src = std::string(CEMENT_SOURCE_DIR) + "/inputs/atoms/lego.mol";
+  EXPECT_EQ(body(dir + "/lego.mol"), body(src)) << "regenerate " << src;
+  EXPECT_EQ(body(dir + "/lego.mol.coeffs"), body(src + ".coeffs")) << "regenerate " << src;
+}
+
+TEST(LargeWall, SmallWallOnOneAndTwoRanks)
+{
+  const int nx = 10, ny = 2, nz = 10, nmol = nx * ny * nz;
+  double cement_energy[2] = {0.0, 0.0};
+  for (int np : {1, 2}) {
+    std::string out;
+    std::ostringstream cmd;
+    cmd << "cd /tmp && mpirun -np " << np << " " << LMP_EXECUTABLE
+        << " -nocite -log none -echo none -in " << CEMENT_SOURCE_DIR << "/inputs/large_wall.in"
+        << " -var dir " << CEMENT_SOURCE_DIR << "/inputs/atoms -var nx " << nx << " -var ny " << ny
+        << " -var nz " << nz;
+    ASSERT_EQ(run(cmd.str(), out), 0) << out;
+    EXPECT_EQ(out.find("WARNING"), std::string::npos) << out;
+    EXPECT_EQ(value(out, "masses"), 53 * nmol);
+    EXPECT_EQ(value(out, "molecules"), nmol);
+    EXPECT_EQ(value(out, "links"), 192 * nmol);
+    // one cement bond per pair of facing masses: 3 x 3 on the x faces (2 x 2 cells), 5 x 3 on
+    // the y faces (4 x 2) and on the top / bottom faces (4 x 2)
+    const int faces_x = (nx - 1) * ny * nz, faces_y = nx * (ny - 1) * nz, faces_z = nx * ny * (nz - 1);
+    EXPECT_EQ(value(out, "cement"), 9 * faces_x + 15 * faces_y + 15 * faces_z);
+    // at rest: the links hold only the prestress, the new cement bonds sit at their rest length
+    // (no force) and hold their bound energy (negative: k2 z2^2/4 - k3 z3^2/4 to break each)
+    EXPECT_NEAR(value(out, "elinks"), value(out, "prestress"), 1e-9 * value(out, "prestress"));
+    EXPECT_LT(value(out, "fmax"), 1e-9);
+    EXPECT_LT(value(out, "ecement"), 0.0);
+    cement_energy[np - 1] = value(out, "ecement");
+  }
+  EXPECT_NEAR(cement_energy[0], cement_energy[1], 1e-9 * std::abs(cement_energy[0]));
+}
