@@ -44,6 +44,8 @@ BondCement::BondCement(LAMMPS *_lmp) :
     store_local_freq(0), fix_store_local(nullptr)
 {
   writedata = 1;
+  // partial_flag stays 0 (as bond_style quartic): with 1, bond_style hybrid refuses to mix the
+  // cement with the atoms' links; broken bonds (type 0) are skipped wherever they appear
   single_extra = 4;
   svector = new double[single_extra];
   for (double &c : nbreaks_local) c = 0.0;

@@ -463,6 +463,25 @@ TEST_F(BondCement, QuarticAndBpmSpringBreakAtTheirOwnStrains)
   EXPECT_NEAR(rc_bpm, 1.15, dr * 1.01);
 }
 
+TEST_F(BondCement, PhysicalConstructionP1P2P3)
+{
+  // inputs/cement_construction.in: settle three cube atoms, set the cement, lift the top off
+  std::ifstream in(source_path("inputs/cement_construction.in"));
+  std::stringstream script;
+  script << in.rdbuf();
+  command("variable dir index " + source_path("inputs"));
+  commands(script.str());
+  const double eb = cement_break_energy({0.0, 0.05, 0.005, 5000, 5000, 5000});
+  EXPECT_EQ(equal("v_p2_nbonds"), 8.0);                    // 4 contacts per interface
+  EXPECT_LT(equal("v_p1_df"), 1e-12);                      // P1: no force when it sets
+  EXPECT_NEAR(equal("v_p2_energy"), -8 * eb, 1e-12);       // P2: every bond at rest, r = r0
+  EXPECT_LT(equal("v_p1_dx"), 1e-5);                       // P1: the column holds still
+  EXPECT_EQ(equal("v_p3_broken"), 4.0);                    // the top interface broke
+  EXPECT_EQ(equal("v_p3_type0"), 4.0);                     // P3: and stays broken
+  EXPECT_EQ(equal("v_p3_left"), 4.0);
+  EXPECT_NEAR(equal("v_p3_etop"), -4 * eb, 1e-3 * eb);     // only the lower interface holds
+}
+
 // ---------------------------------------------------------------------------------------------
 // files, records, ghosts, errors
 
