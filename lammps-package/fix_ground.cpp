@@ -29,6 +29,7 @@ using namespace FixConst;
 using namespace CementKernel;
 
 static constexpr int NOUT = 6;    // per-step sums in step_local
+static constexpr double BIG = 1.0e300;
 
 /* ---------------------------------------------------------------------- */
 
@@ -203,6 +204,22 @@ void FixGround::init()
   dt_ground = update->dt;
   if (utils::strmatch(update->integrate_style, "^respa"))
     dt_ground = (dynamic_cast<Respa *>(update->integrate))->step[ilevel_respa];
+
+  // the stiffest spring on the lightest mass of the group: velocity-Verlet needs dt < 2/omega
+  double mlocal = BIG, mmin;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit)
+      mlocal = std::min(mlocal, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+  MPI_Allreduce(&mlocal, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  const double kmax = std::max(std::max(law.kn, law.kt), foundation_flag ? cement.k2 : 0.0);
+  if (mmin < BIG && mmin > 0.0 && comm->me == 0) {
+    const double limit = ground_dt_limit(kmax, mmin);
+    if (dt_ground > limit)
+      error->warning(FLERR,
+                     "Fix ground: timestep {:.6g} exceeds the stability limit 2/sqrt(k/m) = {:.6g} "
+                     "of a ground spring k = {:.6g} on the lightest mass m = {:.6g}",
+                     dt_ground, limit, kmax, mmin);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

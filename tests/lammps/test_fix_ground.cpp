@@ -270,18 +270,24 @@ TEST_F(FixGround, FoundationBreaksAtTheCementStrength)
            "variable f equal " + num(rate / 4) + "*time\nfix pull all addforce 0 0 v_f\n"
            "fix 1 all nve\ntimestep 1e-4\nrun 0 post no");
   EXPECT_EQ(equal("f_floor[8]"), 4.0);
-  double fbreak = -1;
-  for (int k = 0; k < 400 && fbreak < 0; ++k) {
-    command("run 100 post no");
+  // the block holds until the pull reaches the top of the cohesion tent (r = z2/2), then runs
+  // away and the bonds break at r2 = z2 + z3 a little later
+  double fpeak = -1, fbreak = -1;
+  for (int k = 0; k < 4000 && fbreak < 0; ++k) {
+    command("run 10 pre no post no");
+    if (fpeak < 0 && equal("z[1]") > 0.5 * z2) fpeak = 4 * equal("v_f");
     if (equal("f_floor[7]") > 0) fbreak = 4 * equal("v_f");
   }
+  ASSERT_GT(fpeak, 0.0);
   ASSERT_GT(fbreak, 0.0);
   EXPECT_EQ(equal("f_floor[7]"), 4.0);    // all four went together
   EXPECT_EQ(equal("f_floor[8]"), 0.0);
   const double strength = 4 * 0.5 * k2 * z2;
+  EXPECT_NEAR(fpeak, strength, 0.005 * strength);
+  EXPECT_GE(fbreak, fpeak);
   EXPECT_NEAR(fbreak, strength, 0.02 * strength);
-  std::fprintf(stderr, "foundation: pulled off at %.4f N, cement strength %.4f N\n", fbreak,
-               strength);
+  std::fprintf(stderr, "foundation: held up to %.4f N, broke at %.4f N, strength %.4f N\n",
+               fpeak, fbreak, strength);
   // broken for ever: pushed back onto its anchor it is not held again
   commands("unfix pull\nvelocity all set 0 0 0\nset group all z 0.0\nrun 100 post no");
   EXPECT_EQ(equal("f_floor[7]"), 4.0);
@@ -348,6 +354,22 @@ TEST(FixGroundLmp, WarnsAboutAtomsStartingInsideTheGround)
                              "(deepest by 0.01, normal force up to 100)"));
   // once, at the first run only
   EXPECT_EQ(out.find("start inside the ground"), out.rfind("start inside the ground"));
+}
+
+TEST(FixGroundLmp, WarnsAboutAnUnstableTimestep)
+{
+  // kn = 1e4 on 1 kg: 2/sqrt(k/m) = 0.02 s
+  std::string out;
+  const std::string input = "units si\natom_style atomic\nboundary p p f\n"
+                            "region box block -1 1 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
+                            "create_atoms 1 single 0 0 0.5 units box\n"
+                            "fix floor all ground plane z 0 kn 1e4\nfix 1 all nve\n"
+                            "timestep 0.01\nrun 1\ntimestep 0.03\nrun 1\n";
+  ASSERT_EQ(run_lmp(input, out), 0) << out;
+  EXPECT_THAT(out, HasSubstr("Fix ground: timestep 0.03 exceeds the stability limit "
+                             "2/sqrt(k/m) = 0.02 of a ground spring k = 10000 on the lightest "
+                             "mass m = 1"));
+  EXPECT_EQ(out.find("exceeds the stability limit"), out.rfind("exceeds the stability limit"));
 }
 
 TEST(FixGroundLmp, SideBySideWithFixWallGranExample)
