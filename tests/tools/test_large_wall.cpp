@@ -68,6 +68,42 @@ TEST(LargeWall, TemplateIsCurrent)
   const std::string src = std::string(CEMENT_SOURCE_DIR) + "/inputs/atoms/lego.mol";
   EXPECT_EQ(body(dir + "/lego.mol"), body(src)) << "regenerate " << src;
   EXPECT_EQ(body(dir + "/lego.mol.coeffs"), body(src + ".coeffs")) << "regenerate " << src;
+  // and the single atoms read by inputs/atom_vibrate.in
+  for (const char *atom : {"cube", "parallelepiped", "lego", "hexagonal-compact", "hexagonal-stackable",
+                           "triple-hexagonal", "slat", "helix"}) {
+    ASSERT_EQ(run(std::string(CEMENT_BUILD_EXE) + " " + atom + " --quiet -o " + dir + "/" + atom + ".data", out), 0);
+    const std::string s = std::string(CEMENT_SOURCE_DIR) + "/inputs/atoms/" + atom + ".data";
+    EXPECT_EQ(body(dir + "/" + atom + ".data"), body(s)) << "regenerate " << s;
+    EXPECT_EQ(body(dir + "/" + atom + ".data.coeffs"), body(s + ".coeffs")) << "regenerate " << s;
+  }
+}
+
+// inputs/atom_vibrate.in: a struck atom rings down back to its shape (energy above the prestress
+// back to ~0), for a cubic, a hexagonal and the flat atom
+TEST(AtomVibrate, StruckAtomReturnsToItsShape)
+{
+  for (const char *atom : {"cube", "triple-hexagonal", "slat"}) {
+    std::string out;
+    std::ostringstream cmd;
+    cmd << "cd /tmp && " << LMP_EXECUTABLE << " -nocite -log none -echo none -in " << CEMENT_SOURCE_DIR
+        << "/inputs/atom_vibrate.in -var dir " << CEMENT_SOURCE_DIR << "/inputs/atoms -var atom " << atom;
+    ASSERT_EQ(run(cmd.str(), out), 0) << out;
+    std::istringstream in(out);
+    std::string line, tok;
+    double strike = NAN, final = NAN, ke = NAN;
+    while (std::getline(in, line))
+      if (line.rfind("ATOM_VIBRATE ", 0) == 0) {
+        std::istringstream w(line);
+        while (w >> tok) {
+          if (tok == "excess_after_strike") w >> strike;
+          else if (tok == "excess_final") w >> final;
+          else if (tok == "ke_strike") w >> ke;
+        }
+      }
+    ASSERT_FALSE(std::isnan(strike)) << out;
+    EXPECT_GT(strike, 0.1 * ke) << atom;          // the strike did deform it
+    EXPECT_LT(final, 1e-3 * strike) << atom;     // and it came back
+  }
 }
 
 TEST(LargeWall, SmallWallOnOneAndTwoRanks)
@@ -82,7 +118,11 @@ TEST(LargeWall, SmallWallOnOneAndTwoRanks)
         << " -var dir " << CEMENT_SOURCE_DIR << "/inputs/atoms -var nx " << nx << " -var ny " << ny
         << " -var nz " << nz;
     ASSERT_EQ(run(cmd.str(), out), 0) << out;
-    EXPECT_EQ(out.find("WARNING"), std::string::npos) << out;
+    // no warning (ghost cutoff, lost atoms, ...) but the one of a run 0 without an integrator
+    std::istringstream lines(out);
+    for (std::string l; std::getline(lines, l);)
+      if (l.find("WARNING") != std::string::npos)
+        EXPECT_NE(l.find("No fixes with time integration"), std::string::npos) << l;
     EXPECT_EQ(value(out, "masses"), 53 * nmol);
     EXPECT_EQ(value(out, "molecules"), nmol);
     EXPECT_EQ(value(out, "links"), 192 * nmol);
