@@ -728,6 +728,14 @@ void BondCement::read_restart(FILE *fp)
 
 void BondCement::write_data(FILE *fp)
 {
+  std::string settypes;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (law[i].set) settypes += " " + std::to_string(i);
+  if (!settypes.empty())
+    error->warning(FLERR,
+                   "Bond style cement: write_data keeps the coefficients, not the rest lengths "
+                   "captured by 'r0 set' (bond types{}): after read_data these bonds set again "
+                   "at their length; use write_restart to keep them", settypes);
   for (int i = 1; i <= atom->nbondtypes; i++) {
     const Law &p = law[i];
     const std::string r0 = p.set ? std::string("set") : fmt::format("{:.17g}", p.r0);

@@ -163,3 +163,33 @@ TEST(BondCementMPIPeriodic, BarAcrossBoundaryBreaksLikeTheFreeBar)
     EXPECT_EQ(free_bar.records[i][3], wrapped.records[i][3]);
   }
 }
+
+// the captured rest lengths travel with the atoms: set at one place, moved by half the box (every
+// atom changes processor), the stretched block gives the same forces as before the move
+TEST(BondCementMPIMigration, RestLengthsMoveWithTheAtoms)
+{
+  auto *lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp, "units si\natom_style bond\natom_modify map array\nboundary p p p\n"
+                "comm_modify cutoff 2.0\nlattice sc 1.0\nregion box block 0 6 0 3 0 3\n"
+                "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 12\n"
+                "create_atoms 1 box\nmass 1 1.0\npair_style zero 1.1\npair_coeff * *\n"
+                "bond_style cement\nbond_coeff 1 zones 800 500 300 set 0.2 0.05 widths relative\n"
+                "special_bonds lj/coul 0 1 1\ncreate_bonds many all all 1 0.99 1.01\n"
+                "displace_atoms all random 0.1 0.1 0.1 5523 units box\nrun 0 post no\n"
+                "change_box all x scale 1.1 y scale 1.1 z scale 1.1 remap\nrun 0 post no");
+  const auto f_before = gather(lmp, "f");
+  const double pe_before = equal(lmp, "pe");
+  commands(lmp, "displace_atoms all move 3.3 0 0 units box\nrun 0 post no");
+  const auto f_after = gather(lmp, "f");
+  const double pe_after = equal(lmp, "pe");
+  EXPECT_EQ(lmp->comm->nprocs, 2);
+  delete lmp;
+  ASSERT_EQ(f_before.size(), f_after.size());
+  double fmax = 0.0;
+  for (size_t i = 0; i < f_before.size(); ++i) {
+    EXPECT_NEAR(f_before[i], f_after[i], 1e-10);
+    fmax = std::max(fmax, std::fabs(f_before[i]));
+  }
+  EXPECT_GT(fmax, 1.0);    // stretched: had the rest lengths been set again, forces would be 0
+  EXPECT_NEAR(pe_before, pe_after, 1e-10 * std::fabs(pe_before));
+}
