@@ -7,6 +7,7 @@
 #include "comm.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 using namespace CementTest;
@@ -83,5 +84,47 @@ TEST(FixGroundMPI, SlidersCrossingRanksStopAtTheSerialDistance)
       EXPECT_NEAR(d, expect, 0.01 * expect) << "atom " << i + 1;
     }
     EXPECT_NEAR(fp, fs, 1e-10 * fs);
+  }
+}
+
+TEST(FixGroundMPI, SerialRestartMidSlideContinuesOnTwoRanks)
+{
+  // a restart written mid-slide by one rank, read by two: the per-atom history is spread over
+  // the ranks by read_restart and the slide goes on exactly as in the serial run
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const std::string restart = std::string(CEMENT_BINARY_DIR) + "/mpi_fix_ground.restart";
+  std::string scene = SCENE;
+  const auto cut = scene.find("run 3500 post no");
+  ASSERT_NE(cut, std::string::npos);
+  const std::string first = scene.substr(0, cut);
+  const std::string fixes =
+      "fix g all gravity 9.81 vector 0 0 -1\n"
+      "fix floor all ground plane z 0 kn 1e5 gamma_n 632 kt 1e4 gamma_t 20 mu_s 0.6 mu_d 0.5\n"
+      "fix 1 all nve\n";
+  std::vector<double> serial;
+  double fs = 0;
+  if (me == 0) {
+    auto *lmp = make_lammps(MPI_COMM_SELF);
+    commands(lmp, first);
+    command(lmp, "write_restart " + restart);
+    command(lmp, "run 3500 post no");
+    serial = gather(lmp, "x");
+    fs = equal(lmp, "f_floor[5]");
+    delete lmp;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  auto *lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp, "processors * 1 1\nread_restart " + restart + "\n" + fixes + "run 3500 post no");
+  const int nprocs = lmp->comm->nprocs;
+  const auto parallel = gather(lmp, "x");
+  const double fp = equal(lmp, "f_floor[5]");
+  delete lmp;
+  if (me == 0) {
+    EXPECT_EQ(nprocs, 2);
+    ASSERT_EQ(serial.size(), parallel.size());
+    for (size_t i = 0; i < serial.size(); ++i) EXPECT_NEAR(parallel[i], serial[i], 1e-12) << i;
+    EXPECT_NEAR(fp, fs, 1e-10 * fs);
+    std::remove(restart.c_str());
   }
 }
