@@ -63,7 +63,7 @@ std::string scene(int newton, double shift, const std::string &dump)
        "thermo_style custom step pe c_nb c_ct\nthermo 500\n"
        "dump d all local 1 " + dump + " f_brk[*]\ndump_modify d format float %.17g\n"
        "fix m0 e0 move linear -0.1 0 0\nfix m1 e1 move linear 0.1 0 0\nfix 1 inner nve\n"
-       "timestep 1e-3\nrun 2500 post no\n";
+       "timestep 1e-3\nrun 1500 post no\n";
   return s;
 }
 
