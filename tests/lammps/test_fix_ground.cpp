@@ -388,3 +388,46 @@ TEST(FixGroundLmp, SideBySideWithFixWallGranExample)
   EXPECT_NEAR(dground, expect, 0.01 * expect);
   EXPECT_NEAR(dgran, expect, 0.01 * expect);
 }
+
+TEST(FixGroundLmp, SlopeAndFoundationExamples)
+{
+  std::string out;
+  ASSERT_EQ(run_lmp("include " + source_path("inputs/ground_slope_stick_slip.in") + "\n", out), 0)
+      << out;
+  double xa, xb, ca, cb, a, expect;
+  auto pos = out.find("SLOPE stick");
+  ASSERT_NE(pos, std::string::npos) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + pos,
+                        "SLOPE stick a %lf m b %lf m (creep m g sin / kt: %lf %lf)", &xa, &xb, &ca,
+                        &cb),
+            4);
+  // stuck: crept by the spring stretch (plus the slip of the first touch), no more
+  EXPECT_GT(xa, ca);
+  EXPECT_LT(xa, 1.05 * ca);
+  EXPECT_GT(xb, cb);
+  EXPECT_LT(xb, 1.05 * cb);
+  pos = out.find("SLOPE slide");
+  ASSERT_NE(pos, std::string::npos) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + pos,
+                        "SLOPE slide c acceleration %lf m/s^2, analytic g (sin - mu_d cos) = %lf",
+                        &a, &expect),
+            2);
+  EXPECT_NEAR(a, expect, 1e-3 * expect);
+
+  ASSERT_EQ(run_lmp("include " + source_path("inputs/ground_foundation_pull.in") + "\n", out), 0)
+      << out;
+  double fbreak, strength, nbroken, nhold;
+  pos = out.find("FOUNDATION broke");
+  ASSERT_NE(pos, std::string::npos) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + pos,
+                        "FOUNDATION broke at a pull of %lf N; cement strength 5 k2 z2 / 2 = %lf N",
+                        &fbreak, &strength),
+            2);
+  EXPECT_NEAR(fbreak, strength, 0.02 * strength);
+  pos = out.find("FOUNDATION broken");
+  ASSERT_NE(pos, std::string::npos) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + pos, "FOUNDATION broken %lf holding %lf", &nbroken, &nhold),
+            2);
+  EXPECT_EQ(nbroken, 5.0);
+  EXPECT_EQ(nhold, 0.0);
+}
