@@ -361,7 +361,7 @@ TEST_F(BondCement, EqualsHarmonicWithHalfKNearR0)
 
 TEST_F(BondCement, NodeLawEqualsBondStyleTable)
 {
-  // the node law: a stop, a cohesive ramp, a jump to a repulsive step, free at d = 0.2
+  // the node law: a stop, a cohesive ramp, a steep rise to a repulsive tent, free at d = 0.2
   const double dn[5] = {-0.5, 0.0, 0.1, 0.15, 0.2};
   const double fn[5] = {300.0, 0.0, -40.0, 6.0, 0.0};
   CementNodes q;
@@ -397,15 +397,15 @@ TEST_F(BondCement, NodeLawEqualsBondStyleTable)
     f[pass] = gather(lmp, "f");
     pe[pass] = equal("pe");
   }
-  // the table resamples the curve: equal to its resolution, except next to the jump
+  // the table resamples the curve (splines of 2000 points onto 20000): equal to its resolution
   double fmax = 0.0, dmax = 0.0;
   for (size_t i = 0; i < f[0].size(); ++i) {
     fmax = std::max(fmax, std::fabs(f[0][i]));
     dmax = std::max(dmax, std::fabs(f[0][i] - f[1][i]));
   }
   EXPECT_GT(fmax, 5.0);
-  EXPECT_LT(dmax, 2e-3 * fmax);
-  EXPECT_NEAR(pe[0], pe[1], 2e-4 * std::fabs(pe[0]));
+  EXPECT_LT(dmax, 1e-6 * fmax);    // measured 4e-8
+  EXPECT_NEAR(pe[0], pe[1], 1e-6 * std::fabs(pe[0]));
   std::remove(table.c_str());
 }
 
