@@ -7,6 +7,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 
 using namespace CementTest;
@@ -416,6 +419,33 @@ TEST_F(PairBumper, HybridOverlay)
     fmax = std::max(fmax, std::fabs(f[1][i]));
   }
   EXPECT_GT(fmax, 10.0);
+}
+
+TEST(PairBumperInput, HeadOnInputAgreesWithGranHookeAndTheory)
+{
+  // inputs/bumper_headon.in: the shipped comparison runs and says what the tests say
+  std::ifstream in(source_path("inputs/bumper_headon.in"));
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string out;
+  const int rc = run_lmp("variable zeta index 0.3\n" + text.str(), out);
+  ASSERT_EQ(rc, 0) << out;
+  const std::regex line("RESULT (bumper|gran): zeta = 0.3: e = ([0-9.]+); clamped bumper ([0-9.]+); "
+                        "textbook linear dashpot ([0-9.]+)");
+  double e[2] = {-1, -1}, e_cl = 0, e_lin = 0;
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), line); it != std::sregex_iterator(); ++it) {
+    e[(*it)[1] == "bumper" ? 0 : 1] = std::stod((*it)[2]);
+    e_cl = std::stod((*it)[3]);
+    e_lin = std::stod((*it)[4]);
+  }
+  ASSERT_GT(e[0], 0.0) << out;
+  ASSERT_GT(e[1], 0.0) << out;
+  EXPECT_EQ(e[0], e[1]);
+  const double k = 1000.0, meff = 0.75, gamma = 0.3 * 2 * std::sqrt(k * meff);
+  EXPECT_NEAR(e_cl, CementKernel::bumper_restitution_clamped(k, gamma, meff), 1e-6);
+  EXPECT_NEAR(e_lin, CementKernel::bumper_restitution_linear(k, gamma, meff), 1e-6);
+  EXPECT_NEAR(e[0], e_cl, 2e-3 * e_cl);
 }
 
 // ---- bad input -----------------------------------------------------------------------------------
