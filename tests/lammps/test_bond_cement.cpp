@@ -611,6 +611,26 @@ TEST_F(BondCement, BadInputClearErrors)
   EXPECT_THAT(E("bond_coeff 1 file no_such_file.cement fig11"), HasSubstr("no_such_file.cement"));
   EXPECT_THAT(E("bond_coeff 1 file luciani_godard_1997.cement fig11 widths absolute"),
               HasSubstr("keyword widths is unknown or not allowed here"));
+  {
+    // malformed entries of a cement file
+    const std::string bad = CEMENT_BINARY_DIR "/tests/cement_bad.cement";
+    std::ofstream out(bad);
+    out << "# UNITS: si\nshort zones 500 500 500 0.2 relative\n"
+           "backwards nodes 3 absolute\n0.0 0.0\n0.2 -5\n0.1 0\n"
+           "oddwidth zones 500 500 500 0.2 0.02 percent\n";
+    out.close();
+    EXPECT_THAT(E("bond_coeff 1 file " + bad + " short"),
+                HasSubstr("a zones entry needs 'NAME zones k1 k2 k3 z2 z3 relative|absolute'"));
+    std::ofstream out2(bad);
+    out2 << "# UNITS: si\nbackwards nodes 3 absolute\n0.0 0.0\n0.2 -5\n0.1 0\n"
+            "oddwidth zones 500 500 500 0.2 0.02 percent\n";
+    out2.close();
+    EXPECT_THAT(E("bond_coeff 1 file " + bad + " backwards"),
+                HasSubstr("bad node law: node distances must not decrease"));
+    EXPECT_THAT(E("bond_coeff 1 file " + bad + " oddwidth"),
+                HasSubstr("widths must be relative or absolute"));
+    std::remove(bad.c_str());
+  }
   EXPECT_THAT(E("bond_style cement mode sticky"), HasSubstr("mode sticky is unknown"));
   EXPECT_THAT(E("bond_style cement store/local brk 0"), HasSubstr("N = 0 is out of range"));
   EXPECT_THAT(E("bond_style cement flavour 1"), HasSubstr("keyword flavour is unknown"));
