@@ -240,10 +240,10 @@ void FixGround::setup(int vflag)
 
 /* ---------------------------------------------------------------------- */
 
-void FixGround::min_setup(int vflag)
+void FixGround::min_setup(int /*vflag*/)
 {
   if (!started) warn_inside();
-  post_force(vflag);
+  ground_forces(true);
   started = 1;
 }
 
@@ -263,9 +263,10 @@ void FixGround::post_force_respa(int vflag, int ilevel, int /*iloop*/)
 
 /* ---------------------------------------------------------------------- */
 
-void FixGround::min_post_force(int vflag)
+void FixGround::min_post_force(int /*vflag*/)
 {
-  post_force(vflag);
+  // velocities mean nothing to a minimizer: the friction history is frozen, the ledger idle
+  ground_forces(true);
 }
 
 /* ----------------------------------------------------------------------

@@ -79,6 +79,19 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
   double vt[3];
   for (int d = 0; d < 3; ++d) vt[d] = v[d] - vn * n[d];
 
+  // a frictionless ground: no tangential force, no spring, never sticking
+  if (p.mu_s == 0.0) {
+    for (int d = 0; d < 3; ++d) out.f[d] = fn * n[d];
+    out.fn = fn;
+    out.energy = 0.5 * p.kn * delta * delta;
+    out.state = GROUND_SLIDE;
+    if (update) {
+      xi[0] = xi[1] = xi[2] = 0.0;
+      state = GROUND_SLIDE;
+    }
+    return GROUND_SLIDE;
+  }
+
   // tangential spring: keep it in the tangent plane, with its length
   double s[3] = {xi[0], xi[1], xi[2]};
   if (state == GROUND_FREE) s[0] = s[1] = s[2] = 0.0;

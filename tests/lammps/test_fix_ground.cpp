@@ -294,6 +294,23 @@ TEST_F(FixGround, FoundationBreaksAtTheCementStrength)
   EXPECT_EQ(equal("f_floor[8]"), 0.0);
 }
 
+TEST_F(FixGround, MinimizeFindsTheStaticPenetration)
+{
+  // energy m g z + kn z^2 / 2 is least at z = -m g / kn; the ledger does not move
+  commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+           "region box block -1 1 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
+           "create_atoms 1 single 0.2 0 0.001 units box\n"
+           // fix gravity does not act in minimizations: the weight as fix addforce
+           "fix w all addforce 0 0 " + num(-G) + "\nfix_modify w energy yes\n"
+           "fix floor all ground plane z 0 " + std::string(SLIDE_LAW) +
+           "\nfix_modify floor energy yes\nminimize 0 1e-12 1000 10000");
+  EXPECT_NEAR(equal("z[1]"), -G / 1e5, 1e-6 * G / 1e5);
+  EXPECT_NEAR(equal("x[1]"), 0.2, 1e-12);
+  EXPECT_NEAR(equal("pe"), -0.5 * G * G / 1e5, 1e-6 * G * G / 1e5);
+  EXPECT_EQ(equal("f_floor[5]"), 0.0);
+  EXPECT_EQ(equal("f_floor[6]"), 0.0);
+}
+
 TEST_F(FixGround, OutputWorksWithFixAveTime)
 {
   commands(box() + ground(0, -1, SLIDE_LAW) +

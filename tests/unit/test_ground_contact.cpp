@@ -189,6 +189,14 @@ TEST(GroundContact, FrictionlessHasNoTangentialForce)
   EXPECT_EQ(out.f[1], 0.0);
   EXPECT_GT(out.f[2], 0.0);
   EXPECT_EQ(out.ft, 0.0);
+  // with a tangential spring and dashpot but mu = 0: still nothing tangential, no stored energy
+  const auto q = law(1000, 5, 100, 3, 0, 0);
+  for (int s = 0; s < 3; ++s) ground_contact(q, 0.01, UP, v, 1e-3, true, xi, state, out);
+  EXPECT_EQ(out.f[0], 0.0);
+  EXPECT_EQ(out.f[1], 0.0);
+  EXPECT_EQ(xi[0], 0.0);
+  EXPECT_EQ(state, GROUND_SLIDE);
+  EXPECT_DOUBLE_EQ(out.energy, 0.5 * 1000 * 0.01 * 0.01);
 }
 
 TEST(GroundContact, DtLimit)
