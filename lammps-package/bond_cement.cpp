@@ -34,7 +34,8 @@
 using namespace LAMMPS_NS;
 using namespace CementKernel;
 
-static constexpr int NRECORD = 8;    // step time id1 id2 x y z zone
+static constexpr int NRECORD = 8;      // step time id1 id2 x y z zone
+static constexpr int SEPARATED = 10;  // added to the zone of a separated bond (stateless)
 
 /* ---------------------------------------------------------------------- */
 
@@ -154,15 +155,20 @@ void BondCement::compute(int eflag, int vflag)
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double r = sqrt(rsq);
 
+    // the state of a bond is its zone at the last evaluation (0: never computed), + SEPARATED
+    // in stateless mode once it has reached zone 4, until it is back in zone 2 or 1
     const Law &p = law[type];
-    const int previous = static_cast<int>(bondstore[n][1]);    // 0: never computed
+    const int previous = static_cast<int>(bondstore[n][1]);
     double r0 = p.set ? bondstore[n][0] : p.r0;
     if (p.set && previous == 0) r0 = r;    // instant set: the bond is at rest when it appears
 
     double ebond;
     int zone;
     const double force_r = law_force(type, r0, r, ebond, zone);
-    if (zone != previous) store_state(n, i1, i2, type, r0, zone);
+    int state = zone;
+    if (stateless && (zone == ZONE_FREE || (zone == ZONE_ANTIREASSEMBLY && previous >= SEPARATED)))
+      state += SEPARATED;
+    if (state != previous) store_state(n, i1, i2, type, r0, state);
 
     if (zone == ZONE_FREE && !stateless) {
       bondlist[n][2] = 0;
@@ -200,12 +206,14 @@ void BondCement::compute(int eflag, int vflag)
    called only when they change, which is rare
 ------------------------------------------------------------------------- */
 
-void BondCement::store_state(int n, int i1, int i2, int type, double r0, int zone)
+void BondCement::store_state(int n, int i1, int i2, int type, double r0, int state)
 {
   double **bondstore = fix_bond_history->bondstore;
   bondstore[n][0] = r0;
-  bondstore[n][1] = zone;
+  bondstore[n][1] = state;
 
+  // stateless: separations and re-assemblies are counted once over all processors, where the
+  // stored state changes at the copy of the lower-ID atom (newton_bond off) or the only copy
   tagint *tag = atom->tag;
   const tagint t[2] = {tag[i1], tag[i2]};
   for (int k = 0; k < 2; k++) {
@@ -214,8 +222,13 @@ void BondCement::store_state(int n, int i1, int i2, int type, double r0, int zon
     const tagint other = t[1 - k];
     for (int m = 0; m < atom->num_bond[a]; m++)
       if (atom->bond_atom[a][m] == other && atom->bond_type[a][m] == type) {
+        if (stateless && (force->newton_bond || k == 0)) {
+          const double old = fix_bond_history->get_atom_value(a, m, 1);
+          if (old < SEPARATED && state >= SEPARATED) nbreaks_local[NSEPARATIONS] += 1.0;
+          if (old >= SEPARATED && state < SEPARATED) nbreaks_local[NREASSEMBLIES] += 1.0;
+        }
         fix_bond_history->update_atom_value(a, m, 0, r0);
-        fix_bond_history->update_atom_value(a, m, 1, zone);
+        fix_bond_history->update_atom_value(a, m, 1, state);
       }
   }
 }

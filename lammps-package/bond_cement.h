@@ -52,8 +52,11 @@ class BondCement : public Bond {
     CementKernel::CementNodes nodes;
   };
 
-  // breaks counted on this processor, by the zone the bond came from (index 1..4)
-  double nbreaks_local[5];
+  // counted on this processor: [1..4] breaks by the zone the bond came from (irreversible);
+  // [5] separations (a bond reached zone 4) and [6] re-assemblies (a separated bond back in
+  // zone 2 or 1: the zone-3 barrier failed), both in stateless mode
+  enum { NSEPARATIONS = 5, NREASSEMBLIES = 6 };
+  double nbreaks_local[7];
 
   // force (positive = repulsive), energy and zone of law `type` at distance r, rest length r0
   double law_force(int type, double r0, double r, double &energy, int &zone) const;
@@ -74,7 +77,7 @@ class BondCement : public Bond {
   void read_file_entry(Law &, const char *file, const char *entry);
   int parse_keywords(Law &, int narg, char **arg, int iarg, bool allow_r0, bool allow_widths);
   void check_law(const Law &, const char *type);
-  void store_state(int n, int i1, int i2, int type, double r0, int zone);
+  void store_state(int n, int i1, int i2, int type, double r0, int state);
   int rest_length_of(int i, int j, int type, double &r0);
   void break_bond(int i1, int i2, int type, int from_zone);
   void add_store_local_fix();

@@ -24,7 +24,7 @@ ComputeCementBreaks::ComputeCementBreaks(LAMMPS *_lmp, int narg, char **arg) :
     error->all(FLERR, "Illegal compute cement/breaks command: expected 'compute ID group "
                "cement/breaks', got {} args", narg);
   scalar_flag = vector_flag = 1;
-  size_vector = 4;
+  size_vector = 6;
   extscalar = extvector = 1;
   vector = new double[size_vector];
 }
@@ -49,7 +49,7 @@ void ComputeCementBreaks::init()
 void ComputeCementBreaks::sum(double *all)
 {
   if (!bond) init();
-  MPI_Allreduce(&bond->nbreaks_local[1], all, 4, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&bond->nbreaks_local[1], all, 6, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -57,7 +57,7 @@ void ComputeCementBreaks::sum(double *all)
 double ComputeCementBreaks::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
-  double all[4];
+  double all[6];
   sum(all);
   scalar = all[0] + all[1] + all[2] + all[3];
   return scalar;

@@ -16,8 +16,8 @@ ComputeStyle(cement/breaks,ComputeCementBreaks);
 namespace LAMMPS_NS {
 
 // The running count of the cement bonds broken by bond_style cement: scalar = all breaks,
-// vector = breaks by the zone the bond came from (1 stop, 2 cohesion, 3 anti-reassembly,
-// 4 made beyond r2).
+// vector[1..4] = breaks by the zone the bond came from (1 stop, 2 cohesion, 3 anti-reassembly,
+// 4 made beyond r2); in stateless mode vector[5] = separations, vector[6] = re-assemblies.
 class ComputeCementBreaks : public Compute {
  public:
   ComputeCementBreaks(class LAMMPS *, int, char **);

@@ -143,6 +143,11 @@ TEST_F(BondCement, StatelessFeelsZoneThreeBarrierAndNeverBreaks)
   EXPECT_NEAR(fmax3, 0.5 * K * 0.02, 0.5 * K * 0.02 * 0.05);
   EXPECT_EQ(equal("c_nb"), 0.0);
   EXPECT_EQ(equal("c_ct"), 0.0);
+  // it separated once (reached zone 4) and was pushed back through the barrier once
+  EXPECT_LT(r(), 1.0);
+  EXPECT_EQ(equal("c_nb[5]"), 1.0);
+  EXPECT_EQ(equal("c_nb[6]"), 1.0);
+  EXPECT_EQ(equal("c_nb[1]+c_nb[2]+c_nb[3]+c_nb[4]"), 0.0);
 }
 
 TEST_F(BondCement, InstantSetTakesTheBondsOwnLength)
