@@ -35,10 +35,10 @@ static constexpr double BIG = 1.0e300;
 
 FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), geometry(PLANE), dim(2), side_lo(1), coord(0.0), center{0.0, 0.0, 0.0},
-    radius(0.0), foundation_flag(0), foundation_groupbit(0), cement_rbreak(0.0), hist(nullptr),
-    started(0), dissip_fric_local(0.0), dissip_damp_local(0.0), nbroken_local(0.0),
-    step_local{}, step_all{}, dissip_all{}, nbroken_all(0.0), reduced(0), ilevel_respa(0),
-    dt_ground(0.0)
+    radius(0.0), foundation_flag(0), foundation_groupbit(0), hist(nullptr), started(0),
+    dissip_fric_local(0.0), dissip_damp_local(0.0),
+    nbroken_local(0.0), step_local{}, step_all{}, dissip_all{}, nbroken_all(0.0), reduced(0),
+    ilevel_respa(0), dt_ground(0.0)
 {
   const std::string usage =
       "fix ID group ground plane dim coord [side lo|hi] | sphere cx cy cz R  kn KN "
@@ -57,7 +57,8 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
 
   // positive number (strict = require > 0) read from arg[iarg], named for the error message
   auto number = [&](int iarg, const char *name, bool strict) {
-    if (iarg >= narg) error->all(FLERR, "Fix ground: missing value for {}; expected: {}", name, usage);
+    if (iarg >= narg)
+      error->all(FLERR, "Fix ground: missing value for {}; expected: {}", name, usage);
     const double value = utils::numeric(FLERR, arg[iarg], false, lmp);
     if (!std::isfinite(value) || (strict ? value <= 0.0 : value < 0.0))
       error->all(FLERR, "Fix ground: {} = {} is out of range (must be {} 0)", name, arg[iarg],
@@ -138,7 +139,6 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
       cement.k3 = number(iarg + 3, "foundation k3", false);
       cement.z2 = number(iarg + 4, "foundation z2", true);
       cement.z3 = number(iarg + 5, "foundation z3", false);
-      cement_rbreak = cement_break_distance(cement);
       iarg += 6;
     } else {
       error->all(FLERR, "Fix ground: unknown keyword {}; expected: {}", key, usage);
@@ -153,8 +153,10 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
   if (law.mu_s > 0.0 && law.kt == 0.0)
     error->all(FLERR, "Fix ground: mu_s = {} > 0 needs kt > 0 (the sticking spring)", law.mu_s);
   if (geometry == PLANE && domain->periodicity[dim])
-    error->all(FLERR, "Fix ground: plane {} lies across a periodic dimension; "
-               "use a non-periodic boundary (f, s or m) along {}", arg[4], arg[4]);
+    error->all(FLERR,
+               "Fix ground: plane {} lies across a periodic dimension; "
+               "use a non-periodic boundary (f, s or m) along {}",
+               arg[4], arg[4]);
 
   // per-atom history; foundations anchor where their atom is now
   grow_arrays(atom->nmax);
@@ -196,8 +198,10 @@ int FixGround::setmask()
 void FixGround::init()
 {
   if (geometry == PLANE && domain->periodicity[dim])
-    error->all(FLERR, "Fix ground: plane lies across a periodic dimension ({}); use a non-periodic "
-               "boundary along it", "xyz"[dim]);
+    error->all(FLERR,
+               "Fix ground: plane lies across a periodic dimension ({}); use a non-periodic "
+               "boundary along it",
+               "xyz"[dim]);
   // with r-RESPA the ground, a stiff contact, acts at the innermost level with its timestep:
   // its dashpots then see the same half-step velocity as with velocity-Verlet
   ilevel_respa = 0;

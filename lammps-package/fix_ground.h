@@ -60,7 +60,6 @@ class FixGround : public Fix {
   CementKernel::GroundContact law;
   int foundation_flag, foundation_groupbit;
   CementKernel::CementZones cement;
-  double cement_rbreak;
 
   double **hist;    // per-atom history, NHIST columns
   int started;      // 1 once a first set-up has been done (saved in restarts)

@@ -52,8 +52,8 @@ TEST_F(FixGround, SlidingMassStopsAfterAnalyticDistance)
   const double v0 = 2.0;
   commands(box() + ground(0, -1, SLIDE_LAW) + "timestep 1e-4\nrun 2000 post no");
   const double x0 = equal("x[1]");
-  EXPECT_EQ(equal("f_floor[1]"), 1.0);    // in contact,
-  EXPECT_EQ(equal("f_floor[2]"), 1.0);    // at rest: sticking
+  EXPECT_EQ(equal("f_floor[1]"), 1.0);              // in contact,
+  EXPECT_EQ(equal("f_floor[2]"), 1.0);              // at rest: sticking
   EXPECT_NEAR(equal("f_floor[3]"), G, 1e-6 * G);    // carrying its weight
   commands("velocity all set " + num(v0) + " 0 0\nrun 1000 post no");
   EXPECT_EQ(equal("f_floor[2]"), 0.0);    // sliding
@@ -73,8 +73,9 @@ TEST_F(FixGround, SlopeSticksWhileTanThetaBelowMuS)
 {
   // critically damped contact (gamma = 2 sqrt(k m)) so that settling does not overshoot
   const double theta = std::atan(0.9 * MU_S);
-  commands(box() + ground(std::sin(theta), -std::cos(theta),
-                          "kn 1e5 gamma_n 632 kt 1e5 gamma_t 632 mu_s 0.6 mu_d 0.5") +
+  commands(box() +
+           ground(std::sin(theta), -std::cos(theta),
+                  "kn 1e5 gamma_n 632 kt 1e5 gamma_t 632 mu_s 0.6 mu_d 0.5") +
            "timestep 1e-4\nrun 3000 post no");
   const double x1 = equal("x[1]");
   command("run 5000 post no");
@@ -90,8 +91,9 @@ TEST_F(FixGround, SlopeSlidesWithAnalyticAcceleration)
   for (double ratio : {1.2, 1.5}) {
     restart_instance();
     const double theta = std::atan(ratio * MU_S);
-    commands(box() + ground(std::sin(theta), -std::cos(theta),
-                            "kn 1e5 gamma_n 632 kt 1e5 gamma_t 632 mu_s 0.6 mu_d 0.5") +
+    commands(box() +
+             ground(std::sin(theta), -std::cos(theta),
+                    "kn 1e5 gamma_n 632 kt 1e5 gamma_t 632 mu_s 0.6 mu_d 0.5") +
              "timestep 1e-4\nrun 2000 post no");
     const double v1 = equal("vx[1]");
     command("run 3000 post no");
@@ -111,11 +113,15 @@ double clamped_rebound(double kn, double gamma, double m, double v0)
 {
   const double w0 = std::sqrt(kn / m), zeta = gamma / (2 * std::sqrt(kn * m));
   const double wd = w0 * std::sqrt(1 - zeta * zeta), s = zeta * w0;
-  auto delta = [&](double t) { return v0 / wd * std::exp(-s * t) * std::sin(wd * t); };
+  auto delta = [&](double t) {
+    return v0 / wd * std::exp(-s * t) * std::sin(wd * t);
+  };
   auto ddelta = [&](double t) {
     return v0 * std::exp(-s * t) * (std::cos(wd * t) - s / wd * std::sin(wd * t));
   };
-  auto force = [&](double t) { return kn * delta(t) + gamma * ddelta(t); };
+  auto force = [&](double t) {
+    return kn * delta(t) + gamma * ddelta(t);
+  };
   double lo = 0.5 * M_PI / wd, hi = M_PI / wd;    // force > 0 at lo, < 0 at hi
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
@@ -135,8 +141,8 @@ TEST_F(FixGround, BounceLosesTheEnergyTheDampingPredicts)
     commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
              "region box block -1 1 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
              "create_atoms 1 single 0 0 0.01 units box\nvelocity all set 0 0 -1\n"
-             "fix floor all ground plane z 0 kn 1e4 gamma_n " + num(gamma) +
-             "\nfix 1 all nve\ntimestep 1e-5\nrun 6000 post no");
+             "fix floor all ground plane z 0 kn 1e4 gamma_n " +
+             num(gamma) + "\nfix 1 all nve\ntimestep 1e-5\nrun 6000 post no");
     EXPECT_EQ(equal("f_floor[1]"), 0.0);    // it has left
     const double vout = equal("vz[1]");
     const double expect = clamped_rebound(kn, gamma, m, v0);
@@ -190,7 +196,8 @@ TEST_F(FixGround, RestartMidSlideContinuesExactly)
 {
   const std::string restart = std::string(CEMENT_BINARY_DIR) + "/fix_ground_slide.restart";
   const std::string fixes = ground(0, -1, SLIDE_LAW);
-  commands(box() + fixes + "timestep 1e-4\nrun 2000 post no\nvelocity all set 2 0 0\n"
+  commands(box() + fixes +
+           "timestep 1e-4\nrun 2000 post no\nvelocity all set 2 0 0\n"
            "run 1000 post no");
   ASSERT_EQ(equal("f_floor[2]"), 0.0);    // mid-slide
   command("write_restart " + restart);
@@ -210,11 +217,13 @@ TEST_F(FixGround, RestartMidSlideContinuesExactly)
 
 TEST_F(FixGround, RunsInARowAndStartStopMatchOneRun)
 {
-  commands(box() + ground(0, -1, SLIDE_LAW) + "timestep 1e-4\nrun 2000 post no\n"
+  commands(box() + ground(0, -1, SLIDE_LAW) +
+           "timestep 1e-4\nrun 2000 post no\n"
            "velocity all set 2 0 0\nrun 3000 post no");
   const double x = equal("x[1]"), fr = equal("f_floor[5]");
   restart_instance();
-  commands(box() + ground(0, -1, SLIDE_LAW) + "timestep 1e-4\nrun 2000 post no\n"
+  commands(box() + ground(0, -1, SLIDE_LAW) +
+           "timestep 1e-4\nrun 2000 post no\n"
            "velocity all set 2 0 0\n"
            "run 1000 start 2000 stop 5000 post no\nrun 1000 start 2000 stop 5000 post no\n"
            "run 1000 start 2000 stop 5000 post no");
@@ -266,8 +275,11 @@ TEST_F(FixGround, FoundationBreaksAtTheCementStrength)
            "create_bonds single/bond 1 1 3\ncreate_bonds single/bond 1 2 4\n"
            "group bottom id 1:4\n"
            "fix floor all ground plane z 0 kn 1e5 kt 1e5 mu_s 0.5 foundation bottom " +
-           num(k2) + " 100 " + num(z2) + " 0.002\n"
-           "variable f equal " + num(rate / 4) + "*time\nfix pull all addforce 0 0 v_f\n"
+           num(k2) + " 100 " + num(z2) +
+           " 0.002\n"
+           "variable f equal " +
+           num(rate / 4) +
+           "*time\nfix pull all addforce 0 0 v_f\n"
            "fix 1 all nve\ntimestep 1e-4\nrun 0 post no");
   EXPECT_EQ(equal("f_floor[8]"), 4.0);
   // the block holds until the pull reaches the top of the cohesion tent (r = z2/2), then runs
@@ -286,8 +298,8 @@ TEST_F(FixGround, FoundationBreaksAtTheCementStrength)
   EXPECT_NEAR(fpeak, strength, 0.005 * strength);
   EXPECT_GE(fbreak, fpeak);
   EXPECT_NEAR(fbreak, strength, 0.02 * strength);
-  std::fprintf(stderr, "foundation: held up to %.4f N, broke at %.4f N, strength %.4f N\n",
-               fpeak, fbreak, strength);
+  std::fprintf(stderr, "foundation: held up to %.4f N, broke at %.4f N, strength %.4f N\n", fpeak,
+               fbreak, strength);
   // broken for ever: pushed back onto its anchor it is not held again
   commands("unfix pull\nvelocity all set 0 0 0\nset group all z 0.0\nrun 100 post no");
   EXPECT_EQ(equal("f_floor[7]"), 4.0);
@@ -301,9 +313,11 @@ TEST_F(FixGround, MinimizeFindsTheStaticPenetration)
            "region box block -1 1 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
            "create_atoms 1 single 0.2 0 0.001 units box\n"
            // fix gravity does not act in minimizations: the weight as fix addforce
-           "fix w all addforce 0 0 " + num(-G) + "\nfix_modify w energy yes\n"
-           "fix floor all ground plane z 0 " + std::string(SLIDE_LAW) +
-           "\nfix_modify floor energy yes\nminimize 0 1e-12 1000 10000");
+           "fix w all addforce 0 0 " +
+           num(-G) +
+           "\nfix_modify w energy yes\n"
+           "fix floor all ground plane z 0 " +
+           std::string(SLIDE_LAW) + "\nfix_modify floor energy yes\nminimize 0 1e-12 1000 10000");
   EXPECT_NEAR(equal("z[1]"), -G / 1e5, 1e-6 * G / 1e5);
   EXPECT_NEAR(equal("x[1]"), 0.2, 1e-12);
   EXPECT_NEAR(equal("pe"), -0.5 * G * G / 1e5, 1e-6 * G * G / 1e5);
@@ -367,8 +381,9 @@ TEST(FixGroundLmp, WarnsAboutAtomsStartingInsideTheGround)
                             "fix floor all ground plane z 0 kn 1e4 gamma_n 10\nfix 1 all nve\n"
                             "run 10\nrun 10\n";
   ASSERT_EQ(run_lmp(input, out), 0) << out;
-  EXPECT_THAT(out, HasSubstr("Fix ground: 1 atoms of group all start inside the ground "
-                             "(deepest by 0.01, normal force up to 100)"));
+  EXPECT_THAT(out,
+              HasSubstr("Fix ground: 1 atoms of group all start inside the ground "
+                        "(deepest by 0.01, normal force up to 100)"));
   // once, at the first run only
   EXPECT_EQ(out.find("start inside the ground"), out.rfind("start inside the ground"));
 }
@@ -383,9 +398,10 @@ TEST(FixGroundLmp, WarnsAboutAnUnstableTimestep)
                             "fix floor all ground plane z 0 kn 1e4\nfix 1 all nve\n"
                             "timestep 0.01\nrun 1\ntimestep 0.03\nrun 1\n";
   ASSERT_EQ(run_lmp(input, out), 0) << out;
-  EXPECT_THAT(out, HasSubstr("Fix ground: timestep 0.03 exceeds the stability limit "
-                             "2/sqrt(k/m) = 0.02 of a ground spring k = 10000 on the lightest "
-                             "mass m = 1"));
+  EXPECT_THAT(out,
+              HasSubstr("Fix ground: timestep 0.03 exceeds the stability limit "
+                        "2/sqrt(k/m) = 0.02 of a ground spring k = 10000 on the lightest "
+                        "mass m = 1"));
   EXPECT_EQ(out.find("exceeds the stability limit"), out.rfind("exceeds the stability limit"));
 }
 
