@@ -23,14 +23,14 @@ using Record = std::array<double, 8>;    // step time id1 id2 x y z zone
 
 struct Outcome {
   std::vector<Record> records;
-  double nbreaks = -1, ntype0 = -1;
+  double nbreaks = -1, ntype0 = -1, nseparations = -1;
   int nprocs = 0;
 };
 
 // a 10 x 2 x 2 bar of unit masses, cemented (instant set) to its nearest neighbours; the bonds
 // across the middle plane are weaker (type 2). Both end layers are pulled apart at 0.1 m/s.
 // `shift` moves the bar along x in a periodic box so that the middle plane lies on the boundary.
-std::string scene(int newton, double shift, const std::string &dump)
+std::string scene(int newton, double shift, const std::string &dump, bool stateless = false)
 {
   const bool periodic = shift != 0.0;
   std::string s = std::string("newton on ") + (newton ? "on" : "off") + "\n";
@@ -40,7 +40,7 @@ std::string scene(int newton, double shift, const std::string &dump)
        "region box block -2 18 -2 4 -2 4\n"
        "create_box 1 box bond/types 2 extra/bond/per/atom 6 extra/special/per/atom 12\n"
        "mass 1 1.0\npair_style zero 1.1\npair_coeff * *\n"
-       "bond_style cement store/local brk 1\n"
+       "bond_style cement store/local brk 1" + std::string(stateless ? " mode stateless" : "") + "\n"
        "bond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative gamma 0.5\n"
        "bond_coeff 2 zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5\n"
        "special_bonds lj/coul 0 1 1\n";
@@ -59,6 +59,7 @@ std::string scene(int newton, double shift, const std::string &dump)
        "region e1 block 8.9 9.1 -0.1 1.1 -0.1 1.1 units box\n"
        "group e0 region e0\ngroup e1 region e1\ngroup inner subtract all e0 e1\n";
   if (periodic) s += "displace_atoms all move " + std::to_string(shift) + " 0 0 units box\n";
+  if (stateless) s += "thermo_modify lost/bond ignore\n";
   s += "compute nb all cement/breaks\ncompute ct all count/type bond\n"
        "thermo_style custom step pe c_nb c_ct\nthermo 500\n"
        "dump d all local 1 " + dump + " f_brk[*]\ndump_modify d format float %.17g\n"
@@ -67,13 +68,15 @@ std::string scene(int newton, double shift, const std::string &dump)
   return s;
 }
 
-Outcome run_scene(MPI_Comm comm, int newton, double shift, const std::string &dump)
+Outcome run_scene(MPI_Comm comm, int newton, double shift, const std::string &dump,
+                  bool stateless = false)
 {
   Outcome out;
   auto *lmp = make_lammps(comm);
-  commands(lmp, scene(newton, shift, dump));
+  commands(lmp, scene(newton, shift, dump, stateless));
   out.nprocs = lmp->comm->nprocs;
   out.nbreaks = equal(lmp, "c_nb");
+  out.nseparations = equal(lmp, "c_nb[5]");
   out.ntype0 = equal(lmp, "c_ct");
   delete lmp;    // closes the dump
   int me;
@@ -192,4 +195,25 @@ TEST(BondCementMPIMigration, RestLengthsMoveWithTheAtoms)
   }
   EXPECT_GT(fmax, 1.0);    // stretched: had the rest lengths been set again, forces would be 0
   EXPECT_NEAR(pe_before, pe_after, 1e-10 * std::fabs(pe_before));
+}
+
+// stateless: nothing breaks, the weak plane separates (4 bonds reach zone 4), counted once on
+// 1 and 2 ranks, newton_bond off and on
+TEST(BondCementMPIStateless, SeparationsCountedOnce)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  for (int newton = 0; newton < 2; ++newton) {
+    Outcome serial;
+    if (me == 0) serial = run_scene(MPI_COMM_SELF, newton, 0.0, dump_name(1, newton, 1) + ".sl", true);
+    MPI_Barrier(MPI_COMM_WORLD);
+    const Outcome parallel = run_scene(MPI_COMM_WORLD, newton, 0.0, dump_name(2, newton, 1) + ".sl", true);
+    if (me != 0) continue;
+    EXPECT_EQ(serial.nbreaks, 0.0);
+    EXPECT_EQ(serial.ntype0, 0.0);
+    EXPECT_EQ(serial.records.size(), 0u);
+    EXPECT_EQ(serial.nseparations, 4.0) << "newton " << newton;
+    EXPECT_EQ(parallel.nseparations, 4.0) << "newton " << newton;
+    EXPECT_EQ(parallel.nbreaks, 0.0);
+  }
 }
