@@ -139,3 +139,37 @@ TEST(LargeWall, SmallWallOnOneAndTwoRanks)
   }
   EXPECT_NEAR(cement_energy[0], cement_energy[1], 1e-9 * std::abs(cement_energy[0]));
 }
+
+// inputs/atom_drop.in: a tilted atom dropped on fix ground comes to rest on the ground with its
+// shape (the elastic energy above the prestress is only the small sag of a block in gravity)
+TEST(AtomDrop, DroppedAtomComesToRest)
+{
+  for (const char *atom : {"cube", "triple-hexagonal"}) {
+    std::string out;
+    std::ostringstream cmd;
+    cmd << "cd /tmp && " << LMP_EXECUTABLE << " -nocite -log none -echo none -in " << CEMENT_SOURCE_DIR
+        << "/inputs/atom_drop.in -var dir " << CEMENT_SOURCE_DIR << "/inputs/atoms -var atom " << atom;
+    ASSERT_EQ(run(cmd.str(), out), 0) << out;
+    std::istringstream in(out);
+    std::string line, tok;
+    double still = NAN, ke = NAN, zlow = NAN, excess = NAN, prestress = NAN;
+    while (std::getline(in, line))
+      if (line.rfind("ATOM_DROP ", 0) == 0) {
+        std::istringstream w(line);
+        while (w >> tok) {
+          if (tok == "first_still_time") w >> still;
+          else if (tok == "ke_final") w >> ke;
+          else if (tok == "zlow_final") w >> zlow;
+          else if (tok == "excess_final") w >> excess;
+          else if (tok == "prestress") w >> prestress;
+        }
+      }
+    ASSERT_FALSE(std::isnan(prestress)) << out;
+    EXPECT_GT(still, 0.0) << atom;                 // it came to rest within the 3 s
+    EXPECT_LT(ke, 1e-6) << atom;
+    EXPECT_LT(zlow, 0.0) << atom;                  // resting on the ground: a small penetration
+    EXPECT_GT(zlow, -1e-4) << atom;
+    EXPECT_GE(excess, 0.0) << atom;
+    EXPECT_LT(excess, 0.25 * prestress) << atom;
+  }
+}
