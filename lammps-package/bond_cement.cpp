@@ -34,8 +34,8 @@
 using namespace LAMMPS_NS;
 using namespace CementKernel;
 
-static constexpr int NRECORD = 8;      // step time id1 id2 x y z zone
-static constexpr int SEPARATED = 10;  // added to the zone of a separated bond (stateless)
+static constexpr int NRECORD = 8;       // step time id1 id2 x y z zone
+static constexpr int SEPARATED = 10;    // added to the zone of a separated bond (stateless)
 
 /* ---------------------------------------------------------------------- */
 
@@ -316,7 +316,8 @@ void BondCement::settings(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "Bond_style cement keyword {} is unknown (expected mode irreversible|stateless "
-                 "or store/local fix-ID N)", arg[iarg]);
+                 "or store/local fix-ID N)",
+                 arg[iarg]);
     }
   }
   if (id_fix_store_local && domain->box_exist) add_store_local_fix();
@@ -357,8 +358,7 @@ int BondCement::parse_keywords(Law &p, int narg, char **arg, int iarg, bool allo
         p.set = 0;
         p.r0 = utils::numeric(FLERR, val, false, lmp);
         if (!std::isfinite(p.r0) || p.r0 < 0.0)
-          error->all(FLERR,
-                     "Bond_coeff cement {}: r0 = {} is out of range (must be >= 0 or 'set')",
+          error->all(FLERR, "Bond_coeff cement {}: r0 = {} is out of range (must be >= 0 or 'set')",
                      arg[0], val);
       }
     } else if (key == "widths" && allow_widths) {
@@ -379,7 +379,8 @@ int BondCement::parse_keywords(Law &p, int narg, char **arg, int iarg, bool allo
     } else {
       error->all(FLERR,
                  "Bond_coeff cement {}: keyword {} is unknown or not allowed here (allowed: {}{}"
-                 "gamma)", arg[0], key, allow_r0 ? "r0, " : "", allow_widths ? "widths, " : "");
+                 "gamma)",
+                 arg[0], key, allow_r0 ? "r0, " : "", allow_widths ? "widths, " : "");
     }
     iarg += 2;
   }
@@ -414,7 +415,8 @@ void BondCement::check_law(const Law &p, const char *type)
     if (q.d[q.n - 1] <= 0.0)
       error->all(FLERR,
                  "Bond_coeff cement {}: the last node d = {} must lie beyond the rest length "
-                 "(d > 0), else the bond is born broken", type, q.d[q.n - 1]);
+                 "(d > 0), else the bond is born broken",
+                 type, q.d[q.n - 1]);
   }
 }
 
@@ -427,7 +429,8 @@ void BondCement::check_law(const Law &p, const char *type)
 void BondCement::coeff(int narg, char **arg)
 {
   if (narg < 2)
-    error->all(FLERR, "Incorrect number of args for bond_coeff cement: expected 'bond_coeff T "
+    error->all(FLERR,
+               "Incorrect number of args for bond_coeff cement: expected 'bond_coeff T "
                "zones k1 k2 k3 r0 z2 z3 ...', 'bond_coeff T nodes N d1 F1 ...' or 'bond_coeff T "
                "file FILE ENTRY ...'");
   if (!allocated) allocate();
@@ -443,9 +446,11 @@ void BondCement::coeff(int narg, char **arg)
   const std::string kind = arg[1];
   if (kind == "zones") {
     if (narg < 8)
-      error->all(FLERR, "Incorrect number of args for bond_coeff cement {} zones: expected "
+      error->all(FLERR,
+                 "Incorrect number of args for bond_coeff cement {} zones: expected "
                  "'bond_coeff T zones k1 k2 k3 r0 z2 z3 [widths absolute|relative] [gamma G]', "
-                 "got {} args", arg[0], narg);
+                 "got {} args",
+                 arg[0], narg);
     p.kind = ZONES;
     p.zones.k1 = utils::numeric(FLERR, arg[2], false, lmp);
     p.zones.k2 = utils::numeric(FLERR, arg[3], false, lmp);
@@ -463,7 +468,8 @@ void BondCement::coeff(int narg, char **arg)
     parse_keywords(p, narg, arg, 8, false, true);
   } else if (kind == "nodes") {
     if (narg < 3)
-      error->all(FLERR, "Incorrect number of args for bond_coeff cement {} nodes: expected "
+      error->all(FLERR,
+                 "Incorrect number of args for bond_coeff cement {} nodes: expected "
                  "'bond_coeff T nodes N d1 F1 ... dN FN [r0 VALUE|set] [widths ...] [gamma G]'",
                  arg[0]);
     const int nnodes = utils::inumeric(FLERR, arg[2], false, lmp);
@@ -471,8 +477,10 @@ void BondCement::coeff(int narg, char **arg)
       error->all(FLERR, "Bond_coeff cement {}: N = {} nodes is out of range (must be 2 to {})",
                  arg[0], arg[2], CEMENT_MAX_NODES);
     if (narg < 3 + 2 * nnodes)
-      error->all(FLERR, "Incorrect number of args for bond_coeff cement {} nodes: {} nodes need "
-                 "{} values, got {}", arg[0], nnodes, 2 * nnodes, narg - 3);
+      error->all(FLERR,
+                 "Incorrect number of args for bond_coeff cement {} nodes: {} nodes need "
+                 "{} values, got {}",
+                 arg[0], nnodes, 2 * nnodes, narg - 3);
     p.kind = NODES;
     p.set = 1;    // default: instant set
     p.nodes.n = nnodes;
@@ -483,8 +491,10 @@ void BondCement::coeff(int narg, char **arg)
     parse_keywords(p, narg, arg, 3 + 2 * nnodes, true, true);
   } else if (kind == "file") {
     if (narg < 4)
-      error->all(FLERR, "Incorrect number of args for bond_coeff cement {} file: expected "
-                 "'bond_coeff T file FILE ENTRY [r0 VALUE|set] [gamma G]'", arg[0]);
+      error->all(FLERR,
+                 "Incorrect number of args for bond_coeff cement {} file: expected "
+                 "'bond_coeff T file FILE ENTRY [r0 VALUE|set] [gamma G]'",
+                 arg[0]);
     read_file_entry(p, arg[2], arg[3]);
     p.set = 1;    // default: instant set
     parse_keywords(p, narg, arg, 4, true, false);
@@ -502,7 +512,8 @@ void BondCement::coeff(int narg, char **arg)
     setflag[i] = 1;
     count++;
   }
-  if (count == 0) error->all(FLERR, "Incorrect args for bond_coeff cement: no bond types in {}", arg[0]);
+  if (count == 0)
+    error->all(FLERR, "Incorrect args for bond_coeff cement: no bond types in {}", arg[0]);
 }
 
 /* ----------------------------------------------------------------------
@@ -528,7 +539,8 @@ void BondCement::read_file_entry(Law &p, const char *file, const char *entry)
         if (kind == "zones") {
           if (values.count() != 8)
             throw TokenizerException("a zones entry needs 'NAME zones k1 k2 k3 z2 z3 "
-                                     "relative|absolute'", name);
+                                     "relative|absolute'",
+                                     name);
           CementZones z;
           z.k1 = values.next_double();
           z.k2 = values.next_double();
@@ -558,8 +570,7 @@ void BondCement::read_file_entry(Law &p, const char *file, const char *entry)
           q.n = n;
           for (int i = 0; i < n; i++) {
             ValueTokenizer node = reader.next_values(2);
-            if (node.count() != 2)
-              throw TokenizerException("a node line needs 'd F'", name);
+            if (node.count() != 2) throw TokenizerException("a node line needs 'd F'", name);
             q.d[i] = node.next_double();
             q.f[i] = node.next_double();
           }
@@ -599,7 +610,8 @@ void BondCement::init_style()
     if (setflag[i] && law[i].gamma > 0.0 && !comm->ghost_velocity)
       error->all(FLERR,
                  "Bond style cement with gamma > 0 (bond type {}) needs the velocities of ghost "
-                 "atoms: use 'comm_modify vel yes'", i);
+                 "atoms: use 'comm_modify vel yes'",
+                 i);
 
   if (id_fix_store_local) add_store_local_fix();
 
@@ -658,8 +670,8 @@ void BondCement::init_style()
       error->all(FLERR,
                  "Bond style cement: bond type {} breaks at r2 = {:.8g}, beyond the ghost atom "
                  "cutoff {:.8g}: bonds would go missing before they break; use "
-                 "'comm_modify cutoff {:.8g}' (or larger)", tmax, r2max, cut,
-                 r2max + neighbor->skin);
+                 "'comm_modify cutoff {:.8g}' (or larger)",
+                 tmax, r2max, cut, r2max + neighbor->skin);
   }
 }
 
@@ -748,15 +760,16 @@ void BondCement::write_data(FILE *fp)
     error->warning(FLERR,
                    "Bond style cement: write_data keeps the coefficients, not the rest lengths "
                    "captured by 'r0 set' (bond types{}): after read_data these bonds set again "
-                   "at their length; use write_restart to keep them", settypes);
+                   "at their length; use write_restart to keep them",
+                   settypes);
   for (int i = 1; i <= atom->nbondtypes; i++) {
     const Law &p = law[i];
     const std::string r0 = p.set ? std::string("set") : fmt::format("{:.17g}", p.r0);
     const char *widths = p.relative ? "relative" : "absolute";
     if (p.kind == ZONES) {
-      utils::print(fp, "{} zones {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} widths {} gamma {:.17g}\n",
-                   i, p.zones.k1, p.zones.k2, p.zones.k3, r0, p.zones.z2, p.zones.z3, widths,
-                   p.gamma);
+      utils::print(
+          fp, "{} zones {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} widths {} gamma {:.17g}\n", i,
+          p.zones.k1, p.zones.k2, p.zones.k3, r0, p.zones.z2, p.zones.z3, widths, p.gamma);
     } else {
       std::string line = fmt::format("{} nodes {}", i, p.nodes.n);
       for (int k = 0; k < p.nodes.n; k++)

@@ -43,11 +43,11 @@ class BondCement : public Bond {
 
   // one cement law per bond type
   struct Law {
-    int kind;          // ZONES or NODES
-    int relative;      // widths (and node extensions) are fractions of r0
-    int set;           // instant set: each bond takes r0 from its own length
-    double r0;         // rest length when not set
-    double gamma;      // damping along the bond while bonded
+    int kind;                           // ZONES or NODES
+    int relative;                       // widths (and node extensions) are fractions of r0
+    int set;                            // instant set: each bond takes r0 from its own length
+    double r0;                          // rest length when not set
+    double gamma;                       // damping along the bond while bonded
     CementKernel::CementZones zones;    // k1 k2 k3 z2 z3 (zones.r0 unused)
     CementKernel::CementNodes nodes;
   };

@@ -21,8 +21,10 @@ ComputeCementBreaks::ComputeCementBreaks(LAMMPS *_lmp, int narg, char **arg) :
     Compute(_lmp, narg, arg), bond(nullptr)
 {
   if (narg != 3)
-    error->all(FLERR, "Illegal compute cement/breaks command: expected 'compute ID group "
-               "cement/breaks', got {} args", narg);
+    error->all(FLERR,
+               "Illegal compute cement/breaks command: expected 'compute ID group "
+               "cement/breaks', got {} args",
+               narg);
   scalar_flag = vector_flag = 1;
   size_vector = 6;
   extscalar = extvector = 1;
