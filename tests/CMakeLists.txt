@@ -121,3 +121,13 @@ foreach(src IN LISTS TOOL_TESTS)
   set_tests_properties(tools.${name} PROPERTIES ENVIRONMENT "${CEMENT_TEST_ENV}"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+
+# ---- benchmark smoke run (issue 7) ----------------------------------------------------------------
+# tools/run-benchmarks.sh --quick: the benchmark inputs run on tiny sizes and their logs are parsed
+# into a benchmarks page in the build folder. Fails only on a LAMMPS error or an unreadable log,
+# never on a timing.
+add_test(NAME bench.quick
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/run-benchmarks.sh --quick ${PROJECT_BINARY_DIR}/bench-quick
+          --build ${PROJECT_BINARY_DIR})
+set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 600
+  ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
