@@ -226,3 +226,31 @@ print "CB atoms $(atoms) bonds $(bonds) ebond $(ebond:%.17g) fmax $(fmax:%.6g) m
   EXPECT_EQ(value(out, "molecules"), 30);
   EXPECT_NEAR(value(out, "ebond"), 30 * analyse_atom(t).energy, 1e-8 * 30 * analyse_atom(t).energy);
 }
+
+// the executable itself: --help, and a bad input gives status 1, the message, and no file
+TEST(BuilderLammps, ExecutableStatusAndBondCoeffsInData)
+{
+  const std::string dir = scratch_dir();
+  std::string out;
+  EXPECT_EQ(run(std::string(CEMENT_BUILD_EXE) + " --help", out), 0);
+  EXPECT_NE(out.find("usage: cement-build"), std::string::npos);
+  EXPECT_EQ(run(std::string(CEMENT_BUILD_EXE) + " cube --spacing -1 -o " + dir + "/bad.data", out), 1);
+  EXPECT_NE(out.find("cement-build: error: --spacing must be a positive number"), std::string::npos) << out;
+  EXPECT_NE(access((dir + "/bad.data").c_str(), F_OK), 0);
+
+  // --cement-types 0: the coefficients are in the data file (Bond Coeffs), no include needed
+  ASSERT_EQ(run(std::string(CEMENT_BUILD_EXE) + " lego --cement-types 0 --quiet -o " + dir + "/lego.data", out), 0) << out;
+  const std::string input = std::string(preamble) + R"LMP(bond_style viscoelastic
+read_data lego.data
+special_bonds lj/coul 0 1 1
+pair_style zero 0.05
+pair_coeff * *
+thermo_style custom step atoms bonds ebond fmax
+run 0 post no
+print "CB atoms $(atoms) bonds $(bonds) ebond $(ebond:%.17g) fmax $(fmax:%.6g)"
+)LMP";
+  ASSERT_EQ(lmp(dir, input, out), 0) << out;
+  const double e = analyse_atom(built("lego")).energy;
+  EXPECT_EQ(value(out, "bonds"), 192);
+  EXPECT_NEAR(value(out, "ebond"), e, 1e-9 * e);
+}
