@@ -248,6 +248,37 @@ TEST_F(FixGround, HollowSphereHoldsTheMassInside)
   EXPECT_NEAR(equal("vz[1]"), 0.0, 1e-6);
 }
 
+TEST_F(FixGround, HollowSphereWallSticksBelowMuSSlidesAbove)
+{
+  // a mass on the inside of the sphere at polar angle theta from the bottom sees a slope of
+  // angle theta: it sticks there for tan(theta) <= mu_s, slides down to the bottom above
+  for (double ratio : {0.9, 1.2}) {
+    restart_instance();
+    const double theta = std::atan(ratio * 0.5), r = 1.0 - 1e-6;
+    commands("units si\natom_style atomic\natom_modify map array\nboundary f f f\n"
+             "region box block -2 2 -2 2 -2 2\ncreate_box 1 box\nmass 1 1.0\n"
+             "create_atoms 1 single " +
+             num(r * std::sin(theta)) + " 0 " + num(-r * std::cos(theta)) +
+             " units box\nfix g all gravity 9.81 vector 0 0 -1\n"
+             "fix floor all ground sphere 0 0 0 1.0 kn 1e5 gamma_n 632 kt 1e5 gamma_t 632 "
+             "mu_s 0.5 mu_d 0.4\nfix 1 all nve\ntimestep 1e-4\nrun 3000 post no");
+    const double x1 = equal("x[1]"), sliding = 1.0 - equal("f_floor[2]");
+    command("run 5000 post no");
+    if (ratio < 1) {
+      EXPECT_EQ(equal("f_floor[2]"), 1.0);
+      EXPECT_NEAR(equal("x[1]"), x1, 1e-9);
+      // the stuck spring carries the weight along the wall, the normal force the rest
+      // (at the angle where it stopped: it crept by ~1e-4 rad, measured 4e-4 N of change)
+      EXPECT_NEAR(equal("f_floor[4]"), G * std::sin(theta), 2e-3);
+      EXPECT_NEAR(equal("f_floor[3]"), G * std::cos(theta), 2e-3);
+    } else {
+      EXPECT_EQ(sliding, 1.0);
+      EXPECT_LT(equal("x[1]"), x1 - 0.1);    // slid on down towards the bottom
+    }
+    std::fprintf(stderr, "sphere tan = %g mu_s: x %.6f -> %.6f\n", ratio, x1, equal("x[1]"));
+  }
+}
+
 TEST_F(FixGround, SideHiIsACeiling)
 {
   commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
