@@ -147,6 +147,9 @@ TEST_F(FixGround, BounceLosesTheEnergyTheDampingPredicts)
     const double vout = equal("vz[1]");
     const double expect = clamped_rebound(kn, gamma, m, v0);
     EXPECT_NEAR(vout, expect, 0.002 * expect) << "zeta " << zeta;
+    std::fprintf(stderr,
+                 "bounce zeta %g: rebound %.6f m/s, clamped analytic %.6f, unclamped %.6f\n", zeta,
+                 vout, expect, v0 * std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)));
     // close to, but above, the unclamped restitution exp(-pi zeta / sqrt(1 - zeta^2))
     EXPECT_GT(vout, v0 * std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)));
     // and the loss is booked as damping, not friction
