@@ -1,0 +1,142 @@
+// The paper's column scenes (Luciani & Godard 1997, Figures 11, 12, 13; issue 6): the full
+// scripts inputs/column.in (via the fig1x.in cements) run in the LAMMPS library, and the
+// outcomes are asserted from the counted fragments (bond-connected pieces, compute
+// aggregate/atom + compute chunk/atom compress yes): Figure 11 stays in one piece, Figure 12
+// breaks into about 3 pieces, Figure 13 into (nearly) single atoms, with the same column and
+// the same pendulum; at the scene's timestep and at half of it. The 2-rank case is
+// tests/lammps/mpi_scenes.cpp.
+#include "cement_test.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using namespace CementTest;
+
+namespace {
+
+struct Outcome {
+  double fragments = -1, broken = -1, cement_bonds = -1, blocks = -1;
+  double broken_before_impact = -1;    // broken cement bonds 0.2 s after the release
+};
+
+// broken cement bonds at time t (s) from the history file the scene writes (fix print)
+double broken_at(const std::string &history, double t)
+{
+  std::ifstream in(history);
+  std::string line;
+  double best = -1, tbest = 1e30;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    double time, nb, nf;
+    if (!(s >> time >> nb >> nf)) continue;
+    if (std::fabs(time - t) < tbest) {
+      tbest = std::fabs(time - t);
+      best = nb;
+    }
+  }
+  return best;
+}
+
+Outcome run_column(const std::string &cement, const std::string &dt, const std::string &tag)
+{
+  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag + "_" + cement;
+  auto *lmp = make_lammps();
+  command(lmp, "variable cement index " + cement);
+  command(lmp, "variable dt index " + dt);
+  command(lmp, "variable frames index 0");
+  command(lmp, "variable out index " + out);
+  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
+  command(lmp, "include " + source_path("inputs/column.in"));
+  Outcome o;
+  o.fragments = equal(lmp, "v_nfrag");
+  o.broken = equal(lmp, "c_nb");
+  o.cement_bonds = equal(lmp, "v_cement_bonds");
+  o.blocks = equal(lmp, "v_blocks");
+  delete lmp;
+  o.broken_before_impact = broken_at(out + "/history.txt", 0.2);
+  return o;
+}
+
+// the three outcomes of the paper, and their order
+void expect_paper_outcomes(const Outcome &f11, const Outcome &f12, const Outcome &f13,
+                           const std::string &what)
+{
+  for (const auto *o : {&f11, &f12, &f13}) {
+    EXPECT_GT(o->cement_bonds, 100.0) << what;           // ~27 cement bonds per interface
+    EXPECT_EQ(o->broken_before_impact, 0.0) << what;     // it holds its own weight
+  }
+  // Figure 11: the column deforms and resists: one piece, (nearly) no bond broken
+  EXPECT_EQ(f11.fragments, 1.0) << what;
+  EXPECT_LT(f11.broken, 0.05 * f11.cement_bonds) << what;
+  // Figure 12: about 3 pieces, each of several atoms
+  EXPECT_GE(f12.fragments, 2.0) << what;
+  EXPECT_LE(f12.fragments, 4.0) << what;
+  EXPECT_LT(f12.fragments, f12.blocks) << what;
+  // Figure 13: down to (nearly) single atoms
+  EXPECT_GE(f13.fragments, f13.blocks - 1.0) << what;
+  EXPECT_GT(f13.broken, 0.8 * f13.cement_bonds) << what;
+  // the order: the weaker the cement, the more pieces
+  EXPECT_LT(f11.fragments, f12.fragments) << what;
+  EXPECT_LT(f12.fragments, f13.fragments) << what;
+  EXPECT_LT(f11.broken, f12.broken) << what;
+  EXPECT_LT(f12.broken, f13.broken) << what;
+}
+
+}    // namespace
+
+TEST(Scenes, ColumnsFigures11To13)
+{
+  const auto f11 = run_column("fig11", "5e-5", "dt1");
+  const auto f12 = run_column("fig12", "5e-5", "dt1");
+  const auto f13 = run_column("fig13", "5e-5", "dt1");
+  std::printf("fragments %g %g %g, broken %g %g %g of %g\n", f11.fragments, f12.fragments,
+              f13.fragments, f11.broken, f12.broken, f13.broken, f11.cement_bonds);
+  expect_paper_outcomes(f11, f12, f13, "dt 5e-5");
+}
+
+TEST(Scenes, ColumnsFigures11To13HalfTimestep)
+{
+  const auto f11 = run_column("fig11", "2.5e-5", "dt2");
+  const auto f12 = run_column("fig12", "2.5e-5", "dt2");
+  const auto f13 = run_column("fig13", "2.5e-5", "dt2");
+  std::printf("fragments %g %g %g, broken %g %g %g of %g\n", f11.fragments, f12.fragments,
+              f13.fragments, f11.broken, f12.broken, f13.broken, f11.cement_bonds);
+  expect_paper_outcomes(f11, f12, f13, "dt 2.5e-5");
+}
+
+TEST(Scenes, ColumnSummaryLineAndPictures)
+{
+  // the wrapper inputs/fig12.in, with pictures: SUMMARY line, frames, history
+  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/pictures";
+  std::string output;
+  const int rc = run_lmp("variable out index " + out + "\nvariable builder index " +
+                             CEMENT_BINARY_DIR + "/cement-build\nvariable t_strike index 0.1\n" +
+                             "shell cd " + source_path("") + "\ninclude inputs/fig12.in\n",
+                         output, std::string("LAMMPS_PLUGIN_PATH=") + CEMENT_BINARY_DIR);
+  ASSERT_EQ(rc, 0) << output;
+  const auto pos = output.find("SUMMARY scene fig12 cement fig12");
+  ASSERT_NE(pos, std::string::npos) << output;
+  const std::string summary = output.substr(pos, output.find('\n', pos) - pos);
+  for (const char *key : {"broken_bonds", "fragments", "wall_s", "sim_s_per_wall_s"})
+    EXPECT_NE(summary.find(key), std::string::npos) << summary;
+  std::ifstream frame(out + "/frame.001000.png", std::ios::binary);
+  EXPECT_TRUE(frame.good()) << "no picture in " << out;
+  std::ifstream hist(out + "/history.txt");
+  EXPECT_TRUE(hist.good());
+}
+
+TEST(Scenes, ColumnBadCementIsAnError)
+{
+  auto *lmp = make_lammps();
+  command(lmp, "variable cement index fig99");
+  command(lmp, "variable frames index 0");
+  command(lmp, std::string("variable out index ") + CEMENT_BINARY_DIR + "/tests/scenes_out/bad");
+  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
+  const auto err = error_of(lmp, "include " + source_path("inputs/column.in"));
+  EXPECT_NE(err.find("fig99"), std::string::npos) << err;
+  delete lmp;
+}
