@@ -457,6 +457,8 @@ TEST(BuilderFiles, BadInputWritesNothing)
       {{"column", "--blocks", "0", "-o", out}, "--blocks must be an integer >= 1"},
       {{"cube", "-o", out, "--format", "xyz"}, "--format must be 'data' or 'molecule'"},
       {{"cube", "-o", out, "--bogus"}, "unknown option '--bogus'"},
+      {{"cube", "-o", out, "--format", "molecule", "--diameter", "0"}, "--diameter must be a positive number"},
+      {{"cube", "-o", out, "--diameter", "0.01"}, "--diameter is for molecule files"},
       {{"cube", "-o", out, "--cement-types", "-1"}, "--cement-types must be in [0, 100]"},
       {{"cube"}, "no output file"},
       {{"-o", out}, "nothing to build"},

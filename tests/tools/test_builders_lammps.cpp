@@ -254,3 +254,44 @@ print "CB atoms $(atoms) bonds $(bonds) ebond $(ebond:%.17g) fmax $(fmax:%.6g)"
   EXPECT_EQ(value(out, "bonds"), 192);
   EXPECT_NEAR(value(out, "ebond"), e, 1e-9 * e);
 }
+
+// a molecule file with --diameter feeds fix pour (atom_style hybrid bond sphere): whole atoms,
+// one molecule ID each, randomly oriented, each at rest with its prestress
+TEST(BuilderLammps, FixPourInsertsWholeAtoms)
+{
+  const std::string dir = scratch_dir();
+  std::string out;
+  ASSERT_EQ(run(std::string(CEMENT_BUILD_EXE) + " cube --format molecule --diameter 0.01 --quiet -o " + dir + "/cube.mol", out), 0) << out;
+  const std::string input = R"LMP(units si
+atom_style hybrid bond sphere
+atom_modify map array
+boundary f f f
+region box block -0.2 0.2 -0.2 0.2 0 0.6
+create_box 1 box bond/types 3 extra/bond/per/atom 10 extra/special/per/atom 10
+mass 1 0.01
+bond_style viscoelastic
+include cube.mol.coeffs
+bond_coeff 3 0 0
+special_bonds lj/coul 0 1 1
+pair_style zero 0.05
+pair_coeff * *
+comm_modify vel yes cutoff 0.06
+molecule cube cube.mol
+region slab block -0.15 0.15 -0.15 0.15 0.3 0.55
+fix pour all pour 10 0 4767548 region slab mol cube diam one 0.05
+fix move all nve
+fix g all gravity 9.81 vector 0 0 -1
+compute mol all property/atom mol
+compute nmol all reduce max c_mol
+timestep 1e-4
+thermo_style custom step atoms bonds ebond c_nmol
+run 10 post no
+print "CB atoms $(atoms) bonds $(bonds) molecules $(c_nmol) ebond $(ebond:%.17g)"
+)LMP";
+  ASSERT_EQ(lmp(dir, input, out), 0) << out;
+  EXPECT_EQ(value(out, "atoms"), 80);
+  EXPECT_EQ(value(out, "bonds"), 160);
+  EXPECT_EQ(value(out, "molecules"), 10);
+  const double e = analyse_atom(built("cube")).energy;
+  EXPECT_NEAR(value(out, "ebond"), 10 * e, 1e-6 * e);
+}

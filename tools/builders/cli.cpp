@@ -63,6 +63,8 @@ Options (SI units; defaults in brackets):
   --extra-specials N    'extra special per atom' headroom                    [6]
   --margin M            box margin around the masses                 [2 a]
   --hybrid              bond_coeff lines name the viscoelastic sub-style (bond_style hybrid)
+  --diameter D          molecule files: add Diameters (D) and Masses sections, for
+                        atom_style hybrid bond sphere and fix pour (which needs them)
   --quiet               print nothing on success
   -h, --help            this text
 
@@ -145,6 +147,10 @@ Request parse(const std::vector<std::string> &args)
     else if (a == "--extra-specials") q.write.extra_specials = to_int(a, value(a));
     else if (a == "--margin") q.write.margin = to_double(a, value(a));
     else if (a == "--hybrid") q.write.hybrid = true;
+    else if (a == "--diameter") {
+      q.write.diameter = to_double(a, value(a));
+      if (!(q.write.diameter > 0.0)) throw BuildError("--diameter must be a positive number, got " + args[i]);
+    }
     else if (a == "--quiet") q.quiet = true;
     else if (!a.empty() && a[0] == '-') throw BuildError("unknown option '" + a + "' (see --help)");
     else if (q.what.empty()) q.what = a;
@@ -161,6 +167,8 @@ Request parse(const std::vector<std::string> &args)
     throw BuildError("--extra-bonds and --extra-specials must be >= 0");
   if (!(q.write.margin >= 0.0)) throw BuildError("--margin must be >= 0");
   if (q.blocks < 1) throw BuildError("--blocks must be an integer >= 1, got " + std::to_string(q.blocks));
+  if (q.write.diameter > 0.0 && q.format != "molecule")
+    throw BuildError("--diameter is for molecule files (--format molecule)");
   if (q.of == "hexa") q.of = "triple-hexagonal";
   if (q.coeffs.empty()) q.coeffs = q.output + ".coeffs";
   return q;

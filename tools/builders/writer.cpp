@@ -117,6 +117,12 @@ std::string molecule_file_text(const Atom &a, const WriteOptions &w)
   for (int i = 0; i < a.nmasses(); ++i) s << i + 1 << " 1\n";
   s << "\nMolecules\n\n";
   for (int i = 0; i < a.nmasses(); ++i) s << i + 1 << " " << a.molecule[i] << "\n";
+  if (w.diameter > 0.0) {
+    s << "\nDiameters\n\n";
+    for (int i = 0; i < a.nmasses(); ++i) s << i + 1 << " " << num(w.diameter) << "\n";
+    s << "\nMasses\n\n";
+    for (int i = 0; i < a.nmasses(); ++i) s << i + 1 << " " << num(a.mass) << "\n";
+  }
   s << "\nBonds\n\n";
   for (int n = 0; n < a.nlinks(); ++n)
     s << n + 1 << " " << a.links[n].type + 1 << " " << a.links[n].i + 1 << " " << a.links[n].j + 1

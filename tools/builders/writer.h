@@ -20,6 +20,8 @@ struct WriteOptions {
   int extra_specials = 6;    // "extra special per atom" headroom
   double margin = 0.0;       // box margin around the masses (0: 2 link lengths)
   bool hybrid = false;       // bond_coeff lines name the sub-style (bond_style hybrid)
+  double diameter = 0.0;     // > 0: molecule files get Diameters and Masses sections, for
+                             // atom_style hybrid bond sphere and fix pour (which needs them)
   double gap = 0.002;        // clearance used for the cb_pitch_* variables of the coeffs file
   std::string command;       // the command line, recorded in the files
 };
