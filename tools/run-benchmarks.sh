@@ -63,6 +63,105 @@ T_PAIRS=$(python3 "$B/bench.py" "$WORK/pairs.log" Pair harmonic_cut $NPAIRS - \
 T_GROUND=$(python3 "$B/bench.py" "$WORK/ground.log" Modify wall_gran $NGROUND nve_only \
            wall_gran ground)
 
+# ---- instruction counts (callgrind: immune to the machine's load) -----------------------------
+# inclusive instructions of each style's compute function, per evaluation (steps + 1 set-up call)
+T_CG="valgrind not found: no instruction counts"
+if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null; then
+  CGN=12; CGS=20; CGNB=$((3 * CGN * CGN * CGN)); CGNG=$((40 * 40))
+  cg() {    # cg NAME INPUT ARGS...
+    local name=$1 input=$2; shift 2
+    echo "== callgrind $name" >&2
+    (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.$name" \
+        "$LMP" -in "$B/$input" -log "cg_$name.log" -screen none "$@" > /dev/null 2>&1) ||
+      { echo "callgrind run $name failed" >&2; exit 1; }
+    callgrind_annotate --inclusive=yes "$WORK/cg.$name" 2> /dev/null > "$WORK/cg.$name.txt"
+  }
+  ir() {    # ir NAME FUNCTION-REGEX: inclusive Ir of the first matching function
+    { grep -E "$2" "$WORK/cg.$1.txt" || echo 0; } | sed -n 1p | awk '{ gsub(",", "", $1); print $1 }'
+  }
+  cg bonds_a bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "harmonic cement_zones table quartic"
+  cg bonds_b bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "cement_nodes"
+  cg bonds_c bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "cement_stateless"
+  cg pairs pairs.in -var n 10 -var steps $CGS -var reps 1
+  cg ground ground.in -var n 40 -var steps $CGS -var reps 1
+  per() { awk -v a="$1" -v n="$2" -v s=$((CGS + 1)) 'BEGIN { printf "%.1f", a / n / s }'; }
+  rat() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "n/a" }'; }
+  H=$(ir bonds_a 'BondHarmonic::compute\(int, int\)')
+  CZ=$(ir bonds_a 'BondCement::compute\(int, int\)')
+  CN=$(ir bonds_b 'BondCement::compute\(int, int\)')
+  CS=$(ir bonds_c 'BondCement::compute\(int, int\)')
+  TB=$(ir bonds_a 'BondTable::compute\(int, int\)')
+  QU=$(ir bonds_a 'BondQuartic::compute\(int, int\)')
+  ST=$(ir bonds_a 'BondCement::store_state')
+  LF=$(ir bonds_a 'BondCement::law_force')
+  PH=$(ir pairs 'PairHarmonicCut::compute\(int, int\)')
+  PB=$(ir pairs 'PairBumper::compute\(int, int\)')
+  PG=$(ir pairs 'PairGranHookeHistory::compute\(int, int\)|PairGranHooke::compute\(int, int\)')
+  GW=$(ir ground 'FixWallGran::post_force\(int\)')
+  GG=$(ir ground 'FixGround::post_force\(int\)')
+  T_CG="| compute function | instructions per evaluation | ratio to the built-in reference |
+|---|---|---|
+| BondHarmonic::compute | $(per $H $CGNB) | 1 |
+| BondCement::compute, zones (irreversible) | $(per $CZ $CGNB) | $(rat $CZ $H) |
+| BondCement::compute, nodes (irreversible) | $(per $CN $CGNB) | $(rat $CN $H) |
+| BondCement::compute, zones (stateless) | $(per $CS $CGNB) | $(rat $CS $H) |
+| of which BondCement::law_force (zones) | $(per $LF $CGNB) | $(rat $LF $H) |
+| of which BondCement::store_state (zones) | $(per $ST $CGNB) | $(rat $ST $H) |
+| BondTable::compute | $(per $TB $CGNB) | $(rat $TB $H) |
+| BondQuartic::compute | $(per $QU $CGNB) | $(rat $QU $H) |
+| PairHarmonicCut::compute | $(per $PH 3000) | 1 |
+| PairBumper::compute | $(per $PB 3000) | $(rat $PB $PH) |
+| PairGranHooke::compute | $(per $PG 3000) | $(rat $PG $PH) |
+| FixWallGran::post_force | $(per $GW $CGNG) | 1 |
+| FixGround::post_force | $(per $GG $CGNG) | $(rat $GG $GW) |
+
+    valgrind --tool=callgrind \$LMP -in tools/bench/bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles \"harmonic cement_zones table quartic\"
+    callgrind_annotate --inclusive=yes callgrind.out.*    # (likewise pairs.in -var n 10, ground.in -var n 40)
+
+$CGNB bonds / 3000 contacts / 1600 masses, $CGS steps (+1 set-up evaluation); the bond laws
+in the small-extension zones as above."
+fi
+
+# ---- whole scene: the Lego wall of inputs/large_wall.in on 1 and 2 ranks ------------------------
+if [ $QUICK = 1 ]; then WARGS="-var nx 10 -var ny 2 -var nz 10"; WSTEPS=5; else WARGS=""; WSTEPS=20; fi
+wall() {    # wall NP
+  echo "== wall on $1 rank(s): mpirun -np $1 \$LMP -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS" >&2
+  # shellcheck disable=SC2086
+  (cd "$ROOT" && mpirun -np "$1" "$LMP" -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS \
+      -log "$WORK/wall$1.log" -screen none > /dev/null) ||
+    { echo "wall on $1 ranks failed" >&2; tail -20 "$WORK/wall$1.log" >&2; exit 1; }
+}
+wall 1
+wall 2
+T_WALL=$(python3 - "$WORK" <<'PY'
+import re, sys
+w = sys.argv[1]
+rows = {}
+for np_ in (1, 2):
+    txt = open(f'{w}/wall{np_}.log').read()
+    part = txt[txt.index('BENCH wall'):]
+    m = re.search(r'Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms', part)
+    loop, steps, atoms = float(m.group(1)), int(m.group(3)), int(m.group(4))
+    mem = re.findall(r'Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \|', part)[0]
+    bonds = int(re.search(r'WALL_RUN masses \d+ bonds (\d+)', part).group(1))
+    bond_t = float(re.search(r'^Bond\s+\|\s*\S+\s*\|\s*(\S+)', part, re.M).group(1))
+    rows[np_] = dict(loop=loop, steps=steps, atoms=atoms, mem=float(mem) * np_, bonds=bonds,
+                     bond=bond_t)
+print('| ranks | masses | bonds | steps/s | simulated s per wall-clock s at 1 kHz | bond evaluations / s | Bond share of the step | memory per mass (bytes) | parallel efficiency |')
+print('|---|---|---|---|---|---|---|---|---|')
+for np_, r in rows.items():
+    sps = r['steps'] / r['loop']
+    eff = sps / (np_ * rows[1]['steps'] / rows[1]['loop'])
+    print(f"| {np_} | {r['atoms']} | {r['bonds']} | {sps:.3g} | {sps / 1000:.3g} | {sps * r['bonds']:.3g} "
+          f"| {100 * r['bond'] / r['loop']:.0f} % | {r['mem'] * 2**20 / r['atoms']:.0f} | {eff:.2f} |")
+r = rows[1]
+print()
+print(f"Links one rank of this machine evaluates in real time at 1 kHz (bond evaluations per second "
+      f"/ 1000): **{r['steps'] / r['loop'] * r['bonds'] / 1000:.3g}**, against the paper's about "
+      f"3,000 links in real time at its 1 kHz on its 1997 hardware (Luciani & Godard 1997, section 6: \"des situations en temps réels pour les scènes comportant environ 3 milliers de liaisons\"). Our figure is for links and cement alone (no bumpers, no ground).")
+PY
+)
+
 # plot: median cost ratios against the built-in reference
 for t in "$T_BONDS" "$T_BPM" "$T_PAIRS" "$T_GROUND"; do
   echo "$t" | awk -F'|' 'NR > 2 { gsub(/ /, "", $2); print $2, $3 }'
@@ -153,6 +252,25 @@ history active). Modify time minus that of a run with fix nve alone:
 $T_GROUND
 
 Target: ground <= 1.0x wall/gran.
+
+## Instruction counts (callgrind)
+
+The machine is shared and its load varies by a factor of several between runs (see the spreads
+above): the instruction counts below do not depend on it.
+
+$T_CG
+
+## Whole scene: the Lego wall on 1 and 2 ranks
+
+\`inputs/large_wall.in\` (masses, links and cement made in LAMMPS), then $WSTEPS steps of free
+motion (fix nve; links and cement, no bumpers, no ground), from LAMMPS's Loop time. "Simulated s
+per wall-clock s at 1 kHz" is steps/s / 1000 (the paper's 1 ms step); memory per mass is LAMMPS's
+per-rank allocation summed over ranks, divided by the masses.
+
+    mpirun -np 1 \$LMP -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS
+    mpirun -np 2 \$LMP -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS
+
+$T_WALL
 MD
 [ -f "$B/notes.md" ] && cat "$B/notes.md"
 } > "$OUT/benchmarks.md"
