@@ -22,6 +22,7 @@
 #include "pair.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -285,9 +286,12 @@ void FixDtAdvisor::add_fixes()
   for (int f = 0; f < nfixes; f++) {
     auto *ifix = modify->get_fix_by_id(fix_ids[f]);
     int dim;
-    const double kn = *static_cast<double *>(ifix->extract("kn", dim));
+    double k = *static_cast<double *>(ifix->extract("kn", dim));
+    // a tangential spring to the same anchor acts in the other directions
+    const auto *kt = static_cast<double *>(ifix->extract("kt", dim));
+    if (kt && dim == 0) k = std::max(k, *kt);
     for (int i = 0; i < atom->nlocal; i++)
-      if (atom->mask[i] & ifix->groupbit) CementKernel::stability_add_anchor(diag[i], kn, mass_of(i));
+      if (atom->mask[i] & ifix->groupbit) CementKernel::stability_add_anchor(diag[i], k, mass_of(i));
   }
 }
 

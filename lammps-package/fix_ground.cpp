@@ -543,3 +543,17 @@ int FixGround::maxsize_restart()
 {
   return NHIST + 1;
 }
+
+/* ----------------------------------------------------------------------
+   the contact coefficients, e.g. for fix dt/advisor ("kn", "kt") and fix adapt
+------------------------------------------------------------------------- */
+
+void *FixGround::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "kn") == 0) return (void *) &law.kn;
+  if (strcmp(str, "kt") == 0) return (void *) &law.kt;
+  if (strcmp(str, "gamma_n") == 0) return (void *) &law.gamma_n;
+  if (strcmp(str, "gamma_t") == 0) return (void *) &law.gamma_t;
+  return nullptr;
+}

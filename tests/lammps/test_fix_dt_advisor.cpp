@@ -70,6 +70,17 @@ TEST_F(FixDtAdvisor, PairsInRangeCountAsContacts)
   EXPECT_NEAR(equal("f_adv"), 2.0 / std::sqrt(100.0 / 0.5), 1e-6);
 }
 
+TEST_F(FixDtAdvisor, GroundContactCounts)
+{
+  // one unit mass on fix ground: omega^2 = max(kn, kt) / m
+  commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+           "region box block -5 5 -5 5 0 5\ncreate_box 1 box\nmass 1 2.0\n"
+           "create_atoms 1 single 0 0 0.5\n"
+           "fix floor all ground plane z 0.0 kn 800 kt 200 mu_s 0.5 mu_d 0.4\n"
+           "fix adv all dt/advisor fix floor\nrun 0 post no");
+  EXPECT_NEAR(equal("f_adv"), 2.0 / std::sqrt(800.0 / 2.0), 1e-12);
+}
+
 TEST(FixDtAdvisorRuns, StableBelowLimitWarnedAndStoppedAbove)
 {
   const double k = 400.0, limit = 2.0 / std::sqrt(k / 0.5);
