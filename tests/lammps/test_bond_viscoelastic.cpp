@@ -8,6 +8,7 @@
 #include "gmock/gmock.h"
 
 #include <cmath>
+#include <iostream>
 #include <string>
 
 using namespace CementTest;
@@ -49,7 +50,7 @@ std::string cube(double a, double jiggle, const std::string &boundary = "f f f")
 }
 
 const double K = 500.0, A = 1.0;
-const double DIAG0 = 0.98 * std::sqrt(3.0);    // prestress: diagonals 2% short
+const double DIAG0 = 1.02 * std::sqrt(3.0);    // prestress: diagonals 2% long (struts)
 
 }    // namespace
 
@@ -142,6 +143,8 @@ TEST_F(BondViscoelastic, NoSecularEnergyDriftUndampedCube)
   const double last = equal("f_avg");
   EXPECT_GT(first, 0.0);
   EXPECT_NEAR(last, first, 1e-6 * std::fabs(first));
+  std::cout << "[ MEASURED ] mean energy, last tenth vs first tenth of 1e5 steps: relative "
+            << std::fabs(last - first) / std::fabs(first) << "\n";
 }
 
 TEST_F(BondViscoelastic, DampedDecayRateMatchesAnalytic)
@@ -180,6 +183,8 @@ TEST_F(BondViscoelastic, DampedDecayRateMatchesAnalytic)
   }
   const double slope = (n * stl - st * sl) / (n * stt - st * st);
   EXPECT_NEAR(slope, -gamma / (2 * meff), 0.01 * gamma / (2 * meff));
+  std::cout << "[ MEASURED ] damped envelope rate " << slope << " vs analytic "
+            << -gamma / (2 * meff) << "\n";
 }
 
 TEST_F(BondViscoelastic, BadInputClearErrors)
