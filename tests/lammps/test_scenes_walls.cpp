@@ -1,0 +1,90 @@
+// The paper's walls (Luciani & Godard 1997, Figures 14 and 15; issue 6): the full scripts
+// inputs/fig14_hexa_wall.in and inputs/fig15_lego_wall.in (both through inputs/scene_wall.in)
+// run in the LAMMPS library; the outcomes are measured and asserted: Figure 14 (hexa wall, no
+// foundations, frictionless ground) slides and rotates about the vertical on impact, and stands
+// still without the impact; Figure 15 (Lego wall, foundations, dry friction) keeps its bottom
+// row in place while blocks of the upper rows are knocked off, and the fallen blocks slow down.
+#include "cement_test.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace CementTest;
+
+namespace {
+
+struct Wall {
+  double slide = 0, yaw = 0, bottom_move = 0, vmax_end = 0, vmax_peak = 0, fragments = 0;
+  double broken = 0, cement_bonds = 0;
+};
+
+Wall run_wall(const std::string &script, const std::string &tag, const std::string &extra = "")
+{
+  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
+  auto *lmp = make_lammps();
+  command(lmp, "variable frames index 0");
+  command(lmp, "variable out index " + out);
+  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
+  commands(lmp, extra);
+  command(lmp, "variable inputs index " + source_path("inputs"));
+  command(lmp, "include " + source_path(script));
+  Wall w;
+  w.slide = equal(lmp, "v_slide");
+  w.yaw = equal(lmp, "v_yaw");
+  w.bottom_move = equal(lmp, "v_bmove");
+  w.vmax_end = equal(lmp, "v_vmax");
+  w.fragments = equal(lmp, "v_nfrag");
+  w.broken = equal(lmp, "c_nb");
+  w.cement_bonds = equal(lmp, "v_cement_bonds");
+  delete lmp;
+  // the largest centre-of-mass speed of an upper atom over the run (history column 8)
+  std::ifstream in(out + "/history.txt");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::vector<double> v(8);
+    for (auto &x : v) s >> x;
+    if (s) w.vmax_peak = std::max(w.vmax_peak, v[7]);
+  }
+  std::printf("%s: slide %g m, yaw %g deg, bottom row %g m, fastest atom %g (peak %g) m/s, "
+              "fragments %g, broken %g of %g\n",
+              tag.c_str(), w.slide, w.yaw, w.bottom_move, w.vmax_end, w.vmax_peak, w.fragments,
+              w.broken, w.cement_bonds);
+  return w;
+}
+
+}    // namespace
+
+TEST(ScenesWalls, Figure14HexaWallSlidesAndRotates)
+{
+  // without the projectile the wall stands: nothing moves, nothing breaks
+  const auto still = run_wall("inputs/fig14_hexa_wall.in", "fig14_still",
+                              "variable speed index 0\nvariable t_strike index 0.2");
+  EXPECT_EQ(still.broken, 0.0);
+  EXPECT_LT(std::fabs(still.slide), 1e-4);
+  EXPECT_LT(std::fabs(still.yaw), 0.1);
+  // struck: it slides (no friction holds it) and turns about the vertical
+  const auto hit = run_wall("inputs/fig14_hexa_wall.in", "fig14");
+  EXPECT_GT(hit.cement_bonds, 1000.0);
+  EXPECT_GT(hit.slide, 0.05);                  // m, along the projectile's flight
+  EXPECT_GT(std::fabs(hit.yaw), 20.0);         // degrees
+  EXPECT_GT(hit.bottom_move, 0.05);            // the bottom row is not held
+}
+
+TEST(ScenesWalls, Figure15LegoWallBottomRowHolds)
+{
+  const auto w = run_wall("inputs/fig15_lego_wall.in", "fig15");
+  EXPECT_GT(w.cement_bonds, 1000.0);
+  EXPECT_LT(w.bottom_move, 1e-3);              // the foundations hold the bottom row
+  EXPECT_GE(w.fragments, 3.0);                 // blocks of the upper rows are knocked off
+  EXPECT_GT(w.broken, 0.1 * w.cement_bonds);
+  // the fallen blocks slow down on the ground with dry friction
+  EXPECT_GT(w.vmax_peak, 1.0);
+  EXPECT_LT(w.vmax_end, 0.3 * w.vmax_peak);
+}
