@@ -74,7 +74,7 @@ if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null;
     (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.$name" \
         "$LMP" -in "$B/$input" -log "cg_$name.log" -screen none "$@" > /dev/null 2>&1) ||
       { echo "callgrind run $name failed" >&2; exit 1; }
-    callgrind_annotate --inclusive=yes "$WORK/cg.$name" 2> /dev/null > "$WORK/cg.$name.txt"
+    callgrind_annotate --inclusive=yes --threshold=100 "$WORK/cg.$name" 2> /dev/null > "$WORK/cg.$name.txt"
   }
   ir() {    # ir NAME FUNCTION-REGEX: inclusive Ir of the first matching function
     { grep -E "$2" "$WORK/cg.$1.txt" || echo 0; } | sed -n 1p | awk '{ gsub(",", "", $1); print $1 }'
@@ -161,6 +161,10 @@ print(f"Links one rank of this machine evaluates in real time at 1 kHz (bond eva
       f"3,000 links in real time at its 1 kHz on its 1997 hardware (Luciani & Godard 1997, section 6: \"des situations en temps réels pour les scènes comportant environ 3 milliers de liaisons\"). Our figure is for links and cement alone (no bumpers, no ground).")
 PY
 )
+
+# ---- speed against accuracy: the Figure 12 column -------------------------------------------------
+echo "== speed against accuracy: tools/bench/accuracy.sh" >&2
+T_ACC=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/accuracy.sh" "$OUT" $([ $QUICK = 1 ] && echo quick))
 
 # plot: median cost ratios against the built-in reference
 for t in "$T_BONDS" "$T_BPM" "$T_PAIRS" "$T_GROUND"; do
@@ -271,6 +275,19 @@ per-rank allocation summed over ranks, divided by the masses.
     mpirun -np 2 \$LMP -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS
 
 $T_WALL
+
+## Speed against accuracy: the Figure 12 column
+
+\`inputs/fig12.in\` (the column of \`inputs/column.in\` with cement fig12, struck by the pendulum),
+one run per choice, everything else at the scene's defaults (dt = 5e-5 s, air = 1e-4 N s/m,
+bumper_k = 500 N/m, angle = 50 degrees); outcome and cost from the scene's SUMMARY line (wall-clock
+time of the strike, 0.9 simulated s$([ $QUICK = 1 ] && echo "; quick mode: 0.05 s only")):
+
+    tools/bench/accuracy.sh OUTDIR      # runs: \$LMP -in inputs/fig12.in -var frames 0 -var dt 1e-4 ...
+
+$T_ACC
+
+![Figure 12 column against the timestep](img/bench_accuracy_fig12.png)
 MD
 [ -f "$B/notes.md" ] && cat "$B/notes.md"
 } > "$OUT/benchmarks.md"
