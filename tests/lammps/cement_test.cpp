@@ -4,12 +4,16 @@
 
 #include "cement_test.h"
 
+#include "comm.h"
 #include "exceptions.h"
 #include "input.h"
 #include "library.h"
 #include "variable.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -70,6 +74,37 @@ std::vector<double> gather(LAMMPS *lmp, const char *name, int count)
   std::vector<double> data(static_cast<size_t>(natoms) * count);
   lammps_gather_atoms(lmp, const_cast<char *>(name), 1, count, data.data());
   return data;
+}
+
+SceneResult run_scene(MPI_Comm comm, const std::string &block,
+                      const std::vector<std::string> &formulas)
+{
+  auto *lmp = make_lammps(comm);
+  commands(lmp, block);
+  SceneResult r;
+  r.nprocs = lmp->comm->nprocs;
+  r.x = gather(lmp, "x");
+  for (const auto &f : formulas) r.values.push_back(equal(lmp, f));
+  delete lmp;
+  return r;
+}
+
+void run_serial_then_parallel(const std::string &block, const std::vector<std::string> &formulas,
+                              SceneResult &serial, SceneResult &parallel)
+{
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) serial = run_scene(MPI_COMM_SELF, block, formulas);
+  MPI_Barrier(MPI_COMM_WORLD);
+  parallel = run_scene(MPI_COMM_WORLD, block, formulas);
+}
+
+double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b)
+{
+  if (a.size() != b.size()) return std::numeric_limits<double>::infinity();
+  double m = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(a[i] - b[i]));
+  return m;
 }
 
 std::string source_path(const std::string &rel)

@@ -39,6 +39,24 @@ std::vector<double> gather(LAMMPS_NS::LAMMPS *lmp, const char *name, int count =
 int run_lmp(const std::string &input, std::string &output, const std::string &extra_env = "",
             int nprocs = 1);
 
+// One run of a scene: the processor count, the positions of all atoms (ordered by ID) and the
+// values of the requested equal-style formulas at the end.
+struct SceneResult {
+  int nprocs = 0;
+  std::vector<double> x;
+  std::vector<double> values;
+};
+SceneResult run_scene(MPI_Comm comm, const std::string &block,
+                      const std::vector<std::string> &formulas = {});
+
+// The 1-vs-N-ranks check of every MPI test: the scene on rank 0 alone (MPI_COMM_SELF), then on
+// all ranks. `serial` is filled on rank 0 only; the two LAMMPS instances never coexist.
+void run_serial_then_parallel(const std::string &block, const std::vector<std::string> &formulas,
+                              SceneResult &serial, SceneResult &parallel);
+
+// Largest |a_i - b_i| (infinite if the sizes differ).
+double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b);
+
 // Path of a file in the source tree, e.g. source_path("potentials/cement.fig11").
 std::string source_path(const std::string &rel);
 

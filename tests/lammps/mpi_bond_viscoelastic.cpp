@@ -3,8 +3,6 @@
 // run it together; positions are compared atom by atom.
 #include "cement_test.h"
 
-#include "comm.h"
-
 #include <cmath>
 
 using namespace CementTest;
@@ -36,16 +34,6 @@ fix 1 all nve
 run 500 post no
 )";
 
-std::vector<double> run_scene(MPI_Comm comm, int &nprocs)
-{
-  auto *lmp = make_lammps(comm);
-  commands(lmp, SCENE);
-  nprocs = lmp->comm->nprocs;
-  auto x = gather(lmp, "x");
-  delete lmp;
-  return x;
-}
-
 }    // namespace
 
 TEST(BondViscoelasticMPI, SameTrajectoryOnOneAndTwoRanks)
@@ -54,22 +42,15 @@ TEST(BondViscoelasticMPI, SameTrajectoryOnOneAndTwoRanks)
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Comm_size(MPI_COMM_WORLD, &np);
   ASSERT_EQ(np, 2) << "run this test with mpirun -np 2";
-  std::vector<double> serial;
-  int nserial = 0, nparallel = 0;
-  if (me == 0) serial = run_scene(MPI_COMM_SELF, nserial);
-  MPI_Barrier(MPI_COMM_WORLD);
-  const auto parallel = run_scene(MPI_COMM_WORLD, nparallel);
+  SceneResult serial, parallel;
+  run_serial_then_parallel(SCENE, {}, serial, parallel);
   if (me == 0) {
-    EXPECT_EQ(nserial, 1);
-    EXPECT_EQ(nparallel, 2);
-    ASSERT_EQ(serial.size(), parallel.size());
-    ASSERT_EQ(serial.size(), 216u * 3);
-    double maxdiff = 0.0, maxmove = 0.0;
-    for (size_t i = 0; i < serial.size(); ++i) {
-      maxdiff = std::max(maxdiff, std::fabs(serial[i] - parallel[i]));
-      maxmove = std::max(maxmove, std::fabs(serial[i] - std::round(serial[i])));
-    }
-    EXPECT_LT(maxdiff, 1e-10);
+    EXPECT_EQ(serial.nprocs, 1);
+    EXPECT_EQ(parallel.nprocs, 2);
+    ASSERT_EQ(serial.x.size(), 216u * 3);
+    EXPECT_LT(max_abs_diff(serial.x, parallel.x), 1e-10);
+    double maxmove = 0.0;
+    for (double c : serial.x) maxmove = std::max(maxmove, std::fabs(c - std::round(c)));
     EXPECT_GT(maxmove, 1e-3);    // the block did move
   }
 }

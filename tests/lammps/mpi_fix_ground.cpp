@@ -43,17 +43,6 @@ run 2500 post no
 run 3500 post no
 )";
 
-std::vector<double> run_scene(MPI_Comm comm, int &nprocs, double &fric)
-{
-  auto *lmp = make_lammps(comm);
-  commands(lmp, SCENE);
-  nprocs = lmp->comm->nprocs;
-  fric = equal(lmp, "f_floor[5]");
-  auto x = gather(lmp, "x");
-  delete lmp;
-  return x;
-}
-
 }    // namespace
 
 TEST(FixGroundMPI, SlidersCrossingRanksStopAtTheSerialDistance)
@@ -62,15 +51,13 @@ TEST(FixGroundMPI, SlidersCrossingRanksStopAtTheSerialDistance)
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Comm_size(MPI_COMM_WORLD, &np);
   ASSERT_EQ(np, 2) << "run this test with mpirun -np 2";
-  std::vector<double> serial;
-  int nserial = 0, nparallel = 0;
-  double fs = 0, fp = 0;
-  if (me == 0) serial = run_scene(MPI_COMM_SELF, nserial, fs);
-  MPI_Barrier(MPI_COMM_WORLD);
-  const auto parallel = run_scene(MPI_COMM_WORLD, nparallel, fp);
+  SceneResult r1, r2;
+  run_serial_then_parallel(SCENE, {"f_floor[5]"}, r1, r2);
   if (me == 0) {
-    EXPECT_EQ(nserial, 1);
-    EXPECT_EQ(nparallel, 2);
+    EXPECT_EQ(r1.nprocs, 1);
+    EXPECT_EQ(r2.nprocs, 2);
+    const auto &serial = r1.x, &parallel = r2.x;
+    const double fs = r1.values[0], fp = r2.values[0];
     ASSERT_EQ(serial.size(), 12u);
     ASSERT_EQ(parallel.size(), 12u);
     const double x0[4] = {-0.20, -0.40, 0.10, 0.25}, v0[4] = {2.0, 2.0, -1.5, -2.5};

@@ -38,18 +38,6 @@ fix 1 all nve
 run 500 post no
 )";
 
-std::vector<double> run_scene(MPI_Comm comm, const char *newton, int &nprocs, double &pe)
-{
-  auto *lmp = make_lammps(comm);
-  command(lmp, std::string("variable newton string ") + newton);
-  commands(lmp, SCENE);
-  nprocs = lmp->comm->nprocs;
-  pe = equal(lmp, "pe");
-  auto x = gather(lmp, "x");
-  delete lmp;
-  return x;
-}
-
 }    // namespace
 
 TEST(PairBumperMPI, SameTrajectoryOnOneAndTwoRanks)
@@ -59,21 +47,15 @@ TEST(PairBumperMPI, SameTrajectoryOnOneAndTwoRanks)
   MPI_Comm_size(MPI_COMM_WORLD, &np);
   ASSERT_EQ(np, 2) << "run this test with mpirun -np 2";
   for (const char *newton : {"on", "off"}) {
-    std::vector<double> serial;
-    int nserial = 0, nparallel = 0;
-    double pe_serial = 0.0, pe_parallel = 0.0;
-    if (me == 0) serial = run_scene(MPI_COMM_SELF, newton, nserial, pe_serial);
-    MPI_Barrier(MPI_COMM_WORLD);
-    const auto parallel = run_scene(MPI_COMM_WORLD, newton, nparallel, pe_parallel);
+    SceneResult serial, parallel;
+    run_serial_then_parallel(std::string("variable newton string ") + newton + "\n" + SCENE, {"pe"},
+                             serial, parallel);
     if (me == 0) {
-      EXPECT_EQ(nserial, 1);
-      EXPECT_EQ(nparallel, 2);
-      ASSERT_EQ(serial.size(), parallel.size());
-      ASSERT_EQ(serial.size(), 216u * 3);
-      double maxdiff = 0.0;
-      for (size_t i = 0; i < serial.size(); ++i)
-        maxdiff = std::max(maxdiff, std::fabs(serial[i] - parallel[i]));
-      EXPECT_LT(maxdiff, 1e-10) << "newton " << newton;
+      EXPECT_EQ(serial.nprocs, 1);
+      EXPECT_EQ(parallel.nprocs, 2);
+      ASSERT_EQ(serial.x.size(), 216u * 3);
+      EXPECT_LT(max_abs_diff(serial.x, parallel.x), 1e-10) << "newton " << newton;
+      const double pe_serial = serial.values[0], pe_parallel = parallel.values[0];
       EXPECT_GT(pe_serial, 1.0);    // the bumpers are at work
       EXPECT_NEAR(pe_parallel, pe_serial, 1e-9 * pe_serial);
     }
