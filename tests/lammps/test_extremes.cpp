@@ -122,7 +122,7 @@ TEST_F(Extremes, CoincidentMassesGiveFiniteForces)
 {
   // two masses at the same point, with a bumper between them and a zero-length link or cement
   // bond: the direction is undefined, the forces must be finite. (Not with bond_style hybrid
-  // and fix dt/advisor: LAMMPS 4Feb2025's BondHybrid::copy_svector() loops for ever on a
+  // and fix dt/advisor: LAMMPS 4Feb2025's BondHybrid::copy_svector() runs off svector on a
   // sub-style with single_extra > 0, see doc/benchmarks.md.)
   for (const std::string law :
        {"viscoelastic 100.0 0.0", "cement zones 100.0 100.0 100.0 0.0 0.1 0.01"}) {
