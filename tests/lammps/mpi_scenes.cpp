@@ -17,6 +17,7 @@ namespace {
 struct Outcome {
   double fragments = -1, broken = -1, cement_bonds = -1, blocks = -1;
   double broken_before_impact = -1;    // broken cement bonds 0.2 s after the release
+  double p1_df = -1;                   // largest force change when the cement sets
 };
 
 // broken cement bonds at time t (s) from the history file the scene writes (fix print)
@@ -53,6 +54,7 @@ Outcome run_column(const std::string &cement, const std::string &dt, const std::
   o.broken = equal(lmp, "c_nb");
   o.cement_bonds = equal(lmp, "v_cement_bonds");
   o.blocks = equal(lmp, "v_blocks");
+  o.p1_df = equal(lmp, "v_p1_df");
   delete lmp;
   o.broken_before_impact = broken_at(out + "/history.txt", 0.2);
   return o;
@@ -65,6 +67,7 @@ void expect_paper_outcomes(const Outcome &f11, const Outcome &f12, const Outcome
   for (const auto *o : {&f11, &f12, &f13}) {
     EXPECT_GT(o->cement_bonds, 100.0) << what;           // ~27 cement bonds per interface
     EXPECT_EQ(o->broken_before_impact, 0.0) << what;     // it holds its own weight
+    EXPECT_LT(o->p1_df, 1e-12) << what;                  // P1: the set adds no force
   }
   // Figure 11: the column deforms and resists: one piece, (nearly) no bond broken
   EXPECT_EQ(f11.fragments, 1.0) << what;

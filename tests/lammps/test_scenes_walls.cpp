@@ -20,7 +20,7 @@ namespace {
 
 struct Wall {
   double slide = 0, yaw = 0, bottom_move = 0, vmax_end = 0, vmax_peak = 0, fragments = 0;
-  double broken = 0, cement_bonds = 0;
+  double broken = 0, cement_bonds = 0, p1_df = -1;
 };
 
 Wall run_wall(const std::string &script, const std::string &tag, const std::string &extra = "")
@@ -41,6 +41,7 @@ Wall run_wall(const std::string &script, const std::string &tag, const std::stri
   w.fragments = equal(lmp, "v_nfrag");
   w.broken = equal(lmp, "c_nb");
   w.cement_bonds = equal(lmp, "v_cement_bonds");
+  w.p1_df = equal(lmp, "v_p1_df");
   delete lmp;
   // the largest centre-of-mass speed of an upper atom over the run (history column 8)
   std::ifstream in(out + "/history.txt");
@@ -66,6 +67,7 @@ TEST(ScenesWalls, Figure14HexaWallSlidesAndRotates)
   // without the projectile the wall stands: nothing moves, nothing breaks
   const auto still = run_wall("inputs/fig14_hexa_wall.in", "fig14_still",
                               "variable speed index 0\nvariable t_strike index 0.2");
+  EXPECT_LT(still.p1_df, 1e-12);               // P1: the cement sets without a force
   EXPECT_EQ(still.broken, 0.0);
   EXPECT_LT(std::fabs(still.slide), 1e-4);
   EXPECT_LT(std::fabs(still.yaw), 0.1);
@@ -81,6 +83,7 @@ TEST(ScenesWalls, Figure15LegoWallBottomRowHolds)
 {
   const auto w = run_wall("inputs/fig15_lego_wall.in", "fig15");
   EXPECT_GT(w.cement_bonds, 1000.0);
+  EXPECT_LT(w.p1_df, 1e-12);
   EXPECT_LT(w.bottom_move, 1e-3);              // the foundations hold the bottom row
   EXPECT_GE(w.fragments, 3.0);                 // blocks of the upper rows are knocked off
   EXPECT_GT(w.broken, 0.1 * w.cement_bonds);
