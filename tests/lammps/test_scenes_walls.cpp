@@ -21,6 +21,8 @@ namespace {
 struct Wall {
   double slide = 0, yaw = 0, bottom_move = 0, vmax_end = 0, vmax_peak = 0, fragments = 0;
   double broken = 0, cement_bonds = 0, p1_df = -1;
+  double t_last_piece = -1;    // when the number of pieces reached its final value (s)
+  double t_stop = -1;          // from then on every upper atom is slower than 0.05 m/s (s)
 };
 
 Wall run_wall(const std::string &script, const std::string &tag, const std::string &extra = "")
@@ -51,12 +53,17 @@ Wall run_wall(const std::string &script, const std::string &tag, const std::stri
     std::istringstream s(line);
     std::vector<double> v(8);
     for (auto &x : v) s >> x;
-    if (s) w.vmax_peak = std::max(w.vmax_peak, v[7]);
+    if (!s) continue;
+    w.vmax_peak = std::max(w.vmax_peak, v[7]);
+    if (v[2] != w.fragments) w.t_last_piece = -1;
+    else if (w.t_last_piece < 0) w.t_last_piece = v[0];
+    if (v[7] >= 0.05) w.t_stop = -1;
+    else if (w.t_stop < 0) w.t_stop = v[0];
   }
   std::printf("%s: slide %g m, yaw %g deg, bottom row %g m, fastest atom %g (peak %g) m/s, "
-              "fragments %g, broken %g of %g\n",
+              "fragments %g (final from %g s), broken %g of %g, slower than 0.05 m/s from %g s\n",
               tag.c_str(), w.slide, w.yaw, w.bottom_move, w.vmax_end, w.vmax_peak, w.fragments,
-              w.broken, w.cement_bonds);
+              w.t_last_piece, w.broken, w.cement_bonds, w.t_stop);
   return w;
 }
 
@@ -87,7 +94,9 @@ TEST(ScenesWalls, Figure15LegoWallBottomRowHolds)
   EXPECT_LT(w.bottom_move, 1e-3);              // the foundations hold the bottom row
   EXPECT_GE(w.fragments, 3.0);                 // blocks of the upper rows are knocked off
   EXPECT_GT(w.broken, 0.1 * w.cement_bonds);
-  // the fallen blocks slow down on the ground with dry friction
+  // the fallen blocks stop soon after touching the ground (dry friction, damped links)
   EXPECT_GT(w.vmax_peak, 1.0);
-  EXPECT_LT(w.vmax_end, 0.3 * w.vmax_peak);
+  EXPECT_LT(w.vmax_end, 0.01);                 // m/s, at the end (1.5 s)
+  ASSERT_GT(w.t_stop, 0.0);
+  EXPECT_LT(w.t_stop - w.t_last_piece, 0.5);   // s, from the last fall to rest
 }
