@@ -130,6 +130,9 @@ TEST(Scenes, ColumnSummaryLineAndPictures)
   EXPECT_TRUE(frame.good()) << "no picture in " << out;
   std::ifstream hist(out + "/history.txt");
   EXPECT_TRUE(hist.good());
+  // tools/plot_scene.sh, called by the script (gnuplot-nox is installed by tools/setup.sh)
+  std::ifstream plot(out + "/history.png", std::ios::binary);
+  EXPECT_TRUE(plot.good()) << "no plot in " << out << "\n" << output;
 }
 
 TEST(Scenes, ColumnBadCementIsAnError)
