@@ -162,6 +162,10 @@ print(f"Links one rank of this machine evaluates in real time at 1 kHz (bond eva
 PY
 )
 
+# ---- whole scenes of the paper on 1 and 2 ranks ---------------------------------------------------
+echo "== scenes: tools/bench/scenes.sh" >&2
+T_SCENES=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/scenes.sh" $([ $QUICK = 1 ] && echo quick))
+
 # ---- speed against accuracy: the Figure 12 column -------------------------------------------------
 echo "== speed against accuracy: tools/bench/accuracy.sh" >&2
 T_ACC=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/accuracy.sh" "$OUT" $([ $QUICK = 1 ] && echo quick))
@@ -173,11 +177,11 @@ done | awk '!seen[$1]++' > "$WORK/ratios.dat"
 PLOT=img/bench_cost_ratios.png
 if command -v gnuplot > /dev/null; then
   gnuplot <<GP
-set terminal pngcairo size 900,420
+set terminal pngcairo size 900,420 noenhanced
 set output "$OUT/$PLOT"
 set style fill solid 0.6
 set boxwidth 0.6
-set ylabel "time / built-in reference (same run, median)"
+set ylabel "time / built-in reference (same run, median; harmonic, harmonic_cut, wall_gran = 1)"
 set xtics rotate by -30
 set grid ytics
 set yrange [0:*]
@@ -275,6 +279,19 @@ per-rank allocation summed over ranks, divided by the masses.
     mpirun -np 2 \$LMP -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS
 
 $T_WALL
+
+## Whole scenes of the paper on 1 and 2 ranks
+
+Each scene at its own defaults (\`inputs/fig11.in\` .. \`fig15_lego_wall.in\`, pictures off), timed
+by its SUMMARY line (the strike phase$([ $QUICK = 1 ] && echo ", quick mode: 0.02 s of it")):
+
+    mpirun -np 1 \$LMP -in inputs/fig12.in -var frames 0      # likewise -np 2 and the other scenes
+
+$T_SCENES
+
+These scenes have a few hundred to about 1,500 masses, so on 2 ranks the communication of every
+step weighs against the halved work: compare the steps/s of the two rows of each scene. The outcome
+columns show whether 1 and 2 ranks agree.
 
 ## Speed against accuracy: the Figure 12 column
 

@@ -45,7 +45,7 @@ done
 grep '^dt=' "$WORK/plot.dat" > "$WORK/dt.dat" || true
 if command -v gnuplot > /dev/null && [ -s "$WORK/dt.dat" ]; then
   gnuplot <<GP
-set terminal pngcairo size 900,420
+set terminal pngcairo size 900,420 noenhanced
 set output "$OUT/img/bench_accuracy_fig12.png"
 set logscale x
 set xlabel "timestep (s)"
