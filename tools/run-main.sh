@@ -4,7 +4,7 @@
 # Pictures and logs go to inputs/out/<scene>/.
 set -euo pipefail
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-MAIN_SCENE=inputs/hanging_cubes.in
+MAIN_SCENE=inputs/fig12.in    # the paper's Figure 12: a cemented column broken by a pendulum
 bash "$REPO/tools/setup.sh"
 # shellcheck source=/dev/null
 source "$REPO/build/lammps.env"
