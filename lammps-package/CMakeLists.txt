@@ -20,7 +20,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/cement_styles.h CONTENT "${_st
 
 add_library(cementplugin MODULE ${CEMENT_SOURCES})
 target_include_directories(cementplugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
-  ${LAMMPS_SOURCE_DIR}/src)
+  ${LAMMPS_SOURCE_DIR}/src ${LAMMPS_SOURCE_DIR}/src/BPM)
 target_compile_definitions(cementplugin PRIVATE CEMENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cementplugin PRIVATE cement_kernels MPI::MPI_CXX)
 target_compile_options(cementplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -18,6 +18,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_bond_history.h"
+#include "fix_update_special_bonds.h"
 #include "fix_store_local.h"
 #include "force.h"
 #include "memory.h"
@@ -41,7 +42,8 @@ static constexpr int SEPARATED = 10;    // added to the zone of a separated bond
 
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), law(nullptr), stateless(0), r0_max_set(nullptr), id_fix_dummy_history(nullptr),
-    id_fix_bond_history(nullptr), fix_bond_history(nullptr), id_fix_store_local(nullptr),
+    id_fix_bond_history(nullptr), special_update(0), id_fix_dummy_special(nullptr),
+    fix_update_special(nullptr), fix_bond_history(nullptr), id_fix_store_local(nullptr),
     store_local_freq(0), fix_store_local(nullptr)
 {
   writedata = 1;
@@ -66,9 +68,11 @@ BondCement::~BondCement()
   delete[] svector;
   if (modify->nfix) {
     if (id_fix_dummy_history) modify->delete_fix(id_fix_dummy_history);
+    if (id_fix_dummy_special) modify->delete_fix(id_fix_dummy_special);
     if (fix_bond_history) modify->delete_fix(id_fix_bond_history);
   }
   delete[] id_fix_dummy_history;
+  delete[] id_fix_dummy_special;
   delete[] id_fix_bond_history;
   delete[] id_fix_store_local;
   if (allocated && !copymode) {
@@ -242,6 +246,11 @@ void BondCement::store_state(int n, int i1, int i2, int type, double r0, int sta
 
 void BondCement::break_bond(int i1, int i2, int type, int from_zone)
 {
+  // the pair leaves the special lists, so that bumpers act between the two masses again; a
+  // processor holding two copies of the bond (periodic, one processor thick) reports it once
+  if (fix_update_special && !(i1 >= atom->nlocal && atom->map(atom->tag[i1]) < atom->nlocal))
+    fix_update_special->add_broken_bond(i1, i2);
+
   tagint *tag = atom->tag;
   const tagint t[2] = {tag[i1], tag[i2]};
   int counted = 0;
@@ -313,10 +322,19 @@ void BondCement::settings(int narg, char **arg)
         error->all(FLERR, "Bond_style cement store/local N = {} is out of range (must be > 0)",
                    arg[iarg + 2]);
       iarg += 3;
+    } else if (strcmp(arg[iarg], "special/update") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style cement special/update", error);
+      special_update = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      // placeholder, replaced by fix UPDATE_SPECIAL_BONDS at init (keeps the order of the fixes)
+      if (special_update && !id_fix_dummy_special && !fix_update_special) {
+        id_fix_dummy_special = utils::strdup(std::string(id_fix_bond_history) + "_SPECIAL_DUMMY");
+        modify->add_fix(fmt::format("{} all DUMMY ", id_fix_dummy_special));
+      }
+      iarg += 2;
     } else {
       error->all(FLERR,
-                 "Bond_style cement keyword {} is unknown (expected mode irreversible|stateless "
-                 "or store/local fix-ID N)",
+                 "Bond_style cement keyword {} is unknown (expected mode irreversible|stateless, "
+                 "store/local fix-ID N or special/update yes|no)",
                  arg[iarg]);
     }
   }
@@ -614,6 +632,7 @@ void BondCement::init_style()
                  i);
 
   if (id_fix_store_local) add_store_local_fix();
+  if (special_update) init_special_update();
 
   if (!fix_bond_history && atom->bond_per_atom > 0) {
     auto *newfix = modify->replace_fix(
@@ -855,4 +874,34 @@ void *BondCement::extract(const char *str, int &dim)
 double BondCement::memory_usage()
 {
   return (double) (atom->nbondtypes + 1) * (sizeof(Law) + sizeof(int));
+}
+
+/* ----------------------------------------------------------------------
+   special/update yes: breaks update the special lists through LAMMPS's own
+   fix update/special/bonds (as BPM does), which needs newton_bond off and
+   special weights lj 0 1 1, coul 1 1 1
+------------------------------------------------------------------------- */
+
+void BondCement::init_special_update()
+{
+  if (force->newton_bond)
+    error->all(FLERR, "Bond_style cement special/update yes needs newton_bond off: use 'newton on off'");
+  if (force->special_lj[1] != 0.0 || force->special_lj[2] != 1.0 || force->special_lj[3] != 1.0 ||
+      force->special_coul[1] != 1.0 || force->special_coul[2] != 1.0 ||
+      force->special_coul[3] != 1.0)
+    error->all(FLERR, "Bond_style cement special/update yes needs 'special_bonds lj 0 1 1 coul 1 1 1' "
+               "(bonded pairs excluded from the pair style until their bond breaks)");
+  if (fix_update_special) return;
+  auto fixes = modify->get_fix_by_style("UPDATE_SPECIAL_BONDS");
+  if (!fixes.empty()) {
+    fix_update_special = dynamic_cast<FixUpdateSpecialBonds *>(fixes[0]);
+  } else {
+    auto *newfix = modify->replace_fix(
+        id_fix_dummy_special, fmt::format("{}_SPECIAL all UPDATE_SPECIAL_BONDS", id_fix_bond_history), 1);
+    fix_update_special = dynamic_cast<FixUpdateSpecialBonds *>(newfix);
+  }
+  if (id_fix_dummy_special && modify->get_fix_by_id(id_fix_dummy_special))
+    modify->delete_fix(id_fix_dummy_special);
+  delete[] id_fix_dummy_special;
+  id_fix_dummy_special = nullptr;
 }

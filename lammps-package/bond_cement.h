@@ -68,6 +68,9 @@ class BondCement : public Bond {
   double *r0_max_set;    // per type: largest rest length of a set bond at the last init
 
   char *id_fix_dummy_history, *id_fix_bond_history;
+  int special_update;                          // 1: a break also removes the pair from the special lists
+  char *id_fix_dummy_special;
+  class FixUpdateSpecialBonds *fix_update_special;
   class FixBondHistory *fix_bond_history;
   char *id_fix_store_local;
   int store_local_freq;
@@ -81,6 +84,7 @@ class BondCement : public Bond {
   int rest_length_of(int i, int j, int type, double &r0);
   void break_bond(int i1, int i2, int type, int from_zone);
   void add_store_local_fix();
+  void init_special_update();
   double ghost_cutoff();
 };
 

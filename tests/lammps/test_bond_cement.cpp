@@ -655,3 +655,58 @@ TEST_F(BondCement, BadInputClearErrors)
            "bond_coeff 1 1 1\ncompute nb all cement/breaks\nthermo_style custom step c_nb\n");
   EXPECT_THAT(error_of("run 0"), HasSubstr("needs bond_style cement"));
 }
+
+// special/update yes: a broken cement bond leaves the special lists, so that bumpers (excluded
+// between bonded masses by special_bonds lj 0) act between the two masses again
+namespace {
+std::string rebound_scene(const std::string &special_update)
+{
+  return "units si\natom_style bond\natom_modify map array\nnewton on off\nboundary f f f\n"
+         "region box block -5 5 -5 5 -5 5\n"
+         "create_box 1 box bond/types 1 extra/bond/per/atom 1 extra/special/per/atom 2\n"
+         "mass 1 1.0\ncreate_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.0 0 0\n"
+         "special_bonds lj 0 1 1 coul 1 1 1\n"
+         "pair_style bumper 1.0\npair_coeff 1 1 1e4 0.9\n"
+         "bond_style cement special/update " + special_update + "\n"
+         "bond_coeff 1 zones 500 500 500 1.0 0.1 0.02\n"
+         "create_bonds single/bond 1 1 2\n"
+         "compute nb all cement/breaks\nthermo_style custom step c_nb\n"
+         "velocity all set 0 0 0\nset atom 1 vx -2.0\nset atom 2 vx 2.0\n"
+         "fix 1 all nve\ntimestep 1e-4\nrun 2000 post no\n"
+         "set atom 1 vx 2.0\nset atom 2 vx -2.0\nrun 8000 post no\n";
+}
+}    // namespace
+
+TEST(BondCementSpecial, BrokenPairsBumpAgainWithSpecialUpdate)
+{
+  for (const char *flag : {"yes", "no"}) {
+    auto *lmp = make_lammps();
+    commands(lmp, rebound_scene(flag));
+    EXPECT_EQ(equal(lmp, "c_nb"), 1.0) << flag;
+    const double dx = equal(lmp, "x[2]-x[1]");
+    if (std::string(flag) == "yes")
+      EXPECT_GT(dx, 0.5) << "the bumper must turn the masses back";    // bounced
+    else
+      EXPECT_LT(dx, -0.5) << "without the update the pair stays excluded";    // passed through
+    delete lmp;
+  }
+}
+
+TEST(BondCementSpecial, SpecialUpdateNeedsNewtonOffAndWeights)
+{
+  auto *lmp = make_lammps();
+  std::string s = rebound_scene("yes");
+  s.replace(s.find("newton on off"), 13, "newton on on");
+  EXPECT_THAT(error_of(lmp, s), HasSubstr("special/update yes needs newton_bond off"));
+  delete lmp;
+  lmp = make_lammps();
+  s = rebound_scene("yes");
+  const std::string weights = "special_bonds lj 0 1 1 coul 1 1 1";
+  s.replace(s.find(weights), weights.size(), "special_bonds lj 0 0 0");
+  EXPECT_THAT(error_of(lmp, s), HasSubstr("needs 'special_bonds lj 0 1 1 coul 1 1 1'"));
+  delete lmp;
+  lmp = make_lammps();
+  EXPECT_THAT(error_of(lmp, "units si\natom_style bond\nbond_style cement special/update maybe"),
+              HasSubstr("Expected boolean parameter"));
+  delete lmp;
+}
