@@ -169,6 +169,8 @@ T_SCENES=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/scenes.sh" $([ $QU
 # ---- speed against accuracy: the Figure 12 column -------------------------------------------------
 echo "== speed against accuracy: tools/bench/accuracy.sh" >&2
 T_ACC=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/accuracy.sh" "$OUT" $([ $QUICK = 1 ] && echo quick))
+T_ACC15=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build SCENE=fig15_lego_wall "$B/accuracy.sh" "$OUT" \
+          $([ $QUICK = 1 ] && echo quick))
 
 # plot: median cost ratios against the built-in reference
 for t in "$T_BONDS" "$T_BPM" "$T_PAIRS" "$T_GROUND"; do
@@ -305,6 +307,18 @@ time of the strike, 0.9 simulated s$([ $QUICK = 1 ] && echo "; quick mode: 0.05 
 $T_ACC
 
 ![Figure 12 column against the timestep](img/bench_accuracy_fig12.png)
+
+## Speed against accuracy: the Lego wall of Figure 15
+
+\`inputs/fig15_lego_wall.in\` (\`inputs/scene_wall.in\`: 24 Lego atoms, bottom row on breakable
+foundations, dry friction, a 0.5 kg projectile at 3 m/s), everything else at the scene's defaults
+(dt = 5e-5 s, bumper_gamma = 0.2 N s/m, ground_gamma = 1 N s/m):
+
+    SCENE=fig15_lego_wall tools/bench/accuracy.sh OUTDIR   # runs: \$LMP -in inputs/fig15_lego_wall.in -var frames 0 -var dt 1e-4 ...
+
+$T_ACC15
+
+![Lego wall against the timestep](img/bench_accuracy_fig15_lego_wall.png)
 MD
 [ -f "$B/notes.md" ] && cat "$B/notes.md"
 } > "$OUT/benchmarks.md"
