@@ -133,6 +133,22 @@ void BondCement::compute(int eflag, int vflag)
     if (!setflag[i]) hybrid = 1;
   if (hybrid) fix_bond_history->compress_history();
 
+  // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for
+  if (evflag) {
+    if (force->newton_bond) eval<1, 1>();
+    else eval<1, 0>();
+  } else {
+    if (force->newton_bond) eval<0, 1>();
+    else eval<0, 0>();
+  }
+
+  if (hybrid) fix_bond_history->uncompress_history();
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_BOND> void BondCement::eval()
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -140,19 +156,18 @@ void BondCement::compute(int eflag, int vflag)
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
   double **bondstore = fix_bond_history->bondstore;
 
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;    // broken
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
 
-    // order the pair by atom ID, so that two processors holding a copy of this bond
-    // compute the very same distance and take the same decision
-    int i1 = bondlist[n][0];
-    int i2 = bondlist[n][1];
-    if (tag[i2] < tag[i1]) std::swap(i1, i2);
-
+    // (x1 - x2)^2 and (x2 - x1)^2 are the same to the bit, so two processors holding a copy of
+    // this bond (newton_bond off) compute the same r and decide a break identically, whichever
+    // way round their bond lists have it; the pair is ordered by atom ID only where it matters
+    // (records, per-atom history), in the rare branches below
     const double delx = x[i1][0] - x[i2][0];
     const double dely = x[i1][1] - x[i2][1];
     const double delz = x[i1][2] - x[i2][2];
@@ -162,22 +177,41 @@ void BondCement::compute(int eflag, int vflag)
     // the state of a bond is its zone at the last evaluation (0: never computed), + SEPARATED
     // in stateless mode once it has reached zone 4, until it is back in zone 2 or 1
     const Law &p = law[type];
-    const int previous = static_cast<int>(bondstore[n][1]);
-    double r0 = p.set ? bondstore[n][0] : p.r0;
-    if (p.set && previous == 0) r0 = r;    // instant set: the bond is at rest when it appears
+    double *store = bondstore[n];
+    const int previous = static_cast<int>(store[1]);
+    const double r0 = !p.set ? p.r0 : (previous ? store[0] : r);    // instant set: at rest
 
     double ebond;
     int zone;
-    const double force_r = law_force(type, r0, r, ebond, zone);
+    double force_r;
+    if (p.kind == ZONES && !p.relative) {
+      CementZones z = p.zones;
+      z.r0 = r0;
+      force_r = cement_force(z, r, ebond, zone);
+    } else {
+      force_r = law_force(type, r0, r, ebond, zone);
+    }
     int state = zone;
     if (stateless && (zone == ZONE_FREE || (zone == ZONE_ANTIREASSEMBLY && previous >= SEPARATED)))
       state += SEPARATED;
-    if (state != previous) store_state(n, i1, i2, type, r0, state);
 
-    if (zone == ZONE_FREE && !stateless) {
-      bondlist[n][2] = 0;
-      break_bond(i1, i2, type, previous ? previous : ZONE_FREE);
-      continue;
+    if (state != previous) {
+      // a bond at rest crosses r0 (zones 1 <-> 2) twice per vibration: that is kept in the list
+      // only (cheap); what must survive re-neighboring, migration and restarts (the first set,
+      // zone 3, separations, the break) also goes to the per-atom history
+      if ((previous == ZONE_STOP || previous == ZONE_COHESION) &&
+          (state == ZONE_STOP || state == ZONE_COHESION)) {
+        store[1] = state;
+      } else {
+        const bool lower_first = tag[i1] < tag[i2];
+        const int lo = lower_first ? i1 : i2, hi = lower_first ? i2 : i1;
+        store_state(n, lo, hi, type, r0, state);
+        if (zone == ZONE_FREE && !stateless) {
+          bondlist[n][2] = 0;
+          break_bond(lo, hi, type, previous ? previous : ZONE_FREE);
+          continue;
+        }
+      }
     }
 
     double fbond = (r > 0.0) ? force_r / r : 0.0;
@@ -187,22 +221,21 @@ void BondCement::compute(int eflag, int vflag)
       fbond -= p.gamma * dot / rsq;
     }
 
-    if (newton_bond || i1 < nlocal) {
+    if (NEWTON_BOND || i1 < nlocal) {
       f[i1][0] += delx * fbond;
       f[i1][1] += dely * fbond;
       f[i1][2] += delz * fbond;
     }
-    if (newton_bond || i2 < nlocal) {
+    if (NEWTON_BOND || i2 < nlocal) {
       f[i2][0] -= delx * fbond;
       f[i2][1] -= dely * fbond;
       f[i2][2] -= delz * fbond;
     }
 
-    if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+    if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
   }
-
-  if (hybrid) fix_bond_history->uncompress_history();
 }
+
 
 /* ----------------------------------------------------------------------
    remember rest length and zone of bond n, in the list and in the per-atom

@@ -63,6 +63,7 @@ class BondCement : public Bond {
   double break_distance(int type, double r0) const;
 
  protected:
+  template <int EVFLAG, int NEWTON_BOND> void eval();
   Law *law;
   int stateless;
   double *r0_max_set;    // per type: largest rest length of a set bond at the last init

@@ -86,33 +86,37 @@ inline double tent_area(double k, double w, double s)
 }
 
 // Force (positive = repulsive) and energy at distance r; zone receives the zone of r.
+// Zones 1 and 2 (a cemented bond vibrating about its rest length, the common case) are evaluated
+// with selects rather than branches: a bond at rest crosses r0 twice per vibration, which would
+// make a branch on the sign of r - r0 unpredictable.
 inline double cement_force(const CementZones &p, double r, double &energy, int &zone)
 {
-  const double r1 = p.r0 + p.z2;
-  const double r2 = r1 + p.z3;
   const double e3 = 0.25 * p.k3 * p.z3 * p.z3;    // energy of the whole zone-3 tent
   const double e2 = -0.25 * p.k2 * p.z2 * p.z2;   // energy of the whole zone-2 tent
-  if (r >= r2) {
-    zone = ZONE_FREE;
-    energy = 0.0;
-    return 0.0;
+  const double r1 = p.r0 + p.z2;
+  const double r2 = r1 + p.z3;    // as cement_break_distance(): the same rounding
+  const double s = r - p.r0;
+  if (r < r1) {
+    const bool stop = s < 0.0;
+    const double t = p.z2 - s;
+    const bool rising = s <= t;    // first half of the cohesion tent
+    const double f_stop = -p.k1 * s;
+    const double f_coh = -p.k2 * (rising ? s : t);
+    const double e_stop = 0.5 * p.k1 * s * s;
+    const double e_coh = rising ? 0.5 * p.k2 * s * s : -e2 - 0.5 * p.k2 * t * t;
+    zone = stop ? ZONE_STOP : ZONE_COHESION;
+    energy = e3 + e2 + (stop ? e_stop : e_coh);
+    return stop ? f_stop : f_coh;
   }
-  if (r >= r1) {
+  if (r < r2) {
+    const double s3 = r - r1;
     zone = ZONE_ANTIREASSEMBLY;
-    const double s = r - r1;
-    energy = e3 - tent_area(p.k3, p.z3, s);
-    return (s <= 0.5 * p.z3) ? p.k3 * s : p.k3 * (p.z3 - s);
+    energy = e3 - tent_area(p.k3, p.z3, s3);
+    return (s3 <= 0.5 * p.z3) ? p.k3 * s3 : p.k3 * (p.z3 - s3);
   }
-  if (r >= p.r0) {
-    zone = ZONE_COHESION;
-    const double s = r - p.r0;
-    energy = e3 + e2 + tent_area(p.k2, p.z2, s);
-    return (s <= 0.5 * p.z2) ? -p.k2 * s : -p.k2 * (p.z2 - s);
-  }
-  zone = ZONE_STOP;
-  const double s = p.r0 - r;
-  energy = e3 + e2 + 0.5 * p.k1 * s * s;
-  return p.k1 * s;
+  zone = ZONE_FREE;
+  energy = 0.0;
+  return 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
