@@ -12,6 +12,7 @@
 
 #include "atom.h"
 #include "bond.h"
+#include "bond_hybrid.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -195,15 +196,29 @@ void FixDtAdvisor::add_bonds()
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
 
+  // under bond_style hybrid, ask the sub-style of each type directly: LAMMPS 4Feb2025's
+  // BondHybrid::single() crashes when a sub-style has extra single() values (copy_svector()
+  // loops without bound); the sub-style of a type is the one whose setflag holds it
+  auto *hybrid = dynamic_cast<BondHybrid *>(bond);
+  auto style_of = [&](int type) -> Bond * {
+    if (!hybrid) return bond;
+    for (int m = 0; m < hybrid->nstyles; m++)
+      if (hybrid->styles[m] && hybrid->styles[m]->setflag && hybrid->styles[m]->setflag[type])
+        return hybrid->styles[m];
+    return nullptr;    // bond_style none for this type
+  };
+
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
     if (type <= 0) continue;
+    Bond *style = style_of(type);
+    if (!style) continue;
     const double dx = x[i1][0] - x[i2][0], dy = x[i1][1] - x[i2][1], dz = x[i1][2] - x[i2][2];
     const double r = sqrt(dx * dx + dy * dy + dz * dz);
     double k;
-    if (bond->born_matrix_enable) {
+    if (style->born_matrix_enable) {
       double du, du2;
-      bond->born_matrix(type, r * r, i1, i2, du, du2);
+      style->born_matrix(type, r * r, i1, i2, du, du2);
       k = fabs(du2);
     } else {
       const double h = RELSTEP * (r > 0.0 ? r : 1.0);
@@ -211,7 +226,7 @@ void FixDtAdvisor::add_bonds()
       double ff, f[3];
       for (int s = 0; s < 3; s++) {
         const double rs = r0 + s * h;
-        bond->single(type, rs * rs, i1, i2, ff);
+        style->single(type, rs * rs, i1, i2, ff);
         f[s] = ff * rs;
       }
       k = CementKernel::slope_from_samples(f[0], f[1], f[2], h);

@@ -41,6 +41,23 @@ TEST_F(FixDtAdvisor, TwoMassesExactLimit)
   }
 }
 
+TEST_F(FixDtAdvisor, HybridBondStyleWithCement)
+{
+  // two masses, a viscoelastic link (k = 400) and, under hybrid, a cement bond (k1 = k2 = 400):
+  // the cement's single() has extra values, which BondHybrid::single() of LAMMPS 4Feb2025
+  // cannot copy; the advisor must not go through it
+  commands("units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+           "region box block -5 5 -5 5 -5 5\n"
+           "create_box 1 box bond/types 2 extra/bond/per/atom 2\nmass 1 1.0\n"
+           "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.05 0 0\n"
+           "bond_style hybrid viscoelastic cement\nbond_coeff 1 viscoelastic 400.0 1.0\n"
+           "bond_coeff 2 cement zones 400 400 400 1.0 0.2 0.02\n"
+           "create_bonds single/bond 1 1 2\ncreate_bonds single/bond 2 1 2\n"
+           "fix adv all dt/advisor\nrun 0 post no");
+  // 800 N/m in all between two unit masses: omega^2 = 800 / 0.5
+  EXPECT_NEAR(equal("f_adv"), 2.0 / std::sqrt(800.0 / 0.5), 1e-6);
+}
+
 TEST_F(FixDtAdvisor, ChainIsConservativeAndClose)
 {
   // 12 unit masses in a line, nearest neighbours linked: true limit 2/omega_max with
