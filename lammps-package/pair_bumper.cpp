@@ -49,6 +49,7 @@ PairBumper::~PairBumper()
     memory->destroy(L);
     memory->destroy(gamma);
     memory->destroy(cut);
+    memory->destroy(Lsq);
   }
 }
 
@@ -58,65 +59,79 @@ void PairBumper::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
+  // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for
+  if (evflag) {
+    if (force->newton_pair) eval<1, 1>();
+    else eval<1, 0>();
+  } else {
+    if (force->newton_pair) eval<0, 1>();
+    else eval<0, 0>();
+  }
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double *special_lj = force->special_lj;
-  const int newton_pair = force->newton_pair;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  double dx[3], dv[3], fi[3], fpair;
-
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    const double *Lsqi = Lsq[itype];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     double fxtmp = 0.0, fytmp = 0.0, fztmp = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
       const double factor_lj = special_lj[sbmask(j)];
       j &= NEIGHMASK;
-      if (factor_lj == 0.0) continue;
 
+      // the contact test first: most neighbours are not touching
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
       const int jtype = type[j];
+      if (rsq >= Lsqi[jtype] || factor_lj == 0.0) continue;
+
       const Bumper law{k[itype][jtype], L[itype][jtype], gamma[itype][jtype]};
-      for (int d = 0; d < 3; d++) dx[d] = x[i][d] - x[j][d];
-      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-      if (rsq >= law.L * law.L) continue;
-
+      double dxdv = 0.0;
       if (law.gamma != 0.0)
-        for (int d = 0; d < 3; d++) dv[d] = v[i][d] - v[j][d];
-      else
-        dv[0] = dv[1] = dv[2] = 0.0;
-
-      const double ebump = factor_lj * CementKernel::bumper_compute(law, dx, dv, fi, &fpair);
+        dxdv = delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) + delz * (v[i][2] - v[j][2]);
+      double fpair;
+      const double ebump = factor_lj * CementKernel::bumper_pair(law, rsq, dxdv, fpair);
       fpair *= factor_lj;
 
-      fxtmp += dx[0] * fpair;
-      fytmp += dx[1] * fpair;
-      fztmp += dx[2] * fpair;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= dx[0] * fpair;
-        f[j][1] -= dx[1] * fpair;
-        f[j][2] -= dx[2] * fpair;
+      fxtmp += delx * fpair;
+      fytmp += dely * fpair;
+      fztmp += delz * fpair;
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= delx * fpair;
+        f[j][1] -= dely * fpair;
+        f[j][2] -= delz * fpair;
       }
 
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, ebump, 0.0, fpair, dx[0], dx[1], dx[2]);
+      if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, ebump, 0.0, fpair, delx, dely, delz);
     }
     f[i][0] += fxtmp;
     f[i][1] += fytmp;
     f[i][2] += fztmp;
   }
-
-  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -135,6 +150,7 @@ void PairBumper::allocate()
   memory->create(L, np1, np1, "pair:L");
   memory->create(gamma, np1, np1, "pair:gamma");
   memory->create(cut, np1, np1, "pair:cut");
+  memory->create(Lsq, np1, np1, "pair:Lsq");
 }
 
 /* ----------------------------------------------------------------------
@@ -264,6 +280,7 @@ double PairBumper::init_one(int i, int j)
   L[j][i] = L[i][j];
   gamma[j][i] = gamma[i][j];
   cut[j][i] = cut[i][j];
+  Lsq[i][j] = Lsq[j][i] = L[i][j] * L[i][j];
   return cut[i][j];
 }
 

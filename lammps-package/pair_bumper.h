@@ -37,8 +37,10 @@ class PairBumper : public Pair {
   void *extract(const char *, int &) override;
 
  protected:
+  template <int EVFLAG, int NEWTON_PAIR> void eval();
   double cut_global;
   double **k, **L, **gamma, **cut;
+  double **Lsq;    // L^2, the contact test of the inner loop (set by init_one)
 
   virtual void allocate();
   void check_cutoff(int, int, const char *);

@@ -67,6 +67,20 @@ inline double bumper_compute(const Bumper &p, const double dx[3], const double d
   return bumper_energy(p, r);
 }
 
+// The same law for a pair style's inner loop: from rsq (< L^2, checked by the caller) and
+// dxdv = dx . dv, the central force over r (F_i = fpair dx) and the energy. r = 0 gives no force.
+inline double bumper_pair(const Bumper &p, double rsq, double dxdv, double &fpair)
+{
+  const double r = std::sqrt(rsq);
+  if (r == 0.0) {
+    fpair = 0.0;
+    return bumper_energy(p, r);
+  }
+  const double rinv = 1.0 / r;
+  fpair = bumper_force(p, r, dxdv * rinv) * rinv;
+  return bumper_energy(p, r);
+}
+
 // ---- mixing for unlike types (used by pair_style bumper's init_one) ------------------------
 // Each mass carries a shell; the bumper between i and j is the two shells in series, each of
 // stiffness 2 k_i so that like pairs give back k_i: k_ij = 2 k_i k_j / (k_i + k_j) (harmonic
