@@ -5,91 +5,11 @@
 // breaks into about 3 pieces, Figure 13 into (nearly) single atoms, with the same column and
 // the same pendulum; at the scene's timestep and at half of it. The 2-rank case is
 // tests/lammps/mpi_scenes.cpp.
-#include "cement_test.h"
+#include "column_scene.h"
 
-#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
-#include <string>
 
 using namespace CementTest;
-
-namespace {
-
-struct Outcome {
-  double fragments = -1, broken = -1, cement_bonds = -1, blocks = -1;
-  double broken_before_impact = -1;    // broken cement bonds 0.2 s after the release
-  double p1_df = -1;                   // largest force change when the cement sets
-};
-
-// broken cement bonds at time t (s) from the history file the scene writes (fix print)
-double broken_at(const std::string &history, double t)
-{
-  std::ifstream in(history);
-  std::string line;
-  double best = -1, tbest = 1e30;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream s(line);
-    double time, nb, nf;
-    if (!(s >> time >> nb >> nf)) continue;
-    if (std::fabs(time - t) < tbest) {
-      tbest = std::fabs(time - t);
-      best = nb;
-    }
-  }
-  return best;
-}
-
-Outcome run_column(const std::string &cement, const std::string &dt, const std::string &tag)
-{
-  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag + "_" + cement;
-  auto *lmp = make_lammps();
-  command(lmp, "variable cement index " + cement);
-  command(lmp, "variable dt index " + dt);
-  command(lmp, "variable frames index 0");
-  command(lmp, "variable out index " + out);
-  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
-  command(lmp, "include " + source_path("inputs/column.in"));
-  Outcome o;
-  o.fragments = equal(lmp, "v_nfrag");
-  o.broken = equal(lmp, "c_nb");
-  o.cement_bonds = equal(lmp, "v_cement_bonds");
-  o.blocks = equal(lmp, "v_blocks");
-  o.p1_df = equal(lmp, "v_p1_df");
-  delete lmp;
-  o.broken_before_impact = broken_at(out + "/history.txt", 0.2);
-  return o;
-}
-
-// the three outcomes of the paper, and their order
-void expect_paper_outcomes(const Outcome &f11, const Outcome &f12, const Outcome &f13,
-                           const std::string &what)
-{
-  for (const auto *o : {&f11, &f12, &f13}) {
-    EXPECT_GT(o->cement_bonds, 100.0) << what;           // ~27 cement bonds per interface
-    EXPECT_EQ(o->broken_before_impact, 0.0) << what;     // it holds its own weight
-    EXPECT_LT(o->p1_df, 1e-12) << what;                  // P1: the set adds no force
-  }
-  // Figure 11: the column deforms and resists: one piece, (nearly) no bond broken
-  EXPECT_EQ(f11.fragments, 1.0) << what;
-  EXPECT_LT(f11.broken, 0.05 * f11.cement_bonds) << what;
-  // Figure 12: about 3 pieces, each of several atoms
-  EXPECT_GE(f12.fragments, 2.0) << what;
-  EXPECT_LE(f12.fragments, 4.0) << what;
-  EXPECT_LT(f12.fragments, f12.blocks) << what;
-  // Figure 13: down to (nearly) single atoms
-  EXPECT_GE(f13.fragments, f13.blocks - 1.0) << what;
-  EXPECT_GT(f13.broken, 0.8 * f13.cement_bonds) << what;
-  // the order: the weaker the cement, the more pieces
-  EXPECT_LT(f11.fragments, f12.fragments) << what;
-  EXPECT_LT(f12.fragments, f13.fragments) << what;
-  EXPECT_LT(f11.broken, f12.broken) << what;
-  EXPECT_LT(f12.broken, f13.broken) << what;
-}
-
-}    // namespace
 
 TEST(Scenes, ColumnsFigures11To13)
 {
