@@ -16,6 +16,7 @@
 #include <limits>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 using namespace LAMMPS_NS;
@@ -105,6 +106,27 @@ double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b)
   double m = 0.0;
   for (size_t i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(a[i] - b[i]));
   return m;
+}
+
+std::vector<std::vector<double>> read_dump_local(const std::string &file)
+{
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(file);
+  std::string line;
+  bool body = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM:", 0) == 0) {
+      body = line.rfind("ITEM: ENTRIES", 0) == 0;
+      continue;
+    }
+    if (!body) continue;
+    std::istringstream ss(line);
+    std::vector<double> row;
+    double value;
+    while (ss >> value) row.push_back(value);
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 std::string source_path(const std::string &rel)

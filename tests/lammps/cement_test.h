@@ -57,6 +57,9 @@ void run_serial_then_parallel(const std::string &block, const std::vector<std::s
 // Largest |a_i - b_i| (infinite if the sizes differ).
 double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b);
 
+// The entries of a `dump local` file, one row of numbers per entry, all snapshots in order.
+std::vector<std::vector<double>> read_dump_local(const std::string &file);
+
 // Path of a file in the source tree, e.g. source_path("potentials/cement.fig11").
 std::string source_path(const std::string &rel);
 

@@ -82,18 +82,9 @@ Outcome run_scene(MPI_Comm comm, int newton, double shift, const std::string &du
   int me;
   MPI_Comm_rank(comm, &me);
   if (me == 0) {
-    std::ifstream in(dump);
-    std::string line;
-    bool body = false;
-    while (std::getline(in, line)) {
-      if (line.rfind("ITEM:", 0) == 0) {
-        body = line.rfind("ITEM: ENTRIES", 0) == 0;
-        continue;
-      }
-      if (!body) continue;
-      std::istringstream ss(line);
-      Record r;
-      for (double &c : r) ss >> c;
+    for (const auto &row : read_dump_local(dump)) {
+      Record r{};
+      for (size_t c = 0; c < r.size() && c < row.size(); ++c) r[c] = row[c];
       out.records.push_back(r);
     }
     std::remove(dump.c_str());

@@ -218,25 +218,14 @@ TEST_F(BondCement, SingleMatchesComputeAndReportsZones)
   EXPECT_NEAR(equal("c_esum"), equal("pe"), 1e-12 * std::fabs(equal("pe")));
   EXPECT_LT(equal("pe"), 0.0);
   // each bond's zone and extension agree with its distance and captured r0 (= 1.0)
-  auto *lmp_ = lmp;
-  (void) lmp_;
   command("dump d all local 1 " CEMENT_BINARY_DIR "/tests/cement_single.dump c_bl[*]");
   command("dump_modify d format float %.17g");
   command("run 0 post no");
   command("undump d");
-  std::ifstream in(CEMENT_BINARY_DIR "/tests/cement_single.dump");
-  std::string line;
   int nrows = 0, zones_seen[5] = {0, 0, 0, 0, 0};
-  bool body = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("ITEM: ENTRIES", 0) == 0) {
-      body = true;
-      continue;
-    }
-    if (!body) continue;
-    std::istringstream ss(line);
-    double e, d, r0, zone, ext, strain;
-    ss >> e >> d >> r0 >> zone >> ext >> strain;
+  for (const auto &row : read_dump_local(CEMENT_BINARY_DIR "/tests/cement_single.dump")) {
+    ASSERT_EQ(row.size(), 6u);
+    const double e = row[0], d = row[1], r0 = row[2], zone = row[3], ext = row[4], strain = row[5];
     EXPECT_NEAR(r0, 1.0, 1e-12);
     const CementZones p = cement_zones_relative(r0, 0.2, 0.05, 800, 500, 300);
     double ek;
@@ -534,19 +523,10 @@ TEST_F(BondCement, BreakRecordsThroughDumpLocal)
   const double nb = equal("c_nb");
   EXPECT_GT(nb, 0.0);
   EXPECT_EQ(nb, equal("c_ct"));
-  std::ifstream in(file);
-  std::string line;
   int rows = 0;
-  bool body = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("ITEM:", 0) == 0) {
-      body = line.rfind("ITEM: ENTRIES", 0) == 0;
-      continue;
-    }
-    if (!body) continue;
-    std::istringstream ss(line);
-    double step, time, id1, id2, x, y, z, zone;
-    ss >> step >> time >> id1 >> id2 >> x >> y >> z >> zone;
+  for (const auto &rec : read_dump_local(file)) {
+    ASSERT_EQ(rec.size(), 8u);
+    const double step = rec[0], time = rec[1], id1 = rec[2], id2 = rec[3], zone = rec[7];
     EXPECT_LT(id1, id2);
     EXPECT_GE(id1, 1);
     EXPECT_LE(id2, 36);
