@@ -10,6 +10,8 @@
 #include "network.h"
 #include "assembly.h"
 
+#include "shell_run.h"
+
 #include "gtest/gtest.h"
 
 #include <array>
@@ -26,17 +28,7 @@ using namespace CementBuild;
 
 namespace {
 
-int run(const std::string &cmd, std::string &output)
-{
-  FILE *pipe = popen((cmd + " 2>&1").c_str(), "r");
-  output.clear();
-  if (!pipe) return -1;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using CementTest::run;
 
 std::string scratch_dir()
 {
@@ -55,17 +47,7 @@ int lmp(const std::string &dir, const std::string &input, std::string &output)
 // value after "KEY " on a line starting with "CB "
 double value(const std::string &out, const std::string &key)
 {
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("CB ", 0) != 0) continue;
-    std::istringstream w(line);
-    std::string tok;
-    while (w >> tok)
-      if (tok == key && (w >> tok)) return std::strtod(tok.c_str(), nullptr);
-  }
-  ADD_FAILURE() << "no '" << key << "' in LAMMPS output:\n" << out;
-  return NAN;
+  return CementTest::tagged_value(out, "CB ", key);
 }
 
 // positions by atom ID from the Atoms section of a data file

@@ -6,6 +6,8 @@
    template is what cement-build writes today.
 ------------------------------------------------------------------------- */
 
+#include "shell_run.h"
+
 #include "gtest/gtest.h"
 
 #include <array>
@@ -19,31 +21,11 @@
 
 namespace {
 
-int run(const std::string &cmd, std::string &output)
-{
-  FILE *pipe = popen((cmd + " 2>&1").c_str(), "r");
-  output.clear();
-  if (!pipe) return -1;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using CementTest::run;
 
 double value(const std::string &out, const std::string &key)
 {
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("LARGE_WALL ", 0) != 0) continue;
-    std::istringstream w(line);
-    std::string tok;
-    while (w >> tok)
-      if (tok == key && (w >> tok)) return std::strtod(tok.c_str(), nullptr);
-  }
-  ADD_FAILURE() << "no '" << key << "' in:\n" << out;
-  return NAN;
+  return CementTest::tagged_value(out, "LARGE_WALL ", key);
 }
 
 // the file without its comment lines
