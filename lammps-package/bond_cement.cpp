@@ -38,6 +38,25 @@ using namespace CementKernel;
 static constexpr int NRECORD = 8;       // step time id1 id2 x y z zone
 static constexpr int SEPARATED = 10;    // added to the zone of a separated bond (stateless)
 
+namespace {
+// Calls fn(a, m, k) for the copy of bond i1-i2 (of this type) held in the bond list of each of
+// its two atoms that this processor owns: a the local index, m the slot in a's bond list, k = 0
+// for i1 and 1 for i2.
+template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type, F &&fn)
+{
+  const tagint t[2] = {atom->tag[i1], atom->tag[i2]};
+  for (int k = 0; k < 2; k++) {
+    const int a = atom->map(t[k]);
+    if (a < 0 || a >= atom->nlocal) continue;
+    for (int m = 0; m < atom->num_bond[a]; m++)
+      if (atom->bond_atom[a][m] == t[1 - k] && atom->bond_type[a][m] == type) {
+        fn(a, m, k);
+        break;
+      }
+  }
+}
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 BondCement::BondCement(LAMMPS *_lmp) :
@@ -251,23 +270,15 @@ void BondCement::store_state(int n, int i1, int i2, int type, double r0, int sta
 
   // stateless: separations and re-assemblies are counted once over all processors, where the
   // stored state changes at the copy of the lower-ID atom (newton_bond off) or the only copy
-  tagint *tag = atom->tag;
-  const tagint t[2] = {tag[i1], tag[i2]};
-  for (int k = 0; k < 2; k++) {
-    const int a = atom->map(t[k]);
-    if (a < 0 || a >= atom->nlocal) continue;
-    const tagint other = t[1 - k];
-    for (int m = 0; m < atom->num_bond[a]; m++)
-      if (atom->bond_atom[a][m] == other && atom->bond_type[a][m] == type) {
-        if (stateless && (force->newton_bond || k == 0)) {
-          const double old = fix_bond_history->get_atom_value(a, m, 1);
-          if (old < SEPARATED && state >= SEPARATED) nbreaks_local[NSEPARATIONS] += 1.0;
-          if (old >= SEPARATED && state < SEPARATED) nbreaks_local[NREASSEMBLIES] += 1.0;
-        }
-        fix_bond_history->update_atom_value(a, m, 0, r0);
-        fix_bond_history->update_atom_value(a, m, 1, state);
-      }
-  }
+  for_each_owned_copy(atom, i1, i2, type, [&](int a, int m, int k) {
+    if (stateless && (force->newton_bond || k == 0)) {
+      const double old = fix_bond_history->get_atom_value(a, m, 1);
+      if (old < SEPARATED && state >= SEPARATED) nbreaks_local[NSEPARATIONS] += 1.0;
+      if (old >= SEPARATED && state < SEPARATED) nbreaks_local[NREASSEMBLIES] += 1.0;
+    }
+    fix_bond_history->update_atom_value(a, m, 0, r0);
+    fix_bond_history->update_atom_value(a, m, 1, state);
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -284,20 +295,11 @@ void BondCement::break_bond(int i1, int i2, int type, int from_zone)
   if (fix_update_special && !(i1 >= atom->nlocal && atom->map(atom->tag[i1]) < atom->nlocal))
     fix_update_special->add_broken_bond(i1, i2);
 
-  tagint *tag = atom->tag;
-  const tagint t[2] = {tag[i1], tag[i2]};
   int counted = 0;
-  for (int k = 0; k < 2; k++) {
-    const int a = atom->map(t[k]);
-    if (a < 0 || a >= atom->nlocal) continue;
-    const tagint other = t[1 - k];
-    for (int m = 0; m < atom->num_bond[a]; m++)
-      if (atom->bond_atom[a][m] == other && atom->bond_type[a][m] == type) {
-        atom->bond_type[a][m] = 0;
-        if (force->newton_bond || k == 0) counted = 1;
-        break;
-      }
-  }
+  for_each_owned_copy(atom, i1, i2, type, [&](int a, int m, int k) {
+    atom->bond_type[a][m] = 0;
+    if (force->newton_bond || k == 0) counted = 1;
+  });
   if (!counted) return;
 
   nbreaks_local[from_zone] += 1.0;
@@ -306,8 +308,8 @@ void BondCement::break_bond(int i1, int i2, int type, int from_zone)
     double data[NRECORD];
     data[0] = update->ntimestep;
     data[1] = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-    data[2] = t[0];
-    data[3] = t[1];
+    data[2] = atom->tag[i1];
+    data[3] = atom->tag[i2];
     for (int d = 0; d < 3; d++) data[4 + d] = 0.5 * (x[i1][d] + x[i2][d]);
     data[7] = from_zone;
     fix_store_local->add_data(data, i1, i2);
