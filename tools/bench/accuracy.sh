@@ -25,7 +25,7 @@ elif [ "$SCENE" != fig12 ]; then
 else
   CASES="dt=1e-3 dt=5e-4 dt=4e-4 dt=3e-4 dt=2e-4 dt=1e-4 dt=5e-5 dt=2.5e-5 dt=1.25e-5 dt=6.25e-6
          dt=3.125e-6 angle=49.99 angle=50.01 angle=49.9 angle=50.1 air=0 air=1e-3 bumper_k=250
-         bumper_k=2000"
+         bumper_k=2000 cement_mode=stateless bumpers=all"
   EXTRA=""
 fi
 echo "| choice | outcome: broken bonds | fragments | wall-clock s | simulated s per wall-clock s | status |"
