@@ -79,12 +79,8 @@ atom_modify map array
 boundary m m m
 )LMP";
 
-std::string forces_block(const std::string &file)
-{
-  return std::string("read_data ") + file + "\n" + R"LMP(bond_style viscoelastic
-include )LMP" + file + R"LMP(.coeffs
-bond_coeff ${cb_cement_type} 0.0 0.0
-special_bonds lj/coul 0 1 1
+// at rest after read-back: counts, link energy, largest force, molecules (on a "CB" line)
+const std::string report_at_rest = R"LMP(special_bonds lj/coul 0 1 1
 pair_style zero 0.05
 pair_coeff * *
 compute mol all property/atom mol
@@ -93,6 +89,13 @@ thermo_style custom step atoms bonds ebond fmax c_nmol
 run 0 post no
 print "CB atoms $(atoms) bonds $(bonds) ebond $(ebond:%.17g) fmax $(fmax:%.6g) molecules $(c_nmol) cement ${cb_cement_type} types ${cb_bond_types}"
 )LMP";
+
+std::string forces_block(const std::string &file)
+{
+  return std::string("read_data ") + file + "\n" + R"LMP(bond_style viscoelastic
+include )LMP" + file + R"LMP(.coeffs
+bond_coeff ${cb_cement_type} 0.0 0.0
+)LMP" + report_at_rest;
 }
 
 Atom built(const std::string &name)
@@ -169,15 +172,7 @@ create_atoms 0 single 0 0 0.05 mol lego 1 rotate 90 0 0 1 units box
 bond_style viscoelastic
 include lego.mol.coeffs
 bond_coeff 3 0.0 0.0
-special_bonds lj/coul 0 1 1
-pair_style zero 0.05
-pair_coeff * *
-compute mol all property/atom mol
-compute nmol all reduce max c_mol
-thermo_style custom step atoms bonds ebond fmax c_nmol
-run 0 post no
-print "CB atoms $(atoms) bonds $(bonds) ebond $(ebond:%.17g) fmax $(fmax:%.6g) molecules $(c_nmol)"
-)LMP";
+)LMP" + report_at_rest;
   ASSERT_EQ(lmp(dir, input, out), 0) << out;
   EXPECT_EQ(value(out, "atoms"), 2 * 53);
   EXPECT_EQ(value(out, "bonds"), 2 * 192);
@@ -192,15 +187,7 @@ print "CB atoms $(atoms) bonds $(bonds) ebond $(ebond:%.17g) fmax $(fmax:%.6g) m
 bond_style hybrid viscoelastic harmonic
 include wall.data.coeffs
 bond_coeff ${cb_cement_type} harmonic 0.0 0.0
-special_bonds lj/coul 0 1 1
-pair_style zero 0.05
-pair_coeff * *
-compute mol all property/atom mol
-compute nmol all reduce max c_mol
-thermo_style custom step atoms bonds ebond fmax c_nmol
-run 0 post no
-print "CB atoms $(atoms) bonds $(bonds) ebond $(ebond:%.17g) fmax $(fmax:%.6g) molecules $(c_nmol)"
-)LMP";
+)LMP" + report_at_rest;
   ASSERT_EQ(lmp(dir, wall, out), 0) << out;
   const Atom t = built("triple-hexagonal");
   EXPECT_EQ(value(out, "atoms"), 30 * 52);
