@@ -50,6 +50,7 @@ inline Outcome run_column(const std::string &cement, const std::string &dt, cons
   command(lmp, "variable frames index 0");
   command(lmp, "variable out index " + out);
   command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
+  command(lmp, "variable inputs index " + source_path("inputs"));
   command(lmp, "include " + source_path("inputs/column.in"));
   Outcome o;
   o.fragments = equal(lmp, "v_nfrag");

@@ -7,7 +7,10 @@
 // tests/lammps/mpi_scenes.cpp.
 #include "column_scene.h"
 
+#include <cmath>
 #include <cstdio>
+#include <map>
+#include <vector>
 
 using namespace CementTest;
 
@@ -44,8 +47,18 @@ TEST(Scenes, ColumnSummaryLineAndPictures)
   const auto pos = output.find("SUMMARY scene fig12 cement fig12");
   ASSERT_NE(pos, std::string::npos) << output;
   const std::string summary = output.substr(pos, output.find('\n', pos) - pos);
-  for (const char *key : {"broken_bonds", "fragments", "wall_s", "sim_s_per_wall_s"})
-    EXPECT_NE(summary.find(key), std::string::npos) << summary;
+  for (const char *key : {"broken_bonds", "fragments", "wall_s", "sim_s_per_wall_s", "t_first_s",
+                          "t50_s", "t90_s", "energy_error", "energy_ledger", "atom_model"})
+    EXPECT_NE(summary.find(std::string(" ") + key + " "), std::string::npos) << key << ": " << summary;
+  // the numbers of the strike's records are numbers (0.1 s: no break yet, times -1)
+  for (const char *key : {"t_first_s", "t50_s", "t90_s", "energy_error"}) {
+    const auto at = summary.find(std::string(" ") + key + " ");
+    if (at == std::string::npos) continue;
+    std::istringstream value(summary.substr(at + std::string(key).size() + 2));
+    double v = NAN;
+    value >> v;
+    EXPECT_TRUE(value && std::isfinite(v)) << key << ": " << summary;
+  }
   std::ifstream frame(out + "/frame.001000.png", std::ios::binary);
   EXPECT_TRUE(frame.good()) << "no picture in " << out;
   std::ifstream hist(out + "/history.txt");
@@ -65,4 +78,130 @@ TEST(Scenes, ColumnBadCementIsAnError)
   const auto err = error_of(lmp, "include " + source_path("inputs/column.in"));
   EXPECT_NE(err.find("fig99"), std::string::npos) << err;
   delete lmp;
+}
+
+namespace {
+
+// inputs/column.in with the given variables (one "name value" per line), to t_strike; the caller
+// deletes the instance
+LAMMPS_NS::LAMMPS *column_with(const std::string &tag, const std::string &vars)
+{
+  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
+  auto *lmp = make_lammps();
+  command(lmp, "variable out index " + out);
+  command(lmp, "variable frames index 0");
+  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
+  command(lmp, "variable inputs index " + source_path("inputs"));
+  std::istringstream lines(vars);
+  std::string line;
+  while (std::getline(lines, line))
+    if (!line.empty()) command(lmp, "variable " + line.substr(0, line.find(' ')) + " index" +
+                                        line.substr(line.find(' ')));
+  command(lmp, "include " + source_path("inputs/column.in"));
+  return lmp;
+}
+
+// the strike's records of inputs/ledger_end.in: finite, in order, inside the strike
+void expect_break_times(LAMMPS_NS::LAMMPS *lmp, double t_strike)
+{
+  const double t1 = equal(lmp, "v_t_first_s"), t50 = equal(lmp, "v_t50_s"),
+               t90 = equal(lmp, "v_t90_s");
+  EXPECT_TRUE(std::isfinite(t1) && std::isfinite(t50) && std::isfinite(t90));
+  EXPECT_GT(t1, 0.2);    // the pendulum takes ~0.29 s to swing down to the column
+  EXPECT_LE(t1, t50);
+  EXPECT_LE(t50, t90);
+  EXPECT_LE(t90, t_strike);
+}
+
+}    // namespace
+
+TEST(Scenes, ColumnRigidAtomsStayRigidAndBreakCement)
+{
+  // rigid atoms: each atom one body of fix rigid/small, its links off, the cement unchanged
+  const std::string tag = "rigid_fig12";
+  auto *lmp = column_with(tag, "cement fig12\natoms rigid\ndt 1e-4\nt_strike 0.45\n");
+  const double blocks = equal(lmp, "v_blocks");
+  const double broken = equal(lmp, "c_nb");
+  const double cement_bonds = equal(lmp, "v_cement_bonds");
+  const double fragments = equal(lmp, "v_nfrag");
+  const double energy_error = equal(lmp, "v_energy_error");
+  expect_break_times(lmp, 0.45);
+  const auto x = gather(lmp, "x");
+  delete lmp;
+
+  // the masses as built (the bodies are made from them at the first run), by atom ID
+  std::ifstream data(std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag + "/column.data");
+  std::string line;
+  while (std::getline(data, line) && line.rfind("Atoms", 0) != 0) {}
+  std::map<int, std::vector<std::vector<double>>> by_molecule;    // molecule -> {id, x, y, z}
+  while (std::getline(data, line)) {
+    if (line.empty()) continue;
+    std::istringstream s(line);
+    double id, mol, type, px, py, pz;
+    if (!(s >> id >> mol >> type >> px >> py >> pz)) break;    // the next section
+    if (mol <= blocks) by_molecule[static_cast<int>(mol)].push_back({id, px, py, pz});
+  }
+  ASSERT_EQ(by_molecule.size(), static_cast<size_t>(blocks));
+  double worst = 0.0, moved = 0.0;
+  for (const auto &m : by_molecule) {
+    const auto &a = m.second;
+    for (size_t i = 0; i < a.size(); ++i) {
+      const auto ii = 3 * (static_cast<size_t>(a[i][0]) - 1);
+      moved = std::max(moved, std::fabs(x[ii + 2] - a[i][3]));
+      for (size_t j = i + 1; j < a.size(); ++j) {
+        const auto jj = 3 * (static_cast<size_t>(a[j][0]) - 1);
+        const double built = std::sqrt(std::pow(a[i][1] - a[j][1], 2) +
+                                       std::pow(a[i][2] - a[j][2], 2) + std::pow(a[i][3] - a[j][3], 2));
+        const double now = std::sqrt(std::pow(x[ii] - x[jj], 2) + std::pow(x[ii + 1] - x[jj + 1], 2) +
+                                     std::pow(x[ii + 2] - x[jj + 2], 2));
+        worst = std::max(worst, std::fabs(now - built));
+      }
+    }
+  }
+  std::printf("rigid atoms: %g of %g cement bonds broken, %g fragments, largest change of a "
+              "distance inside an atom %g m (masses moved up to %g m), energy error %g\n",
+              broken, cement_bonds, fragments, worst, moved, energy_error);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(moved, 0.01);    // the atoms did move (fell, turned): the check is not trivial
+  EXPECT_GT(broken, 0.0);
+  EXPECT_LT(broken, cement_bonds + 1);
+  EXPECT_GE(fragments, 2.0);
+  EXPECT_TRUE(std::isfinite(energy_error));
+}
+
+TEST(Scenes, ColumnLedgerClosesWithoutDampingAndSeesIt)
+{
+  // damping off (bumpers, the bob's bumper, the floor's dashpots; the column's links are
+  // undamped): the ledger KE + PE + fix ground's friction + air closes; the air is made strong
+  // enough to matter. With the bumpers' damping on, the same ledger misses it (compute
+  // cement/dissipated is not part of it yet).
+  auto *lmp = column_with("ledger_off", "cement fig12\nt_strike 0.45\nbumper_gamma 0\nbob_gamma 0\n"
+                                        "ground_gamma 0\nair 1e-3\n");
+  const double closed = equal(lmp, "v_energy_error");
+  const double air = equal(lmp, "v_lg_airdiss") / equal(lmp, "v_lg_escale");
+  expect_break_times(lmp, 0.45);
+  delete lmp;
+  lmp = column_with("ledger_on", "cement fig12\nt_strike 0.45\nair 1e-3\n");
+  const double open = equal(lmp, "v_energy_error");
+  delete lmp;
+  std::printf("energy error over the strike: %g without damping (air took %g of the strike's "
+              "energy), %g with the bumpers' damping outside the ledger\n", closed, air, open);
+  EXPECT_LT(closed, 1e-3);
+  EXPECT_GT(air, 10 * closed);    // the air term is needed to close it
+  EXPECT_GT(open, 10 * closed);
+}
+
+TEST(Scenes, ColumnBadChoicesAreErrors)
+{
+  for (const char *bad : {"atoms soft", "bumpers some"}) {
+    auto *lmp = make_lammps();
+    commands(lmp, std::string("variable frames index 0\nvariable out index ") + CEMENT_BINARY_DIR +
+                      "/tests/scenes_out/bad_choice\nvariable builder index " + CEMENT_BINARY_DIR +
+                      "/cement-build\nvariable inputs index " + source_path("inputs") +
+                      "\nvariable " + std::string(bad).replace(std::string(bad).find(' '), 1, " index "));
+    const auto err = error_of(lmp, "include " + source_path("inputs/column.in"));
+    const std::string name = std::string(bad).substr(0, std::string(bad).find(' '));
+    EXPECT_NE(err.find("the variable " + name + " must be"), std::string::npos) << err;
+    delete lmp;
+  }
 }
