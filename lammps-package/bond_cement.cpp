@@ -60,7 +60,9 @@ template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type
 /* ---------------------------------------------------------------------- */
 
 BondCement::BondCement(LAMMPS *_lmp) :
-    Bond(_lmp), law(nullptr), stateless(0), r0_max_set(nullptr), id_fix_dummy_history(nullptr),
+    Bond(_lmp), dissipated_local(0.0), law(nullptr), stateless(0), r0_max_set(nullptr),
+    fast_form(nullptr), prepared(nullptr), nodes_r1(nullptr), gamma_of(nullptr), bond_state(nullptr), maxbond_state(0),
+    state_ncalls(-1), state_nbondlist(-1), id_fix_dummy_history(nullptr),
     id_fix_bond_history(nullptr), special_update(0), id_fix_dummy_special(nullptr),
     fix_update_special(nullptr), fix_bond_history(nullptr), id_fix_store_local(nullptr),
     store_local_freq(0), fix_store_local(nullptr)
@@ -94,16 +96,29 @@ BondCement::~BondCement()
   delete[] id_fix_dummy_special;
   delete[] id_fix_bond_history;
   delete[] id_fix_store_local;
+  memory->destroy(bond_state);
   if (allocated && !copymode) {
     memory->destroy(setflag);
     memory->destroy(r0_max_set);
+    memory->destroy(fast_form);
+    memory->destroy(nodes_r1);
+    memory->destroy(gamma_of);
     delete[] law;
+    delete[] prepared;
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
 double BondCement::law_force(int type, double r0, double r, double &energy, int &zone) const
+{
+  return law_eval<true>(type, r0, r, energy, zone);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <bool ENERGY>
+double BondCement::law_eval(int type, double r0, double r, double &energy, int &zone) const
 {
   const Law &p = law[type];
   if (p.kind == ZONES) {
@@ -113,7 +128,7 @@ double BondCement::law_force(int type, double r0, double r, double &energy, int 
       z.z2 *= r0;
       z.z3 *= r0;
     }
-    return cement_force(z, r, energy, zone);
+    return cement_force<ENERGY>(cement_prepare(z), r, energy, zone);
   }
   // node law; relative: d and F/(force per length) in units of r0, so the slopes are kept
   const double scale = p.relative ? r0 : 1.0;
@@ -151,31 +166,69 @@ void BondCement::compute(int eflag, int vflag)
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (!setflag[i]) hybrid = 1;
   if (hybrid) fix_bond_history->compress_history();
+  refresh_bond_state();
 
-  // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for
+  // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for,
+  // and so is the damping when no type has any
+  int damped = 0;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && gamma_of[i] > 0.0) damped = 1;
   if (evflag) {
-    if (force->newton_bond) eval<1, 1>();
-    else eval<1, 0>();
+    if (force->newton_bond) damped ? eval<1, 1, 1>() : eval<1, 1, 0>();
+    else damped ? eval<1, 0, 1>() : eval<1, 0, 0>();
   } else {
-    if (force->newton_bond) eval<0, 1>();
-    else eval<0, 0>();
+    if (force->newton_bond) damped ? eval<0, 1, 1>() : eval<0, 1, 0>();
+    else damped ? eval<0, 0, 1>() : eval<0, 0, 0>();
   }
 
   if (hybrid) fix_bond_history->uncompress_history();
 }
 
+/* ----------------------------------------------------------------------
+   rebuild the per-bond state cache from the history after the bond list
+   has been rebuilt (FixBondHistory::post_neighbor() has then refreshed
+   bondstore from the per-atom arrays)
+------------------------------------------------------------------------- */
+
+void BondCement::refresh_bond_state()
+{
+  const int nbondlist = neighbor->nbondlist;
+  if (neighbor->ncalls == state_ncalls && nbondlist == state_nbondlist) return;
+  if (nbondlist > maxbond_state) {
+    maxbond_state = nbondlist + nbondlist / 4 + 1;
+    memory->destroy(bond_state);
+    memory->create(bond_state, maxbond_state, "bond:bond_state");
+  }
+  int **bondlist = neighbor->bondlist;
+  double **bondstore = fix_bond_history->bondstore;
+  watched.clear();
+  for (int n = 0; n < nbondlist; n++) {
+    const int state = static_cast<int>(bondstore[n][1]);
+    bond_state[n] = static_cast<unsigned char>(state);
+    const int type = bondlist[n][2];
+    if (type > 0 && fast_form[type] && state != ZONE_STOP && state != ZONE_COHESION)
+      watched.push_back(n);
+  }
+  state_ncalls = neighbor->ncalls;
+  state_nbondlist = nbondlist;
+}
+
 /* ---------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_BOND> void BondCement::eval()
+template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
 {
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
-  tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
-  double **bondstore = fix_bond_history->bondstore;
+  const CementZonesPrepared *prep = prepared;
+  const double *node_limit = nodes_r1;
+  const Law *laws = law;
+  const double *gamma_type = gamma_of;
+  const double dt = update->dt;
+  double dissipated = 0.0;
 
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
@@ -186,58 +239,41 @@ template <int EVFLAG, int NEWTON_BOND> void BondCement::eval()
     // (x1 - x2)^2 and (x2 - x1)^2 are the same to the bit, so two processors holding a copy of
     // this bond (newton_bond off) compute the same r and decide a break identically, whichever
     // way round their bond lists have it; the pair is ordered by atom ID only where it matters
-    // (records, per-atom history), in the rare branches below
+    // (records, per-atom history), in change_state()
     const double delx = x[i1][0] - x[i2][0];
     const double dely = x[i1][1] - x[i2][1];
     const double delz = x[i1][2] - x[i2][2];
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double r = sqrt(rsq);
 
-    // the state of a bond is its zone at the last evaluation (0: never computed), + SEPARATED
-    // in stateless mode once it has reached zone 4, until it is back in zone 2 or 1
-    const Law &p = law[type];
-    double *store = bondstore[n];
-    const int previous = static_cast<int>(store[1]);
-    const double r0 = !p.set ? p.r0 : (previous ? store[0] : r);    // instant set: at rest
-
-    double ebond;
-    int zone;
+    // the common case, kept to the cost of a harmonic bond: a law with a fixed rest length
+    // (4-zone, or nodes in absolute widths), in zone 1 or 2: the force depends on r alone, no
+    // state is read or written here (see `watched`). Everything else in law_general().
+    double ebond = 0.0;
     double force_r;
-    if (p.kind == ZONES && !p.relative) {
-      CementZones z = p.zones;
-      z.r0 = r0;
-      force_r = cement_force(z, r, ebond, zone);
+    bool damped = true;    // zones 1 to 3 (stateless: 4 is not broken, but free)
+    if (r < prep[type].r1) {
+      int zone;
+      force_r = cement_force<EVFLAG>(prep[type], r, ebond, zone);
+    } else if (r < node_limit[type]) {
+      int segment;
+      force_r = cement_nodes_force<EVFLAG>(laws[type].nodes, r - laws[type].r0, ebond, segment);
     } else {
-      force_r = law_force(type, r0, r, ebond, zone);
-    }
-    int state = zone;
-    if (stateless && (zone == ZONE_FREE || (zone == ZONE_ANTIREASSEMBLY && previous >= SEPARATED)))
-      state += SEPARATED;
-
-    if (state != previous) {
-      // a bond at rest crosses r0 (zones 1 <-> 2) twice per vibration: that is kept in the list
-      // only (cheap); what must survive re-neighboring, migration and restarts (the first set,
-      // zone 3, separations, the break) also goes to the per-atom history
-      if ((previous == ZONE_STOP || previous == ZONE_COHESION) &&
-          (state == ZONE_STOP || state == ZONE_COHESION)) {
-        store[1] = state;
-      } else {
-        const bool lower_first = tag[i1] < tag[i2];
-        const int lo = lower_first ? i1 : i2, hi = lower_first ? i2 : i1;
-        store_state(n, lo, hi, type, r0, state);
-        if (zone == ZONE_FREE && !stateless) {
-          bondlist[n][2] = 0;
-          break_bond(lo, hi, type, previous ? previous : ZONE_FREE);
-          continue;
-        }
-      }
+      int zone;
+      force_r = law_general<EVFLAG>(n, i1, i2, type, r, ebond, zone);
+      if (zone < 0) continue;    // broken now
+      damped = (zone != ZONE_FREE);
     }
 
     double fbond = (r > 0.0) ? force_r / r : 0.0;
-    if (p.gamma > 0.0 && zone != ZONE_FREE && r > 0.0) {
+    const double gamma = DAMPED ? gamma_type[type] : 0.0;
+    if (DAMPED && gamma > 0.0 && damped && r > 0.0) {
       const double dot = delx * (v[i1][0] - v[i2][0]) + dely * (v[i1][1] - v[i2][1]) +
           delz * (v[i1][2] - v[i2][2]);
-      fbond -= p.gamma * dot / rsq;
+      fbond -= gamma * dot / rsq;
+      // power of the dashpot, counted once over all processors as the energy is
+      const double power = gamma * dot * dot / rsq;
+      dissipated += (NEWTON_BOND || (i1 < nlocal && i2 < nlocal)) ? dt * power : 0.5 * dt * power;
     }
 
     if (NEWTON_BOND || i1 < nlocal) {
@@ -253,8 +289,96 @@ template <int EVFLAG, int NEWTON_BOND> void BondCement::eval()
 
     if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
   }
+  dissipated_local += dissipated;
+  if (!watched.empty()) check_watched();
 }
 
+/* ----------------------------------------------------------------------
+   bond n of the list (atoms i1 i2, distance r) outside the fast path: its
+   rest length, force and energy, its new state (to the list, and to the
+   history when it must outlive the list), and the break.
+   zone = -1: broken now, no force.
+------------------------------------------------------------------------- */
+
+template <bool ENERGY>
+double BondCement::law_general(int n, int i1, int i2, int type, double r, double &energy,
+                               int &zone)
+{
+  const Law &p = law[type];
+  const int previous = bond_state[n];
+  double r0 = p.r0;
+  if (p.set) r0 = previous ? fix_bond_history->bondstore[n][0] : r;    // set: at rest
+  const double force_r = law_eval<ENERGY>(type, r0, r, energy, zone);
+
+  // the state: the zone, + SEPARATED in stateless mode once the bond has reached zone 4, until
+  // it is back in zone 2 or 1
+  int state = zone;
+  if (stateless && (zone == ZONE_FREE || (zone == ZONE_ANTIREASSEMBLY && previous >= SEPARATED)))
+    state += SEPARATED;
+  bond_state[n] = static_cast<unsigned char>(state);
+  // zones 1 <-> 2 are kept in the list only; a fast-law bond leaving them is watched
+  const bool near_rest = (state == ZONE_STOP || state == ZONE_COHESION);
+  const bool was_near_rest = (previous == ZONE_STOP || previous == ZONE_COHESION);
+  if (state == previous || (near_rest && was_near_rest)) return force_r;
+  if (change_state(n, i1, i2, type, r0, previous, state)) {
+    zone = -1;
+    return 0.0;
+  }
+  if (fast_form[type] && was_near_rest && !near_rest) watched.push_back(n);
+  return force_r;
+}
+
+/* ----------------------------------------------------------------------
+   the watched bonds (fast-law bonds whose state is not 1 or 2) that the
+   loop took through the fast path, i.e. that are back in zone 1 or 2 (a
+   first evaluation, the end of a visit to zone 3, a re-assembly in
+   stateless mode): their change of state, as law_general() would have made
+   it. The positions are those of the loop, so r is the same to the bit.
+------------------------------------------------------------------------- */
+
+void BondCement::check_watched()
+{
+  double **x = atom->x;
+  int **bondlist = neighbor->bondlist;
+  std::size_t kept = 0;
+  for (const int n : watched) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;    // broken: no longer watched
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double r = sqrt(delx * delx + dely * dely + delz * delz);
+    const int previous = bond_state[n];
+    if (!(r < fast_limit(type))) {    // through law_general(): already up to date
+      if (previous != ZONE_STOP && previous != ZONE_COHESION) watched[kept++] = n;
+      continue;
+    }
+    const double r0 = law[type].r0;
+    const int state = (r - r0 < 0.0) ? ZONE_STOP : ZONE_COHESION;
+    bond_state[n] = static_cast<unsigned char>(state);
+    change_state(n, i1, i2, type, r0, previous, state);
+  }
+  watched.resize(kept);
+}
+
+/* ----------------------------------------------------------------------
+   a change of state that must outlive the bond list: to the history; the
+   break itself when irreversible. Returns 1 if the bond broke.
+------------------------------------------------------------------------- */
+
+int BondCement::change_state(int n, int i1, int i2, int type, double r0, int previous, int state)
+{
+  tagint *tag = atom->tag;
+  const bool lower_first = tag[i1] < tag[i2];
+  const int lo = lower_first ? i1 : i2, hi = lower_first ? i2 : i1;
+  store_state(n, lo, hi, type, r0, state);
+  if (state != ZONE_FREE || stateless) return 0;
+  neighbor->bondlist[n][2] = 0;
+  break_bond(lo, hi, type, previous ? previous : ZONE_FREE);
+  return 1;
+}
 
 /* ----------------------------------------------------------------------
    remember rest length and zone of bond n, in the list and in the per-atom
@@ -323,6 +447,13 @@ void BondCement::allocate()
   allocated = 1;
   const int np1 = atom->nbondtypes + 1;
   law = new Law[np1];
+  prepared = new CementZonesPrepared[np1];
+  memory->create(fast_form, np1, "bond:fast_form");
+  memory->create(nodes_r1, np1, "bond:nodes_r1");
+  memory->create(gamma_of, np1, "bond:gamma_of");
+  for (int i = 0; i < np1; i++) fast_form[i] = FAST_NONE;
+  for (int i = 0; i < np1; i++) nodes_r1[i] = -1.0;
+  for (int i = 0; i < np1; i++) gamma_of[i] = 0.0;
   memory->create(setflag, np1, "bond:setflag");
   memory->create(r0_max_set, np1, "bond:r0_max_set");
   for (int i = 0; i < np1; i++) setflag[i] = 0;
@@ -678,6 +809,31 @@ void BondCement::init_style()
   }
   if (fix_bond_history) fix_bond_history->setflag = setflag;
 
+  // the inner loop's form of each law
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    const Law &p = law[i];
+    gamma_of[i] = setflag[i] ? p.gamma : 0.0;
+    fast_form[i] = FAST_NONE;
+    prepared[i] = CementZonesPrepared();
+    prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path
+    nodes_r1[i] = -1.0;
+    if (!setflag[i] || p.set) continue;
+    if (p.kind == NODES) {
+      if (p.relative) continue;
+      fast_form[i] = FAST_NODES;
+      nodes_r1[i] = p.r0 + cement_nodes_bonded_extension(p.nodes);
+      continue;
+    }
+    fast_form[i] = FAST_ZONES;
+    CementZones z = p.zones;
+    z.r0 = p.r0;
+    if (p.relative) {
+      z.z2 *= p.r0;
+      z.z3 *= p.r0;
+    }
+    prepared[i] = cement_prepare(z);    // the same arithmetic as law_eval(): the same bits
+  }
+
   // the largest rest length of the set bonds: captured, or their length now
   const int ntypes = atom->nbondtypes;
   for (int i = 0; i <= ntypes; i++) r0_max_set[i] = 0.0;
@@ -901,6 +1057,7 @@ void *BondCement::extract(const char *str, int &dim)
 {
   dim = 0;
   if (strcmp(str, "stateless") == 0) return (void *) &stateless;
+  if (strcmp(str, "dissipated") == 0) return (void *) &dissipated_local;
   return nullptr;
 }
 

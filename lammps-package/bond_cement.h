@@ -15,6 +15,8 @@ BondStyle(cement,BondCement);
 
 #include "cement_law.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // The breakable, instant-set cement of Luciani & Godard (1997), section 5 and Figure 10
@@ -62,11 +64,46 @@ class BondCement : public Bond {
   double law_force(int type, double r0, double r, double &energy, int &zone) const;
   double break_distance(int type, double r0) const;
 
+  // energy taken out by the damping (gamma) on this processor since the style was made
+  double dissipated_local;
+
  protected:
-  template <int EVFLAG, int NEWTON_BOND> void eval();
+  template <int EVFLAG, int NEWTON_BOND, int DAMPED> void eval();
+  template <bool ENERGY> double law_eval(int type, double r0, double r, double &energy, int &zone) const;
   Law *law;
   int stateless;
   double *r0_max_set;    // per type: largest rest length of a set bond at the last init
+
+  // The inner loop's view of the laws, worked out at init. A law with a fixed rest length, 4-zone
+  // or nodes in absolute widths, has a fast path: below the distance fast_limit(type) (r1 for the
+  // 4-zone law) the bond is in zone 1 or 2 and its force depends on r alone. For the 4-zone law
+  // `prepared` holds it whole; for any other law prepared[type].r1 is -1, and nodes_r1 likewise
+  // for any law but a fixed node law, so that no bond of another type takes either fast path.
+  enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_NODES = 2 };
+  int *fast_form;
+  CementKernel::CementZonesPrepared *prepared;
+  double *nodes_r1;
+  double *gamma_of;    // per type: law[type].gamma
+  double fast_limit(int type) const
+  {
+    return fast_form[type] == FAST_ZONES ? prepared[type].r1 : nodes_r1[type];
+  }
+
+  // The state of each bond of the current bond list: its zone at the last evaluation that went
+  // through law_general() (0 if never computed), + SEPARATED in stateless mode. A cache of
+  // bondstore[n][1], rebuilt from it whenever the bond list is rebuilt; every change that must
+  // outlive the list goes to the history as well (store_state()).
+  //   The fast paths (a fixed-r0 law in zone 1 or 2) read no state at all: in it the force
+  // depends on r alone and nothing is recorded. So that no change of state is missed, every
+  // fast-law bond whose state is not 1 or 2 (never computed, in zone 3, separated) is on the
+  // `watched` list and looked at again after the loop (check_watched()).
+  unsigned char *bond_state;
+  int maxbond_state;
+  bigint state_ncalls;    // neighbor->ncalls when bond_state was built
+  int state_nbondlist;
+  std::vector<int> watched;
+  void check_watched();
+  void refresh_bond_state();
 
   char *id_fix_dummy_history, *id_fix_bond_history;
   int special_update;                          // 1: a break also removes the pair from the special lists
@@ -82,6 +119,9 @@ class BondCement : public Bond {
   int parse_keywords(Law &, int narg, char **arg, int iarg, bool allow_r0, bool allow_widths);
   void check_law(const Law &, const char *type);
   void store_state(int n, int i1, int i2, int type, double r0, int state);
+  int change_state(int n, int i1, int i2, int type, double r0, int previous, int state);
+  template <bool ENERGY>
+  double law_general(int n, int i1, int i2, int type, double r, double &energy, int &zone);
   int rest_length_of(int i, int j, int type, double &r0);
   void break_bond(int i1, int i2, int type, int from_zone);
   void add_store_local_fix();

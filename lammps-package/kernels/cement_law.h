@@ -85,38 +85,72 @@ inline double tent_area(double k, double w, double s)
   return 0.25 * k * w * w - 0.5 * k * t * t;
 }
 
-// Force (positive = repulsive) and energy at distance r; zone receives the zone of r.
-// Zones 1 and 2 (a cemented bond vibrating about its rest length, the common case) are evaluated
-// with selects rather than branches: a bond at rest crosses r0 twice per vibration, which would
-// make a branch on the sign of r - r0 unpredictable.
-inline double cement_force(const CementZones &p, double r, double &energy, int &zone)
+// The 4-zone law with its derived lengths and energies worked out once: per bond type when the
+// rest length is a coefficient, per bond when it is set. The inner loop of bond_style cement
+// evaluates this form, so that a bond costs about what a harmonic bond costs.
+struct CementZonesPrepared {
+  double r0 = 0.0, r1 = 0.0, r2 = 0.0;    // zone borders: r0, r0 + z2, r0 + z2 + z3 (length)
+  double z2 = 0.0, z3 = 0.0;              // zone widths (length)
+  double k1 = 0.0, k2 = 0.0, k3 = 0.0;    // slopes (force/length)
+  double e2 = 0.0, e3 = 0.0;              // energies of the whole cohesion / anti-reassembly tents
+};
+
+inline CementZonesPrepared cement_prepare(const CementZones &p)
 {
-  const double e3 = 0.25 * p.k3 * p.z3 * p.z3;    // energy of the whole zone-3 tent
-  const double e2 = -0.25 * p.k2 * p.z2 * p.z2;   // energy of the whole zone-2 tent
-  const double r1 = p.r0 + p.z2;
-  const double r2 = r1 + p.z3;    // as cement_break_distance(): the same rounding
-  const double s = r - p.r0;
-  if (r < r1) {
-    const bool stop = s < 0.0;
-    const double t = p.z2 - s;
-    const bool rising = s <= t;    // first half of the cohesion tent
-    const double f_stop = -p.k1 * s;
-    const double f_coh = -p.k2 * (rising ? s : t);
-    const double e_stop = 0.5 * p.k1 * s * s;
-    const double e_coh = rising ? 0.5 * p.k2 * s * s : -e2 - 0.5 * p.k2 * t * t;
-    zone = stop ? ZONE_STOP : ZONE_COHESION;
-    energy = e3 + e2 + (stop ? e_stop : e_coh);
-    return stop ? f_stop : f_coh;
+  CementZonesPrepared q;
+  q.r0 = p.r0;
+  q.r1 = p.r0 + p.z2;
+  q.r2 = q.r1 + p.z3;    // as cement_break_distance(): the same rounding
+  q.z2 = p.z2;
+  q.z3 = p.z3;
+  q.k1 = p.k1;
+  q.k2 = p.k2;
+  q.k3 = p.k3;
+  q.e2 = -0.25 * p.k2 * p.z2 * p.z2;
+  q.e3 = 0.25 * p.k3 * p.z3 * p.z3;
+  return q;
+}
+
+// Force (positive = repulsive) and, if ENERGY, energy at distance r; zone receives the zone of r.
+// Zones 1 and 2 (a cemented bond vibrating about its rest length, the common case) are evaluated
+// without a branch: a bond at rest crosses r0 twice per vibration, so a branch on the sign of
+// r - r0 is mispredicted about every other bond, which costs more than the whole harmonic bond.
+// With s = r - r0 and t = z2 - s (> 0 here), -F = k1 min(s, 0) + k2 min(max(s, 0), t): min/max
+// compile to minsd/maxsd, and each term is exactly 0 in the other zone, so the result is the
+// two-branch form's to the bit (but for the sign of a zero force).
+template <bool ENERGY>
+inline double cement_force(const CementZonesPrepared &q, double r, double &energy, int &zone)
+{
+  if (r < q.r1) {
+    const double s = r - q.r0;
+    const double t = q.z2 - s;
+    // max(s, 0) as (s + |s|)/2, exact in floating point; left to itself the compiler makes a
+    // branch of a max() whose result feeds a min()
+    const double s_pos = 0.5 * (s + std::fabs(s));
+    const double s_stop = s - s_pos;
+    const double s_coh = (s_pos < t) ? s_pos : t;
+    zone = ZONE_STOP + (s >= 0.0);
+    if (ENERGY) {
+      const double e_coh = (s <= t) ? 0.5 * q.k2 * s * s : -q.e2 - 0.5 * q.k2 * t * t;
+      energy = q.e3 + q.e2 + ((s < 0.0) ? 0.5 * q.k1 * s * s : e_coh);
+    }
+    return -(q.k1 * s_stop + q.k2 * s_coh);
   }
-  if (r < r2) {
-    const double s3 = r - r1;
+  if (r < q.r2) {
+    const double s3 = r - q.r1;
     zone = ZONE_ANTIREASSEMBLY;
-    energy = e3 - tent_area(p.k3, p.z3, s3);
-    return (s3 <= 0.5 * p.z3) ? p.k3 * s3 : p.k3 * (p.z3 - s3);
+    if (ENERGY) energy = q.e3 - tent_area(q.k3, q.z3, s3);
+    return (s3 <= 0.5 * q.z3) ? q.k3 * s3 : q.k3 * (q.z3 - s3);
   }
   zone = ZONE_FREE;
-  energy = 0.0;
+  if (ENERGY) energy = 0.0;
   return 0.0;
+}
+
+// The same, from the coefficients (the reference form, used by the tests and the builders).
+inline double cement_force(const CementZones &p, double r, double &energy, int &zone)
+{
+  return cement_force<true>(cement_prepare(p), r, energy, zone);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -129,6 +163,7 @@ struct CementNodes {
   double d[CEMENT_MAX_NODES] = {};    // extension r - r0 of each node, non-decreasing (length)
   double f[CEMENT_MAX_NODES] = {};    // force at each node, positive = repulsive (force)
   double e[CEMENT_MAX_NODES] = {};    // energy at each node, e[n-1] = 0 (filled by finalize)
+  double slope[CEMENT_MAX_NODES] = {};    // of segment [d_i, d_i+1], 0 at a jump (by finalize)
 };
 
 // Checks the nodes and fills the energies. Returns nullptr when the law is usable,
@@ -145,6 +180,11 @@ inline const char *cement_nodes_finalize(CementNodes &p)
   p.e[p.n - 1] = 0.0;
   for (int i = p.n - 2; i >= 0; --i)
     p.e[i] = p.e[i + 1] + 0.5 * (p.f[i] + p.f[i + 1]) * (p.d[i + 1] - p.d[i]);
+  for (int i = 0; i < p.n - 1; ++i) {
+    const double w = p.d[i + 1] - p.d[i];
+    p.slope[i] = (w > 0.0) ? (p.f[i + 1] - p.f[i]) / w : 0.0;
+  }
+  p.slope[p.n - 1] = 0.0;
   return nullptr;
 }
 
@@ -153,27 +193,41 @@ inline double cement_nodes_break_extension(const CementNodes &p)
   return p.d[p.n - 1];
 }
 
-// Force and energy at extension d = r - r0; segment receives the index i of the segment
-// [d_i, d_i+1] (-1 below the first node, n-1 when broken).
+// Force and, if ENERGY, energy at extension d = r - r0; segment receives the index i of the
+// segment [d_i, d_i+1] (-1 below the first node, n-1 when broken). Needs a finalized law.
+template <bool ENERGY = true>
 inline double cement_nodes_force(const CementNodes &p, double d, double &energy, int &segment)
 {
   const int last = p.n - 1;
   if (d >= p.d[last]) {
     segment = last;
-    energy = 0.0;
+    if (ENERGY) energy = 0.0;
     return 0.0;
   }
   int i = 0;
   // first segment whose right end lies beyond d (jumps: right-continuous)
   while (i < last - 1 && d >= p.d[i + 1]) ++i;
   segment = (d < p.d[0]) ? -1 : i;
-  const double w = p.d[i + 1] - p.d[i];
-  const double slope = (w > 0.0) ? (p.f[i + 1] - p.f[i]) / w : 0.0;
   const double s = d - p.d[i];
-  const double force = p.f[i] + slope * s;
+  const double force = p.f[i] + p.slope[i] * s;
   // E(d) = E(d_i) - integral_{d_i}^{d} F
-  energy = p.e[i] - (p.f[i] * s + 0.5 * slope * s * s);
+  if (ENERGY) energy = p.e[i] - (p.f[i] * s + 0.5 * p.slope[i] * s * s);
   return force;
+}
+
+// The largest extension below which a node law is sure to be in zone 1 or 2 (see
+// cement_nodes_zone()): the start (at d >= 0) of the first segment reaching beyond the rest
+// length on which the force rises above 0, else the last node. bond_style cement evaluates bonds
+// below it without looking at their state.
+inline double cement_nodes_bonded_extension(const CementNodes &p)
+{
+  const int last = p.n - 1;
+  if (p.d[0] > 0.0) return 0.0;    // the first segment, extended, may repel beyond r0
+  for (int i = 0; i < last; ++i) {
+    if (p.d[i + 1] <= 0.0) continue;
+    if (p.f[i] > 0.0 || p.f[i + 1] > 0.0) return (p.d[i] > 0.0) ? p.d[i] : 0.0;
+  }
+  return p.d[last];
 }
 
 // The zone (1..4) of an extension for a node law: 1 below the rest length, 4 at or beyond the

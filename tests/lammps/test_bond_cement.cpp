@@ -539,6 +539,49 @@ TEST_F(BondCement, BreakRecordsThroughDumpLocal)
   std::remove(file.c_str());
 }
 
+// The zone a bond breaks from is its zone at the evaluation before: a visit to zone 3 that ends
+// back in zone 2 must be forgotten, a stay in zone 3 remembered, within one run (no re-neighbouring:
+// the fast path's watched list) and across runs (the history), for the 4-zone law and for a node
+// law with a fixed rest length (both evaluated without reading the state in zones 1 and 2).
+TEST_F(BondCement, BreakRecordsTheZoneOfTheStepBefore)
+{
+  const std::string file = CEMENT_BINARY_DIR "/tests/cement_from_zone.dump";
+  const std::string laws[2] = {"zones 500 500 500 1.0 0.2 0.02 widths relative",
+                               "nodes 6 -1.0 500 0 0 0.1 -50 0.2 0 0.21 5 0.22 0 r0 1.0"};
+  // r - r0 at steps 1, 2, 3 (r1 - r0 = 0.2, r2 - r0 = 0.22): zone 3 then 2 then 4, or 2, 3, 4
+  const char *paths[2] = {"(step==1)*0.21+(step==2)*0.1+(step>=3)*0.3",
+                          "(step==1)*0.1+(step==2)*0.21+(step>=3)*0.3"};
+  const int expected[2] = {ZONE_COHESION, ZONE_ANTIREASSEMBLY};
+  for (const auto &coeff : laws) {
+    for (int within_run = 0; within_run < 2; ++within_run) {
+      for (int k = 0; k < 2; ++k) {
+        restart_instance();
+        commands(pair_of_masses(1.0, "cement store/local brk 1", coeff));
+        commands("neigh_modify every 1000 delay 1000 check no\ngroup a2 id 2\n"
+                 "dump d all local 1 " + file + " f_brk[1] f_brk[2] f_brk[3] f_brk[4] f_brk[5] "
+                 "f_brk[6] f_brk[7] f_brk[8]\ndump_modify d first yes\n"
+                 "variable dx equal \"" + std::string(paths[k]) + "\"\n"
+                 "fix m a2 move variable v_dx NULL NULL NULL NULL NULL\n");
+        if (within_run) {
+          command("run 3 post no");
+        } else {
+          for (int s = 0; s < 3; ++s) command("run 1 post no");
+        }
+        command("undump d");
+        const std::string what = coeff + (within_run ? " (one run)" : " (runs of 1 step)") +
+            " path " + paths[k];
+        EXPECT_EQ(equal("c_nb"), 1.0) << what;
+        EXPECT_EQ(equal("c_nb[" + std::to_string(expected[k]) + "]"), 1.0) << what;
+        const auto rec = read_dump_local(file);
+        ASSERT_EQ(rec.size(), 1u) << what;
+        EXPECT_EQ(rec[0][0], 3.0) << what;    // the step of the break
+        EXPECT_EQ(rec[0][7], expected[k]) << what;
+        std::remove(file.c_str());
+      }
+    }
+  }
+}
+
 TEST_F(BondCement, GhostCutoffTooShortSaysWhichCommModifyCutoff)
 {
   // periodic: bonds cross the boundary, r2 = 1.5 must fit in the ghost cutoff

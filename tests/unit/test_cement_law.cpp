@@ -255,3 +255,105 @@ TEST(CementNodes, FinalizeRejectsBadLaws)
   q.d[0] = q.d[1] = 0.1;
   EXPECT_STREQ(cement_nodes_finalize(q), "the last node must lie beyond the first");
 }
+
+// The inner loop of bond_style cement evaluates the prepared, branch-free form; it must be the
+// two-branch law of SPEC 1.2 (written out here independently) to the bit, force and energy.
+TEST(CementLaw, PreparedFormIsTheTwoBranchLawToTheBit)
+{
+  for (const auto &p : {FIG11, ODD}) {
+    const CementZonesPrepared q = cement_prepare(p);
+    const double r1 = p.r0 + p.z2;
+    EXPECT_EQ(q.r1, r1);
+    EXPECT_EQ(q.r2, cement_break_distance(p));
+    for (int i = 0; i <= 20000; ++i) {
+      const double r = 1.2 * q.r2 * i / 20000.0;
+      double e_ref = 0.0, f_ref = 0.0;
+      if (r < r1) {
+        const double s = r - p.r0, t = p.z2 - s;
+        const double e3 = 0.25 * p.k3 * p.z3 * p.z3, e2 = -0.25 * p.k2 * p.z2 * p.z2;
+        if (s < 0.0) {
+          f_ref = -p.k1 * s;
+          e_ref = e3 + e2 + 0.5 * p.k1 * s * s;
+        } else if (s <= t) {
+          f_ref = -p.k2 * s;
+          e_ref = e3 + e2 + 0.5 * p.k2 * s * s;
+        } else {
+          f_ref = -p.k2 * t;
+          e_ref = e3 + e2 + (-e2 - 0.5 * p.k2 * t * t);
+        }
+      } else {
+        f_ref = F(p, r);    // zones 3 and 4: one branch each, unchanged
+        e_ref = E(p, r);
+      }
+      double e = -1.0, e_unused = -1.0;
+      int z = 0, z_noenergy = 0;
+      const double f = cement_force<true>(q, r, e, z);
+      const double f_noenergy = cement_force<false>(q, r, e_unused, z_noenergy);
+      EXPECT_EQ(f + 0.0, f_ref + 0.0) << "r=" << r;    // + 0.0: the sign of a zero may differ
+      EXPECT_EQ(e, e_ref) << "r=" << r;
+      EXPECT_EQ(f_noenergy, f) << "r=" << r;
+      EXPECT_EQ(z_noenergy, z);
+      EXPECT_EQ(e_unused, -1.0);    // not touched without ENERGY
+      EXPECT_EQ(z, cement_zone(p, r)) << "r=" << r;
+    }
+  }
+}
+
+TEST(CementNodes, SlopesAndForceWithoutEnergy)
+{
+  const CementNodes q = cement_zones_as_nodes(ODD);
+  for (int i = 0; i < q.n - 1; ++i) {
+    const double w = q.d[i + 1] - q.d[i];
+    EXPECT_EQ(q.slope[i], (q.f[i + 1] - q.f[i]) / w);
+  }
+  for (int i = 0; i <= 1000; ++i) {
+    const double d = -ODD.r0 + 1.2 * (ODD.r0 + ODD.z2 + ODD.z3) * i / 1000.0;
+    double e = 0.0, e_unused = -1.0;
+    int seg = 0, seg2 = 0;
+    EXPECT_EQ(cement_nodes_force<false>(q, d, e_unused, seg2), cement_nodes_force(q, d, e, seg));
+    EXPECT_EQ(seg, seg2);
+    EXPECT_EQ(e_unused, -1.0);
+  }
+}
+
+// Below cement_nodes_bonded_extension() a node law is in zone 1 or 2 whatever d: the fast path
+// of bond_style cement relies on it.
+TEST(CementNodes, BondedExtensionBoundsZonesOneAndTwo)
+{
+  auto law = [](std::initializer_list<double> dd, std::initializer_list<double> ff) {
+    CementNodes q;
+    q.n = static_cast<int>(dd.size());
+    int i = 0;
+    for (double x : dd) q.d[i++] = x;
+    i = 0;
+    for (double x : ff) q.f[i++] = x;
+    EXPECT_EQ(cement_nodes_finalize(q), nullptr);
+    return q;
+  };
+  // the 4-zone law as nodes: zone 3 starts at z2
+  const CementNodes a = cement_zones_as_nodes(ODD);
+  EXPECT_DOUBLE_EQ(cement_nodes_bonded_extension(a), ODD.z2);
+  // a repulsive step after a jump: zone 3 starts at the jump
+  const CementNodes b = law({-1.0, 0.0, 0.1, 0.1, 0.12, 0.12}, {500.0, 0.0, -50.0, 2.0, 2.0, 0.0});
+  EXPECT_EQ(cement_nodes_bonded_extension(b), 0.1);
+  // cohesive to the end: the last node
+  const CementNodes c = law({-1.0, 0.0, 0.3}, {100.0, 0.0, -5.0});
+  EXPECT_EQ(cement_nodes_bonded_extension(c), 0.3);
+  // still repulsive just beyond r0: no fast extension at all
+  const CementNodes d = law({-1.0, 0.05, 0.3}, {100.0, -5.0, 0.0});
+  EXPECT_EQ(cement_nodes_bonded_extension(d), 0.0);
+  // a first node beyond r0: its extension may repel below it
+  const CementNodes g = law({0.05, 0.3}, {-5.0, 0.0});
+  EXPECT_EQ(cement_nodes_bonded_extension(g), 0.0);
+  for (const CementNodes *q : {&a, &b, &c, &d, &g}) {
+    const double lim = cement_nodes_bonded_extension(*q);
+    for (int i = 0; i < 2000; ++i) {
+      const double x = -1.0 + (lim + 1.0) * i / 2000.0;    // below the limit
+      double e;
+      int seg;
+      const double fx = cement_nodes_force(*q, x, e, seg);
+      const int zone = cement_nodes_zone(x, fx, *q);
+      EXPECT_TRUE(zone == ZONE_STOP || zone == ZONE_COHESION) << "d=" << x << " zone " << zone;
+    }
+  }
+}
