@@ -204,9 +204,11 @@ inline double cement_nodes_force(const CementNodes &p, double d, double &energy,
     if (ENERGY) energy = 0.0;
     return 0.0;
   }
+  // the first segment whose right end lies beyond d (jumps: right-continuous), found by counting
+  // the inner nodes at or below d rather than by a search that stops: near the rest length the
+  // search would stop after 0 or 1 steps at random, a mispredicted branch at every other bond
   int i = 0;
-  // first segment whose right end lies beyond d (jumps: right-continuous)
-  while (i < last - 1 && d >= p.d[i + 1]) ++i;
+  for (int k = 1; k < last; ++k) i += (d >= p.d[k]);
   segment = (d < p.d[0]) ? -1 : i;
   const double s = d - p.d[i];
   const double force = p.f[i] + p.slope[i] * s;
