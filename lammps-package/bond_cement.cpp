@@ -61,7 +61,8 @@ template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type
 
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), dissipated_local(0.0), law(nullptr), stateless(0), r0_max_set(nullptr),
-    fast_form(nullptr), prepared(nullptr), nodes_r1(nullptr), gamma_of(nullptr), bond_state(nullptr), maxbond_state(0),
+    fast_form(nullptr), prepared(nullptr), nodes_r1(nullptr), set_zones_type(nullptr),
+    gamma_of(nullptr), bond_state(nullptr), maxbond_state(0),
     state_ncalls(-1), state_nbondlist(-1), id_fix_dummy_history(nullptr),
     id_fix_bond_history(nullptr), special_update(0), id_fix_dummy_special(nullptr),
     fix_update_special(nullptr), fix_bond_history(nullptr), id_fix_store_local(nullptr),
@@ -102,6 +103,7 @@ BondCement::~BondCement()
     memory->destroy(r0_max_set);
     memory->destroy(fast_form);
     memory->destroy(nodes_r1);
+    memory->destroy(set_zones_type);
     memory->destroy(gamma_of);
     delete[] law;
     delete[] prepared;
@@ -121,15 +123,7 @@ template <bool ENERGY>
 double BondCement::law_eval(int type, double r0, double r, double &energy, int &zone) const
 {
   const Law &p = law[type];
-  if (p.kind == ZONES) {
-    CementZones z = p.zones;
-    z.r0 = r0;
-    if (p.relative) {
-      z.z2 *= r0;
-      z.z3 *= r0;
-    }
-    return cement_force<ENERGY>(cement_prepare(z), r, energy, zone);
-  }
+  if (p.kind == ZONES) return cement_force<ENERGY>(zones_at(p, r0), r, energy, zone);
   // node law; relative: d and F/(force per length) in units of r0, so the slopes are kept
   const double scale = p.relative ? r0 : 1.0;
   if (scale <= 0.0) {
@@ -225,7 +219,15 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   const int nlocal = atom->nlocal;
   const CementZonesPrepared *prep = prepared;
   const double *node_limit = nodes_r1;
+  const int *set_zones = set_zones_type;
   const Law *laws = law;
+  unsigned char *state_of = bond_state;
+  // the rows of FixBondHistory's bondstore are contiguous (memory->create): r0 of bond n is
+  // store[ndata n], without loading the row pointer
+  double **bondstore = fix_bond_history->bondstore;
+  const double *store = bondstore ? bondstore[0] : nullptr;
+  const int ndata = fix_bond_history->get_ndata();
+  CementZonesPrepared q_set;
   const double *gamma_type = gamma_of;
   const double dt = update->dt;
   double dissipated = 0.0;
@@ -258,6 +260,12 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     } else if (r < node_limit[type]) {
       int segment;
       force_r = cement_nodes_force<EVFLAG>(laws[type].nodes, r - laws[type].r0, ebond, segment);
+    } else if (set_zones[type] && (static_cast<unsigned>(state_of[n] - 1) <= 1u) &&
+               (r < (q_set = zones_at(laws[type], store[ndata * n])).r1)) {
+      // instant set, rest length captured, zone 1 or 2 at the last look and now: as above with
+      // the bond's own rest length; zones 1 <-> 2 need no record (see `watched`)
+      int zone;
+      force_r = cement_force<EVFLAG>(q_set, r, ebond, zone);
     } else {
       int zone;
       force_r = law_general<EVFLAG>(n, i1, i2, type, r, ebond, zone);
@@ -450,9 +458,11 @@ void BondCement::allocate()
   prepared = new CementZonesPrepared[np1];
   memory->create(fast_form, np1, "bond:fast_form");
   memory->create(nodes_r1, np1, "bond:nodes_r1");
+  memory->create(set_zones_type, np1, "bond:set_zones_type");
   memory->create(gamma_of, np1, "bond:gamma_of");
   for (int i = 0; i < np1; i++) fast_form[i] = FAST_NONE;
   for (int i = 0; i < np1; i++) nodes_r1[i] = -1.0;
+  for (int i = 0; i < np1; i++) set_zones_type[i] = 0;
   for (int i = 0; i < np1; i++) gamma_of[i] = 0.0;
   memory->create(setflag, np1, "bond:setflag");
   memory->create(r0_max_set, np1, "bond:r0_max_set");
@@ -817,6 +827,7 @@ void BondCement::init_style()
     prepared[i] = CementZonesPrepared();
     prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path
     nodes_r1[i] = -1.0;
+    set_zones_type[i] = setflag[i] && p.set && p.kind == ZONES;
     if (!setflag[i] || p.set) continue;
     if (p.kind == NODES) {
       if (p.relative) continue;
@@ -825,13 +836,7 @@ void BondCement::init_style()
       continue;
     }
     fast_form[i] = FAST_ZONES;
-    CementZones z = p.zones;
-    z.r0 = p.r0;
-    if (p.relative) {
-      z.z2 *= p.r0;
-      z.z3 *= p.r0;
-    }
-    prepared[i] = cement_prepare(z);    // the same arithmetic as law_eval(): the same bits
+    prepared[i] = zones_at(p, p.r0);    // as law_eval() makes it: the same bits
   }
 
   // the largest rest length of the set bonds: captured, or their length now

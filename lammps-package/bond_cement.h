@@ -83,7 +83,19 @@ class BondCement : public Bond {
   int *fast_form;
   CementKernel::CementZonesPrepared *prepared;
   double *nodes_r1;
-  double *gamma_of;    // per type: law[type].gamma
+  int *set_zones_type;    // per type: a 4-zone law with instant set (fast path with its own r0)
+  double *gamma_of;       // per type: law[type].gamma
+  // the 4-zone law `p` at rest length r0 (relative widths scaled), prepared for the inner loop
+  static CementKernel::CementZonesPrepared zones_at(const Law &p, double r0)
+  {
+    CementKernel::CementZones z = p.zones;
+    z.r0 = r0;
+    if (p.relative) {
+      z.z2 *= r0;
+      z.z3 *= r0;
+    }
+    return CementKernel::cement_prepare(z);
+  }
   double fast_limit(int type) const
   {
     return fast_form[type] == FAST_ZONES ? prepared[type].r1 : nodes_r1[type];

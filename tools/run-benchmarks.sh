@@ -4,7 +4,10 @@
 #   tools/run-benchmarks.sh                  # full: >= 300k bonds, 5 repetitions; writes doc/
 #   tools/run-benchmarks.sh --quick [DIR]    # smoke test (CI): tiny sizes, 1 repetition, writes
 #                                            # DIR/benchmarks.md (default build/bench-quick)
-# Options: --build DIR (plugin folder, default build), --reps N, --steps N.
+# Options: --build DIR (plugin folder, default build), --reps N, --steps N,
+#   --only SECTIONS   rerun only these (comma-separated: costs, callgrind, wall, scenes, accuracy12,
+#                     accuracy15) and keep the others' last results, which every run stores in
+#                     OUT/bench-data/ (one file per table, plus the date and commit of its section).
 # The costs are RATIOS measured in the same run (styles round-robin), medians and spreads over the
 # repetitions. Nothing here ever fails on a timing: only a LAMMPS error or an unreadable log fails.
 set -euo pipefail
@@ -14,6 +17,7 @@ QUICK=0
 OUT=
 REPS=5
 STEPS=100
+ONLY=
 while [ $# -gt 0 ]; do
   case $1 in
     --quick) QUICK=1; REPS=1; STEPS=20
@@ -21,7 +25,8 @@ while [ $# -gt 0 ]; do
     --build) BUILD=$2; shift ;;
     --reps) REPS=$2; shift ;;
     --steps) STEPS=$2; shift ;;
-    *) echo "usage: $0 [--quick [DIR]] [--build DIR] [--reps N] [--steps N]" >&2; exit 2 ;;
+    --only) ONLY=,$2,; shift ;;
+    *) echo "usage: $0 [--quick [DIR]] [--build DIR] [--reps N] [--steps N] [--only SECTIONS]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -37,9 +42,31 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 B=$ROOT/tools/bench
+SECTIONS="costs callgrind wall scenes accuracy12 accuracy15"
+DATA=$OUT/bench-data
+mkdir -p "$DATA"
+if [ -n "$ONLY" ]; then
+  for sec in ${ONLY//,/ }; do
+    case " $SECTIONS " in *" $sec "*) ;; *) echo "--only: unknown section $sec (sections: $SECTIONS)" >&2; exit 2 ;; esac
+  done
+fi
+want() { [ -z "$ONLY" ] || [[ $ONLY == *",$1,"* ]]; }
+# save SECTION VAR...: the tables of a section that ran, with its date, commit and load
+save() {
+  local sec=$1; shift
+  for v in "$@"; do printf '%s\n' "${!v}" > "$DATA/$v.md"; done
+  echo "$sec: $(date -u '+%F %H:%M UTC'), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown), load $(cut -d' ' -f1-3 /proc/loadavg), $REPS repetition(s) of $STEPS steps" > "$DATA/$sec.stamp"
+}
+# load SECTION VAR...: the stored tables of a section that did not run this time
+load() {
+  local sec=$1; shift
+  [ -f "$DATA/$sec.stamp" ] || { echo "no stored results for section $sec in $DATA: run it (drop --only)" >&2; exit 1; }
+  for v in "$@"; do printf -v "$v" '%s' "$(cat "$DATA/$v.md")"; done
+}
 if [ $QUICK = 1 ]; then NB=12; NP=10; NG=40; else NB=48; NP=40; NG=316; fi
 NBONDS=$((3 * NB * NB * NB)); NPAIRS=$((3 * NP * NP * NP)); NGROUND=$((NG * NG))
 
+CMD_B="\$LMP -in tools/bench/bonds.in -var n $NB -var steps $STEPS -var reps $REPS"
 run() {    # run NAME INPUT ARGS...: one LAMMPS run, its log kept in $WORK/NAME.log
   local name=$1 input=$2; shift 2
   echo "== $name: $LMP -in tools/bench/$input $*" >&2
@@ -47,27 +74,35 @@ run() {    # run NAME INPUT ARGS...: one LAMMPS run, its log kept in $WORK/NAME.
     { echo "LAMMPS failed in $name; see below" >&2; tail -20 "$WORK/$name.log" >&2; exit 1; }
   grep -q '^Loop time' "$WORK/$name.log" || { echo "no timing in $name" >&2; exit 1; }
 }
-CMD_B="\$LMP -in tools/bench/bonds.in -var n $NB -var steps $STEPS -var reps $REPS"
-run bonds bonds.in -var n $NB -var steps $STEPS -var reps $REPS
-run bonds_bpm bonds.in -var n $NB -var steps $STEPS -var reps $REPS -var newton_bond off \
-    -var styles "harmonic cement_zones bpm_spring"
-run pairs pairs.in -var n $NP -var steps $STEPS -var reps $REPS
-run ground ground.in -var n $NG -var steps $STEPS -var reps $REPS
+if want costs; then
+  run bonds bonds.in -var n $NB -var steps $STEPS -var reps $REPS
+  run bonds_bpm bonds.in -var n $NB -var steps $STEPS -var reps $REPS -var newton_bond off \
+      -var styles "harmonic cement_zones bpm_spring"
+  run pairs pairs.in -var n $NP -var steps $STEPS -var reps $REPS
+  run ground ground.in -var n $NG -var steps $STEPS -var reps $REPS
 
-T_BONDS=$(python3 "$B/bench.py" "$WORK/bonds.log" Bond harmonic $NBONDS - \
-          harmonic cement_zones cement_nodes cement_stateless table quartic)
-T_BPM=$(python3 "$B/bench.py" "$WORK/bonds_bpm.log" Bond harmonic $NBONDS - \
-        harmonic cement_zones bpm_spring)
-T_PAIRS=$(python3 "$B/bench.py" "$WORK/pairs.log" Pair harmonic_cut $NPAIRS - \
-          harmonic_cut bumper gran_hooke)
-T_GROUND=$(python3 "$B/bench.py" "$WORK/ground.log" Modify wall_gran $NGROUND nve_only \
-           wall_gran ground)
+  T_BONDS=$(python3 "$B/bench.py" "$WORK/bonds.log" Bond harmonic $NBONDS - \
+            harmonic cement_zones cement_nodes cement_stateless cement_set table quartic)
+  T_BPM=$(python3 "$B/bench.py" "$WORK/bonds_bpm.log" Bond harmonic $NBONDS - \
+          harmonic cement_zones bpm_spring)
+  T_PAIRS=$(python3 "$B/bench.py" "$WORK/pairs.log" Pair harmonic_cut $NPAIRS - \
+            harmonic_cut bumper gran_hooke)
+  T_GROUND=$(python3 "$B/bench.py" "$WORK/ground.log" Modify wall_gran $NGROUND nve_only \
+             wall_gran ground)
+
+  save costs T_BONDS T_BPM T_PAIRS T_GROUND
+else
+  load costs T_BONDS T_BPM T_PAIRS T_GROUND
+fi
 
 # ---- instruction counts (callgrind: immune to the machine's load) -----------------------------
 # inclusive instructions of each style's compute function, per evaluation (steps + 1 set-up call)
-T_CG="valgrind not found: no instruction counts"
-if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null; then
-  CGN=12; CGS=20; CGNB=$((3 * CGN * CGN * CGN)); CGNG=$((40 * 40))
+CGN=12; CGS=20; CGNB=$((3 * CGN * CGN * CGN)); CGNG=$((40 * 40))
+if ! want callgrind; then
+  load callgrind T_CG
+elif ! command -v valgrind > /dev/null || ! command -v callgrind_annotate > /dev/null; then
+  T_CG="valgrind not found: no instruction counts"
+else
   cg() {    # cg NAME INPUT ARGS...
     local name=$1 input=$2; shift 2
     echo "== callgrind $name" >&2
@@ -93,7 +128,7 @@ if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null;
   TB=$(ir bonds_a 'BondTable::compute\(int, int\)')
   QU=$(ir bonds_a 'BondQuartic::compute\(int, int\)')
   ST=$(ir bonds_a 'BondCement::store_state')
-  LF=$(ir bonds_a 'BondCement::law_force')
+  LF=$(ir bonds_a 'BondCement::law_general')
   PH=$(ir pairs 'PairHarmonicCut::compute\(int, int\)')
   PB=$(ir pairs 'PairBumper::compute\(int, int\)')
   PG=$(ir pairs 'PairGranHookeHistory::compute\(int, int\)|PairGranHooke::compute\(int, int\)')
@@ -105,7 +140,7 @@ if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null;
 | BondCement::compute, zones (irreversible) | $(per $CZ $CGNB) | $(rat $CZ $H) |
 | BondCement::compute, nodes (irreversible) | $(per $CN $CGNB) | $(rat $CN $H) |
 | BondCement::compute, zones (stateless) | $(per $CS $CGNB) | $(rat $CS $H) |
-| of which BondCement::law_force (zones) | $(per $LF $CGNB) | $(rat $LF $H) |
+| of which BondCement::law_general (zones: zone 3, first evaluation) | $(per $LF $CGNB) | $(rat $LF $H) |
 | of which BondCement::store_state (zones) | $(per $ST $CGNB) | $(rat $ST $H) |
 | BondTable::compute | $(per $TB $CGNB) | $(rat $TB $H) |
 | BondQuartic::compute | $(per $QU $CGNB) | $(rat $QU $H) |
@@ -120,6 +155,7 @@ if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null;
 
 $CGNB bonds / 3000 contacts / 1600 masses, $CGS steps (+1 set-up evaluation); the bond laws
 in the small-extension zones as above."
+  save callgrind T_CG
 fi
 
 # ---- whole scene: the Lego wall of inputs/large_wall.in on 1 and 2 ranks ------------------------
@@ -131,9 +167,10 @@ wall() {    # wall NP
       -log "$WORK/wall$1.log" -screen none > /dev/null) ||
     { echo "wall on $1 ranks failed" >&2; tail -20 "$WORK/wall$1.log" >&2; exit 1; }
 }
-wall 1
-wall 2
-T_WALL=$(python3 - "$WORK" <<'PY'
+if want wall; then
+  wall 1
+  wall 2
+  T_WALL=$(python3 - "$WORK" <<'PY'
 import re, sys
 w = sys.argv[1]
 rows = {}
@@ -161,16 +198,36 @@ print(f"Links one rank of this machine evaluates in real time at 1 kHz (bond eva
       f"3,000 links in real time at its 1 kHz on its 1997 hardware (Luciani & Godard 1997, section 6: \"des situations en temps réels pour les scènes comportant environ 3 milliers de liaisons\"). Our figure is for links and cement alone (no bumpers, no ground).")
 PY
 )
+  save wall T_WALL
+else
+  load wall T_WALL
+fi
 
 # ---- whole scenes of the paper on 1 and 2 ranks ---------------------------------------------------
-echo "== scenes: tools/bench/scenes.sh" >&2
-T_SCENES=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/scenes.sh" $([ $QUICK = 1 ] && echo quick))
+if want scenes; then
+  echo "== scenes: tools/bench/scenes.sh" >&2
+  T_SCENES=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/scenes.sh" $([ $QUICK = 1 ] && echo quick))
+  save scenes T_SCENES
+else
+  load scenes T_SCENES
+fi
 
 # ---- speed against accuracy: the Figure 12 column -------------------------------------------------
-echo "== speed against accuracy: tools/bench/accuracy.sh" >&2
-T_ACC=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/accuracy.sh" "$OUT" $([ $QUICK = 1 ] && echo quick))
-T_ACC15=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build SCENE=fig15_lego_wall "$B/accuracy.sh" "$OUT" \
-          $([ $QUICK = 1 ] && echo quick))
+if want accuracy12; then
+  echo "== speed against accuracy: tools/bench/accuracy.sh" >&2
+  T_ACC=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/accuracy.sh" "$OUT" $([ $QUICK = 1 ] && echo quick))
+  save accuracy12 T_ACC
+else
+  load accuracy12 T_ACC
+fi
+if want accuracy15; then
+  echo "== speed against accuracy: SCENE=fig15_lego_wall tools/bench/accuracy.sh" >&2
+  T_ACC15=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build SCENE=fig15_lego_wall "$B/accuracy.sh" "$OUT" \
+            $([ $QUICK = 1 ] && echo quick))
+  save accuracy15 T_ACC15
+else
+  load accuracy15 T_ACC15
+fi
 
 # plot: median cost ratios against the built-in reference
 for t in "$T_BONDS" "$T_BPM" "$T_PAIRS" "$T_GROUND"; do
@@ -203,7 +260,10 @@ cat <<MD
 # Benchmarks
 
 Generated by \`tools/run-benchmarks.sh$([ $QUICK = 1 ] && echo " --quick")\` on $(date -u '+%F %H:%M UTC')
-(commit $GITREV). Do not edit by hand: rerun the script.
+(commit $GITREV). Do not edit by hand: rerun the script (\`--only SECTIONS\` reruns some
+sections and keeps the others' stored results). Each section was last run:
+
+$(for sec in $SECTIONS; do echo "- $(cat "$DATA/$sec.stamp")"; done)
 
 **Machine**: $CPU, $NCPU cores, $MEM RAM, load average at the start $LOAD (a shared machine:
 other work was running, hence ratios in the same run rather than absolute times).
@@ -229,7 +289,8 @@ their rest length (stop zone / cohesion zone). \`newton on on\`:
 $T_BONDS
 
 \`cement_zones\` is the 4-zone law, \`cement_nodes\` the same law given as 6 nodes,
-\`cement_stateless\` the 4-zone law in \`mode stateless\`; \`table\` is the harmonic law tabulated by
+\`cement_stateless\` the 4-zone law in \`mode stateless\`, \`cement_set\` the 4-zone law with
+\`r0 set\` (instant set: a rest length per bond, as in the paper's scenes); \`table\` is the harmonic law tabulated by
 \`bond_write\` (2000 points, linear); \`quartic\` is LAMMPS's breakable quartic bond.
 
 bpm/spring (breaking on) needs \`newton on off\`, so it has a run of its own, with its own harmonic
