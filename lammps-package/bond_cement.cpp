@@ -268,9 +268,11 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
       force_r = cement_force<EVFLAG>(q_set, r, ebond, zone);
     } else {
       int zone;
-      force_r = law_general<EVFLAG>(n, i1, i2, type, r, ebond, zone);
+      double e_general = 0.0;    // its own variable: only this rare branch takes an address
+      force_r = law_general<EVFLAG>(n, i1, i2, type, r, e_general, zone);
       if (zone < 0) continue;    // broken now
       damped = (zone != ZONE_FREE);
+      ebond = e_general;
     }
 
     double fbond = (r > 0.0) ? force_r / r : 0.0;

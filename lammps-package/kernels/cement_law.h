@@ -115,7 +115,7 @@ inline CementZonesPrepared cement_prepare(const CementZones &p)
 // Zones 1 and 2 (a cemented bond vibrating about its rest length, the common case) are evaluated
 // without a branch: a bond at rest crosses r0 twice per vibration, so a branch on the sign of
 // r - r0 is mispredicted about every other bond, which costs more than the whole harmonic bond.
-// With s = r - r0 and t = z2 - s (> 0 here), -F = k1 min(s, 0) + k2 min(max(s, 0), t): min/max
+// With s = r - r0 and t = z2 - s (> 0 here), F = -k1 min(s, 0) - k2 min(max(s, 0), t): min/max
 // compile to minsd/maxsd, and each term is exactly 0 in the other zone, so the result is the
 // two-branch form's to the bit (but for the sign of a zero force).
 template <bool ENERGY>
@@ -127,14 +127,14 @@ inline double cement_force(const CementZonesPrepared &q, double r, double &energ
     // max(s, 0) as (s + |s|)/2, exact in floating point; left to itself the compiler makes a
     // branch of a max() whose result feeds a min()
     const double s_pos = 0.5 * (s + std::fabs(s));
-    const double s_stop = s - s_pos;
+    const double s_compressed = s_pos - s;    // -min(s, 0)
     const double s_coh = (s_pos < t) ? s_pos : t;
     zone = ZONE_STOP + (s >= 0.0);
     if (ENERGY) {
       const double e_coh = (s <= t) ? 0.5 * q.k2 * s * s : -q.e2 - 0.5 * q.k2 * t * t;
       energy = q.e3 + q.e2 + ((s < 0.0) ? 0.5 * q.k1 * s * s : e_coh);
     }
-    return -(q.k1 * s_stop + q.k2 * s_coh);
+    return q.k1 * s_compressed - q.k2 * s_coh;
   }
   if (r < q.r2) {
     const double s3 = r - q.r1;
