@@ -8,7 +8,8 @@
    bond type to 0 (as bond_style quartic does); a stateless mode keeps the
    law a pure function of distance. With r0 = set, each bond takes its rest
    length from its own length when first computed, kept per bond by LAMMPS's
-   FixBondHistory (as the BPM bond styles do). See doc/bond_cement.rst.
+   FixBondHistory (as the BPM bond styles do), extended by fix CEMENT_HISTORY
+   to restart and data files. See doc/bond_cement.rst.
 ------------------------------------------------------------------------- */
 
 #include "bond_cement.h"
@@ -17,7 +18,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_bond_history.h"
+#include "fix_cement_history.h"
 #include "fix_update_special_bonds.h"
 #include "fix_store_local.h"
 #include "force.h"
@@ -671,19 +672,34 @@ void BondCement::init_style()
 
   if (!fix_bond_history && atom->bond_per_atom > 0) {
     auto *newfix = modify->replace_fix(
-        id_fix_dummy_history, fmt::format("{} all BOND_HISTORY 0 2", id_fix_bond_history), 1);
-    fix_bond_history = dynamic_cast<FixBondHistory *>(newfix);
+        id_fix_dummy_history, fmt::format("{} all CEMENT_HISTORY 0 2", id_fix_bond_history), 1);
+    fix_bond_history = dynamic_cast<FixCementHistory *>(newfix);
     delete[] id_fix_dummy_history;
     id_fix_dummy_history = nullptr;
   }
-  if (fix_bond_history) fix_bond_history->setflag = setflag;
+
+  int anyset = 0;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && law[i].set) anyset = 1;
+
+  if (fix_bond_history) {
+    fix_bond_history->setflag = setflag;
+    fix_bond_history->bond = this;
+    // after read_restart: the break counts go on from the file's (held on proc 0, summed by
+    // compute cement/breaks over all processors like the counts made here)
+    if (fix_bond_history->counts_restored) {
+      for (int k = 1; k <= NREASSEMBLIES; k++)
+        nbreaks_local[k] = (comm->me == 0) ? fix_bond_history->restart_counts[k - 1] : 0.0;
+      fix_bond_history->counts_restored = 0;
+    }
+    import_data_section();
+    fix_bond_history->data_relevant = anyset || stateless;
+    fix_bond_history->update_wd_section();
+  }
 
   // the largest rest length of the set bonds: captured, or their length now
   const int ntypes = atom->nbondtypes;
   for (int i = 0; i <= ntypes; i++) r0_max_set[i] = 0.0;
-  int anyset = 0;
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    if (setflag[i] && law[i].set) anyset = 1;
   if (anyset && fix_bond_history) {
     double **x = atom->x;
     for (int i = 0; i < atom->nlocal; i++)
@@ -727,6 +743,124 @@ void BondCement::init_style()
                  "'comm_modify cutoff {:.8g}' (or larger)",
                  tmax, r2max, cut, r2max + neighbor->skin);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the rest lengths and states of a data file's "Cement Bonds" section, read
+   by read_data into the per-atom array d2_cement_bonds of a user's fix
+   property/atom (doc/bond_cement.rst), go into the bond history. A row
+   names its bonds by the two atom IDs, not by slot: slots are not kept by a
+   data file, and with newton_bond off only one copy of a bond was written.
+   So every processor passes its rows around the ring (Comm::ring, as
+   Special does) and each sets the copies of the bonds it owns. The array is
+   then cleared, so that a later init imports nothing
+------------------------------------------------------------------------- */
+
+namespace {
+struct ImportedBond {
+  tagint id[2];    // the atom of the row, the partner
+  double r0, state;
+  int found;       // some processor holds a cement bond id[0]-id[1]
+};
+
+// a collective error with the message of the lowest processor that has one
+void error_all_from_any(LAMMPS_NS::LAMMPS *lmp, const std::string &mine)
+{
+  int me = lmp->comm->me, from, any = mine.empty() ? lmp->comm->nprocs : me;
+  MPI_Allreduce(&any, &from, 1, MPI_INT, MPI_MIN, lmp->world);
+  if (from == lmp->comm->nprocs) return;
+  std::string msg = mine;
+  int len = msg.size();
+  MPI_Bcast(&len, 1, MPI_INT, from, lmp->world);
+  msg.resize(len);
+  MPI_Bcast(&msg[0], len, MPI_CHAR, from, lmp->world);
+  lmp->error->all(FLERR, msg);
+}
+}    // namespace
+
+void BondCement::import_data_section()
+{
+  int flag, cols;
+  const int index = atom->find_custom("cement_bonds", flag, cols);
+  if (index < 0) return;
+  if (flag != 1 || cols == 0 || cols % 3 != 0)
+    error->all(FLERR,
+               "Bond style cement: the per-atom property cement_bonds must be an array of 3 "
+               "floating-point values per bond (partner-ID r0 state), defined before read_data "
+               "by 'fix ID all property/atom d2_cement_bonds N writedata no' with N as written "
+               "by write_data; found {}",
+               cols == 0   ? std::string("a vector")
+                   : flag != 1 ? std::string("an integer array i2_cement_bonds")
+                               : fmt::format("d2_cement_bonds with {} values", cols));
+
+  double **data = atom->darray[index];
+  std::vector<ImportedBond> rows;
+  std::string problem;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int c = 0; c < cols; c += 3) {
+      const double partner = data[i][c], r0 = data[i][c + 1], state = data[i][c + 2];
+      if (partner == 0.0) continue;    // padding
+      const int s = static_cast<int>(state);
+      const bool state_ok = (state == s) &&
+          ((s >= ZONE_STOP && s <= ZONE_FREE) || (s > SEPARATED && s <= SEPARATED + ZONE_FREE));
+      if (partner < 1.0 || partner > atom->map_tag_max || partner != std::floor(partner) ||
+          !std::isfinite(r0) || r0 < 0.0 || !state_ok) {
+        if (problem.empty())
+          problem = fmt::format(
+              "Bond style cement: bad entry in d2_cement_bonds (section Cement Bonds) of atom {}: "
+              "partner {} r0 {} state {} (expected an atom ID, r0 >= 0, state 1 to 4 or 11 to "
+              "14); was the section written by write_data with bond_style cement?",
+              atom->tag[i], partner, r0, state);
+        continue;
+      }
+      rows.push_back({{atom->tag[i], static_cast<tagint>(partner)}, r0, state, 0});
+    }
+  error_all_from_any(lmp, problem);
+
+  comm->ring(rows.size(), sizeof(ImportedBond), rows.data(), 0, import_callback, rows.data(),
+             (void *) this);
+
+  bigint nmine = rows.size(), nimported;
+  for (const auto &row : rows)
+    if (!row.found && problem.empty())
+      problem = fmt::format("Bond style cement: section Cement Bonds (d2_cement_bonds) names the "
+                            "bond {}-{}, which is not a cement bond here: the section must come "
+                            "from the same data file as the bonds",
+                            row.id[0], row.id[1]);
+  error_all_from_any(lmp, problem);
+  MPI_Allreduce(&nmine, &nimported, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0 && nimported > 0)
+    utils::logmesg(lmp, "Bond style cement: took the rest lengths and states of {} bonds from "
+                        "d2_cement_bonds\n",
+                   nimported);
+
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int c = 0; c < cols; c++) data[i][c] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   Comm::ring callback: set the owned copies of each bond of the rows
+------------------------------------------------------------------------- */
+
+void BondCement::import_callback(int n, char *cbuf, void *ptr)
+{
+  auto *bond = (BondCement *) ptr;
+  Atom *atom = bond->atom;
+  auto *rows = (ImportedBond *) cbuf;
+  for (int e = 0; e < n; e++)
+    for (int k = 0; k < 2; k++) {
+      const int a = atom->map(rows[e].id[k]);
+      if (a < 0 || a >= atom->nlocal) continue;
+      for (int m = 0; m < atom->num_bond[a]; m++) {
+        const int type = atom->bond_type[a][m];
+        if (atom->bond_atom[a][m] != rows[e].id[1 - k] || type <= 0 || !bond->setflag[type])
+          continue;
+        bond->fix_bond_history->update_atom_value(a, m, 0, rows[e].r0);
+        bond->fix_bond_history->update_atom_value(a, m, 1, rows[e].state);
+        rows[e].found = 1;
+        break;
+      }
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -802,20 +936,13 @@ void BondCement::read_restart(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   full precision; a file law is written as the zones or nodes it holds
+   full precision; a file law is written as the zones or nodes it holds. The
+   captured rest lengths and states go to the "Cement Bonds" section, written
+   by fix CEMENT_HISTORY
 ------------------------------------------------------------------------- */
 
 void BondCement::write_data(FILE *fp)
 {
-  std::string settypes;
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    if (law[i].set) settypes += " " + std::to_string(i);
-  if (!settypes.empty())
-    error->warning(FLERR,
-                   "Bond style cement: write_data keeps the coefficients, not the rest lengths "
-                   "captured by 'r0 set' (bond types{}): after read_data these bonds set again "
-                   "at their length; use write_restart to keep them",
-                   settypes);
   for (int i = 1; i <= atom->nbondtypes; i++) {
     const Law &p = law[i];
     const std::string r0 = p.set ? std::string("set") : fmt::format("{:.17g}", p.r0);

@@ -72,7 +72,7 @@ class BondCement : public Bond {
   int special_update;                          // 1: a break also removes the pair from the special lists
   char *id_fix_dummy_special;
   class FixUpdateSpecialBonds *fix_update_special;
-  class FixBondHistory *fix_bond_history;
+  class FixCementHistory *fix_bond_history;
   char *id_fix_store_local;
   int store_local_freq;
   class FixStoreLocal *fix_store_local;
@@ -87,6 +87,8 @@ class BondCement : public Bond {
   void add_store_local_fix();
   void init_special_update();
   double ghost_cutoff();
+  void import_data_section();
+  static void import_callback(int, char *, void *);
 };
 
 }    // namespace LAMMPS_NS

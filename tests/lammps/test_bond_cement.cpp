@@ -1,5 +1,6 @@
 // LAMMPS-driven tests of bond_style cement and compute cement/breaks (SPEC 1.2; issue 3).
 #include "cement_test.h"
+#include "cement_history_scene.h"
 
 #include "cement_law.h"
 
@@ -290,6 +291,267 @@ TEST_F(BondCement, DataFileKeepsCoefficientsDropsBrokenBonds)
   EXPECT_NEAR(equal("pe"), pe, 1e-10 * std::fabs(pe));
   EXPECT_EQ(equal("c_ct"), 0.0);                 // broken bonds are not written ...
   EXPECT_EQ(equal("bonds"), nbonds - ct);           // ... they are gone, for ever
+  std::remove(file.c_str());
+}
+
+// ---------------------------------------------------------------------------------------------
+// the history of the set cement through data files and restarts (cement_history_scene.h)
+
+namespace {
+// the two tables hold the same bonds with the same energy, force, rest length and zone
+void expect_same_bonds(const BondTable &a, const BondTable &b, double tol, const std::string &what)
+{
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (const auto &[key, ra] : a) {
+    const auto it = b.find(key);
+    ASSERT_NE(it, b.end()) << what << ": bond " << key.first << "-" << key.second;
+    const auto &rb = it->second;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(ra[c], rb[c], tol) << what << ": bond " << key.first << "-" << key.second
+                                     << " column " << c;
+    EXPECT_EQ(ra[3], rb[3]) << what << ": zone of bond " << key.first << "-" << key.second;
+  }
+}
+}    // namespace
+
+class BondCementDataFile : public LammpsTest,
+                           public ::testing::WithParamInterface<std::tuple<int, int>> {};
+
+// captured at jiggled positions, stretched and compressed, run 50 steps (4 bonds broke), written
+// to a data file, read back by a fresh LAMMPS with the recipe: bond by bond the same rest
+// lengths, zones, forces and energies, at once and 50 steps on, as the run that went on
+TEST_P(BondCementDataFile, KeepsCapturedRestLengthsBondByBond)
+{
+  const int newton_write = std::get<0>(GetParam()), newton_read = std::get<1>(GetParam());
+  const std::string tag = std::to_string(newton_write) + std::to_string(newton_read);
+  const std::string data = CEMENT_BINARY_DIR "/tests/cement_history_" + tag + ".data";
+  const std::string dump = CEMENT_BINARY_DIR "/tests/cement_history_" + tag + ".dump";
+  commands(history_scene(newton_write));
+  command("run 50 post no");
+  const BondTable at_write = bond_table(lmp, dump);
+  const double broken = equal("c_ct");
+  command("write_data " + data);
+  command("run 50 post no");
+  const BondTable went_on = bond_table(lmp, dump);
+  const auto f_went_on = gather(lmp, "f");
+  const double pe_went_on = equal("pe"), nb_went_on = equal("c_nb"), ct_went_on = equal("c_ct");
+
+  // the table covers every zone; rest lengths differ from bond to bond
+  int zones[5] = {0, 0, 0, 0, 0};
+  double r0min = 1e30, r0max = 0.0;
+  for (const auto &[key, row] : at_write) {
+    zones[static_cast<int>(row[3])]++;
+    r0min = std::min(r0min, row[2]);
+    r0max = std::max(r0max, row[2]);
+  }
+  EXPECT_GT(zones[1], 0);
+  EXPECT_GT(zones[2], 0);
+  EXPECT_GT(zones[3], 0);
+  EXPECT_GT(r0max - r0min, 0.05);
+  EXPECT_GT(broken, 0.0);
+  EXPECT_GT(ct_went_on, broken);    // more broke after the data file was written
+  EXPECT_EQ(at_write.size(), 108u - broken);
+
+  const int ncol = cement_bonds_columns(data);
+  ASSERT_GT(ncol, 0) << "write_data wrote no Cement Bonds section";
+  EXPECT_EQ(ncol % 3, 0);
+  restart_instance();
+  commands(read_back(newton_read, data, ncol));
+  expect_same_bonds(at_write, bond_table(lmp, dump), 1e-12, "read back");
+  command("run 50 post no");
+  expect_same_bonds(went_on, bond_table(lmp, dump), 1e-12, "50 steps on");
+  const auto f = gather(lmp, "f");
+  ASSERT_EQ(f.size(), f_went_on.size());
+  for (size_t i = 0; i < f.size(); ++i) EXPECT_NEAR(f[i], f_went_on[i], 1e-12);
+  EXPECT_NEAR(equal("pe"), pe_went_on, 1e-12 * std::fabs(pe_went_on));
+  // broken bonds are not in data files: both the count and the type-0 bonds start from 0
+  EXPECT_EQ(equal("c_nb"), nb_went_on - broken);
+  EXPECT_EQ(equal("c_ct"), ct_went_on - broken);
+  std::remove(data.c_str());
+  std::remove(dump.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(NewtonBondWrittenAndRead, BondCementDataFile,
+                         ::testing::Combine(::testing::Values(0, 1), ::testing::Values(0, 1)));
+
+TEST_F(BondCement, DataFileWithoutRecipeIsAClearErrorOrSetsAgain)
+{
+  const std::string data = CEMENT_BINARY_DIR "/tests/cement_norecipe.data";
+  const std::string dump = CEMENT_BINARY_DIR "/tests/cement_norecipe.dump";
+  commands(history_scene(1));
+  command("run 20 post no");
+  command("write_data " + data);
+  const std::string nofix = data + ".nofix";
+  command("write_data " + nofix + " nofix");
+  // before any run nothing is captured: no section, the data file reads as any other
+  restart_instance();
+  const std::string scene = history_scene(1);
+  commands(scene.substr(0, scene.find("displace_atoms")));    // the network, never computed
+  const std::string fresh = data + ".fresh";
+  command("write_data " + fresh);
+  EXPECT_EQ(cement_bonds_columns(fresh), 0);
+  EXPECT_EQ(cement_bonds_columns(nofix), 0);
+
+  // read_data without 'fix ... NULL "Cement Bonds"': LAMMPS stops at the section, whose
+  // comment in the file says how to read it
+  const std::string head = "units si\natom_style bond\natom_modify map array\nboundary p p p\n"
+                           "bond_style cement\npair_style zero 1.1\ncomm_modify cutoff 2.5\n";
+  restart_instance();
+  EXPECT_THAT(error_of(head + "read_data " + data),
+              HasSubstr("Unknown identifier in data file: Cement Bonds"));
+  {
+    std::ifstream in(data);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(text, HasSubstr("read with fix ID all property/atom d2_cement_bonds " +
+                                std::to_string(cement_bonds_columns(data)) + " writedata no"));
+  }
+  // written with nofix: the bonds set again at their length when next computed (at rest)
+  restart_instance();
+  commands(head + "read_data " + nofix);
+  const BondTable table = bond_table(lmp, dump);
+  EXPECT_GT(table.size(), 90u);
+  for (const auto &[key, row] : table) {
+    EXPECT_LE(row[3], 2.0) << key.first << "-" << key.second;    // at r0: zone 1 or 2
+    EXPECT_NEAR(row[1], 0.0, 1e-12) << key.first << "-" << key.second;
+  }
+  for (const auto &f : {data, nofix, fresh, dump}) std::remove(f.c_str());
+}
+
+TEST_F(BondCement, DataFileBadRecipeClearErrors)
+{
+  const std::string data = CEMENT_BINARY_DIR "/tests/cement_badrecipe.data";
+  commands(history_scene(1));
+  command("run 20 post no");
+  command("write_data " + data);
+  const std::string nofix = data + ".nofix";
+  command("write_data " + nofix + " nofix");
+  const int ncol = cement_bonds_columns(data);
+  ASSERT_GT(ncol, 3);
+  const std::string head = "units si\natom_style bond\natom_modify map array\nboundary p p p\n"
+                           "bond_style cement\npair_style zero 1.1\ncomm_modify cutoff 2.5\n";
+  const auto read_with = [&](const std::string &fix, const std::string &file,
+                             const std::string &section) {
+    restart_instance();
+    return error_of(head + fix + "\nread_data " + file + " fix cement_bonds NULL " + section +
+                    "\nrun 0 post no");
+  };
+  // an array too small or too large for the section
+  EXPECT_THAT(read_with("fix cement_bonds all property/atom d2_cement_bonds " +
+                            std::to_string(ncol - 3) + " writedata no",
+                        data, "\"Cement Bonds\""),
+              HasSubstr("Incorrect format in Cement Bonds section of data file"));
+  // the wrong section for the array
+  EXPECT_THAT(read_with("fix cement_bonds all property/atom d2_cement_bonds " +
+                            std::to_string(ncol) + " writedata no",
+                        data, "Velocities"),
+              HasSubstr("Custom data section name Velocities for fix cement_bonds collides"));
+  // a section from another data file: bad entries, or bonds that are not here
+  // a copy of the data file with `from` replaced by `to` in the Cement Bonds row of atom `id`
+  const auto edited = [&](const std::string &id, const std::string &from, const std::string &to) {
+    std::ifstream in(data);
+    const std::string out = data + ".edited";
+    std::ofstream o(out);
+    std::string line;
+    bool section = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("Cement Bonds", 0) == 0) section = true;
+      if (section && line.rfind(id + " ", 0) == 0) line.replace(line.find(from), from.size(), to);
+      o << line << "\n";
+    }
+    return out;
+  };
+  const std::string fix = "fix cement_bonds all property/atom d2_cement_bonds " +
+      std::to_string(ncol) + " writedata no";
+  // the first row with a bond, "ID partner r0 state ...": a state 7, r0 < 0, the atom itself as
+  // partner
+  {
+    std::ifstream in(data);
+    std::string line, id, partner = "0", r0, state;
+    while (std::getline(in, line) && line.rfind("Cement Bonds", 0) != 0) {}
+    std::getline(in, line);
+    while (partner == "0" && std::getline(in, line)) {
+      std::istringstream row(line);
+      row >> id >> partner >> r0 >> state;
+    }
+    ASSERT_NE(partner, "0");
+    const std::string entry = " " + partner + " " + r0 + " " + state;
+    EXPECT_THAT(read_with(fix, edited(id, entry, " " + partner + " " + r0 + " 7"),
+                          "\"Cement Bonds\""),
+                HasSubstr("bad entry in d2_cement_bonds (section Cement Bonds) of atom " + id));
+    EXPECT_THAT(read_with(fix, edited(id, entry, " " + partner + " -1 " + state),
+                          "\"Cement Bonds\""),
+                HasSubstr("r0 -1"));
+    EXPECT_THAT(read_with(fix, edited(id, entry, " " + id + " " + r0 + " " + state),
+                          "\"Cement Bonds\""),
+                HasSubstr("names the bond " + id + "-" + id + ", which is not a cement bond here"));
+  }
+  std::remove((data + ".edited").c_str());
+  // a property cement_bonds of the wrong kind, however it came: integers, not 3 per bond
+  for (const auto &[prop, says] :
+       {std::make_pair("i2_cement_bonds 3", "found an integer array i2_cement_bonds"),
+        std::make_pair("d2_cement_bonds 4", "found d2_cement_bonds with 4 values"),
+        std::make_pair("d_cement_bonds", "found a vector")}) {
+    restart_instance();
+    EXPECT_THAT(error_of(head + "fix cement_bonds all property/atom " + prop + "\nread_data " +
+                         nofix + "\nrun 0 post no"),
+                HasSubstr(says))
+        << prop;
+  }
+  std::remove(nofix.c_str());
+  std::remove(data.c_str());
+}
+
+// the break counts go on across write_restart / read_restart: equal to the number of type-0
+// bonds and to the uninterrupted run at the same later step; in stateless mode the separations
+// and re-assemblies too
+TEST_F(BondCement, RestartKeepsBreakCounts)
+{
+  const std::string file = CEMENT_BINARY_DIR "/tests/cement_counts.restart";
+  const char *names[6] = {"from zone 1", "from zone 2", "from zone 3", "from zone 4",
+                          "separations", "re-assemblies"};
+  const auto counts = [&] {
+    std::vector<double> c;
+    for (int k = 1; k <= 6; ++k) c.push_back(equal("c_nb[" + std::to_string(k) + "]"));
+    c.push_back(equal("c_ct"));
+    return c;
+  };
+  for (const auto &[mode, newton] : {std::make_pair("irreversible", 1),
+                                     std::make_pair("irreversible", 0),
+                                     std::make_pair("stateless", 1)}) {
+    const bool stateless = std::string(mode) == "stateless";
+    restart_instance();
+    commands(history_scene(newton, mode));
+    command("run 50 post no");
+    const auto at_restart = counts();
+    command("write_restart " + file);
+    command("run 150 post no");
+    const auto went_on = counts();
+    if (stateless) {
+      EXPECT_GT(at_restart[4], 0.0);
+      EXPECT_GT(went_on[4], at_restart[4]);
+      EXPECT_EQ(went_on[6], 0.0);
+    } else {
+      EXPECT_GT(at_restart[2], 0.0);
+      EXPECT_GT(went_on[2], at_restart[2]);
+      EXPECT_EQ(went_on[0] + went_on[1] + went_on[2] + went_on[3], went_on[6]);
+    }
+
+    restart_instance();
+    commands("read_restart " + file + "\ncompute nb all cement/breaks\n"
+             "compute ct all count/type bond\nthermo_style custom step pe c_nb c_ct\n" +
+             (stateless ? "thermo_modify lost/bond ignore\n" : "") +
+             "fix 1 all nve\nrun 0 post no");
+    const auto read = counts();
+    for (int k = 0; k < 7; ++k)
+      EXPECT_EQ(read[k], at_restart[k]) << mode << " newton " << newton << " at the restart: "
+                                        << (k < 6 ? names[k] : "type-0 bonds");
+    command("run 150 post no");
+    const auto later = counts();
+    for (int k = 0; k < 7; ++k)
+      EXPECT_EQ(later[k], went_on[k]) << mode << " newton " << newton << " 150 steps on: "
+                                      << (k < 6 ? names[k] : "type-0 bonds");
+    EXPECT_EQ(equal("c_nb"), stateless ? 0.0 : equal("c_ct"));
+  }
   std::remove(file.c_str());
 }
 

@@ -1,0 +1,99 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   The set cement network whose history (captured rest lengths, states,
+   break counts) must survive data files and restarts (issue 3), shared by
+   the serial test (test_bond_cement.cpp) and the 2-rank one
+   (mpi_bond_cement.cpp): the script, the read-back recipe of
+   doc/bond_cement.rst, and the bond-by-bond table to compare.
+------------------------------------------------------------------------- */
+
+#ifndef CEMENT_TEST_HISTORY_SCENE_H
+#define CEMENT_TEST_HISTORY_SCENE_H
+
+#include "cement_test.h"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+#include <utility>
+
+namespace CementTest {
+
+// a 4 x 3 x 3 periodic block of unit masses, cemented to their nearest neighbours with
+// 'r0 set' (type 1) and set at jiggled positions, so that every bond has its own rest length;
+// then stretched by 12% along x and compressed by 5% along y (zones 1 to 3, breaks from zone
+// 3 after ~40 steps), with thermal velocities and fix nve
+inline std::string history_scene(int newton_bond, const std::string &mode = "irreversible")
+{
+  return std::string("newton on ") + (newton_bond ? "on" : "off") +
+      "\nunits si\natom_style bond\natom_modify map array\nboundary p p p\nlattice sc 1.0\n"
+      "region box block 0 4 0 3 0 3\n"
+      "create_box 1 box bond/types 2 extra/bond/per/atom 6 extra/special/per/atom 12\n"
+      "create_atoms 1 box\nmass 1 1.0\npair_style zero 1.1\npair_coeff * *\n"
+      "comm_modify cutoff 2.5\nbond_style cement mode " + mode + "\n"
+      "bond_coeff 1 zones 800 500 300 set 0.2 0.05 widths relative\n"
+      "bond_coeff 2 zones 500 500 500 1.0 0.2 0.02\nspecial_bonds lj/coul 0 1 1\n"
+      "create_bonds many all all 1 0.99 1.01\n"
+      "compute nb all cement/breaks\ncompute ct all count/type bond\n"
+      "thermo_style custom step pe c_nb c_ct\n" +
+      (mode == "stateless" ? "thermo_modify lost/bond ignore\n" : "") +
+      "displace_atoms all random 0.05 0.05 0.05 48213 units box\nrun 0 post no\n"
+      "change_box all x scale 1.12 y scale 0.95 remap\n"
+      "displace_atoms all random 0.05 0.05 0.05 7781 units box\n"
+      "velocity all create 1e-3 4928 loop geom\nfix 1 all nve\ntimestep 1e-3\n";
+}
+
+// the number N of 'fix ID all property/atom d2_cement_bonds N' that write_data put into the
+// comment of the Cement Bonds section (0: no such section)
+inline int cement_bonds_columns(const std::string &data_file)
+{
+  std::ifstream in(data_file);
+  std::string line;
+  const std::string key = "d2_cement_bonds ";
+  while (std::getline(in, line))
+    if (line.rfind("Cement Bonds", 0) == 0) {
+      const auto at = line.find(key);
+      return at == std::string::npos ? -1 : std::stoi(line.substr(at + key.size()));
+    }
+  return 0;
+}
+
+// a fresh LAMMPS reads the data file back with the recipe of doc/bond_cement.rst
+inline std::string read_back(int newton_bond, const std::string &data_file, int ncol,
+                             const std::string &mode = "irreversible")
+{
+  return std::string("newton on ") + (newton_bond ? "on" : "off") +
+      "\nunits si\natom_style bond\natom_modify map array\nboundary p p p\n"
+      "bond_style cement mode " + mode + "\npair_style zero 1.1\ncomm_modify cutoff 2.5\n"
+      "fix cement_bonds all property/atom d2_cement_bonds " + std::to_string(ncol) +
+      " writedata no\nread_data " + data_file + " fix cement_bonds NULL \"Cement Bonds\"\n"
+      "compute nb all cement/breaks\ncompute ct all count/type bond\n"
+      "thermo_style custom step pe c_nb c_ct\n" +
+      (mode == "stateless" ? "thermo_modify lost/bond ignore\n" : "") +
+      "fix 1 all nve\ntimestep 1e-3\n";
+}
+
+// energy, force, rest length and zone of every unbroken bond, by its atom IDs (lower first),
+// from single() through compute bond/local; complete on rank 0 only
+using BondRow = std::array<double, 4>;
+using BondTable = std::map<std::pair<int, int>, BondRow>;
+inline BondTable bond_table(LAMMPS_NS::LAMMPS *lmp, const std::string &dump)
+{
+  commands(lmp, "compute bt_id all property/local batom1 batom2\n"
+                "compute bt all bond/local engpot force b1 b2\n"
+                "dump bt all local 1 " + dump + " c_bt_id[1] c_bt_id[2] c_bt[1] c_bt[2] c_bt[3] "
+                "c_bt[4]\ndump_modify bt format float %.17g\nrun 0 post no\nundump bt\n"
+                "uncompute bt\nuncompute bt_id");
+  BondTable table;
+  for (const auto &row : read_dump_local(dump)) {
+    if (row.size() != 6) continue;
+    const int a = static_cast<int>(row[0]), b = static_cast<int>(row[1]);
+    table[{std::min(a, b), std::max(a, b)}] = {row[2], row[3], row[4], row[5]};
+  }
+  return table;
+}
+
+}    // namespace CementTest
+
+#endif
