@@ -3,6 +3,7 @@
 // straddles the periodic boundary. Run as `mpirun -np 2`: rank 0 first runs each scene alone
 // (MPI_COMM_SELF), then both ranks run it together; the break records are compared.
 #include "cement_test.h"
+#include "cement_history_scene.h"
 
 #include "comm.h"
 
@@ -208,3 +209,117 @@ TEST(BondCementMPIStateless, SeparationsCountedOnce)
     EXPECT_EQ(parallel.nbreaks, 0.0);
   }
 }
+
+// the history of the set cement from 1 rank to 2 (cement_history_scene.h): rank 0 alone runs the
+// network 50 steps and writes a data file and a restart file, then goes on 150 steps; both
+// ranks read each file back and must find the same bonds (data file: rest lengths, zones,
+// forces, energies bond by bond) and the same break counts (restart file), at once and 150
+// steps on
+namespace {
+struct History {
+  BondTable at_write, went_on;
+  std::vector<double> counts_at_write, counts_went_on;    // c_nb[1..6], c_ct
+};
+
+std::vector<double> counts(LAMMPS_NS::LAMMPS *lmp)
+{
+  std::vector<double> c;
+  for (int k = 1; k <= 6; ++k) c.push_back(equal(lmp, "c_nb[" + std::to_string(k) + "]"));
+  c.push_back(equal(lmp, "c_ct"));
+  return c;
+}
+
+History serial_history(int newton, const std::string &mode, const std::string &data,
+                       const std::string &restart, const std::string &dump)
+{
+  History h;
+  auto *lmp = make_lammps(MPI_COMM_SELF);
+  commands(lmp, history_scene(newton, mode));
+  command(lmp, "run 50 post no");
+  h.at_write = bond_table(lmp, dump);
+  h.counts_at_write = counts(lmp);
+  command(lmp, "write_data " + data);
+  command(lmp, "write_restart " + restart);
+  command(lmp, "run 150 post no");
+  h.went_on = bond_table(lmp, dump);
+  h.counts_went_on = counts(lmp);
+  delete lmp;
+  return h;
+}
+
+// to 1e-12, relative to the value beyond 1 (forces up to ~50 N)
+void expect_same_bonds(const BondTable &a, const BondTable &b, const std::string &what)
+{
+  ASSERT_EQ(a.size(), b.size()) << what;
+  ASSERT_GT(a.size(), 50u) << what;
+  for (const auto &[key, ra] : a) {
+    const auto it = b.find(key);
+    ASSERT_NE(it, b.end()) << what << ": bond " << key.first << "-" << key.second;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(ra[c], it->second[c], 1e-12 * std::max(1.0, std::fabs(ra[c])))
+          << what << ": bond " << key.first << "-" << key.second << " column " << c;
+    EXPECT_EQ(ra[3], it->second[3]) << what << ": zone of " << key.first << "-" << key.second;
+  }
+}
+}    // namespace
+
+class BondCementMPIHistory : public ::testing::TestWithParam<std::tuple<int, std::string>> {};
+
+TEST_P(BondCementMPIHistory, DataFileAndRestartFromOneRankToTwo)
+{
+  const int newton = std::get<0>(GetParam());
+  const std::string mode = std::get<1>(GetParam());
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const std::string base = std::string(CEMENT_BINARY_DIR) + "/tests/mpi_cement_history_" + mode +
+      std::to_string(newton);
+  const std::string data = base + ".data", restart = base + ".restart", dump = base + ".dump";
+  History serial;
+  if (me == 0) serial = serial_history(newton, mode, data, restart, dump);
+  MPI_Barrier(MPI_COMM_WORLD);
+
+  // the data file, read back with the recipe (written with newton_bond as set, read with the
+  // other setting: the bonds change hands)
+  int ncol = (me == 0) ? cement_bonds_columns(data) : 0;
+  MPI_Bcast(&ncol, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  auto *lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp, read_back(1 - newton, data, ncol, mode));
+  const BondTable read = bond_table(lmp, dump + "2");
+  command(lmp, "run 150 post no");
+  const BondTable later = bond_table(lmp, dump + "2");
+  EXPECT_EQ(lmp->comm->nprocs, 2);
+  delete lmp;
+
+  // the restart file: the break counts go on
+  lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp, "read_restart " + restart + "\ncompute nb all cement/breaks\n"
+                "compute ct all count/type bond\nthermo_style custom step pe c_nb c_ct\n" +
+                (mode == "stateless" ? "thermo_modify lost/bond ignore\n" : "") +
+                "fix 1 all nve\nrun 0 post no");
+  const auto counts_read = counts(lmp);
+  command(lmp, "run 150 post no");
+  const auto counts_later = counts(lmp);
+  delete lmp;
+
+  if (me != 0) return;
+  ASSERT_GT(ncol, 0);
+  expect_same_bonds(serial.at_write, read, "data file read on 2 ranks");
+  // 150 steps on, the 2-rank trajectory differs from the 1-rank one by rounding (sums in
+  // another order): measured 1.4e-12 on a force of 23 N
+  expect_same_bonds(serial.went_on, later, "150 steps on, 2 ranks");
+  const int counted = (mode == "stateless") ? 4 : 2;    // separations : breaks from zone 3
+  EXPECT_GT(serial.counts_at_write[counted], 0.0);
+  EXPECT_GT(serial.counts_went_on[counted], serial.counts_at_write[counted]);
+  for (int k = 0; k < 7; ++k) {
+    EXPECT_EQ(counts_read[k], serial.counts_at_write[k]) << "restart read on 2 ranks, count " << k;
+    EXPECT_EQ(counts_later[k], serial.counts_went_on[k]) << "150 steps on, 2 ranks, count " << k;
+  }
+  if (mode != "stateless")
+    EXPECT_EQ(counts_later[0] + counts_later[1] + counts_later[2] + counts_later[3], counts_later[6]);
+  for (const auto &f : {data, restart, dump, dump + "2"}) std::remove(f.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(NewtonAndMode, BondCementMPIHistory,
+                         ::testing::Combine(::testing::Values(0, 1),
+                                            ::testing::Values(std::string("irreversible"),
+                                                              std::string("stateless"))));
