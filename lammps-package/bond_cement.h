@@ -20,7 +20,8 @@ namespace LAMMPS_NS {
 // The breakable, instant-set cement of Luciani & Godard (1997), section 5 and Figure 10
 // (SPEC 1.2). The laws themselves are CementKernel::cement_force() and cement_nodes_force()
 // in kernels/cement_law.h; this class adds the per-bond rest length (instant set, kept by
-// LAMMPS's FixBondHistory), irreversible breaking (bond type 0) and the break records.
+// LAMMPS's FixBondHistory, extended to data files and break counts by FixCementHistory),
+// irreversible breaking (bond type 0) and the break records.
 class BondCement : public Bond {
  public:
   BondCement(class LAMMPS *);

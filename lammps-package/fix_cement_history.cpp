@@ -29,6 +29,7 @@ FixCementHistory::FixCementHistory(LAMMPS *_lmp, int narg, char **arg) :
     FixBondHistory(_lmp, narg, arg), bond(nullptr), data_relevant(0), counts_restored(0), ncol(0),
     nwritten(0)
 {
+  setflag = nullptr;    // set by the bond style (FixBondHistory leaves it unset)
   for (double &c : restart_counts) c = 0.0;
   wd_section = 0;    // until some cement bond has a state worth writing
 }
