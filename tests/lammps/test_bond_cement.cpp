@@ -374,6 +374,55 @@ TEST_P(BondCementDataFile, KeepsCapturedRestLengthsBondByBond)
 INSTANTIATE_TEST_SUITE_P(NewtonBondWrittenAndRead, BondCementDataFile,
                          ::testing::Combine(::testing::Values(0, 1), ::testing::Values(0, 1)));
 
+// the same under bond_style hybrid, the cement beside harmonic links on the diagonals (compared
+// by the forces on the atoms: compute bond/local must not be used with hybrid on LAMMPS 4Feb2025)
+TEST_F(BondCement, DataFileKeepsCapturedRestLengthsUnderHybrid)
+{
+  const std::string data = CEMENT_BINARY_DIR "/tests/cement_history_hybrid.data";
+  const std::string coeffs = "bond_coeff 1 cement zones 800 500 300 set 0.2 0.05 widths relative\n"
+                             "bond_coeff 2 harmonic 10 1.414\n";
+  std::string scene = history_scene(0);
+  scene.replace(scene.find("extra/bond/per/atom 6 extra/special/per/atom 12"), 47,
+                "extra/bond/per/atom 18 extra/special/per/atom 40");
+  const auto style = scene.find("bond_style cement");
+  scene.replace(style, scene.find("special_bonds") - style,
+                "bond_style hybrid harmonic cement\n" + coeffs);
+  scene.replace(scene.find("pair_style zero 1.1"), 19, "pair_style zero 1.5");    // for the diagonals
+  scene.replace(scene.find("create_bonds many"), 0, "create_bonds many all all 2 1.40 1.42\n");
+  commands(scene);
+  command("run 50 post no");
+  const double broken = equal("c_ct");
+  command("write_data " + data);
+  command("run 50 post no");
+  const auto f_went_on = gather(lmp, "f");
+  const double pe_went_on = equal("pe"), ct_went_on = equal("c_ct");
+  EXPECT_GT(broken, 0.0);
+  EXPECT_GT(ct_went_on, broken);
+  EXPECT_GT(equal("bonds"), 200.0);    // the diagonals too
+
+  const int ncol = cement_bonds_columns(data);
+  ASSERT_GT(ncol, 0);
+  restart_instance();
+  std::string back = read_back(0, data, ncol);
+  back.replace(back.find("bond_style cement mode irreversible"), 35,
+               "bond_style hybrid harmonic cement");
+  back.replace(back.find("pair_style zero 1.1"), 19, "pair_style zero 1.5");
+  back.replace(back.find("compute nb"), 0, coeffs);    // hybrid writes no coefficients
+  commands(back);
+  command("run 50 post no");
+  const auto f = gather(lmp, "f");
+  ASSERT_EQ(f.size(), f_went_on.size());
+  double fmax = 0.0;
+  for (size_t i = 0; i < f.size(); ++i) {
+    EXPECT_NEAR(f[i], f_went_on[i], 1e-12);
+    fmax = std::max(fmax, std::fabs(f[i]));
+  }
+  EXPECT_GT(fmax, 10.0);
+  EXPECT_NEAR(equal("pe"), pe_went_on, 1e-12 * std::fabs(pe_went_on));
+  EXPECT_EQ(equal("c_ct"), ct_went_on - broken);
+  std::remove(data.c_str());
+}
+
 TEST_F(BondCement, DataFileWithoutRecipeIsAClearErrorOrSetsAgain)
 {
   const std::string data = CEMENT_BINARY_DIR "/tests/cement_norecipe.data";
