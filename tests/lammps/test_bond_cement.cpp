@@ -484,17 +484,20 @@ TEST_F(BondCement, DataFileBadRecipeClearErrors)
     return error_of(head + fix + "\nread_data " + file + " fix cement_bonds NULL " + section +
                     "\nrun 0 post no");
   };
+  const auto recipe = [](int n) {
+    return "fix cement_bonds all property/atom d2_cement_bonds " + std::to_string(n) +
+        " writedata no";
+  };
+  EXPECT_EQ(read_with(recipe(ncol), data, "\"Cement Bonds\""), "");    // the recipe works
   // an array too small or too large for the section
-  EXPECT_THAT(read_with("fix cement_bonds all property/atom d2_cement_bonds " +
-                            std::to_string(ncol - 3) + " writedata no",
-                        data, "\"Cement Bonds\""),
-              HasSubstr("Incorrect format in Cement Bonds section of data file"));
+  for (int n : {ncol - 3, ncol + 3})
+    EXPECT_THAT(read_with(recipe(n), data, "\"Cement Bonds\""),
+                HasSubstr("Incorrect format in Cement Bonds section of data file"))
+        << n;
   // the wrong section for the array
-  EXPECT_THAT(read_with("fix cement_bonds all property/atom d2_cement_bonds " +
-                            std::to_string(ncol) + " writedata no",
-                        data, "Velocities"),
+  EXPECT_THAT(read_with(recipe(ncol), data, "Velocities"),
               HasSubstr("Custom data section name Velocities for fix cement_bonds collides"));
-  // a section from another data file: bad entries, or bonds that are not here
+  // a section from another data file: bad entries, or bonds that are not here;
   // a copy of the data file with `from` replaced by `to` in the Cement Bonds row of atom `id`
   const auto edited = [&](const std::string &id, const std::string &from, const std::string &to) {
     std::ifstream in(data);
@@ -509,8 +512,7 @@ TEST_F(BondCement, DataFileBadRecipeClearErrors)
     }
     return out;
   };
-  const std::string fix = "fix cement_bonds all property/atom d2_cement_bonds " +
-      std::to_string(ncol) + " writedata no";
+  const std::string fix = recipe(ncol);
   // the first row with a bond, "ID partner r0 state ...": a state 7, r0 < 0, the atom itself as
   // partner
   {
