@@ -22,7 +22,8 @@ namespace LAMMPS_NS {
 // The breakable, instant-set cement of Luciani & Godard (1997), section 5 and Figure 10
 // (SPEC 1.2). The laws themselves are CementKernel::cement_force() and cement_nodes_force()
 // in kernels/cement_law.h; this class adds the per-bond rest length (instant set, kept by
-// LAMMPS's FixBondHistory), irreversible breaking (bond type 0) and the break records.
+// LAMMPS's FixBondHistory, extended to data files and break counts by FixCementHistory),
+// irreversible breaking (bond type 0) and the break records.
 class BondCement : public Bond {
  public:
   BondCement(class LAMMPS *);
@@ -121,7 +122,7 @@ class BondCement : public Bond {
   int special_update;                          // 1: a break also removes the pair from the special lists
   char *id_fix_dummy_special;
   class FixUpdateSpecialBonds *fix_update_special;
-  class FixBondHistory *fix_bond_history;
+  class FixCementHistory *fix_bond_history;
   char *id_fix_store_local;
   int store_local_freq;
   class FixStoreLocal *fix_store_local;
@@ -139,6 +140,8 @@ class BondCement : public Bond {
   void add_store_local_fix();
   void init_special_update();
   double ghost_cutoff();
+  void import_data_section();
+  static void import_callback(int, char *, void *);
 };
 
 }    // namespace LAMMPS_NS
