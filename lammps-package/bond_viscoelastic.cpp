@@ -16,6 +16,8 @@
 #include "force.h"
 #include "memory.h"
 #include "neighbor.h"
+#include "respa.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -26,7 +28,8 @@ using CementKernel::ViscoelasticLink;
 /* ---------------------------------------------------------------------- */
 
 BondViscoelastic::BondViscoelastic(LAMMPS *_lmp) :
-    Bond(_lmp), k(nullptr), r0(nullptr), gamma(nullptr)
+    Bond(_lmp), k(nullptr), r0(nullptr), gamma(nullptr), dissipated(0.0), power_prev(0.0),
+    dt_level(1.0)
 {
   born_matrix_enable = 1;
   writedata = 1;
@@ -58,7 +61,9 @@ void BondViscoelastic::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
 
-  double dx[3], dv[3] = {0.0, 0.0, 0.0}, fi[3];
+  const double zero[3] = {0.0, 0.0, 0.0};
+  double dx[3], dv[3], fi[3];
+  double power = 0.0;    // of the dashpots, this processor's part
 
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0];
@@ -67,12 +72,17 @@ void BondViscoelastic::compute(int eflag, int vflag)
 
     const ViscoelasticLink law{k[type], r0[type], gamma[type]};
     for (int d = 0; d < 3; d++) dx[d] = x[i1][d] - x[i2][d];
-    if (law.gamma != 0.0)
+    double ebond;
+    if (law.gamma != 0.0) {
       for (int d = 0; d < 3; d++) dv[d] = v[i1][d] - v[i2][d];
-    else
-      dv[0] = dv[1] = dv[2] = 0.0;
-
-    const double ebond = CementKernel::link_compute(law, dx, dv, fi);
+      double pdamp;
+      ebond = CementKernel::link_compute(law, dx, dv, fi, &pdamp);
+      // counted once over all processors, as ev_tally() counts the energy
+      if (newton_bond) power += pdamp;
+      else power += 0.5 * pdamp * ((i1 < nlocal) + (i2 < nlocal));
+    } else {
+      ebond = CementKernel::link_compute(law, dx, zero, fi);
+    }
 
     if (newton_bond || i1 < nlocal) {
       f[i1][0] += fi[0];
@@ -90,6 +100,24 @@ void BondViscoelastic::compute(int eflag, int vflag)
       ev_tally_xyz(i1, i2, nlocal, newton_bond, eflag ? ebond : 0.0, fi[0], fi[1], fi[2], dx[0],
                    dx[1], dx[2]);
   }
+
+  if (update->whichflag == 1) tally_dissipated(power);
+}
+
+/* ----------------------------------------------------------------------
+   the dissipation ledger, once per step of the dynamics (not in a
+   minimization). Velocity-Verlet applies the damping force of step n, made
+   with v(n-1/2), in two half-kicks: the work it does over the step is
+   dt (3 P_n + P_n-1) / 4 up to O(dt^3), P = the dashpots' power. The plain
+   dt P_n would leave an error dt P_n / 4 at every step, first order in dt.
+   The set-up of a run adds nothing (no time passes) but its force, made with
+   v(n), is the P_n-1 of the first step (doc/compute_cement_dissipated.rst).
+------------------------------------------------------------------------- */
+
+void BondViscoelastic::tally_dissipated(double power)
+{
+  if (!update->setupflag) dissipated += update->dt * dt_level * (0.75 * power + 0.25 * power_prev);
+  power_prev = power;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -157,6 +185,13 @@ void BondViscoelastic::init_style()
       error->all(FLERR,
                  "Bond style viscoelastic with gamma > 0 (bond type {}) needs the velocities of "
                  "ghost atoms: use 'comm_modify vel yes'", i);
+
+  // with rRESPA the bonds act, and dissipate, at their own level's timestep
+  dt_level = 1.0;
+  if (update->whichflag == 1 && utils::strmatch(update->integrate_style, "^respa")) {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    if (respa) dt_level = respa->step[respa->level_bond] / respa->step[respa->nlevels - 1];
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -242,6 +277,11 @@ void BondViscoelastic::born_matrix(int type, double rsq, int, int, double &du, d
 
 void *BondViscoelastic::extract(const char *str, int &dim)
 {
+  // this processor's part of the dissipation ledger (compute cement/dissipated sums them)
+  if (strcmp(str, "dissipated") == 0) {
+    dim = 0;
+    return (void *) &dissipated;
+  }
   dim = 1;
   if (strcmp(str, "k") == 0) return (void *) k;
   if (strcmp(str, "r0") == 0) return (void *) r0;

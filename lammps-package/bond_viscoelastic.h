@@ -34,8 +34,12 @@ class BondViscoelastic : public Bond {
 
  protected:
   double *k, *r0, *gamma;
+  double dissipated;    // energy the dashpots took out on this processor since creation
+  double power_prev;    // their power at the previous step, this processor's part
+  double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
 
   void allocate();
+  void tally_dissipated(double);
 };
 
 }    // namespace LAMMPS_NS

@@ -9,6 +9,7 @@
 #include "pair_bumper.h"
 
 #include "bumper.h"
+#include "hybrid_substyles.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -17,6 +18,8 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "respa.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -27,7 +30,8 @@ using CementKernel::Bumper;
 /* ---------------------------------------------------------------------- */
 
 PairBumper::PairBumper(LAMMPS *_lmp) :
-    Pair(_lmp), cut_global(0.0), k(nullptr), L(nullptr), gamma(nullptr), cut(nullptr)
+    Pair(_lmp), cut_global(0.0), k(nullptr), L(nullptr), gamma(nullptr), cut(nullptr),
+    Lsq(nullptr), dissipated(0.0), power_prev(0.0), dt_level(1.0)
 {
   born_matrix_enable = 1;
   writedata = 1;
@@ -87,6 +91,8 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
+  double power = 0.0;    // of the dashpots, this processor's part
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -110,11 +116,17 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
       if (rsq >= Lsqi[jtype] || factor_lj == 0.0) continue;
 
       const Bumper law{k[itype][jtype], L[itype][jtype], gamma[itype][jtype]};
-      double dxdv = 0.0;
-      if (law.gamma != 0.0)
-        dxdv = delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) + delz * (v[i][2] - v[j][2]);
-      double fpair;
-      const double ebump = factor_lj * CementKernel::bumper_pair(law, rsq, dxdv, fpair);
+      double fpair, ebump;
+      if (law.gamma != 0.0) {
+        const double dxdv =
+            delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) + delz * (v[i][2] - v[j][2]);
+        double pdamp;
+        ebump = factor_lj * CementKernel::bumper_pair(law, rsq, dxdv, fpair, &pdamp);
+        // counted once over all processors, as ev_tally() counts the energy
+        power += (NEWTON_PAIR || j < nlocal) ? factor_lj * pdamp : 0.5 * factor_lj * pdamp;
+      } else {
+        ebump = factor_lj * CementKernel::bumper_pair(law, rsq, 0.0, fpair);
+      }
       fpair *= factor_lj;
 
       fxtmp += delx * fpair;
@@ -132,6 +144,24 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
     f[i][1] += fytmp;
     f[i][2] += fztmp;
   }
+
+  if (update->whichflag == 1) tally_dissipated(power);
+}
+
+/* ----------------------------------------------------------------------
+   the dissipation ledger, once per step of the dynamics (not in a
+   minimization). Velocity-Verlet applies the damping force of step n, made
+   with v(n-1/2), in two half-kicks: the work it does over the step is
+   dt (3 P_n + P_n-1) / 4 up to O(dt^3), P = the dashpots' power. The plain
+   dt P_n would leave an error dt P_n / 4 at every step, first order in dt.
+   The set-up of a run adds nothing (no time passes) but its force, made with
+   v(n), is the P_n-1 of the first step (doc/compute_cement_dissipated.rst).
+------------------------------------------------------------------------- */
+
+void PairBumper::tally_dissipated(double power)
+{
+  if (!update->setupflag) dissipated += update->dt * dt_level * (0.75 * power + 0.25 * power_prev);
+  power_prev = power;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -246,6 +276,22 @@ void PairBumper::init_style()
                    "Pair style bumper with gamma > 0 (types {} {}) needs the velocities of ghost "
                    "atoms: use 'comm_modify vel yes'", i, j);
   neighbor->add_request(this);
+
+  // with rRESPA the bumpers act, and dissipate, at their level's timestep: that of the pair
+  // style, or the one run_style respa's 'hybrid' keyword gives this sub-style
+  dt_level = 1.0;
+  if (update->whichflag == 1 && utils::strmatch(update->integrate_style, "^respa")) {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    if (respa) {
+      int level = respa->level_pair;
+      if (respa->nhybrid_styles > 0) {
+        const auto styles = CementHybrid::pair_styles(force->pair);
+        for (int m = 0; m < (int) styles.size() && m < respa->nhybrid_styles; m++)
+          if (styles[m] == this) level = respa->hybrid_level[m];
+      }
+      if (level >= 0) dt_level = respa->step[level] / respa->step[respa->nlevels - 1];
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -419,6 +465,11 @@ void PairBumper::born_matrix(int /*i*/, int /*j*/, int itype, int jtype, double 
 
 void *PairBumper::extract(const char *str, int &dim)
 {
+  // this processor's part of the dissipation ledger (compute cement/dissipated sums them)
+  if (strcmp(str, "dissipated") == 0) {
+    dim = 0;
+    return (void *) &dissipated;
+  }
   dim = 2;
   if (strcmp(str, "k") == 0) return (void *) k;
   if (strcmp(str, "L") == 0) return (void *) L;

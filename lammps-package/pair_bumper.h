@@ -41,8 +41,12 @@ class PairBumper : public Pair {
   double cut_global;
   double **k, **L, **gamma, **cut;
   double **Lsq;    // L^2, the contact test of the inner loop (set by init_one)
+  double dissipated;    // energy the dashpots took out on this processor since creation
+  double power_prev;    // their power at the previous step, this processor's part
+  double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
 
   virtual void allocate();
+  void tally_dissipated(double);
   void check_cutoff(int, int, const char *);
 };
 

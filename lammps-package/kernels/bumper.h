@@ -69,15 +69,24 @@ inline double bumper_compute(const Bumper &p, const double dx[3], const double d
 
 // The same law for a pair style's inner loop: from rsq (< L^2, checked by the caller) and
 // dxdv = dx . dv, the central force over r (F_i = fpair dx) and the energy. r = 0 gives no force.
-inline double bumper_pair(const Bumper &p, double rsq, double dxdv, double &fpair)
+// pdamp (optional) receives the power taken out of the pair, (F_elastic - F) v_n >= 0: gamma v_n^2
+// while the bumper pushes; once the clamp holds the force at 0 (separating faster than
+// k (L - r) / gamma) the elastic energy left, k (L - r) v_n per unit time, is lost instead --
+// not gamma v_n^2, which would count more than the force ever took.
+inline double bumper_pair(const Bumper &p, double rsq, double dxdv, double &fpair,
+                          double *pdamp = nullptr)
 {
   const double r = std::sqrt(rsq);
   if (r == 0.0) {
     fpair = 0.0;
+    if (pdamp) *pdamp = 0.0;
     return bumper_energy(p, r);
   }
   const double rinv = 1.0 / r;
-  fpair = bumper_force(p, r, dxdv * rinv) * rinv;
+  const double vn = dxdv * rinv;
+  const double f = bumper_force(p, r, vn);
+  fpair = f * rinv;
+  if (pdamp) *pdamp = (p.k * (p.L - r) - f) * vn;
   return bumper_energy(p, r);
 }
 

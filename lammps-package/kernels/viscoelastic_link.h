@@ -41,23 +41,28 @@ inline double link_force(const ViscoelasticLink &p, double r, double vr)
 // Force on i (fi), given dx = x_i - x_j and dv = v_i - v_j; returns the elastic energy.
 // Coincident masses give a finite answer: for r0 = 0 the law is isotropic; for r0 > 0 the
 // direction is undefined at r = 0 and the force is 0 there (as bond_style harmonic does).
+// pdamp (optional) receives the power the dashpot takes out of the pair, -F_damp,i . dv >= 0:
+// gamma |dv|^2 for r0 = 0 (isotropic), gamma (dv . u)^2 along the link for r0 > 0.
 inline double link_compute(const ViscoelasticLink &p, const double dx[3], const double dv[3],
-                           double fi[3])
+                           double fi[3], double *pdamp = nullptr)
 {
   const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
   if (p.r0 == 0.0) {
     for (int d = 0; d < 3; ++d) fi[d] = -p.k * dx[d] - p.gamma * dv[d];
+    if (pdamp) *pdamp = p.gamma * (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
     return 0.5 * p.k * rsq;
   }
   const double r = std::sqrt(rsq);
   if (r == 0.0) {
     fi[0] = fi[1] = fi[2] = 0.0;
+    if (pdamp) *pdamp = 0.0;
     return link_energy(p, r);
   }
   const double rinv = 1.0 / r;
   const double vr = (dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2]) * rinv;
   const double fbond = link_force(p, r, vr) * rinv;
   for (int d = 0; d < 3; ++d) fi[d] = fbond * dx[d];
+  if (pdamp) *pdamp = p.gamma * vr * vr;
   return link_energy(p, r);
 }
 

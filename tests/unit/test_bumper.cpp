@@ -126,6 +126,32 @@ TEST(Bumper, ClampedNeverPulls)
     for (double vn = -5.0; vn <= 5.0; vn += 0.25) EXPECT_GE(bumper_force(p, r, vn), 0.0);
 }
 
+TEST(Bumper, DampingPowerIsWhatTheForceFallsShortOfTheElasticOne)
+{
+  // pdamp = (F_elastic - F) v_n: gamma v_n^2 while pushing, k (L - r) v_n once clamped, never < 0
+  const Bumper p{1000.0, 1.0, 50.0};
+  double fpair, pdamp;
+  const double r = 0.9;
+  bumper_pair(p, r * r, r * -2.0, fpair, &pdamp);    // approaching at 2 m/s
+  EXPECT_NEAR(pdamp, 50.0 * 4.0, 1e-10);
+  bumper_pair(p, r * r, r * 1.0, fpair, &pdamp);     // separating slowly: still pushing
+  EXPECT_GT(fpair, 0.0);
+  EXPECT_NEAR(pdamp, 50.0 * 1.0, 1e-10);
+  bumper_pair(p, r * r, r * 3.0, fpair, &pdamp);     // separating fast: clamped
+  EXPECT_DOUBLE_EQ(fpair, 0.0);
+  EXPECT_NEAR(pdamp, 1000.0 * 0.1 * 3.0, 1e-10);
+  EXPECT_LT(pdamp, 50.0 * 9.0);
+  for (double rr = 0.05; rr < 1.0; rr += 0.05)
+    for (double vn = -5.0; vn <= 5.0; vn += 0.25) {
+      bumper_pair(p, rr * rr, rr * vn, fpair, &pdamp);
+      EXPECT_GE(pdamp, 0.0) << "r=" << rr << " vn=" << vn;
+    }
+  bumper_pair(Bumper{1000.0, 1.0, 0.0}, r * r, r * -2.0, fpair, &pdamp);
+  EXPECT_DOUBLE_EQ(pdamp, 0.0);
+  bumper_pair(p, 0.0, 0.0, fpair, &pdamp);
+  EXPECT_DOUBLE_EQ(pdamp, 0.0);
+}
+
 TEST(Bumper, CoincidentMassesGiveNoNaN)
 {
   const Bumper p{1000.0, 1.0, 10.0};

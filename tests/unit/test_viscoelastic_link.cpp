@@ -108,6 +108,31 @@ TEST(ViscoelasticLink, DampingOpposesRelativeRadialMotion)
   }
 }
 
+TEST(ViscoelasticLink, DampingPowerIsMinusDampingForceDotDv)
+{
+  // pdamp = -(F_i - F_i,elastic) . dv: the energy ledger of bond_style viscoelastic
+  const double dx[3] = {0.3, -0.7, 0.4}, dv[3] = {1.1, 0.4, -2.3};
+  for (double r0 : {0.0, 0.5, 1.2}) {
+    const ViscoelasticLink damped{40.0, r0, 3.0}, elastic{40.0, r0, 0.0};
+    double f[3], fel[3], pdamp = -1.0, pel = -1.0;
+    link_compute(damped, dx, dv, f, &pdamp);
+    link_compute(elastic, dx, dv, fel, &pel);
+    double expect = 0.0;
+    for (int d = 0; d < 3; ++d) expect -= (f[d] - fel[d]) * dv[d];
+    EXPECT_NEAR(pdamp, expect, 1e-12 * std::fabs(expect)) << "r0=" << r0;
+    EXPECT_GT(pdamp, 0.0);
+    EXPECT_DOUBLE_EQ(pel, 0.0);
+  }
+  // r0 = 0 is isotropic: the sideways motion is damped too, gamma |dv|^2
+  double f[3], pdamp;
+  link_compute(ViscoelasticLink{40.0, 0.0, 3.0}, dx, dv, f, &pdamp);
+  EXPECT_NEAR(pdamp, 3.0 * (1.1 * 1.1 + 0.4 * 0.4 + 2.3 * 2.3), 1e-12);
+  // coincident masses, r0 > 0: no force, nothing dissipated
+  const double zero[3] = {0.0, 0.0, 0.0};
+  link_compute(ViscoelasticLink{40.0, 1.0, 3.0}, zero, dv, f, &pdamp);
+  EXPECT_DOUBLE_EQ(pdamp, 0.0);
+}
+
 TEST(ViscoelasticLink, StableTimestepLimit)
 {
   // two unit masses on a k = 100 spring: m_eff = 0.5, omega = sqrt(200), dt_max = 2/omega
