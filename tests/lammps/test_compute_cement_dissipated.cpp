@@ -39,8 +39,9 @@ Ledger run_ledger(LAMMPS_NS::LAMMPS *lmp, const std::string &scene, double dt, i
                   const std::string &extra = "")
 {
   commands(lmp, scene);
-  commands(lmp, "compute d all cement/dissipated\nvariable led equal ke+pe+c_d\n" + extra +
-               "timestep " + num(dt) + "\nthermo_style custom step ke pe c_d\nrun 0 post no");
+  commands(lmp, "compute d all cement/dissipated\ntimestep " + num(dt) +
+               "\nvariable led equal ke+pe+c_d\nthermo_style custom step ke pe c_d\n" + extra +
+               "run 0 post no");
   Ledger l;
   l.e0 = equal(lmp, "v_led");
   commands(lmp, "fix hist all vector 1 v_led\nrun " + std::to_string(nsteps) + " post no");
@@ -232,6 +233,44 @@ TEST_F(ComputeCementDissipated, DumbbellSlidingOnTheGround)
   // measured: 7.1e-5 J at dt = 1e-4, 3.2e-5 J at 5e-5, of 3.89 J dissipated
   EXPECT_LT(dev[0], 5e-5 * total);
   EXPECT_GT(dev[0] / dev[1], 1.8);
+}
+
+TEST_F(ComputeCementDissipated, AirOfFixViscousByTheDocRecipe)
+{
+  // fix viscous keeps no ledger: doc/compute_cement_dissipated.rst integrates its power
+  // P = gamma sum v^2 in the script, E_air = dt (sum_0^N P_k - P_0 / 4 - 3 P_N / 4). The spinning
+  // zero-length link (second order by itself) in air, until it rests.
+  const std::string air = "fix air all viscous 0.3\n"
+                          "variable v2 atom vx*vx+vy*vy+vz*vz\n"
+                          "compute v2 all reduce sum v_v2\n"
+                          "variable Pair equal 0.3*c_v2\n"
+                          "thermo_style custom step ke pe c_d v_Pair\n"
+                          "run 0 post no\n"
+                          "variable s0 equal $(step)\n"
+                          "variable P0 equal $(v_Pair:%.17g)\n"
+                          "fix Pair all ave/time 1 1 1 v_Pair ave running\n"
+                          "variable Eair equal (f_Pair*(step-v_s0+1)-0.25*v_P0-0.75*v_Pair)*dt\n"
+                          "variable led equal ke+pe+c_d+v_Eair\n";
+  double dev[2], e0 = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    restart_instance();
+    const double dt = pass ? 5e-4 : 1e-3;
+    // run_ledger's own v_led (without the air) is replaced by the one with it
+    const Ledger l = run_ledger(lmp, link_pair(1.2, 0.3, 0.0, 0.5, 3.0), dt,
+                                static_cast<int>(10.0 / dt), air);
+    e0 = l.e0;
+    dev[pass] = l.dev;
+    const double eair = equal("v_Eair");
+    EXPECT_GT(eair, 0.02 * e0);    // the air did its share
+    EXPECT_LT(l.ke + l.pe, 1e-10 * e0);
+    EXPECT_NEAR(l.total + eair, e0, l.dev);
+    std::fprintf(stderr, "link in air, dt %g: ledger error %.3g of %.4g J (air %.4g J)\n", dt,
+                 l.dev, e0, eair);
+  }
+  // measured: 2.2e-3 J at dt = 1e-3, 5.5e-4 J at 5e-4: second order (the plain trapezoid of
+  // the P_k would give 4.0e-3 and 2.6e-3 J, the plain sum 2.2e-2 and 1.2e-2 J: first order)
+  EXPECT_LT(dev[0], 1e-4 * e0);
+  EXPECT_GT(dev[0] / dev[1], 3.0);
 }
 
 TEST_F(ComputeCementDissipated, NewtonOnOffAgree)
