@@ -21,6 +21,7 @@ extract: ! |
   k 1
   r0 1
   gamma 1
+  dissipated 0
 natoms: 16
 init_energy: 47.437794286318756
 init_stress: ! |-

@@ -21,6 +21,7 @@ extract: ! |
   k 2
   L 2
   gamma 2
+  dissipated 0
 natoms: 16
 init_vdwl: 6086.246778432408
 init_coul: 0
