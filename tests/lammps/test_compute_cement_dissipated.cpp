@@ -273,6 +273,31 @@ TEST_F(ComputeCementDissipated, AirOfFixViscousByTheDocRecipe)
   EXPECT_GT(dev[0] / dev[1], 3.0);
 }
 
+TEST_F(ComputeCementDissipated, RespaLevels)
+{
+  // a damped link released from a stretch and a third mass bumping into it: with rRESPA the
+  // link (inner level, dt / 2) and the bumpers (outer level, dt) count with their own timestep
+  const std::string scene =
+      "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+      "region box block -5 5 -5 5 -5 5\ncreate_box 1 box bond/types 1 extra/bond/per/atom 1\n"
+      "mass 1 1.0\ncreate_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.2 0 0\n"
+      "create_atoms 1 single 2.7 0 0\ncomm_modify vel yes\nbond_style viscoelastic\n"
+      "bond_coeff 1 100.0 1.0 2.0\ncreate_bonds single/bond 1 1 2\npair_style bumper 1.5\n"
+      "pair_coeff 1 1 1000.0 1.0 10.0\nspecial_bonds lj 0 1 1\ngroup three id 3\n"
+      "velocity three set -1 0 0 sum no\nfix 1 all nve\n";
+  const Ledger verlet = run_ledger(lmp, scene, 1e-4, 30000);
+  restart_instance();
+  const Ledger respa = run_ledger(lmp, scene + "run_style respa 2 2 bond 1 pair 2\n", 2e-4, 15000);
+  EXPECT_NEAR(respa.e0, 2.5, 1e-12);
+  EXPECT_GT(respa.pairs, 0.02 * respa.e0);    // the bumpers worked
+  // measured: 3.3e-4 J with rRESPA, 1.3e-4 J with velocity-Verlet at the inner timestep
+  EXPECT_LT(respa.dev, 3e-4 * respa.e0);
+  EXPECT_NEAR(respa.bonds, verlet.bonds, 1e-3 * verlet.bonds);
+  EXPECT_NEAR(respa.pairs, verlet.pairs, 1e-2 * verlet.pairs);
+  std::fprintf(stderr, "rRESPA: ledger error %.3g of %.3g J (velocity-Verlet at dt / 2: %.3g)\n",
+               respa.dev, respa.e0, verlet.dev);
+}
+
 TEST_F(ComputeCementDissipated, NewtonOnOffAgree)
 {
   const std::string bonds = "bond_style viscoelastic\nbond_coeff * 200.0 1.0 1.0";
