@@ -337,6 +337,38 @@ TEST_F(ComputeCementDissipated, FindsTheStylesInsideHybrid)
   EXPECT_NEAR(hybrid.pairs, plain.pairs, 1e-9 * plain.pairs);
 }
 
+TEST_F(ComputeCementDissipated, PicksUpBondCementInsideHybrid)
+{
+  // two independent damped pairs released from a stretch, one held by a viscoelastic link, one
+  // by cement (its own ledger, extract("dissipated") of bond_style cement): under bond_style
+  // hybrid the bond share is the sum of what each style gives alone
+  auto scene = [](const std::string &style, const std::string &coeff1, const std::string &coeff2) {
+    return "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+           "region box block -5 5 -5 5 -5 5\n"
+           "create_box 1 box bond/types 2 extra/bond/per/atom 1\nmass 1 1.0\n"
+           "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.2 0 0\n"
+           "create_atoms 1 single 0 3 0\ncreate_atoms 1 single 1.2 3 0\ncomm_modify vel yes\n"
+           "bond_style " + style + "\nbond_coeff 1 " + coeff1 + "\nbond_coeff 2 " + coeff2 +
+        "\ncreate_bonds single/bond 1 1 2\ncreate_bonds single/bond 2 3 4\nfix 1 all nve\n";
+  };
+  const std::string link = "100.0 1.0 2.0", cement = "zones 100 100 100 1.0 0.5 0.1 gamma 2.0";
+  // each style alone: the other pair is undamped
+  const Ledger a = run_ledger(lmp, scene("viscoelastic", link, "100.0 1.0"), 1e-3, 1000);
+  restart_instance();
+  const Ledger b = run_ledger(lmp, scene("cement", "zones 100 100 100 1.0 0.5 0.1", cement), 1e-3, 1000);
+  restart_instance();
+  const Ledger h = run_ledger(lmp, scene("hybrid viscoelastic cement", "viscoelastic " + link,
+                                         "cement " + cement), 1e-3, 1000);
+  EXPECT_GT(a.bonds, 0.5);
+  EXPECT_GT(b.bonds, 0.5);
+  EXPECT_NEAR(h.bonds, a.bonds + b.bonds, 1e-10 * h.bonds);
+  // the ledger closes with both (measured 2.5e-3 J of 3.92 J, mostly the cement's part: its
+  // plain dt P per step is first order in dt)
+  EXPECT_LT(h.dev, 3e-3 * h.bonds);
+  std::fprintf(stderr, "hybrid viscoelastic + cement: dissipated %.6g + %.6g, ledger error %.3g\n",
+               a.bonds, b.bonds, h.dev);
+}
+
 TEST_F(ComputeCementDissipated, NothingAtSetupOrMinimization)
 {
   // a moving damped pair: run 0 and minimize take no time, the ledger does not move
