@@ -395,10 +395,14 @@ TEST_F(ComputeCementDissipated, StartsAgainAfterReadRestart)
   // documented: the style ledgers are not in restart files (bond and pair styles write them
   // from rank 0 only); after read_restart the ledger closes again from its new start
   const std::string file = std::string(CEMENT_BINARY_DIR) + "/cement_dissipated.restart";
-  commands(link_pair(1.2, 0.0, 1.0) + "timestep 1e-3\nrun 500 post no\nwrite_restart " + file);
+  commands(link_pair(1.2, 0.0, 1.0) + "compute d0 all cement/dissipated\ntimestep 1e-3\n"
+           "thermo_style custom step pe c_d0\nrun 500 post no\nwrite_restart " + file);
+  EXPECT_GT(equal("c_d0"), 0.5);
   restart_instance();
-  const Ledger l = run_ledger(lmp, "read_restart " + file + "\ncomm_modify vel yes\nfix 1 all nve\n",
-                              1e-3, 2000);
+  commands("read_restart " + file + "\ncomm_modify vel yes\nfix 1 all nve\n"
+           "compute d0 all cement/dissipated\nthermo_style custom step pe c_d0\nrun 0 post no");
+  EXPECT_EQ(equal("c_d0"), 0.0);
+  const Ledger l = run_ledger(lmp, "", 1e-3, 2000);
   EXPECT_GT(l.total, 0.1 * l.e0);
   EXPECT_LT(l.dev, 1e-4 * l.e0);
   std::remove(file.c_str());
