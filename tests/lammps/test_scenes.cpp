@@ -48,10 +48,10 @@ TEST(Scenes, ColumnSummaryLineAndPictures)
   ASSERT_NE(pos, std::string::npos) << output;
   const std::string summary = output.substr(pos, output.find('\n', pos) - pos);
   for (const char *key : {"broken_bonds", "fragments", "wall_s", "sim_s_per_wall_s", "t_first_s",
-                          "t50_s", "t90_s", "energy_error", "energy_ledger", "atom_model"})
+                          "t50_s", "t90_s", "energy_error", "dissipated_J", "atom_model"})
     EXPECT_NE(summary.find(std::string(" ") + key + " "), std::string::npos) << key << ": " << summary;
   // the numbers of the strike's records are numbers (0.1 s: no break yet, times -1)
-  for (const char *key : {"t_first_s", "t50_s", "t90_s", "energy_error"}) {
+  for (const char *key : {"t_first_s", "t50_s", "t90_s", "energy_error", "dissipated_J"}) {
     const auto at = summary.find(std::string(" ") + key + " ");
     if (at == std::string::npos) continue;
     std::istringstream value(summary.substr(at + std::string(key).size() + 2));
@@ -166,29 +166,33 @@ TEST(Scenes, ColumnRigidAtomsStayRigidAndBreakCement)
   EXPECT_GT(broken, 0.0);
   EXPECT_LT(broken, cement_bonds + 1);
   EXPECT_GE(fragments, 2.0);
-  EXPECT_TRUE(std::isfinite(energy_error));
+  EXPECT_LT(energy_error, 5e-3);    // the ledger closes with rigid bodies too (measured 3.4e-4)
 }
 
-TEST(Scenes, ColumnLedgerClosesWithoutDampingAndSeesIt)
+TEST(Scenes, ColumnLedgerClosesOverTheStrike)
 {
-  // damping off (bumpers, the bob's bumper, the floor's dashpots; the column's links are
-  // undamped): the ledger KE + PE + fix ground's friction + air closes; the air is made strong
-  // enough to matter. With the bumpers' damping on, the same ledger misses it (compute
-  // cement/dissipated is not part of it yet).
-  auto *lmp = column_with("ledger_off", "cement fig12\nt_strike 0.45\nbumper_gamma 0\nbob_gamma 0\n"
-                                        "ground_gamma 0\nair 1e-3\n");
-  const double closed = equal(lmp, "v_energy_error");
-  const double air = equal(lmp, "v_lg_airdiss") / equal(lmp, "v_lg_escale");
-  expect_break_times(lmp, 0.45);
-  delete lmp;
-  lmp = column_with("ledger_on", "cement fig12\nt_strike 0.45\nair 1e-3\n");
-  const double open = equal(lmp, "v_energy_error");
-  delete lmp;
-  std::printf("energy error over the strike: %g without damping (air took %g of the strike's "
-              "energy), %g with the bumpers' damping outside the ledger\n", closed, air, open);
-  EXPECT_LT(closed, 1e-3);
-  EXPECT_GT(air, 10 * closed);    // the air term is needed to close it
-  EXPECT_GT(open, 10 * closed);
+  // the strike's energy ledger (inputs/ledger_begin.in): KE + PE + compute cement/dissipated
+  // (links, bumpers, floor) + the air of fix viscous, integrated in the script; the air made
+  // strong enough to matter. It closes, to an error that falls with the timestep.
+  double error[2], spent[2], air[2];
+  const char *dts[2] = {"5e-5", "2.5e-5"};
+  for (int k = 0; k < 2; ++k) {
+    auto *lmp = column_with(std::string("ledger_") + std::to_string(k),
+                            std::string("cement fig12\nt_strike 0.45\nair 1e-3\ndt ") + dts[k] + "\n");
+    const double scale = equal(lmp, "v_lg_escale");
+    error[k] = equal(lmp, "v_energy_error");
+    spent[k] = equal(lmp, "v_dissipated_J") / scale;
+    air[k] = equal(lmp, "v_lg_airdiss") / scale;
+    expect_break_times(lmp, 0.45);
+    EXPECT_GT(equal(lmp, "c_nb"), 0.0);
+    delete lmp;
+    std::printf("dt %s: energy error over the strike %g of the bob's energy; damping, friction "
+                "and air took %g of it, the air alone %g\n", dts[k], error[k], spent[k], air[k]);
+  }
+  EXPECT_LT(error[0], 1e-3);
+  EXPECT_LT(error[1], error[0]);
+  EXPECT_GT(spent[0], 100 * error[0]);    // the ledger's dissipated part is needed to close it
+  EXPECT_GT(air[0], 10 * error[0]);       // and so is the air
 }
 
 TEST(Scenes, ColumnBadChoicesAreErrors)

@@ -32,7 +32,7 @@ elif [ "$SCENE" != fig12 ]; then
   CASES="default dt=1e-3 dt=5e-4 dt=2e-4 dt=1e-4 dt=2.5e-5 dt=1.25e-5
          atoms=rigid atoms=rigid,dt=1e-4 atoms=rigid,dt=2e-4 atoms=rigid,dt=5e-4 atoms=rigid,dt=1e-3
          bumpers=all cement_mode=stateless link_gamma=0 bumper_gamma=0 bumper_gamma=1.0
-         ground_gamma=0.1 $OFF $OFF,dt=2.5e-5 $OFF,atoms=rigid"
+         ground_gamma=0.1 $OFF $OFF,dt=2.5e-5 $OFF,atoms=rigid default"
   EXTRA=""
   MEMBERS=${MEMBERS:-"speed=2.99 default speed=3.01"}
 else
@@ -45,12 +45,12 @@ else
          atoms=rigid,dt=7.5e-4 atoms=rigid,dt=1e-3 atoms=rigid,dt=2e-3
          bumpers=all cement_mode=stateless air=0 air=1e-3 bumper_k=250 bumper_k=2000
          link_gamma=0.02 bumper_gamma=0 bob_gamma=0 ground_gamma=0 $OFF $OFF,dt=2.5e-5
-         $OFF,atoms=rigid"
+         $OFF,atoms=rigid default"
   EXTRA=""
   MEMBERS=${MEMBERS:-"angle=49.9 angle=49.95 default angle=50.05 angle=50.1"}
 fi
 nmem=$(echo $MEMBERS | wc -w)
-echo "| choice | broken bonds, mean (range) | fragments, mean (range) | first break s | 50 % broken s | 90 % broken s | energy error (ledger) | CPU s | cost / default | wall-clock s | status |"
+echo "| choice | broken bonds, mean (range) | fragments, mean (range) | first break s | 50 % broken s | 90 % broken s | energy error | CPU s | cost / default | wall-clock s | status |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
 : > "$WORK/plot.dat"
 base=""
@@ -90,18 +90,18 @@ for c in $CASES; do
     continue
   fi
   tot=$(echo "$line" | sed -n 's/.* broken_bonds [^ ]* of \([^ ]*\).*/\1/p')
-  scope=$(get energy_ledger)
   cpu=$(echo "$cpus" | med)
   [ -z "$base" ] && base=$cpu
   ratio=$(awk -v w="$cpu" -v b="$base" 'BEGIN { printf "%.2f", (b > 0) ? w / b : 0 }')
   nbs="$(echo "$nb" | mean_range) of $tot"
   # stateless cement breaks nothing: its times are those of the separations
   [ "$(get mode)" = stateless ] && nbs="0; separated at the end $(echo "$nsep" | mean_range) of $tot"
-  echo "| $c | $nbs | $(echo "$nfrag" | mean_range) | $(echo "$t1" | med) | $(echo "$t50" | med) | $(echo "$t90" | med) | $(echo "$eerr" | med) ($scope) | $cpu | $ratio | $(echo "$walls" | med) | $status |"
+  echo "| $c | $nbs | $(echo "$nfrag" | mean_range) | $(echo "$t1" | med) | $(echo "$t50" | med) | $(echo "$t90" | med) | $(echo "$eerr" | med) | $cpu | $ratio | $(echo "$walls" | med) | $status |"
   echo "$c $(get dt) $cpu $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $(echo "$nfrag" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $ratio $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | sed -n 1p) $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | tail -n 1)" >> "$WORK/plot.dat"
 done
 echo
 echo "Each row: $nmem runs ($MEMBERS); times and energy error: medians; CPU s: median CPU time of the strike."
+[ -n "$QUICK" ] || echo "The last row runs the default again at the end: its cost against the first row's is the timing's noise."
 # the timestep scans: "dt=..." (deformable) and "atoms=rigid[,dt=...]" rows, and the default
 awk '$1 ~ /^(default|dt=[^,]*)$/' "$WORK/plot.dat" | sort -g -k2 > "$WORK/dt.dat" || true
 awk '$1 ~ /^atoms=rigid(,dt=[^,]*)?$/' "$WORK/plot.dat" | sort -g -k2 > "$WORK/dtrigid.dat" || true
