@@ -5,7 +5,7 @@
 # variables, its SUMMARY line (outcome: broken bonds, fragments, break times, energy error of the
 # ledger; cost: wall-clock time of the strike) collected into a Markdown table and two plots
 # (outcome and cost against the timestep; outcome against cost for every choice).
-#   [SCENE=...] [MEMBERS=...] tools/bench/accuracy.sh OUTDIR [quick]   (after: source build/lammps.env;
+#   [SCENE=...] [MEMBERS=...] [ONLY=...] tools/bench/accuracy.sh OUTDIR [quick]   (after: source build/lammps.env;
 #                  LAMMPS_PLUGIN_PATH and LAMMPS_POTENTIALS set, run from the repo root)
 # Each case runs once per member of an ensemble of perturbed strikes (MEMBERS, below; one run in
 # quick mode). A run that stops (LAMMPS error) is reported with its error, not hidden; quick mode
@@ -22,6 +22,7 @@ trap 'rm -rf "$WORK"' EXIT
 # once per member of an ensemble of tiny perturbations of the strike (MEMBERS: the release angle
 # by 0.05 degree, the projectile's speed by 0.3 %): the fracture is chaotic, so one run's count is
 # a sample; a choice changes the answer when it moves the ensemble, not one run.
+OFF=no-such-case
 if [ -n "$QUICK" ]; then
   CASES="default dt=1e-4 atoms=rigid cement_mode=stateless bumpers=all"
   EXTRA="-var t_strike 0.05"
@@ -49,12 +50,13 @@ else
   EXTRA=""
   MEMBERS=${MEMBERS:-"angle=49.9 angle=49.95 default angle=50.05 angle=50.1"}
 fi
+CASES=${ONLY:-$CASES}    # ONLY="case ...": run only those (pieces of a measurement)
 nmem=$(echo $MEMBERS | wc -w)
 echo "| choice | broken bonds, mean (range) | fragments, mean (range) | first break s | 50 % broken s | 90 % broken s | energy error | CPU s | cost / default | wall-clock s | status |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
 : > "$WORK/plot.dat"
 base=""
-med() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "-"; else print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
+med() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "-"; else printf "%.4g\n", (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
 mean_range() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1; s += $1 } END { printf "%.1f (%g-%g)", s / NR, v[1], v[NR] }'; }
 for c in $CASES; do
   args=""
@@ -86,7 +88,7 @@ for c in $CASES; do
     fi
   done
   if [ "$status" != ok ]; then
-    echo "| $c | - | - | - | - | - | - | - | - | - | $status |"
+    echo "| ${c//$OFF/damping off} | - | - | - | - | - | - | - | - | - | $status |"
     continue
   fi
   tot=$(echo "$line" | sed -n 's/.* broken_bonds [^ ]* of \([^ ]*\).*/\1/p')
@@ -96,12 +98,13 @@ for c in $CASES; do
   nbs="$(echo "$nb" | mean_range) of $tot"
   # stateless cement breaks nothing: its times are those of the separations
   [ "$(get mode)" = stateless ] && nbs="0; separated at the end $(echo "$nsep" | mean_range) of $tot"
-  echo "| $c | $nbs | $(echo "$nfrag" | mean_range) | $(echo "$t1" | med) | $(echo "$t50" | med) | $(echo "$t90" | med) | $(echo "$eerr" | med) | $cpu | $ratio | $(echo "$walls" | med) | $status |"
-  echo "$c $(get dt) $cpu $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $(echo "$nfrag" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $ratio $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | sed -n 1p) $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | tail -n 1)" >> "$WORK/plot.dat"
+  label=${c//$OFF/damping off}
+  echo "| $label | $nbs | $(echo "$nfrag" | mean_range) | $(echo "$t1" | med) | $(echo "$t50" | med) | $(echo "$t90" | med) | $(echo "$eerr" | med) | $cpu | $ratio | $(echo "$walls" | med) | $status |"
+  echo "${label// /_} $(get dt) $cpu $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $(echo "$nfrag" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $ratio $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | sed -n 1p) $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | tail -n 1)" >> "$WORK/plot.dat"
 done
 echo
 echo "Each row: $nmem runs ($MEMBERS); times and energy error: medians; CPU s: median CPU time of the strike."
-[ -n "$QUICK" ] || echo "The last row runs the default again at the end: its cost against the first row's is the timing's noise."
+[ "${CASES##* }" != default ] || echo "The last row runs the default again at the end: its cost against the first row's is the timing's noise."
 # the timestep scans: "dt=..." (deformable) and "atoms=rigid[,dt=...]" rows, and the default
 awk '$1 ~ /^(default|dt=[^,]*)$/' "$WORK/plot.dat" | sort -g -k2 > "$WORK/dt.dat" || true
 awk '$1 ~ /^atoms=rigid(,dt=[^,]*)?$/' "$WORK/plot.dat" | sort -g -k2 > "$WORK/dtrigid.dat" || true
@@ -109,7 +112,7 @@ if command -v gnuplot > /dev/null && [ -s "$WORK/dt.dat" ]; then
   rigidplot=""
   [ -s "$WORK/dtrigid.dat" ] && rigidplot=", \"$WORK/dtrigid.dat\" using 2:4:7:8 with yerrorlines lw 2 title \"broken bonds, rigid atoms\", \"\" using 2:3 axes x1y2 with linespoints dt 2 title \"CPU s, rigid atoms\""
   gnuplot 2> /dev/null <<GP
-set terminal pngcairo size 900,420 noenhanced
+set terminal pngcairo size 900,520 noenhanced
 set output "$OUT/img/bench_accuracy_$SCENE.png"
 set logscale x
 set logscale y2
@@ -119,21 +122,22 @@ set y2label "CPU time of the strike (s)"
 set y2tics
 set ytics nomirror
 set grid
-set key top left
+set key outside bottom center horizontal maxrows 2
 set title "$SCENE: outcome and cost against the timestep ($(date -u +%F))"
 plot "$WORK/dt.dat" using 2:4:7:8 with yerrorlines lw 2 title "broken bonds (ensemble mean, range)", \
      "" using 2:5 with linespoints title "fragments", \
      "" using 2:3 axes x1y2 with linespoints dt 2 title "CPU s" $rigidplot
 GP
   gnuplot 2> /dev/null <<GP
-set terminal pngcairo size 900,520 noenhanced
+set terminal pngcairo size 1000,600 noenhanced
 set output "$OUT/img/bench_accuracy_${SCENE}_choices.png"
+set object 1 rectangle from graph 0, first $(awk 'NR == 1 { print $7 }' "$WORK/plot.dat") to graph 1, first $(awk 'NR == 1 { print $8 }' "$WORK/plot.dat") fc rgb "#e8e8e8" fs solid noborder behind
 set logscale x
 set xlabel "cost: CPU time of the strike / the default's"
 set ylabel "outcome: broken cement bonds (ensemble mean, range)"
 set grid
 set key top right
-set title "$SCENE: outcome against cost, one point per choice ($(date -u +%F))"
+set title "$SCENE: outcome against cost, one point per choice (grey: the default's range) ($(date -u +%F))"
 plot "$WORK/plot.dat" using 6:4:7:8 with yerrorbars pt 7 ps 1.2 title "choice", \
      "" using 6:4:1 with labels font ",7" offset char 0,0.8 notitle
 GP
