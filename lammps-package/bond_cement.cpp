@@ -27,6 +27,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "potential_file_reader.h"
+#include "respa.h"
 #include "update.h"
 
 #include <cmath>
@@ -61,7 +62,7 @@ template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type
 /* ---------------------------------------------------------------------- */
 
 BondCement::BondCement(LAMMPS *_lmp) :
-    Bond(_lmp), dissipated_local(0.0), law(nullptr), stateless(0), r0_max_set(nullptr),
+    Bond(_lmp), dt_level(1.0), law(nullptr), stateless(0), r0_max_set(nullptr),
     fast_form(nullptr), prepared(nullptr), nodes_r1(nullptr), set_zones_type(nullptr),
     gamma_of(nullptr), bond_state(nullptr), maxbond_state(0),
     state_ncalls(-1), state_nbondlist(-1), id_fix_dummy_history(nullptr),
@@ -230,8 +231,7 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   const int ndata = fix_bond_history->get_ndata();
   CementZonesPrepared q_set;
   const double *gamma_type = gamma_of;
-  const double dt = update->dt;
-  double dissipated = 0.0;
+  double power = 0.0;    // of the dashpots, this processor's part
 
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
@@ -283,8 +283,8 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
           delz * (v[i1][2] - v[i2][2]);
       fbond -= gamma * dot / rsq;
       // power of the dashpot, counted once over all processors as the energy is
-      const double power = gamma * dot * dot / rsq;
-      dissipated += (NEWTON_BOND || (i1 < nlocal && i2 < nlocal)) ? dt * power : 0.5 * dt * power;
+      const double pdamp = gamma * dot * dot / rsq;
+      power += (NEWTON_BOND || (i1 < nlocal && i2 < nlocal)) ? pdamp : 0.5 * pdamp;
     }
 
     if (NEWTON_BOND || i1 < nlocal) {
@@ -300,7 +300,9 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
 
     if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
   }
-  dissipated_local += dissipated;
+  // the dissipation ledger, once per step of the dynamics (not in a minimization)
+  if (DAMPED && update->whichflag == 1)
+    ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
   if (!watched.empty()) check_watched();
 }
 
@@ -803,6 +805,13 @@ void BondCement::read_file_entry(Law &p, const char *file, const char *entry)
 
 void BondCement::init_style()
 {
+  // with rRESPA the bonds act, and dissipate, at their own level's timestep
+  dt_level = 1.0;
+  if (update->whichflag == 1 && utils::strmatch(update->integrate_style, "^respa")) {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    if (respa) dt_level = respa->step[respa->level_bond] / respa->step[respa->nlevels - 1];
+  }
+
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i] && law[i].gamma > 0.0 && !comm->ghost_velocity)
       error->all(FLERR,
@@ -1191,7 +1200,7 @@ void *BondCement::extract(const char *str, int &dim)
 {
   dim = 0;
   if (strcmp(str, "stateless") == 0) return (void *) &stateless;
-  if (strcmp(str, "dissipated") == 0) return (void *) &dissipated_local;
+  if (strcmp(str, "dissipated") == 0) return (void *) &ledger.total;
   return nullptr;
 }
 

@@ -14,6 +14,7 @@ BondStyle(cement,BondCement);
 #include "bond.h"
 
 #include "cement_law.h"
+#include "dissipation_ledger.h"
 
 #include <vector>
 
@@ -65,8 +66,9 @@ class BondCement : public Bond {
   double law_force(int type, double r0, double r, double &energy, int &zone) const;
   double break_distance(int type, double r0) const;
 
-  // energy taken out by the damping (gamma) on this processor since the style was made
-  double dissipated_local;
+  // the energy the damping (gamma) took out on this processor since the style was made
+  CementKernel::DissipationLedger ledger;
+  double dt_level;    // the ledger's timestep over update->dt (1, or the bonds' rRESPA level's)
 
  protected:
   template <int EVFLAG, int NEWTON_BOND, int DAMPED> void eval();

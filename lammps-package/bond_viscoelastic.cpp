@@ -28,7 +28,7 @@ using CementKernel::ViscoelasticLink;
 /* ---------------------------------------------------------------------- */
 
 BondViscoelastic::BondViscoelastic(LAMMPS *_lmp) :
-    Bond(_lmp), k(nullptr), r0(nullptr), gamma(nullptr), dissipated(0.0), power_prev(0.0),
+    Bond(_lmp), k(nullptr), r0(nullptr), gamma(nullptr),
     dt_level(1.0)
 {
   born_matrix_enable = 1;
@@ -101,23 +101,8 @@ void BondViscoelastic::compute(int eflag, int vflag)
                    dx[1], dx[2]);
   }
 
-  if (update->whichflag == 1) tally_dissipated(power);
-}
-
-/* ----------------------------------------------------------------------
-   the dissipation ledger, once per step of the dynamics (not in a
-   minimization). Velocity-Verlet applies the damping force of step n, made
-   with v(n-1/2), in two half-kicks: the work it does over the step is
-   dt (3 P_n + P_n-1) / 4 up to O(dt^3), P = the dashpots' power. The plain
-   dt P_n would leave an error dt P_n / 4 at every step, first order in dt.
-   The set-up of a run adds nothing (no time passes) but its force, made with
-   v(n), is the P_n-1 of the first step (doc/compute_cement_dissipated.rst).
-------------------------------------------------------------------------- */
-
-void BondViscoelastic::tally_dissipated(double power)
-{
-  if (!update->setupflag) dissipated += update->dt * dt_level * (0.75 * power + 0.25 * power_prev);
-  power_prev = power;
+  // the dissipation ledger, once per step of the dynamics (not in a minimization)
+  if (update->whichflag == 1) ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -280,7 +265,7 @@ void *BondViscoelastic::extract(const char *str, int &dim)
   // this processor's part of the dissipation ledger (compute cement/dissipated sums them)
   if (strcmp(str, "dissipated") == 0) {
     dim = 0;
-    return (void *) &dissipated;
+    return (void *) &ledger.total;
   }
   dim = 1;
   if (strcmp(str, "k") == 0) return (void *) k;

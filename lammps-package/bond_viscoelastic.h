@@ -12,6 +12,7 @@ BondStyle(viscoelastic,BondViscoelastic);
 #define LMP_BOND_VISCOELASTIC_H
 
 #include "bond.h"
+#include "dissipation_ledger.h"
 
 namespace LAMMPS_NS {
 
@@ -34,12 +35,10 @@ class BondViscoelastic : public Bond {
 
  protected:
   double *k, *r0, *gamma;
-  double dissipated;    // energy the dashpots took out on this processor since creation
-  double power_prev;    // their power at the previous step, this processor's part
+  CementKernel::DissipationLedger ledger;    // what the dashpots took out on this processor
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
 
   void allocate();
-  void tally_dissipated(double);
 };
 
 }    // namespace LAMMPS_NS

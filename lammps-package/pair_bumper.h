@@ -12,6 +12,7 @@ PairStyle(bumper,PairBumper);
 #define LMP_PAIR_BUMPER_H
 
 #include "pair.h"
+#include "dissipation_ledger.h"
 
 namespace LAMMPS_NS {
 
@@ -41,12 +42,10 @@ class PairBumper : public Pair {
   double cut_global;
   double **k, **L, **gamma, **cut;
   double **Lsq;    // L^2, the contact test of the inner loop (set by init_one)
-  double dissipated;    // energy the dashpots took out on this processor since creation
-  double power_prev;    // their power at the previous step, this processor's part
+  CementKernel::DissipationLedger ledger;    // what the dashpots took out on this processor
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
 
   virtual void allocate();
-  void tally_dissipated(double);
   void check_cutoff(int, int, const char *);
 };
 

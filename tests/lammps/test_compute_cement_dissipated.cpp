@@ -362,11 +362,47 @@ TEST_F(ComputeCementDissipated, PicksUpBondCementInsideHybrid)
   EXPECT_GT(a.bonds, 0.5);
   EXPECT_GT(b.bonds, 0.5);
   EXPECT_NEAR(h.bonds, a.bonds + b.bonds, 1e-10 * h.bonds);
-  // the ledger closes with both (measured 2.5e-3 J of 3.92 J, mostly the cement's part: its
-  // plain dt P per step is first order in dt)
-  EXPECT_LT(h.dev, 3e-3 * h.bonds);
+  // the ledger closes with both
+  EXPECT_LT(h.dev, 2e-4 * h.bonds);    // measured 1.3e-4 J of 3.92 J
   std::fprintf(stderr, "hybrid viscoelastic + cement: dissipated %.6g + %.6g, ledger error %.3g\n",
                a.bonds, b.bonds, h.dev);
+}
+
+// bond_style cement keeps the same second-order ledger as the links: a damped cement pair
+// released from a stretch within its cohesion zone (r - r0 = 0.15 < z2/2 = 0.25: k2 = 100,
+// E0 = 1.125 J above the bottom of the well) comes to rest having dissipated E0
+TEST_F(ComputeCementDissipated, DampedCementReleasedFromStretch)
+{
+  auto scene = [](const std::string &newton) {
+    return "units si\natom_style bond\natom_modify map array\nnewton " + newton +
+           "\nboundary f f f\nregion box block -5 5 -5 5 -5 5\n"
+           "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"
+           "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.15 0 0\ncomm_modify vel yes\n"
+           "bond_style cement\nbond_coeff 1 zones 100 100 100 1.0 0.5 0.1 gamma 2.0\n"
+           "create_bonds single/bond 1 1 2\nfix 1 all nve\n";
+  };
+  const double e_well = 0.5 * 100.0 * 0.15 * 0.15;
+  double dev[2];
+  for (int pass = 0; pass < 2; ++pass) {
+    restart_instance();
+    const double dt = pass ? 5e-4 : 1e-3;
+    const Ledger l = run_ledger(lmp, scene("on"), dt, static_cast<int>(10.0 / dt));
+    dev[pass] = l.dev;
+    EXPECT_LT(l.ke, 1e-12);
+    EXPECT_NEAR(l.total, e_well, std::max(l.dev, 1e-12));    // the energy above the well's bottom
+    EXPECT_EQ(l.bonds, l.total);
+    std::fprintf(stderr, "cement, dt %g: ledger error %.3g of %.3g J; dissipated - E0 = %.3g\n", dt,
+                 l.dev, e_well, l.total - e_well);
+  }
+  EXPECT_GT(dev[0], 0.0);
+  EXPECT_LT(dev[0], 2e-4 * e_well);
+  EXPECT_GT(dev[0] / dev[1], 3.0);    // second order
+  // newton_bond off: the same to rounding
+  restart_instance();
+  const Ledger on = run_ledger(lmp, scene("on"), 1e-3, 2000);
+  restart_instance();
+  const Ledger off = run_ledger(lmp, scene("off"), 1e-3, 2000);
+  EXPECT_NEAR(off.total, on.total, 1e-12 * on.total);
 }
 
 TEST_F(ComputeCementDissipated, NothingAtSetupOrMinimization)
