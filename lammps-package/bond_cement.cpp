@@ -849,25 +849,7 @@ void BondCement::init_style()
     fix_bond_history->update_wd_section();
   }
 
-  // the inner loop's form of each law
-  for (int i = 1; i <= atom->nbondtypes; i++) {
-    const Law &p = law[i];
-    gamma_of[i] = setflag[i] ? p.gamma : 0.0;
-    fast_form[i] = FAST_NONE;
-    prepared[i] = CementZonesPrepared();
-    prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path
-    nodes_r1[i] = -1.0;
-    set_zones_type[i] = setflag[i] && p.set && p.kind == ZONES;
-    if (!setflag[i] || p.set) continue;
-    if (p.kind == NODES) {
-      if (p.relative) continue;
-      fast_form[i] = FAST_NODES;
-      nodes_r1[i] = p.r0 + cement_nodes_bonded_extension(p.nodes);
-      continue;
-    }
-    fast_form[i] = FAST_ZONES;
-    prepared[i] = zones_at(p, p.r0);    // as law_eval() makes it: the same bits
-  }
+  prepare_fast_paths();
 
   // the largest rest length of the set bonds: captured, or their length now
   const int ntypes = atom->nbondtypes;
@@ -1033,6 +1015,32 @@ void BondCement::import_callback(int n, char *cbuf, void *ptr)
         break;
       }
     }
+}
+
+/* ----------------------------------------------------------------------
+   the inner loop's form of each law (see fast_form in the header)
+------------------------------------------------------------------------- */
+
+void BondCement::prepare_fast_paths()
+{
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    const Law &p = law[i];
+    gamma_of[i] = setflag[i] ? p.gamma : 0.0;
+    fast_form[i] = FAST_NONE;
+    prepared[i] = CementZonesPrepared();
+    prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path
+    nodes_r1[i] = -1.0;
+    set_zones_type[i] = setflag[i] && p.set && p.kind == ZONES;
+    if (!setflag[i] || p.set) continue;
+    if (p.kind == NODES) {
+      if (p.relative) continue;
+      fast_form[i] = FAST_NODES;
+      nodes_r1[i] = p.r0 + cement_nodes_bonded_extension(p.nodes);
+      continue;
+    }
+    fast_form[i] = FAST_ZONES;
+    prepared[i] = zones_at(p, p.r0);    // as law_eval() makes it: the same bits
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -119,6 +119,7 @@ class BondCement : public Bond {
   std::vector<int> watched;
   void check_watched();
   void refresh_bond_state();
+  void prepare_fast_paths();
 
   char *id_fix_dummy_history, *id_fix_bond_history;
   int special_update;                          // 1: a break also removes the pair from the special lists
