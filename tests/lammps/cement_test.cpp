@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <cstdio>
 #include <cstdlib>
@@ -127,6 +128,13 @@ std::vector<std::vector<double>> read_dump_local(const std::string &file)
     rows.push_back(row);
   }
   return rows;
+}
+
+std::string num(double x)
+{
+  char buf[64];
+  snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
 }
 
 std::string source_path(const std::string &rel)

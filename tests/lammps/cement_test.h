@@ -60,6 +60,9 @@ double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b);
 // The entries of a `dump local` file, one row of numbers per entry, all snapshots in order.
 std::vector<std::vector<double>> read_dump_local(const std::string &file);
 
+// A number written in full precision (%.17g) for an input line.
+std::string num(double x);
+
 // Path of a file in the source tree, e.g. source_path("potentials/cement.fig11").
 std::string source_path(const std::string &rel);
 

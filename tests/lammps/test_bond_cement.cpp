@@ -19,13 +19,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::string num(double x)
-{
-  char buf[64];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 // two unit masses on the x axis, `r` apart, one cement bond of type 1
 std::string pair_of_masses(double r, const std::string &style, const std::string &coeff)
 {

@@ -17,13 +17,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::string num(double v)
-{
-  char buf[64];
-  snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
-
 // What one run of a scene gives: the ledger at the start, its largest deviation over every step
 // of the run, and the compute's values at the end.
 struct Ledger {

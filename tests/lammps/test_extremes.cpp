@@ -18,13 +18,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::string num(double x)
-{
-  char buf[64];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 // a chain of 10 masses alternating 1 kg and 1e-6 kg, linked (viscoelastic, undamped) with
 // stiffnesses 1e-3, 1e-1, ..., 1e9 N/m (one decade step of 100 each), every link stretched by
 // 1e-3 of its rest length 0.1 m

@@ -15,13 +15,6 @@ namespace {
 
 const double G = 9.81;
 
-std::string num(double v)
-{
-  char buf[64];
-  snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
-
 // one unit mass a little above the plane z = 0, in a box periodic along x and y
 std::string box(const std::string &atom_style = "atomic")
 {

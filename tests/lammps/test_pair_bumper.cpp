@@ -17,13 +17,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::string num(double v)
-{
-  char buf[64];
-  snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
-
 // Two masses m1 (at the origin) and m2 (at L + gap) on the x axis, approaching at relative
 // speed 1 (each at 1/2); the bumper between them has k, L = 1, gamma.
 // `style` is "bumper" or "gran" (pair_style gran/hooke, the same normal law, see below).
