@@ -97,6 +97,7 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
     const int i = ilist[ii];
     const int itype = type[i];
     const double *Lsqi = Lsq[itype];
+    const double *ki = k[itype], *Li = L[itype], *gammai = gamma[itype];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
@@ -115,9 +116,9 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
       const int jtype = type[j];
       if (rsq >= Lsqi[jtype] || factor_lj == 0.0) continue;
 
-      const Bumper law{k[itype][jtype], L[itype][jtype], gamma[itype][jtype]};
       double fpair, ebump;
-      if (law.gamma != 0.0) {
+      if (gammai[jtype] != 0.0) {
+        const Bumper law{ki[jtype], Li[jtype], gammai[jtype]};
         const double dxdv =
             delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) + delz * (v[i][2] - v[j][2]);
         double pdamp;
@@ -125,7 +126,7 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
         // counted once over all processors, as ev_tally() counts the energy
         power += (NEWTON_PAIR || j < nlocal) ? factor_lj * pdamp : 0.5 * factor_lj * pdamp;
       } else {
-        ebump = factor_lj * CementKernel::bumper_pair(law, rsq, 0.0, fpair);
+        ebump = factor_lj * CementKernel::bumper_pair_elastic(ki[jtype], Li[jtype], rsq, fpair);
       }
       fpair *= factor_lj;
 

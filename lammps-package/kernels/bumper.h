@@ -90,6 +90,18 @@ inline double bumper_pair(const Bumper &p, double rsq, double dxdv, double &fpai
   return bumper_energy(p, r);
 }
 
+// The undamped law (gamma = 0) for a pair style's inner loop: what bumper_pair() gives with
+// dxdv = 0, in fewer operations (no normal speed, one division), as harmonic/cut does it. The
+// caller has checked rsq < L^2; the clamp guards the rounding at r = L, r = 0 gives no force.
+inline double bumper_pair_elastic(double k, double L, double rsq, double &fpair)
+{
+  const double r = std::sqrt(rsq);
+  const double d = L - r;
+  const double f = (d > 0.0) ? k * d : 0.0;
+  fpair = (r > 0.0) ? f / r : 0.0;
+  return (d > 0.0) ? 0.5 * k * d * d : 0.0;
+}
+
 // ---- mixing for unlike types (used by pair_style bumper's init_one) ------------------------
 // Each mass carries a shell; the bumper between i and j is the two shells in series, each of
 // stiffness 2 k_i so that like pairs give back k_i: k_ij = 2 k_i k_j / (k_i + k_j) (harmonic

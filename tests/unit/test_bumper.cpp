@@ -196,3 +196,24 @@ TEST(Bumper, RestitutionFormulas)
     EXPECT_GT(bumper_restitution_clamped(k, gamma, meff), bumper_restitution_linear(k, gamma, meff));
   }
 }
+
+// the undamped inner-loop form is the general one with no normal speed (but for the rounding of
+// one division: f / r instead of f * (1 / r))
+TEST(Bumper, ElasticFormIsTheUndampedLaw)
+{
+  const Bumper p{800.0, 1.1, 0.0};
+  for (int i = 0; i <= 1200; ++i) {
+    const double r = 1.2 * i / 1000.0;
+    const double rsq = r * r;
+    double f_general = 0.0, f_elastic = 0.0;
+    const double e_general = bumper_pair(p, rsq, 0.0, f_general);
+    const double e_elastic = bumper_pair_elastic(p.k, p.L, rsq, f_elastic);
+    if (rsq >= p.L * p.L) continue;    // the pair style never calls either there
+    EXPECT_NEAR(f_elastic, f_general, 1e-15 * std::fabs(f_general)) << "r=" << r;
+    EXPECT_EQ(e_elastic, e_general) << "r=" << r;
+    EXPECT_TRUE(std::isfinite(f_elastic));
+  }
+  double fpair = 1.0;
+  EXPECT_EQ(bumper_pair_elastic(p.k, p.L, 0.0, fpair), 0.5 * p.k * p.L * p.L);
+  EXPECT_EQ(fpair, 0.0);    // coincident: no direction, no force
+}
