@@ -63,7 +63,8 @@ template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type
 
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), dt_level(1.0), law(nullptr), stateless(0), r0_max_set(nullptr),
-    fast_form(nullptr), prepared(nullptr), nodes_r1(nullptr), set_zones_type(nullptr),
+    fast_form(nullptr), prepared(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
+    set_zones_type(nullptr),
     gamma_of(nullptr), bond_state(nullptr), maxbond_state(0),
     state_ncalls(-1), state_nbondlist(-1), id_fix_dummy_history(nullptr),
     id_fix_bond_history(nullptr), special_update(0), id_fix_dummy_special(nullptr),
@@ -104,7 +105,8 @@ BondCement::~BondCement()
     memory->destroy(setflag);
     memory->destroy(r0_max_set);
     memory->destroy(fast_form);
-    memory->destroy(nodes_r1);
+    memory->destroy(nodes_dfast);
+    memory->destroy(nodes_kend);
     memory->destroy(set_zones_type);
     memory->destroy(gamma_of);
     delete[] law;
@@ -220,7 +222,8 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
   const CementZonesPrepared *prep = prepared;
-  const double *node_limit = nodes_r1;
+  const double *node_limit = nodes_dfast;
+  const int *node_kend = nodes_kend;
   const int *set_zones = set_zones_type;
   const Law *laws = law;
   unsigned char *state_of = bond_state;
@@ -258,9 +261,10 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     if (r < prep[type].r1) {
       int zone;
       force_r = cement_force<EVFLAG>(prep[type], r, ebond, zone);
-    } else if (r < node_limit[type]) {
+    } else if (r - laws[type].r0 < node_limit[type]) {
       int segment;
-      force_r = cement_nodes_force<EVFLAG>(laws[type].nodes, r - laws[type].r0, ebond, segment);
+      force_r = cement_nodes_force<EVFLAG>(laws[type].nodes, r - laws[type].r0, ebond, segment,
+                                           node_kend[type]);
     } else if (set_zones[type] && (static_cast<unsigned>(state_of[n] - 1) <= 1u) &&
                (r < (q_set = zones_at(laws[type], store[ndata * n])).r1)) {
       // instant set, rest length captured, zone 1 or 2 at the last look and now: as above with
@@ -364,7 +368,7 @@ void BondCement::check_watched()
     const double delz = x[i1][2] - x[i2][2];
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
     const int previous = bond_state[n];
-    if (!(r < fast_limit(type))) {    // through law_general(): already up to date
+    if (!in_fast_path(type, r)) {    // through law_general(): already up to date
       if (previous != ZONE_STOP && previous != ZONE_COHESION) watched[kept++] = n;
       continue;
     }
@@ -462,11 +466,13 @@ void BondCement::allocate()
   law = new Law[np1];
   prepared = new CementZonesPrepared[np1];
   memory->create(fast_form, np1, "bond:fast_form");
-  memory->create(nodes_r1, np1, "bond:nodes_r1");
+  memory->create(nodes_dfast, np1, "bond:nodes_dfast");
+  memory->create(nodes_kend, np1, "bond:nodes_kend");
   memory->create(set_zones_type, np1, "bond:set_zones_type");
   memory->create(gamma_of, np1, "bond:gamma_of");
   for (int i = 0; i < np1; i++) fast_form[i] = FAST_NONE;
-  for (int i = 0; i < np1; i++) nodes_r1[i] = -1.0;
+  for (int i = 0; i < np1; i++) nodes_dfast[i] = -HUGE_VAL;
+  for (int i = 0; i < np1; i++) nodes_kend[i] = CEMENT_MAX_NODES;
   for (int i = 0; i < np1; i++) set_zones_type[i] = 0;
   for (int i = 0; i < np1; i++) gamma_of[i] = 0.0;
   memory->create(setflag, np1, "bond:setflag");
@@ -1029,13 +1035,16 @@ void BondCement::prepare_fast_paths()
     fast_form[i] = FAST_NONE;
     prepared[i] = CementZonesPrepared();
     prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path
-    nodes_r1[i] = -1.0;
+    nodes_dfast[i] = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
     set_zones_type[i] = setflag[i] && p.set && p.kind == ZONES;
     if (!setflag[i] || p.set) continue;
     if (p.kind == NODES) {
       if (p.relative) continue;
       fast_form[i] = FAST_NODES;
-      nodes_r1[i] = p.r0 + cement_nodes_bonded_extension(p.nodes);
+      // tested on d = r - r0 itself (not r against r0 + d_fast, which rounds): d < d_fast, so
+      // the nodes from the first at or beyond d_fast on lie beyond d and need no counting
+      nodes_dfast[i] = cement_nodes_bonded_extension(p.nodes);
+      nodes_kend[i] = cement_nodes_first_at_or_beyond(p.nodes, nodes_dfast[i]);
       continue;
     }
     fast_form[i] = FAST_ZONES;

@@ -78,16 +78,23 @@ class BondCement : public Bond {
   double *r0_max_set;    // per type: largest rest length of a set bond at the last init
 
   // The inner loop's view of the laws, worked out at init. A law with a fixed rest length, 4-zone
-  // or nodes in absolute widths, has a fast path: below the distance fast_limit(type) (r1 for the
-  // 4-zone law) the bond is in zone 1 or 2 and its force depends on r alone. For the 4-zone law
-  // `prepared` holds it whole; for any other law prepared[type].r1 is -1, and nodes_r1 likewise
-  // for any law but a fixed node law, so that no bond of another type takes either fast path.
+  // or nodes in absolute widths, has a fast path where the bond is in zone 1 or 2 and its force
+  // depends on r alone: r < r1 for the 4-zone law (`prepared` holds it whole), r - r0 < d_fast
+  // (the node law's bonded extension) for a node law. For any other law prepared[type].r1 is -1
+  // and nodes_dfast[type] -inf, so that no bond of that type takes either fast path.
   enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_NODES = 2 };
   int *fast_form;
   CementKernel::CementZonesPrepared *prepared;
-  double *nodes_r1;
+  double *nodes_dfast;
+  int *nodes_kend;        // per fixed node law: the first node at or beyond its d_fast
   int *set_zones_type;    // per type: a 4-zone law with instant set (fast path with its own r0)
   double *gamma_of;       // per type: law[type].gamma
+  bool in_fast_path(int type, double r) const    // as eval() decides it, to the bit
+  {
+    if (r < prepared[type].r1) return true;
+    return r - law[type].r0 < nodes_dfast[type];
+  }
+
   // the 4-zone law `p` at rest length r0 (relative widths scaled), prepared for the inner loop
   static CementKernel::CementZonesPrepared zones_at(const Law &p, double r0)
   {
@@ -99,10 +106,7 @@ class BondCement : public Bond {
     }
     return CementKernel::cement_prepare(z);
   }
-  double fast_limit(int type) const
-  {
-    return fast_form[type] == FAST_ZONES ? prepared[type].r1 : nodes_r1[type];
-  }
+
 
   // The state of each bond of the current bond list: its zone at the last evaluation that went
   // through law_general() (0 if never computed), + SEPARATED in stateless mode. A cache of

@@ -195,8 +195,11 @@ inline double cement_nodes_break_extension(const CementNodes &p)
 
 // Force and, if ENERGY, energy at extension d = r - r0; segment receives the index i of the
 // segment [d_i, d_i+1] (-1 below the first node, n-1 when broken). Needs a finalized law.
+// kend (optional): a node index with d < d_kend known to the caller, so that only the inner
+// nodes before it need counting (bond_style cement's fast path: d below the bonded extension).
 template <bool ENERGY = true>
-inline double cement_nodes_force(const CementNodes &p, double d, double &energy, int &segment)
+inline double cement_nodes_force(const CementNodes &p, double d, double &energy, int &segment,
+                                 int kend = CEMENT_MAX_NODES)
 {
   const int last = p.n - 1;
   if (d >= p.d[last]) {
@@ -208,13 +211,23 @@ inline double cement_nodes_force(const CementNodes &p, double d, double &energy,
   // the inner nodes at or below d rather than by a search that stops: near the rest length the
   // search would stop after 0 or 1 steps at random, a mispredicted branch at every other bond
   int i = 0;
-  for (int k = 1; k < last; ++k) i += (d >= p.d[k]);
+  const int kmax = (kend < last) ? kend : last;
+  for (int k = 1; k < kmax; ++k) i += (d >= p.d[k]);
   segment = (d < p.d[0]) ? -1 : i;
   const double s = d - p.d[i];
   const double force = p.f[i] + p.slope[i] * s;
   // E(d) = E(d_i) - integral_{d_i}^{d} F
   if (ENERGY) energy = p.e[i] - (p.f[i] * s + 0.5 * p.slope[i] * s * s);
   return force;
+}
+
+// The first node at or beyond extension x (n if none): below x, the nodes from it on need no
+// counting in cement_nodes_force().
+inline int cement_nodes_first_at_or_beyond(const CementNodes &p, double x)
+{
+  int k = 0;
+  while (k < p.n && p.d[k] < x) ++k;
+  return k;
 }
 
 // The largest extension below which a node law is sure to be in zone 1 or 2 (see

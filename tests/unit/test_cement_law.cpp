@@ -333,6 +333,8 @@ TEST(CementNodes, BondedExtensionBoundsZonesOneAndTwo)
   // the 4-zone law as nodes: zone 3 starts at z2
   const CementNodes a = cement_zones_as_nodes(ODD);
   EXPECT_DOUBLE_EQ(cement_nodes_bonded_extension(a), ODD.z2);
+  EXPECT_EQ(cement_nodes_first_at_or_beyond(a, ODD.z2), 3);    // nodes -r0, 0, z2/2, z2, ...
+  EXPECT_EQ(cement_nodes_first_at_or_beyond(a, 1e9), a.n);
   // a repulsive step after a jump: zone 3 starts at the jump
   const CementNodes b = law({-1.0, 0.0, 0.1, 0.1, 0.12, 0.12}, {500.0, 0.0, -50.0, 2.0, 2.0, 0.0});
   EXPECT_EQ(cement_nodes_bonded_extension(b), 0.1);
@@ -354,6 +356,13 @@ TEST(CementNodes, BondedExtensionBoundsZonesOneAndTwo)
       const double fx = cement_nodes_force(*q, x, e, seg);
       const int zone = cement_nodes_zone(x, fx, *q);
       EXPECT_TRUE(zone == ZONE_STOP || zone == ZONE_COHESION) << "d=" << x << " zone " << zone;
+      // below the limit the nodes from the first at or beyond it need no counting: the same bits
+      const int kend = cement_nodes_first_at_or_beyond(*q, lim);
+      double e2;
+      int seg2;
+      EXPECT_EQ(cement_nodes_force(*q, x, e2, seg2, kend), fx) << "d=" << x;
+      EXPECT_EQ(e2, e);
+      EXPECT_EQ(seg2, seg);
     }
   }
 }
