@@ -14,6 +14,7 @@ BondStyle(cement,BondCement);
 #include "bond.h"
 
 #include "cement_law.h"
+#include "dissipation_ledger.h"
 
 #include <vector>
 
@@ -65,8 +66,9 @@ class BondCement : public Bond {
   double law_force(int type, double r0, double r, double &energy, int &zone) const;
   double break_distance(int type, double r0) const;
 
-  // energy taken out by the damping (gamma) on this processor since the style was made
-  double dissipated_local;
+  // the energy the damping (gamma) took out on this processor since the style was made
+  CementKernel::DissipationLedger ledger;
+  double dt_level;    // the ledger's timestep over update->dt (1, or the bonds' rRESPA level's)
 
  protected:
   template <int EVFLAG, int NEWTON_BOND, int DAMPED> void eval();
@@ -76,16 +78,23 @@ class BondCement : public Bond {
   double *r0_max_set;    // per type: largest rest length of a set bond at the last init
 
   // The inner loop's view of the laws, worked out at init. A law with a fixed rest length, 4-zone
-  // or nodes in absolute widths, has a fast path: below the distance fast_limit(type) (r1 for the
-  // 4-zone law) the bond is in zone 1 or 2 and its force depends on r alone. For the 4-zone law
-  // `prepared` holds it whole; for any other law prepared[type].r1 is -1, and nodes_r1 likewise
-  // for any law but a fixed node law, so that no bond of another type takes either fast path.
+  // or nodes in absolute widths, has a fast path where the bond is in zone 1 or 2 and its force
+  // depends on r alone: r < r1 for the 4-zone law (`prepared` holds it whole), r - r0 < d_fast
+  // (the node law's bonded extension) for a node law. For any other law prepared[type].r1 is -1
+  // and nodes_dfast[type] -inf, so that no bond of that type takes either fast path.
   enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_NODES = 2 };
   int *fast_form;
   CementKernel::CementZonesPrepared *prepared;
-  double *nodes_r1;
+  double *nodes_dfast;
+  int *nodes_kend;        // per fixed node law: the first node at or beyond its d_fast
   int *set_zones_type;    // per type: a 4-zone law with instant set (fast path with its own r0)
   double *gamma_of;       // per type: law[type].gamma
+  bool in_fast_path(int type, double r) const    // as eval() decides it, to the bit
+  {
+    if (r < prepared[type].r1) return true;
+    return r - law[type].r0 < nodes_dfast[type];
+  }
+
   // the 4-zone law `p` at rest length r0 (relative widths scaled), prepared for the inner loop
   static CementKernel::CementZonesPrepared zones_at(const Law &p, double r0)
   {
@@ -97,10 +106,7 @@ class BondCement : public Bond {
     }
     return CementKernel::cement_prepare(z);
   }
-  double fast_limit(int type) const
-  {
-    return fast_form[type] == FAST_ZONES ? prepared[type].r1 : nodes_r1[type];
-  }
+
 
   // The state of each bond of the current bond list: its zone at the last evaluation that went
   // through law_general() (0 if never computed), + SEPARATED in stateless mode. A cache of
@@ -117,6 +123,7 @@ class BondCement : public Bond {
   std::vector<int> watched;
   void check_watched();
   void refresh_bond_state();
+  void prepare_fast_paths();
 
   char *id_fix_dummy_history, *id_fix_bond_history;
   int special_update;                          // 1: a break also removes the pair from the special lists
