@@ -7,7 +7,9 @@
 # Options: --build DIR (plugin folder, default build), --reps N, --steps N,
 #   --only SECTIONS   rerun only these (comma-separated: costs, callgrind, wall, scenes, accuracy12,
 #                     accuracy15) and keep the others' last results, which every run stores in
-#                     OUT/bench-data/ (one file per table, plus the date and commit of its section).
+#                     OUT/bench-data/ (one file per table, plus the date and commit of its section);
+#                     --only none rewrites the page from the stored results (e.g. after editing
+#                     tools/bench/notes.md).
 # The costs are RATIOS measured in the same run (styles round-robin), medians and spreads over the
 # repetitions. Nothing here ever fails on a timing: only a LAMMPS error or an unreadable log fails.
 set -euo pipefail
@@ -47,7 +49,7 @@ DATA=$OUT/bench-data
 mkdir -p "$DATA"
 if [ -n "$ONLY" ]; then
   for sec in ${ONLY//,/ }; do
-    case " $SECTIONS " in *" $sec "*) ;; *) echo "--only: unknown section $sec (sections: $SECTIONS)" >&2; exit 2 ;; esac
+    case " $SECTIONS none " in *" $sec "*) ;; *) echo "--only: unknown section $sec (sections: $SECTIONS, or none)" >&2; exit 2 ;; esac
   done
 fi
 want() { [ -z "$ONLY" ] || [[ $ONLY == *",$1,"* ]]; }
