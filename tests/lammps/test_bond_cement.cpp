@@ -60,6 +60,10 @@ double law(const CementZones &p, double r)
 
 }    // namespace
 
+// what a script reading a cement data file back needs before read_data
+const std::string DATA_HEAD = "units si\natom_style bond\natom_modify map array\nboundary p p p\n"
+                              "bond_style cement\npair_style zero 1.1\ncomm_modify cutoff 2.5\n";
+
 class BondCement : public LammpsTest {
  protected:
   double r() { return equal("v_r"); }
@@ -436,8 +440,7 @@ TEST_F(BondCement, DataFileWithoutRecipeIsAClearErrorOrSetsAgain)
 
   // read_data without 'fix ... NULL "Cement Bonds"': LAMMPS stops at the section, whose
   // comment in the file says how to read it
-  const std::string head = "units si\natom_style bond\natom_modify map array\nboundary p p p\n"
-                           "bond_style cement\npair_style zero 1.1\ncomm_modify cutoff 2.5\n";
+  const std::string head = DATA_HEAD;
   restart_instance();
   EXPECT_THAT(error_of(head + "read_data " + data),
               HasSubstr("Unknown identifier in data file: Cement Bonds"));
@@ -469,8 +472,7 @@ TEST_F(BondCement, DataFileBadRecipeClearErrors)
   command("write_data " + nofix + " nofix");
   const int ncol = cement_bonds_columns(data);
   ASSERT_GT(ncol, 3);
-  const std::string head = "units si\natom_style bond\natom_modify map array\nboundary p p p\n"
-                           "bond_style cement\npair_style zero 1.1\ncomm_modify cutoff 2.5\n";
+  const std::string head = DATA_HEAD;
   const auto read_with = [&](const std::string &fix, const std::string &file,
                              const std::string &section) {
     restart_instance();
