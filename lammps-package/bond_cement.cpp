@@ -65,7 +65,7 @@ BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), dt_level(1.0), law(nullptr), stateless(0), r0_max_set(nullptr),
     fast_form(nullptr), prepared(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
     set_zones_type(nullptr),
-    gamma_of(nullptr), bond_state(nullptr), maxbond_state(0),
+    gamma_of(nullptr), any_damped(0), bond_state(nullptr), maxbond_state(0),
     state_ncalls(-1), state_nbondlist(-1), id_fix_dummy_history(nullptr),
     id_fix_bond_history(nullptr), special_update(0), id_fix_dummy_special(nullptr),
     fix_update_special(nullptr), fix_bond_history(nullptr), id_fix_store_local(nullptr),
@@ -167,10 +167,8 @@ void BondCement::compute(int eflag, int vflag)
   refresh_bond_state();
 
   // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for,
-  // and so is the damping when no type has any
-  int damped = 0;
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    if (setflag[i] && gamma_of[i] > 0.0) damped = 1;
+  // and so is the damping when no type has any (any_damped, worked out at init)
+  const int damped = any_damped;
   if (evflag) {
     if (force->newton_bond) damped ? eval<1, 1, 1>() : eval<1, 1, 0>();
     else damped ? eval<1, 0, 1>() : eval<1, 0, 0>();
@@ -1029,9 +1027,11 @@ void BondCement::import_callback(int n, char *cbuf, void *ptr)
 
 void BondCement::prepare_fast_paths()
 {
+  any_damped = 0;
   for (int i = 1; i <= atom->nbondtypes; i++) {
     const Law &p = law[i];
     gamma_of[i] = setflag[i] ? p.gamma : 0.0;
+    if (gamma_of[i] > 0.0) any_damped = 1;
     fast_form[i] = FAST_NONE;
     prepared[i] = CementZonesPrepared();
     prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path

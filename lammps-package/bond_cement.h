@@ -89,6 +89,7 @@ class BondCement : public Bond {
   int *nodes_kend;        // per fixed node law: the first node at or beyond its d_fast
   int *set_zones_type;    // per type: a 4-zone law with instant set (fast path with its own r0)
   double *gamma_of;       // per type: law[type].gamma
+  int any_damped;         // some type has gamma > 0
   bool in_fast_path(int type, double r) const    // as eval() decides it, to the bit
   {
     if (r < prepared[type].r1) return true;
