@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
 # lammps-cement set-up: the one path both README commands go through.
 #
-#   tools/setup.sh            install what is missing, provide a LAMMPS, build the plugin and tests
+#   tools/setup.sh               install what is missing, provide a LAMMPS, build the plugin and tests
+#   tools/setup.sh --fetch-only  only fetch, check and patch the LAMMPS source into the cache
+#
+# Which LAMMPS: LAMMPS_CEMENT_LAMMPS=20260704 (LAMMPS 4Jul2026, the default) or 20250204 (4Feb2025,
+# Debian stable's). The plugin and tests are built into CEMENT_BUILD_DIR (default build/).
 #
 # Where LAMMPS comes from, in order:
 #   1. LAMMPS_SOURCE_DIR=/path/to/lammps   a user's own source tree (it is built into the cache,
 #      unless LAMMPS_BUILD_DIR names a build of that tree with liblammps.so and lmp in it);
-#   2. Debian's `lammps` source package 20250204+dfsg.1 (suite trixie), fetched with `apt-get source`
-#      through a private, temporary deb-src list whose URI is read from this machine's own apt
-#      sources, its tarball checked against a pinned SHA256.
+#   2. Debian's `lammps` source package of that version (select_lammps below), fetched with
+#      `apt-get source` through a private, temporary deb-src list whose URI is read from this
+#      machine's own apt sources, its tarball checked against a pinned SHA256, then patched with
+#      tools/lammps-patches/<version>/*.patch (each says why, and whether upstream has it).
 # The LAMMPS build is cached outside the clone in ${LAMMPS_CEMENT_CACHE:-/var/cache/lammps-cement},
-# keyed by LAMMPS version and configuration; it is rebuilt only when that key changes.
+# keyed by LAMMPS version, patches and configuration; it is rebuilt only when that key changes.
 #
 # On success it writes build/lammps.env (LMP, LAMMPS_SOURCE_DIR, LAMMPS_BUILD_DIR, LAMMPS_PLUGIN_PATH,
 # LAMMPS_POTENTIALS, MPIRUN) for the other scripts to source.
@@ -19,14 +24,28 @@ set -euo pipefail
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 CACHE=${LAMMPS_CEMENT_CACHE:-/var/cache/lammps-cement}
 JOBS=${JOBS:-$(nproc)}
+BUILD=${CEMENT_BUILD_DIR:-$REPO/build}   # the plugin and tests
+case "$BUILD" in /*) ;; *) BUILD="$PWD/$BUILD" ;; esac
 
-# The Debian source package we build when the user brings no LAMMPS of their own.
+# The LAMMPS versions we support, each Debian's source package with its tarball pinned by SHA256.
+# LAMMPS_CEMENT_LAMMPS picks one (default: the newest); patches/<tag>/*.patch are applied to it.
+SUPPORTED_LAMMPS=(20260704 20250204)
+select_lammps() {
+  case "$1" in
+    20260704) # LAMMPS 4Jul2026 (Debian forky/sid)
+      DEB_VERSION=20260704+dfsg-2 DEB_SUITE=sid DEB_TARBALL=lammps_20260704+dfsg.orig.tar.gz
+      DEB_SHA256=cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62
+      DEB_TOPDIR=.  LAMMPS_VERSION_STRING="4 Jul 2026" ;;  # (this tarball has no top folder)
+    20250204) # LAMMPS 4Feb2025 (Debian trixie, stable)
+      DEB_VERSION=20250204+dfsg.1-2 DEB_SUITE=trixie DEB_TARBALL=lammps_20250204+dfsg.1.orig.tar.xz
+      DEB_SHA256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
+      DEB_TOPDIR=lammps-4Feb2025  LAMMPS_VERSION_STRING="4 Feb 2025" ;;
+    *) die "LAMMPS_CEMENT_LAMMPS=$1 is not supported; choose one of: ${SUPPORTED_LAMMPS[*]}" ;;
+  esac
+  LAMMPS_TAG=$1
+}
 DEB_PKG=lammps
-DEB_VERSION=20250204+dfsg.1-2
-DEB_SUITE=trixie
-DEB_TARBALL=lammps_20250204+dfsg.1.orig.tar.xz
-DEB_SHA256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
-DEB_TOPDIR=lammps-4Feb2025
+PATCH_DIR="$REPO/tools/lammps-patches"
 
 # The LAMMPS configuration. Changing anything here changes the cache key.
 LAMMPS_CMAKE_FLAGS=(
@@ -80,31 +99,46 @@ debian_uri() {
   } 2>/dev/null | grep -E '^(https?|file|mirror[^:]*):' | grep -v -i -E 'security|nodesource|google' | sed -n 1p
 }
 
-fetch_debian_source() {
-  local dest=$1 tmp uri
+# Fetch, check and unpack the selected Debian source package into $1, then apply its patches.
+# Runs in a subshell so that its temporary folder is removed however it ends (a `trap ... RETURN`
+# would stay set for every later function return, where $tmp is out of scope under set -u).
+fetch_debian_source() (
+  dest=$1
   uri=$(debian_uri || true)
   [ -n "$uri" ] || die "no Debian archive found in /etc/apt/sources*: cannot fetch the LAMMPS source.
   Bring your own LAMMPS tree instead: LAMMPS_SOURCE_DIR=/path/to/lammps $0"
   tmp=$(mktemp -d)
-  trap 'rm -rf "$tmp"' RETURN
+  trap 'rm -rf "$tmp" "$dest.partial"' EXIT
   mkdir -p "$tmp/lists/partial"
   echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] $uri $DEB_SUITE main" >"$tmp/sources.list"
-  local aptopts=(-o "Dir::Etc::SourceList=$tmp/sources.list" -o Dir::Etc::SourceParts=/dev/null
-                 -o "Dir::State::Lists=$tmp/lists" -o Debug::NoLocking=1)
+  aptopts=(-o "Dir::Etc::SourceList=$tmp/sources.list" -o Dir::Etc::SourceParts=/dev/null
+           -o "Dir::State::Lists=$tmp/lists" -o Debug::NoLocking=1)
   say "fetching Debian source package $DEB_PKG=$DEB_VERSION ($DEB_SUITE) through a temporary deb-src list"
   apt-get "${aptopts[@]}" update -q >"$tmp/update.log" 2>&1 \
     || die "could not read the $DEB_SUITE source index: $(tail -n 2 "$tmp/update.log")"
-  # apt-get source may fail on the .dsc and exit non-zero while the tarball arrived intact:
-  # the SHA256 below is what we trust, not the exit code.
+  # apt-get source may fail on the .dsc (the archive can drop a Debian revision while the
+  # tarball stays) and exit non-zero while the tarball arrived intact: the SHA256 is what we trust.
   (cd "$tmp" && apt-get "${aptopts[@]}" source --download-only "$DEB_PKG=$DEB_VERSION" >"$tmp/source.log" 2>&1) || true
   [ -f "$tmp/$DEB_TARBALL" ] || die "apt-get source did not deliver $DEB_TARBALL: $(tail -n 3 "$tmp/source.log")"
   echo "$DEB_SHA256  $tmp/$DEB_TARBALL" | sha256sum -c --quiet - \
     || die "$DEB_TARBALL does not match its pinned SHA256; refusing to build it"
   say "unpacking $DEB_TARBALL"
-  mkdir -p "$dest.partial"
-  tar -xJf "$tmp/$DEB_TARBALL" -C "$dest.partial"
-  mv "$dest.partial/$DEB_TOPDIR" "$dest"
-  rmdir "$dest.partial"
+  rm -rf "$dest.partial"; mkdir -p "$dest.partial"
+  tar -xf "$tmp/$DEB_TARBALL" -C "$dest.partial"
+  [ -f "$dest.partial/$DEB_TOPDIR/src/lammps.h" ] || die "$DEB_TARBALL has no $DEB_TOPDIR/src/lammps.h"
+  apply_patches "$dest.partial/$DEB_TOPDIR"
+  if [ "$DEB_TOPDIR" = . ]; then mv "$dest.partial" "$dest"; else mv "$dest.partial/$DEB_TOPDIR" "$dest"; fi
+)
+
+# The patches this LAMMPS version needs (tools/lammps-patches/<tag>/*.patch, in name order).
+patch_files() { ls "$PATCH_DIR/$LAMMPS_TAG"/*.patch 2>/dev/null || true; }
+
+apply_patches() {
+  local tree=$1 p
+  for p in $(patch_files); do
+    say "patching LAMMPS: $(basename "$p")"
+    patch -s -p1 -d "$tree" <"$p" || die "patch $p does not apply to $tree"
+  done
 }
 
 lammps_version() { # the LAMMPS_VERSION string of a source tree, e.g. "4 Feb 2025"
@@ -112,26 +146,44 @@ lammps_version() { # the LAMMPS_VERSION string of a source tree, e.g. "4 Feb 202
 }
 
 main() {
+  local fetch_only=0
+  case "${1:-}" in
+    --fetch-only) fetch_only=1 ;;  # fetch, check and patch the LAMMPS source, then stop (a test uses it)
+    "") ;;
+    -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d'; exit 0 ;;
+    *) die "unknown argument '$1' (allowed: --fetch-only, --help)" ;;
+  esac
+  select_lammps "${LAMMPS_CEMENT_LAMMPS:-${SUPPORTED_LAMMPS[0]}}"
   ensure_packages
   mkdir -p "$CACHE"
 
-  local src
+  local src patches_key
+  patches_key=$(patch_files | xargs -r cat | sha256sum | cut -c1-8)
   if [ -n "${LAMMPS_SOURCE_DIR:-}" ]; then
     src=$(cd "$LAMMPS_SOURCE_DIR" 2>/dev/null && pwd) || die "LAMMPS_SOURCE_DIR=$LAMMPS_SOURCE_DIR does not exist"
     [ -f "$src/src/lammps.h" ] && [ -f "$src/cmake/CMakeLists.txt" ] \
       || die "LAMMPS_SOURCE_DIR=$src is not a LAMMPS source tree (no src/lammps.h or cmake/CMakeLists.txt)"
   else
-    src="$CACHE/src/$DEB_TOPDIR"
+    # the patched source, keyed by version and by the patches applied to it
+    src="$CACHE/src/lammps-$LAMMPS_TAG-p$patches_key"
     if [ ! -f "$src/src/lammps.h" ]; then
       mkdir -p "$CACHE/src"
-      rm -rf "$src" "$src.partial"
+      rm -rf "$src"
       fetch_debian_source "$src"
     fi
   fi
   local version; version=$(lammps_version "$src")
   [ -n "$version" ] || die "cannot read LAMMPS_VERSION from $src/src/version.h"
-  if [ "$version" != "4 Feb 2025" ]; then
-    say "note: LAMMPS '$version' (tested with '4 Feb 2025')"
+  if [ -z "${LAMMPS_SOURCE_DIR:-}" ] && [ "$version" != "$LAMMPS_VERSION_STRING" ]; then
+    die "$src holds LAMMPS '$version', not '$LAMMPS_VERSION_STRING'"
+  fi
+  case "$version" in
+    "4 Feb 2025"|"4 Jul 2026") ;;
+    *) say "note: LAMMPS '$version' (tested with '4 Feb 2025' and '4 Jul 2026')" ;;
+  esac
+  if [ "$fetch_only" -eq 1 ]; then
+    say "source ready: $src (LAMMPS '$version', patches key $patches_key)"
+    return 0
   fi
 
   local build
@@ -141,9 +193,9 @@ main() {
       || die "LAMMPS_BUILD_DIR=$build has no lmp and liblammps.so (build LAMMPS with -D BUILD_SHARED_LIBS=on -D PKG_PLUGIN=on)"
   else
     local key
-    key=$( { echo "$src"; echo "$version"; printf '%s\n' "${LAMMPS_CMAKE_FLAGS[@]}"; c++ --version | head -n 1; mpicxx --showme:version 2>/dev/null || true; } \
+    key=$( { echo "$src"; echo "$version"; echo "$patches_key"; printf '%s\n' "${LAMMPS_CMAKE_FLAGS[@]}"; c++ --version | head -n 1; mpicxx --showme:version 2>/dev/null || true; } \
            | sha256sum | cut -c1-12)
-    build="$CACHE/build-${version// /}-$key"
+    build="$CACHE/build-$LAMMPS_TAG-$key"
     if [ ! -f "$build/.complete" ]; then
       say "building LAMMPS '$version' into $build (about 6 minutes on 2 cores; cached afterwards)"
       rm -rf "$build"
@@ -160,29 +212,30 @@ main() {
     grep -q -w -- "$pkg" <<<"$pkgs" || die "the LAMMPS in $build lacks package $pkg"
   done
 
-  say "building the CEMENT plugin and tests in $REPO/build"
-  cmake -S "$REPO" -B "$REPO/build" -D CMAKE_BUILD_TYPE=Release \
-        -D LAMMPS_SOURCE_DIR="$src" -D LAMMPS_BUILD_DIR="$build" >"$REPO/build-configure.log" 2>&1 \
-    || { tail -n 30 "$REPO/build-configure.log" >&2; die "configuring the plugin failed"; }
-  rm -f "$REPO/build-configure.log"
-  if ! cmake --build "$REPO/build" -j "$JOBS" >"$REPO/build/build.log" 2>&1; then
-    grep -E -A5 ': (error|fatal error):' "$REPO/build/build.log" | head -n 60 >&2 || tail -n 40 "$REPO/build/build.log" >&2
-    die "building the plugin failed: see $REPO/build/build.log"
+  say "building the CEMENT plugin and tests in $BUILD"
+  cmake -S "$REPO" -B "$BUILD" -D CMAKE_BUILD_TYPE=Release \
+        -D LAMMPS_SOURCE_DIR="$src" -D LAMMPS_BUILD_DIR="$build" >"$BUILD.configure.log" 2>&1 \
+    || { tail -n 30 "$BUILD.configure.log" >&2; die "configuring the plugin failed"; }
+  rm -f "$BUILD.configure.log"
+  if ! cmake --build "$BUILD" -j "$JOBS" >"$BUILD/build.log" 2>&1; then
+    grep -E -A5 ': (error|fatal error):' "$BUILD/build.log" | head -n 60 >&2 || tail -n 40 "$BUILD/build.log" >&2
+    die "building the plugin failed: see $BUILD/build.log"
   fi
-  grep -E ': warning:' "$REPO/build/build.log" >&2 || true
+  grep -E ': warning:' "$BUILD/build.log" >&2 || true
 
-  cat >"$REPO/build/lammps.env" <<EOF
+  cat >"$BUILD/lammps.env" <<EOF
 # written by tools/setup.sh
+export LAMMPS_CEMENT_LAMMPS="$LAMMPS_TAG"
 export LAMMPS_SOURCE_DIR="$src"
 export LAMMPS_BUILD_DIR="$build"
 export LMP="$build/lmp"
-export LAMMPS_PLUGIN_PATH="$REPO/build"
+export LAMMPS_PLUGIN_PATH="$BUILD"
 export LAMMPS_POTENTIALS="$REPO/potentials"
 export MPIRUN="mpirun"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
 EOF
-  say "ready: source $REPO/build/lammps.env, then \$LMP -in your.in"
+  say "ready: source $BUILD/lammps.env, then \$LMP -in your.in"
 }
 
 main "$@"
