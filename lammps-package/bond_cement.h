@@ -13,8 +13,11 @@ BondStyle(cement,BondCement);
 
 #include "bond.h"
 
+#include "cement_breaks.h"
+#include "cement_coeffs.h"
 #include "cement_law.h"
 #include "dissipation_ledger.h"
+#include "fix_cement_history.h"
 
 #include <vector>
 
@@ -22,9 +25,13 @@ namespace LAMMPS_NS {
 
 // The breakable, instant-set cement of Luciani & Godard (1997), section 5 and Figure 10
 // (SPEC 1.2). The laws themselves are CementKernel::cement_force() and cement_nodes_force()
-// in kernels/cement_law.h; this class adds the per-bond rest length (instant set, kept by
-// LAMMPS's FixBondHistory, extended to data files and break counts by FixCementHistory),
-// irreversible breaking (bond type 0) and the break records.
+// in kernels/cement_law.h, the state machine of a bond kernels/cement_state.h; this class is
+// the force loop with its fast paths and the per-bond state cache. Around it, one way:
+//   cement_coeffs       the laws: bond_coeff, cement files, the one check (restarts too);
+//   cement_breaks       what a break does: topology, special lists, counts, records;
+//   cement_data_section the "Cement Bonds" data-file sections read back into the history;
+//   fix_cement_history  the per-bond rest length and state (LAMMPS's FixBondHistory, extended
+//                       to minimization, data files and restart counts).
 class BondCement : public Bond {
  public:
   BondCement(class LAMMPS *);
@@ -43,24 +50,8 @@ class BondCement : public Bond {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  enum { ZONES = 0, NODES = 1 };
-
-  // one cement law per bond type
-  struct Law {
-    int kind;                           // ZONES or NODES
-    int relative;                       // widths (and node extensions) are fractions of r0
-    int set;                            // instant set: each bond takes r0 from its own length
-    double r0;                          // rest length when not set
-    double gamma;                       // damping along the bond while bonded
-    CementKernel::CementZones zones;    // k1 k2 k3 z2 z3 (zones.r0 unused)
-    CementKernel::CementNodes nodes;
-  };
-
-  // counted on this processor: [1..4] breaks by the zone the bond came from (irreversible);
-  // [5] separations (a bond reached zone 4) and [6] re-assemblies (a separated bond back in
-  // zone 2 or 1: the zone-3 barrier failed), both in stateless mode
-  enum { NSEPARATIONS = 5, NREASSEMBLIES = 6 };
-  double nbreaks_local[7];
+  // the breaks' counts on this processor (CementBreaks::count, [1..6]), for compute cement/breaks
+  const double *break_counts() const { return breaks.count; }
 
   // force (positive = repulsive), energy and zone of law `type` at distance r, rest length r0
   double law_force(int type, double r0, double r, double &energy, int &zone) const;
@@ -73,7 +64,7 @@ class BondCement : public Bond {
  protected:
   template <int EVFLAG, int NEWTON_BOND, int DAMPED> void eval();
   template <bool ENERGY> double law_eval(int type, double r0, double r, double &energy, int &zone) const;
-  Law *law;
+  CementLaw *law;
   int stateless;
   double *r0_max_set;    // per type: largest rest length of a set bond at the last init
 
@@ -97,7 +88,7 @@ class BondCement : public Bond {
   }
 
   // the 4-zone law `p` at rest length r0 (relative widths scaled), prepared for the inner loop
-  static CementKernel::CementZonesPrepared zones_at(const Law &p, double r0)
+  static CementKernel::CementZonesPrepared zones_at(const CementLaw &p, double r0)
   {
     CementKernel::CementZones z = p.zones;
     z.r0 = r0;
@@ -109,14 +100,17 @@ class BondCement : public Bond {
   }
 
 
-  // The state of each bond of the current bond list: its zone at the last evaluation that went
-  // through law_general() (0 if never computed), + SEPARATED in stateless mode. A cache of
+  // The state of each bond of the current bond list (kernels/cement_state.h): its zone at the
+  // last evaluation (0 if never computed), + SEPARATED in stateless mode. A cache of
   // bondstore[n][1], rebuilt from it whenever the bond list is rebuilt; every change that must
-  // outlive the list goes to the history as well (store_state()).
-  //   The fast paths (a fixed-r0 law in zone 1 or 2) read no state at all: in it the force
-  // depends on r alone and nothing is recorded. So that no change of state is missed, every
-  // fast-law bond whose state is not 1 or 2 (never computed, in zone 3, separated) is on the
-  // `watched` list and looked at again after the loop (check_watched()).
+  // outlive the list goes to the history as well (store_state()), but 1 <-> 2, which fix
+  // CEMENT_HISTORY copies from this cache before atoms migrate or files are written.
+  //   The fast paths (zone 1 or 2) compute no state change: there the force depends on r alone.
+  // They keep 1 <-> 2 up to date in the cache (so that a break is counted under the zone the
+  // bond was in the step before), and only for a bond whose state is 1 or 2. So that no other
+  // change of state is missed, every fast-law bond whose state is not 1 or 2 (never computed,
+  // in zone 3, separated) is on the `watched` list and looked at again after the loop
+  // (check_watched()).
   unsigned char *bond_state;
   int maxbond_state;
   bigint state_ncalls;    // neighbor->ncalls when bond_state was built
@@ -126,30 +120,23 @@ class BondCement : public Bond {
   void refresh_bond_state();
   void prepare_fast_paths();
 
+  CementStateCache state_cache;    // what fix CEMENT_HISTORY sees of bond_state
+
   char *id_fix_dummy_history, *id_fix_bond_history;
-  int special_update;                          // 1: a break also removes the pair from the special lists
-  char *id_fix_dummy_special;
-  class FixUpdateSpecialBonds *fix_update_special;
-  class FixCementHistory *fix_bond_history;
-  char *id_fix_store_local;
-  int store_local_freq;
-  class FixStoreLocal *fix_store_local;
+  FixCementHistory *fix_bond_history;
+  int history_deleted;    // raised by fix CEMENT_HISTORY's destructor (a user's unfix)
+  CementBreaks breaks;
 
   void allocate();
-  void read_file_entry(Law &, const char *file, const char *entry);
-  int parse_keywords(Law &, int narg, char **arg, int iarg, bool allow_r0, bool allow_widths);
-  void check_law(const Law &, const char *type);
+  void check_history();
+  void check_set_rest_length(int i1, int i2, int type, double r0);
   void store_state(int n, int i1, int i2, int type, double r0, int state);
   int change_state(int n, int i1, int i2, int type, double r0, int previous, int state);
   template <bool ENERGY>
   double law_general(int n, int i1, int i2, int type, double r, double &energy, int &zone);
+  enum { NOT_A_BOND = 0, BONDED = 1, BROKEN = 2 };
   int rest_length_of(int i, int j, int type, double &r0);
-  void break_bond(int i1, int i2, int type, int from_zone);
-  void add_store_local_fix();
-  void init_special_update();
   double ghost_cutoff();
-  void import_data_section();
-  static void import_callback(int, char *, void *);
 };
 
 }    // namespace LAMMPS_NS

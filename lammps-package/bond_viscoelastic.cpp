@@ -33,6 +33,9 @@ BondViscoelastic::BondViscoelastic(LAMMPS *_lmp) :
 {
   born_matrix_enable = 1;
   writedata = 1;
+  // as bond_style cement (its neighbor under bond_style hybrid), whose broken bonds stay in the
+  // topology as type 0: LAMMPS mixes only styles with the same partial_flag
+  partial_flag = 1;
 }
 
 /* ---------------------------------------------------------------------- */

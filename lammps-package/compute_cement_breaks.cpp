@@ -51,7 +51,7 @@ void ComputeCementBreaks::init()
 void ComputeCementBreaks::sum(double *all)
 {
   if (!bond) init();
-  MPI_Allreduce(&bond->nbreaks_local[1], all, 6, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&bond->break_counts()[1], all, 6, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ---------------------------------------------------------------------- */

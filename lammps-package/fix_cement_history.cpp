@@ -10,28 +10,68 @@
 
 #include "fix_cement_history.h"
 
-#include "bond_cement.h"
+#include "cement_data_section.h"
 
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "neighbor.h"
 
 #include <cmath>
 
 using namespace LAMMPS_NS;
 
-static constexpr int NCOUNTS = 6;    // BondCement::nbreaks_local[1..6]
+static constexpr int NCOUNTS = 6;         // CementBreaks::count[1..6]
+static constexpr int WITH_RECORDS = 100;   // format NCOUNTS + 100: break records follow
+static constexpr int RECORD_SIZE = 8;      // FixCementBreakRecords::NRECORD
 
 /* ---------------------------------------------------------------------- */
 
 FixCementHistory::FixCementHistory(LAMMPS *_lmp, int narg, char **arg) :
-    FixBondHistory(_lmp, narg, arg), bond(nullptr), data_relevant(0), counts_restored(0), ncol(0),
-    nwritten(0)
+    FixBondHistory(_lmp, narg, arg), break_counts(nullptr), records(nullptr), state_cache(nullptr), data_relevant(0),
+    deleted_flag(nullptr), counts_restored(0), ncol(0), max_bonds(0), nwritten(0)
 {
   setflag = nullptr;    // set by the bond style (FixBondHistory leaves it unset)
   for (double &c : restart_counts) c = 0.0;
   wd_section = 0;    // until some cement bond has a state worth writing
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixCementHistory::~FixCementHistory()
+{
+  if (deleted_flag) *deleted_flag = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCementHistory::setmask()
+{
+  return FixBondHistory::setmask() | FixConst::MIN_PRE_EXCHANGE | FixConst::MIN_POST_NEIGHBOR;
+}
+
+/* ----------------------------------------------------------------------
+   the zones 1 <-> 2 of the state cache into the bond store (only between
+   those two: every other change is stored when it happens), then
+   FixBondHistory copies the store to the per-atom arrays
+------------------------------------------------------------------------- */
+
+void FixCementHistory::pre_exchange()
+{
+  const CementStateCache *c = state_cache;
+  if (c && c->state && c->full_list && bondstore && c->ncalls == neighbor->ncalls &&
+      c->nbondlist == neighbor->nbondlist && update_flag && stored_flag) {
+    for (int n = 0; n < c->nbondlist; n++) {
+      const int now = c->state[n];
+      const double was = bondstore[n][1];
+      if ((now == 1 || now == 2) && (was == 1.0 || was == 2.0) && was != now) {
+        bondstore[n][1] = now;
+        updated_bond_flag = 1;
+      }
+    }
+  }
+  FixBondHistory::pre_exchange();
 }
 
 /* ----------------------------------------------------------------------
@@ -49,23 +89,28 @@ int FixCementHistory::written_here(int i, int m) const
 }
 
 /* ----------------------------------------------------------------------
-   write_data writes the section only when it holds something a data file
+   write_data writes the sections only when they hold something a data file
    would otherwise lose: a captured rest length (set) or a state (stateless)
-   of a bond computed at least once. Collective; called at every init (the
-   bond style's init_style) and after every run (for write_data noinit)
+   of a bond computed at least once; as many sections as the atom with the
+   most such bonds needs (CementDataSection::BONDS_PER_SECTION per section).
+   Collective; called at every init (the bond style's init_style) and after
+   every run (for write_data noinit)
 ------------------------------------------------------------------------- */
 
 void FixCementHistory::update_wd_section()
 {
-  int any = 0;
+  int nmax = 0;
   if (data_relevant)
-    for (int i = 0; i < atom->nlocal && !any; i++)
-      for (int m = 0; m < atom->num_bond[i]; m++)
-        if (written_here(i, m)) {
-          any = 1;
-          break;
-        }
-  MPI_Allreduce(&any, &wd_section, 1, MPI_INT, MPI_MAX, world);
+    for (int i = 0; i < atom->nlocal; i++) {
+      int count = 0;
+      for (int m = 0; m < atom->num_bond[i]; m++) count += written_here(i, m);
+      nmax = MAX(nmax, count);
+    }
+  int all;
+  MPI_Allreduce(&nmax, &all, 1, MPI_INT, MPI_MAX, world);
+  max_bonds = all;
+  constexpr int per = CementDataSection::BONDS_PER_SECTION;
+  wd_section = (all + per - 1) / per;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -86,16 +131,33 @@ void FixCementHistory::write_restart(FILE *fp)
   pre_exchange();    // as FixBondHistory::write_restart()
 
   double counts[NCOUNTS] = {0.0};
-  if (bond) MPI_Allreduce(&bond->nbreaks_local[1], counts, NCOUNTS, MPI_DOUBLE, MPI_SUM, world);
+  if (break_counts) MPI_Allreduce(&break_counts[1], counts, NCOUNTS, MPI_DOUBLE, MPI_SUM, world);
+
+  // the unreleased break records of every processor, gathered on proc 0
+  const int mine = records ? static_cast<int>(records->size()) : 0;
+  std::vector<int> sizes(comm->nprocs), displs(comm->nprocs);
+  MPI_Gather(&mine, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  for (int p = 0; p < comm->nprocs && comm->me == 0; p++) {
+    displs[p] = total;
+    total += sizes[p];
+  }
+  std::vector<double> rows(total);
+  MPI_Gatherv(records ? records->data() : nullptr, mine, MPI_DOUBLE, rows.data(), sizes.data(),
+              displs.data(), MPI_DOUBLE, 0, world);
 
   if (comm->me == 0) {
-    double list[2 + NCOUNTS];
-    list[0] = stored_flag;
-    list[1] = NCOUNTS;
-    for (int k = 0; k < NCOUNTS; k++) list[2 + k] = counts[k];
-    int size = (2 + NCOUNTS) * sizeof(double);
+    // stored_flag, the format (NCOUNTS + WITH_RECORDS), the counts, the number of records
+    // twice (n, -n-1: a corrupt count is told before it is used), the records
+    std::vector<double> list = {(double) stored_flag, (double) (NCOUNTS + WITH_RECORDS)};
+    list.insert(list.end(), counts, counts + NCOUNTS);
+    const double nrec = (double) (total / RECORD_SIZE);
+    list.push_back(nrec);
+    list.push_back(-nrec - 1.0);
+    list.insert(list.end(), rows.begin(), rows.end());
+    int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 2 + NCOUNTS, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
   }
 }
 
@@ -104,73 +166,107 @@ void FixCementHistory::write_restart(FILE *fp)
 void FixCementHistory::restart(char *buf)
 {
   auto *list = (double *) buf;
+  if (list[0] != 0.0 && list[0] != 1.0)
+    error->all(FLERR, "Bond style cement: corrupt restart file (history flag {})", list[0]);
   stored_flag = static_cast<int>(list[0]);
-  const int n = static_cast<int>(list[1]);
-  if (n != NCOUNTS)
-    error->all(FLERR, "Bond style cement: the restart file holds {} break counts, expected {}", n,
-               NCOUNTS);
-  for (int k = 0; k < NCOUNTS; k++) restart_counts[k] = list[2 + k];
+  // files of earlier versions hold the counts only (format NCOUNTS)
+  if (list[1] != NCOUNTS && list[1] != NCOUNTS + WITH_RECORDS)
+    error->all(FLERR, "Bond style cement: corrupt restart file (format {}, expected {} or {})",
+               list[1], NCOUNTS, NCOUNTS + WITH_RECORDS);
+  for (int k = 0; k < NCOUNTS; k++) {
+    const double c = list[2 + k];
+    if (!(c >= 0.0 && c <= 9.0e15) || c != std::floor(c))
+      error->all(FLERR, "Bond style cement: corrupt restart file (break count {} = {})", k + 1, c);
+    restart_counts[k] = c;
+  }
+  restart_records.clear();
+  if (list[1] == NCOUNTS + WITH_RECORDS) {
+    const double n = list[2 + NCOUNTS];
+    if (!(n >= 0.0 && n <= 1e12) || n != std::floor(n) || list[3 + NCOUNTS] != -n - 1.0)
+      error->all(FLERR, "Bond style cement: corrupt restart file ({} break records)", n);
+    const double *rows = list + 4 + NCOUNTS;
+    restart_records.assign(rows, rows + static_cast<bigint>(n) * RECORD_SIZE);
+  }
   counts_restored = 1;
 }
 
 /* ----------------------------------------------------------------------
-   the "Cement Bonds" section: one row per owned atom, ID then 3 values per
-   bond (partner ID, rest length, state), as many bonds as the atom with the
-   most, padded with zeros (partner 0: none). Collective
+   section mth ("Cement Bonds", "Cement Bonds 2", ...): one row per owned
+   atom, ID then 3 values per bond (partner ID, rest length, state) for the
+   atom's bonds mth*B to mth*B + B - 1 (B = BONDS_PER_SECTION) of those
+   written, padded with zeros (partner 0: none). Collective
 ------------------------------------------------------------------------- */
 
-void FixCementHistory::write_data_section_size(int /*mth*/, int &nx, int &ny)
+void FixCementHistory::write_data_section_size(int mth, int &nx, int &ny)
 {
-  int nmax = 0;
-  bigint n = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    int count = 0;
-    for (int m = 0; m < atom->num_bond[i]; m++) count += written_here(i, m);
-    nmax = MAX(nmax, count);
-    n += count;
+  if (mth == 0) {
+    pre_exchange();    // the zones 1 <-> 2 of the bond style's cache into the history
+    bigint n = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < atom->num_bond[i]; m++) n += written_here(i, m);
+    MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   }
-  int all;
-  MPI_Allreduce(&nmax, &all, 1, MPI_INT, MPI_MAX, world);
-  MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  ncol = 3 * MAX(all, 1);    // fix property/atom arrays need at least one column
+  ncol = 3 * bonds_in_section(mth);
   nx = atom->nlocal;
   ny = 1 + ncol;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixCementHistory::write_data_section_pack(int /*mth*/, double **buf)
+int FixCementHistory::bonds_in_section(int mth) const
 {
+  constexpr int per = CementDataSection::BONDS_PER_SECTION;
+  return MAX(1, MIN(per, max_bonds - mth * per));    // property/atom needs a column at least
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCementHistory::write_data_section_pack(int mth, double **buf)
+{
+  const int first = mth * CementDataSection::BONDS_PER_SECTION;
+  const int last = first + bonds_in_section(mth);
   double **stored = atom->darray[index];
   for (int i = 0; i < atom->nlocal; i++) {
     buf[i][0] = ubuf(atom->tag[i]).d;
-    int col = 1;
+    int col = 1, k = 0;
     for (int m = 0; m < atom->num_bond[i]; m++) {
       if (!written_here(i, m)) continue;
-      buf[i][col++] = ubuf(atom->bond_atom[i][m]).d;
-      buf[i][col++] = stored[i][m * ndata];
-      buf[i][col++] = stored[i][m * ndata + 1];
+      if (k >= first && k < last) {
+        buf[i][col++] = ubuf(atom->bond_atom[i][m]).d;
+        buf[i][col++] = stored[i][m * ndata];
+        buf[i][col++] = stored[i][m * ndata + 1];
+      }
+      k++;
     }
     for (; col <= ncol; col++) buf[i][col] = (col % 3 == 1) ? ubuf((tagint) 0).d : 0.0;
   }
 }
 
 /* ----------------------------------------------------------------------
-   only called by proc 0; the recipe goes into the log and, as the section's
-   comment (which read_data ignores), into the file itself
+   only called by proc 0; the recipe goes into the log (with the first
+   section) and, as each section's comment (which read_data ignores), into
+   the file itself
 ------------------------------------------------------------------------- */
 
-void FixCementHistory::write_data_section_keyword(int /*mth*/, FILE *fp)
+void FixCementHistory::write_data_section_keyword(int mth, FILE *fp)
 {
-  utils::print(fp, "\nCement Bonds # ID then partner-ID r0 state per bond; read with fix ID all "
-                   "property/atom d2_cement_bonds {} writedata no\n\n",
-               ncol);
+  using CementDataSection::array_name;
+  using CementDataSection::section_name;
+  utils::print(fp, "\n{} # ID then partner-ID r0 state per bond; read with fix ID all "
+                   "property/atom d2_{} {} writedata no\n\n",
+               section_name(mth), array_name(mth), ncol);
+  if (mth != 0) return;
+  std::string fixes, keywords;
+  for (int m = 0; m < wd_section; m++) {
+    fixes += fmt::format("  fix {} all property/atom d2_{} {} writedata no\n", array_name(m),
+                         array_name(m), 3 * bonds_in_section(m));
+    keywords += fmt::format(" fix {} NULL \"{}\"", array_name(m), section_name(m));
+  }
   utils::logmesg(lmp,
-                 "Bond style cement: wrote the rest lengths and states of {} cement bonds to "
-                 "section 'Cement Bonds' ({} values per atom). To read them back, before "
-                 "read_data:\n  fix cement_bonds all property/atom d2_cement_bonds {} writedata no\n"
-                 "  read_data FILE fix cement_bonds NULL \"Cement Bonds\"\n",
-                 nwritten, ncol, ncol);
+                 "Bond style cement: wrote the rest lengths and states of {} cement bonds to {} "
+                 "section(s) 'Cement Bonds'. To read them back, before read_data:\n{}"
+                 "  read_data FILE{}\n",
+                 nwritten, wd_section, fixes, keywords);
 }
 
 /* ----------------------------------------------------------------------

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <map>
 #include <string>
 #include <utility>
@@ -60,14 +61,42 @@ inline int cement_bonds_columns(const std::string &data_file)
 }
 
 // a fresh LAMMPS reads the data file back with the recipe of doc/bond_cement.rst
-inline std::string read_back(int newton_bond, const std::string &data_file, int ncol,
+// The fixes and read_data keywords that read back every "Cement Bonds" section of a data file
+// ("Cement Bonds", "Cement Bonds 2", ...), from the comment write_data puts on each section's
+// line: "Cement Bonds 2 # ... property/atom d2_cement_bonds_2 12 writedata no"
+struct CementRecipe {
+  std::string fixes, keywords;
+  int sections = 0;
+};
+inline CementRecipe cement_bonds_recipe(const std::string &data_file)
+{
+  CementRecipe r;
+  std::ifstream in(data_file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("Cement Bonds", 0) != 0) continue;
+    const auto hash = line.find(" #");
+    const std::string section = line.substr(0, hash);
+    const auto at = line.find("property/atom d2_");
+    if (hash == std::string::npos || at == std::string::npos) continue;
+    std::istringstream rest(line.substr(at + 17));
+    std::string name, n;
+    rest >> name >> n;
+    r.fixes += "fix " + name + " all property/atom d2_" + name + " " + n + " writedata no\n";
+    r.keywords += " fix " + name + " NULL \"" + section + "\"";
+    r.sections++;
+  }
+  return r;
+}
+
+inline std::string read_back(int newton_bond, const std::string &data_file,
                              const std::string &mode = "irreversible")
 {
+  const CementRecipe recipe = cement_bonds_recipe(data_file);
   return std::string("newton on ") + (newton_bond ? "on" : "off") +
       "\nunits si\natom_style bond\natom_modify map array\nboundary p p p\n"
-      "bond_style cement mode " + mode + "\npair_style zero 1.1\ncomm_modify cutoff 2.5\n"
-      "fix cement_bonds all property/atom d2_cement_bonds " + std::to_string(ncol) +
-      " writedata no\nread_data " + data_file + " fix cement_bonds NULL \"Cement Bonds\"\n"
+      "bond_style cement mode " + mode + "\npair_style zero 1.1\ncomm_modify cutoff 2.5\n" +
+      recipe.fixes + "read_data " + data_file + recipe.keywords + "\n"
       "compute nb all cement/breaks\ncompute ct all count/type bond\n"
       "thermo_style custom step pe c_nb c_ct\n" +
       (mode == "stateless" ? "thermo_modify lost/bond ignore\n" : "") +

@@ -280,10 +280,8 @@ TEST_P(BondCementMPIHistory, DataFileAndRestartFromOneRankToTwo)
 
   // the data file, read back with the recipe (written with newton_bond as set, read with the
   // other setting: the bonds change hands)
-  int ncol = (me == 0) ? cement_bonds_columns(data) : 0;
-  MPI_Bcast(&ncol, 1, MPI_INT, 0, MPI_COMM_WORLD);
   auto *lmp = make_lammps(MPI_COMM_WORLD);
-  commands(lmp, read_back(1 - newton, data, ncol, mode));
+  commands(lmp, read_back(1 - newton, data, mode));    // (the file is written: every rank reads)
   const BondTable read = bond_table(lmp, dump + "2");
   command(lmp, "run 150 post no");
   const BondTable later = bond_table(lmp, dump + "2");
@@ -302,7 +300,7 @@ TEST_P(BondCementMPIHistory, DataFileAndRestartFromOneRankToTwo)
   delete lmp;
 
   if (me != 0) return;
-  ASSERT_GT(ncol, 0);
+  ASSERT_GT(cement_bonds_columns(data), 0);
   expect_same_bonds(serial.at_write, read, "data file read on 2 ranks");
   // 150 steps on, the 2-rank trajectory differs from the 1-rank one by rounding (sums in
   // another order): measured 1.4e-12 on a force of 23 N

@@ -353,7 +353,7 @@ TEST_P(BondCementDataFile, KeepsCapturedRestLengthsBondByBond)
   ASSERT_GT(ncol, 0) << "write_data wrote no Cement Bonds section";
   EXPECT_EQ(ncol % 3, 0);
   restart_instance();
-  commands(read_back(newton_read, data, ncol));
+  commands(read_back(newton_read, data));
   expect_same_bonds(at_write, bond_table(lmp, dump), 1e-12, "read back");
   command("run 50 post no");
   expect_same_bonds(went_on, bond_table(lmp, dump), 1e-12, "50 steps on");
@@ -371,19 +371,19 @@ TEST_P(BondCementDataFile, KeepsCapturedRestLengthsBondByBond)
 INSTANTIATE_TEST_SUITE_P(NewtonBondWrittenAndRead, BondCementDataFile,
                          ::testing::Combine(::testing::Values(0, 1), ::testing::Values(0, 1)));
 
-// the same under bond_style hybrid, the cement beside harmonic links on the diagonals (compared
-// by the forces on the atoms: compute bond/local must not be used with hybrid on LAMMPS 4Feb2025)
+// the same under bond_style hybrid, the cement beside (undamped) viscoelastic links on the
+// diagonals, compared by the forces on the atoms
 TEST_F(BondCement, DataFileKeepsCapturedRestLengthsUnderHybrid)
 {
   const std::string data = CEMENT_BINARY_DIR "/tests/cement_history_hybrid.data";
   const std::string coeffs = "bond_coeff 1 cement zones 800 500 300 set 0.2 0.05 widths relative\n"
-                             "bond_coeff 2 harmonic 10 1.414\n";
+                             "bond_coeff 2 viscoelastic 20 1.414 0\n";
   std::string scene = history_scene(0);
   scene.replace(scene.find("extra/bond/per/atom 6 extra/special/per/atom 12"), 47,
                 "extra/bond/per/atom 18 extra/special/per/atom 40");
   const auto style = scene.find("bond_style cement");
   scene.replace(style, scene.find("special_bonds") - style,
-                "bond_style hybrid harmonic cement\n" + coeffs);
+                "bond_style hybrid viscoelastic cement\n" + coeffs);
   scene.replace(scene.find("pair_style zero 1.1"), 19, "pair_style zero 1.5");    // for the diagonals
   scene.replace(scene.find("create_bonds many"), 0, "create_bonds many all all 2 1.40 1.42\n");
   commands(scene);
@@ -400,9 +400,9 @@ TEST_F(BondCement, DataFileKeepsCapturedRestLengthsUnderHybrid)
   const int ncol = cement_bonds_columns(data);
   ASSERT_GT(ncol, 0);
   restart_instance();
-  std::string back = read_back(0, data, ncol);
+  std::string back = read_back(0, data);
   back.replace(back.find("bond_style cement mode irreversible"), 35,
-               "bond_style hybrid harmonic cement");
+               "bond_style hybrid viscoelastic cement");
   back.replace(back.find("pair_style zero 1.1"), 19, "pair_style zero 1.5");
   back.replace(back.find("compute nb"), 0, coeffs);    // hybrid writes no coefficients
   commands(back);
@@ -472,12 +472,19 @@ TEST_F(BondCement, DataFileBadRecipeClearErrors)
   command("write_data " + nofix + " nofix");
   const int ncol = cement_bonds_columns(data);
   ASSERT_GT(ncol, 3);
+  const CementRecipe full = cement_bonds_recipe(data);
+  ASSERT_GE(full.sections, 1);
   const std::string head = DATA_HEAD;
+  // the recipe with the first section's fix and keyword as given, the others as written
+  const std::string first_fix = full.fixes.substr(0, full.fixes.find('\n') + 1);
+  const std::string other_fixes = full.fixes.substr(first_fix.size());
+  const std::string first_kw = " fix cement_bonds NULL \"Cement Bonds\"";
+  const std::string other_kws = full.keywords.substr(full.keywords.find(first_kw) + first_kw.size());
   const auto read_with = [&](const std::string &fix, const std::string &file,
                              const std::string &section) {
     restart_instance();
-    return error_of(head + fix + "\nread_data " + file + " fix cement_bonds NULL " + section +
-                    "\nrun 0 post no");
+    return error_of(head + fix + "\n" + other_fixes + "read_data " + file +
+                    " fix cement_bonds NULL " + section + other_kws + "\nrun 0 post no");
   };
   const auto recipe = [](int n) {
     return "fix cement_bonds all property/atom d2_cement_bonds " + std::to_string(n) +
@@ -499,10 +506,11 @@ TEST_F(BondCement, DataFileBadRecipeClearErrors)
     const std::string out = data + ".edited";
     std::ofstream o(out);
     std::string line;
-    bool section = false;
+    int section = 0;
     while (std::getline(in, line)) {
-      if (line.rfind("Cement Bonds", 0) == 0) section = true;
-      if (section && line.rfind(id + " ", 0) == 0) line.replace(line.find(from), from.size(), to);
+      if (line.rfind("Cement Bonds", 0) == 0) section++;
+      if (section == 1 && line.rfind(id + " ", 0) == 0 && line.find(from) != std::string::npos)
+        line.replace(line.find(from), from.size(), to);
       o << line << "\n";
     }
     return out;
@@ -523,7 +531,7 @@ TEST_F(BondCement, DataFileBadRecipeClearErrors)
     const std::string entry = " " + partner + " " + r0 + " " + state;
     EXPECT_THAT(read_with(fix, edited(id, entry, " " + partner + " " + r0 + " 7"),
                           "\"Cement Bonds\""),
-                HasSubstr("bad entry in d2_cement_bonds (section Cement Bonds) of atom " + id));
+                HasSubstr("bad entry in section Cement Bonds (cement_bonds) of atom " + id));
     EXPECT_THAT(read_with(fix, edited(id, entry, " " + partner + " -1 " + state),
                           "\"Cement Bonds\""),
                 HasSubstr("r0 -1"));
@@ -531,11 +539,28 @@ TEST_F(BondCement, DataFileBadRecipeClearErrors)
                           "\"Cement Bonds\""),
                 HasSubstr("names the bond " + id + "-" + id + ", which is not a cement bond here"));
   }
+  {
+    // a bond named twice: a row whose second bond is replaced by a copy of its first
+    std::ifstream in(data);
+    std::string line, id, p1 = "0", r1, s1, p2, r2, s2;
+    while (std::getline(in, line) && line.rfind("Cement Bonds", 0) != 0) {}
+    std::getline(in, line);
+    while (std::getline(in, line) && !line.empty()) {
+      std::istringstream row(line);
+      row >> id >> p1 >> r1 >> s1 >> p2 >> r2 >> s2;
+      if (p1 != "0" && p2 != "0") break;
+    }
+    ASSERT_NE(p2, "0") << "no row with two bonds";
+    const std::string second = " " + p2 + " " + r2 + " " + s2;
+    EXPECT_THAT(read_with(fix, edited(id, second, " " + p1 + " " + r1 + " " + s1),
+                          "\"Cement Bonds\""),
+                HasSubstr("names the bond " + id + "-" + p1 + " twice"));
+  }
   std::remove((data + ".edited").c_str());
   // a property cement_bonds of the wrong kind, however it came: integers, not 3 per bond
   for (const auto &[prop, says] :
-       {std::make_pair("i2_cement_bonds 3", "found an integer array i2_cement_bonds"),
-        std::make_pair("d2_cement_bonds 4", "found d2_cement_bonds with 4 values"),
+       {std::make_pair("i2_cement_bonds 3", "found an integer array"),
+        std::make_pair("d2_cement_bonds 4", "found an array of 4 values"),
         std::make_pair("d_cement_bonds", "found a vector")}) {
     restart_instance();
     EXPECT_THAT(error_of(head + "fix cement_bonds all property/atom " + prop + "\nread_data " +

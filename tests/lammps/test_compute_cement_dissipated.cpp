@@ -316,8 +316,9 @@ TEST_F(ComputeCementDissipated, FindsTheStylesInsideHybrid)
   // the same block with every style split in two halves under hybrid: the same ledger
   const std::string bonds = "bond_style viscoelastic\nbond_coeff * 200.0 1.0 1.0";
   const std::string pairs = "pair_style bumper 1.2\npair_coeff 1 1 800.0 1.1 2.0";
-  const std::string hbonds = "bond_style hybrid viscoelastic harmonic\n"
-                             "bond_coeff 1 viscoelastic 200.0 1.0 1.0\nbond_coeff 2 harmonic 50 1";
+  const std::string hbonds = "bond_style hybrid viscoelastic cement\n"
+                             "bond_coeff 1 viscoelastic 200.0 1.0 1.0\n"
+                             "bond_coeff 2 cement zones 50 50 50 1 0.2 0.02";
   const std::string hpairs = "pair_style hybrid/overlay bumper 1.2 bumper 1.2\n"
                              "pair_coeff 1 1 bumper 1 400.0 1.1 1.0\n"
                              "pair_coeff 1 1 bumper 2 400.0 1.1 1.0";

@@ -184,9 +184,9 @@ bond_coeff 3 0.0 0.0
   // a hexagonal wall data file with --hybrid coefficients, read with bond_style hybrid
   ASSERT_EQ(run(std::string(CEMENT_BUILD_EXE) + " wall --of hexa --rows 5 --columns 6 --hybrid --quiet -o " + dir + "/wall.data", out), 0) << out;
   const std::string wall = std::string(preamble) + R"LMP(read_data wall.data
-bond_style hybrid viscoelastic harmonic
+bond_style hybrid viscoelastic cement
 include wall.data.coeffs
-bond_coeff ${cb_cement_type} harmonic 0.0 0.0
+bond_coeff ${cb_cement_type} cement zones 0 0 0 set 0.1 0 widths relative
 )LMP" + report_at_rest;
   ASSERT_EQ(lmp(dir, wall, out), 0) << out;
   const Atom t = built("triple-hexagonal");

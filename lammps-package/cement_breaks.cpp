@@ -1,0 +1,221 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   The break of a cement bond: topology, special lists, counts, records.
+   See cement_breaks.h and doc/bond_cement.rst.
+------------------------------------------------------------------------- */
+
+#include "cement_breaks.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_cement_break_records.h"
+#include "fix_update_special_bonds.h"
+#include "force.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+CementBreaks::CementBreaks(LAMMPS *_lmp, const char *id_prefix) :
+    Pointers(_lmp), id_records(nullptr), records_every(0), records(nullptr), special(0),
+    id_dummy_special(nullptr), id_special(nullptr), fix_special(nullptr)
+{
+  for (double &c : count) c = 0.0;
+  id_special = utils::strdup(std::string(id_prefix) + "_SPECIAL");
+}
+
+/* ---------------------------------------------------------------------- */
+
+CementBreaks::~CementBreaks()
+{
+  if (modify->nfix && id_dummy_special && modify->get_fix_by_id(id_dummy_special))
+    modify->delete_fix(id_dummy_special);
+  delete[] id_records;
+  delete[] id_dummy_special;
+  delete[] id_special;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementBreaks::set_store_local(const char *id, int every)
+{
+  delete[] id_records;
+  id_records = utils::strdup(id);
+  records_every = every;
+  records = nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   a placeholder keeps the place of fix UPDATE_SPECIAL_BONDS in the fix list
+   until init makes it (the order of the fixes matters to LAMMPS)
+------------------------------------------------------------------------- */
+
+void CementBreaks::set_special_update(int flag)
+{
+  special = flag;
+  if (special && !id_dummy_special && !fix_special) {
+    id_dummy_special = utils::strdup(std::string(id_special) + "_DUMMY");
+    modify->add_fix(fmt::format("{} all DUMMY ", id_dummy_special));
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementBreaks::write_restart_settings(FILE *fp)
+{
+  const int len = id_records ? static_cast<int>(strlen(id_records)) + 1 : 0;
+  fwrite(&special, sizeof(int), 1, fp);
+  fwrite(&records_every, sizeof(int), 1, fp);
+  fwrite(&len, sizeof(int), 1, fp);
+  if (len) fwrite(id_records, sizeof(char), len, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementBreaks::read_restart_settings(FILE *fp)
+{
+  int flags[3] = {0, 0, 0};
+  if (comm->me == 0) utils::sfread(FLERR, flags, sizeof(int), 3, fp, nullptr, error);
+  MPI_Bcast(flags, 3, MPI_INT, 0, world);
+  if ((flags[0] != 0 && flags[0] != 1) || flags[1] < 0 || flags[2] < 0 || flags[2] > 256 ||
+      (flags[2] > 0) != (flags[1] > 0))
+    error->all(FLERR,
+               "Read_restart: bond_style cement settings are corrupt (special/update {}, "
+               "store/local every {}, fix-ID length {})",
+               flags[0], flags[1], flags[2]);
+  std::string id(flags[2], '\0');
+  if (flags[2]) {
+    if (comm->me == 0) utils::sfread(FLERR, &id[0], sizeof(char), flags[2], fp, nullptr, error);
+    MPI_Bcast(&id[0], flags[2], MPI_CHAR, 0, world);
+    if (id.back() != '\0' || !utils::is_id(id.c_str()))
+      error->all(FLERR, "Read_restart: bond_style cement store/local fix-ID is corrupt");
+  }
+  set_special_update(flags[0]);
+  if (flags[2]) set_store_local(id.c_str(), flags[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementBreaks::add_record_fix()
+{
+  if (!id_records) return;
+  Fix *ifix = modify->get_fix_by_id(id_records);
+  if (!ifix)
+    ifix = modify->add_fix(fmt::format("{} all CEMENT/BREAK/RECORDS {}", id_records, records_every));
+  records = dynamic_cast<FixCementBreakRecords *>(ifix);
+  if (!records)
+    error->all(FLERR, "Bond_style cement store/local {}: fix {} exists and is of style {}, not "
+                      "the cement's break records: choose another fix-ID",
+               id_records, id_records, ifix->style);
+  if (records->every() != records_every)
+    error->all(FLERR, "Bond_style cement store/local {} {}: fix {} exists with period {}: "
+                      "unfix it or use the same period",
+               id_records, records_every, id_records, records->every());
+}
+
+/* ----------------------------------------------------------------------
+   the fixes the breaks need, and a check that a user's unfix did not
+   remove them since they were made (their pointers would be left dangling)
+------------------------------------------------------------------------- */
+
+void CementBreaks::init()
+{
+  if (records && modify->get_fix_by_id(id_records) != records) records = nullptr;
+  add_record_fix();
+  if (special) init_special_update();
+}
+
+/* ----------------------------------------------------------------------
+   special/update yes: breaks update the special lists through LAMMPS's own
+   fix update/special/bonds (as BPM does), which needs newton_bond off and
+   special weights lj 0 1 1, coul 1 1 1
+------------------------------------------------------------------------- */
+
+void CementBreaks::init_special_update()
+{
+  if (force->newton_bond)
+    error->all(FLERR,
+               "Bond_style cement special/update yes needs newton_bond off: use 'newton on off'");
+  if (force->special_lj[1] != 0.0 || force->special_lj[2] != 1.0 || force->special_lj[3] != 1.0 ||
+      force->special_coul[1] != 1.0 || force->special_coul[2] != 1.0 ||
+      force->special_coul[3] != 1.0)
+    error->all(FLERR,
+               "Bond_style cement special/update yes needs 'special_bonds lj 0 1 1 coul 1 1 1' "
+               "(bonded pairs excluded from the pair style until their bond breaks)");
+  if (fix_special) {
+    // made here before: it must still be there
+    bool there = false;
+    for (auto *f : modify->get_fix_by_style("UPDATE_SPECIAL_BONDS")) there |= (f == fix_special);
+    if (there) return;
+    error->all(FLERR,
+               "Bond_style cement special/update yes: its fix UPDATE_SPECIAL_BONDS ({}) was "
+               "deleted (unfix): breaks could no longer update the special lists. It is internal "
+               "to bond_style cement: never unfix it",
+               id_special);
+  }
+  auto fixes = modify->get_fix_by_style("UPDATE_SPECIAL_BONDS");
+  if (!fixes.empty()) {
+    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(fixes[0]);
+  } else if (id_dummy_special && modify->get_fix_by_id(id_dummy_special)) {
+    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(
+        modify->replace_fix(id_dummy_special, fmt::format("{} all UPDATE_SPECIAL_BONDS", id_special), 1));
+  } else {
+    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(
+        modify->add_fix(fmt::format("{} all UPDATE_SPECIAL_BONDS", id_special)));
+  }
+  if (id_dummy_special && modify->get_fix_by_id(id_dummy_special)) modify->delete_fix(id_dummy_special);
+  delete[] id_dummy_special;
+  id_dummy_special = nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   break the bond lo-hi for ever: type 0 in the owned copies on this
+   processor (as bond_style quartic does; with the style's partial_flag,
+   LAMMPS's neighbor lists skip type-0 bonds before they look for the
+   partner, so two fragments may part beyond the ghost cutoff with LAMMPS's
+   default thermo_modify lost/bond error). Counted and recorded once over all
+   processors: at the copy of the atom with the lower ID (newton_bond off:
+   both atoms hold the bond) or at the only copy (newton_bond on)
+------------------------------------------------------------------------- */
+
+void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
+{
+  // the pair leaves the special lists, so that bumpers act between the two masses again; a
+  // processor holding two copies of the bond (periodic, one processor thick) reports it once
+  if (fix_special && !(lo >= atom->nlocal && atom->map(atom->tag[lo]) < atom->nlocal))
+    fix_special->add_broken_bond(lo, hi);
+
+  int counted = 0;
+  const tagint t[2] = {atom->tag[lo], atom->tag[hi]};
+  for (int k = 0; k < 2; k++) {
+    const int a = atom->map(t[k]);
+    if (a < 0 || a >= atom->nlocal) continue;
+    for (int m = 0; m < atom->num_bond[a]; m++) {
+      if (atom->bond_atom[a][m] != t[1 - k] || atom->bond_type[a][m] != type) continue;
+      atom->bond_type[a][m] = 0;
+      if (force->newton_bond || k == 0) counted = 1;
+      break;
+    }
+  }
+  if (!counted) return;
+
+  count[from_zone] += 1.0;
+  if (records) {
+    double **x = atom->x;
+    double row[FixCementBreakRecords::NRECORD];
+    row[0] = update->ntimestep;
+    row[1] = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    row[2] = atom->tag[lo];
+    row[3] = atom->tag[hi];
+    for (int d = 0; d < 3; d++) row[4 + d] = 0.5 * (x[lo][d] + x[hi][d]);
+    row[7] = from_zone;
+    records->add(row);
+  }
+}

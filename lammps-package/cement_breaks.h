@@ -1,0 +1,59 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   What a break of bond_style cement does besides stopping the force: the
+   bond turns type 0 (as bond_style quartic does), the pair leaves the
+   special lists (special/update yes), it is counted by the zone it came
+   from, and recorded (store/local). Not a style: owned by BondCement.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_CEMENT_BREAKS_H
+#define LMP_CEMENT_BREAKS_H
+
+#include "pointers.h"
+
+namespace LAMMPS_NS {
+
+class CementBreaks : protected Pointers {
+ public:
+  CementBreaks(class LAMMPS *, const char *id_prefix);
+  ~CementBreaks() override;
+
+  // counted on this processor: [1..4] breaks by the zone the bond came from (irreversible);
+  // [5] separations (a bond reached zone 4) and [6] re-assemblies (a separated bond back in
+  // zone 2 or 1: the zone-3 barrier failed), both in stateless mode. [0] unused.
+  enum { NCOUNTS = 6, NSEPARATIONS = 5, NREASSEMBLIES = 6 };
+  double count[NCOUNTS + 1];
+
+  // bond_style keywords: store/local fix-ID N, special/update yes|no
+  void set_store_local(const char *id, int every);
+  void set_special_update(int flag);
+  int special_update() const { return special; }
+
+  // the store/local and special/update settings, in the bond style's restart settings
+  void write_restart_settings(FILE *);
+  void read_restart_settings(FILE *);
+
+  // the fixes they need, made or found, and still there (a user's unfix is an error)
+  void init();
+  // once the box exists: the record fix (so that it exists for dumps defined before the run)
+  void add_record_fix();
+  class FixCementBreakRecords *record_fix() const { return records; }
+
+  // bond lo-hi (tag[lo] < tag[hi]) of this type breaks, from zone `from_zone`: type 0 in the
+  // owned copies of lo and hi, counted and recorded once over all processors
+  void break_bond(int lo, int hi, int type, int from_zone);
+
+ private:
+  char *id_records;    // the user's store/local fix-ID
+  int records_every;
+  class FixCementBreakRecords *records;
+  int special;
+  char *id_dummy_special, *id_special;
+  class FixUpdateSpecialBonds *fix_special;
+  void init_special_update();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,56 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   The coefficients of bond_style cement: one CementLaw per bond type, read
+   from a bond_coeff line (zones, nodes or a named entry of a cement file),
+   checked, and written back to data files. The one check serves bond_coeff,
+   read_restart and fix adapt alike: whatever comes in is validated here.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_CEMENT_COEFFS_H
+#define LMP_CEMENT_COEFFS_H
+
+#include "pointers.h"
+
+#include "cement_law.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+// one cement law: a bond type's coefficients (plain data: it is written to restart files as is
+// and sent with MPI_BYTE, so it holds no pointers)
+struct CementLaw {
+  enum { ZONES = 0, NODES = 1 };
+  int kind = ZONES;                      // ZONES or NODES
+  int relative = 0;                      // widths (and node extensions) are fractions of r0
+  int set = 0;                           // instant set: each bond takes r0 from its own length
+  double r0 = 0.0;                       // rest length when not set (length)
+  double gamma = 0.0;                    // damping along the bond while bonded (force/velocity)
+  CementKernel::CementZones zones;       // k1 k2 k3 z2 z3 (zones.r0 unused)
+  CementKernel::CementNodes nodes;       // d_i (length, or fraction of r0), F_i (force)
+};
+
+class CementCoeffs : protected Pointers {
+ public:
+  CementCoeffs(class LAMMPS *lmp) : Pointers(lmp) {}
+
+  // bond_coeff T zones|nodes|file ... (arg[0] is T): the law, checked (error->all otherwise)
+  CementLaw parse(int narg, char **arg);
+
+  // every value of a law in range, and the quantities derived from it finite (the strength,
+  // the energy to break, the node slopes); `where` names the origin in the message
+  // ("Bond_coeff cement 2", "Read_restart bond_style cement type 2")
+  void check(const CementLaw &law, const std::string &where);
+
+  // the line write_data writes for type `type` (its bond_coeff arguments, full precision)
+  static std::string data_line(int type, const CementLaw &law);
+
+ private:
+  int parse_keywords(CementLaw &, int narg, char **arg, int iarg, bool allow_r0, bool allow_widths);
+  void read_file_entry(CementLaw &, const char *file, const char *entry);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,129 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   fix CEMENT/BREAK/RECORDS: the break records of bond_style cement for
+   dump local, none lost (see the header). See doc/bond_cement.rst.
+------------------------------------------------------------------------- */
+
+#include "fix_cement_break_records.h"
+
+#include "comm.h"
+#include "dump.h"
+#include "error.h"
+#include "output.h"
+#include "update.h"
+
+#include <cstring>
+#include <map>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+// Dump keeps the field names of a dump local (e.g. "f_brk[1]") protected; a derived class may
+// name the member, and the member pointer applies to any Dump (as hybrid_substyles.h does)
+struct DumpAccess : public Dump {
+  static constexpr std::map<std::string, int> Dump::*key2col_of = &DumpAccess::key2col;
+};
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixCementBreakRecords::FixCementBreakRecords(LAMMPS *_lmp, int narg, char **arg) :
+    Fix(_lmp, narg, arg), nevery_release(0)
+{
+  if (narg != 4) error->all(FLERR, "Illegal fix CEMENT/BREAK/RECORDS command: made by bond_style cement");
+  nevery_release = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (nevery_release <= 0)
+    error->all(FLERR, "Fix CEMENT/BREAK/RECORDS: N = {} is out of range (must be > 0)", arg[3]);
+  local_flag = 1;
+  size_local_cols = NRECORD;
+  size_local_rows = 0;
+  local_freq = nevery_release;
+  array_local = nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCementBreakRecords::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ----------------------------------------------------------------------
+   a dump local of these records every M != N steps would miss the rows of
+   the releases between two of its snapshots (M a multiple of N), or see
+   none (LAMMPS refuses M not a multiple of N): the periods must be equal
+------------------------------------------------------------------------- */
+
+void FixCementBreakRecords::init()
+{
+  const std::string mine = std::string("f_") + id;
+  for (int i = 0; i < output->ndump; i++) {
+    Dump *dump = output->dump[i];
+    if (strcmp(dump->style, "local") != 0) continue;
+    bool uses = false;
+    for (const auto &field : dump->*DumpAccess::key2col_of)
+      if (field.first == mine || field.first.rfind(mine + "[", 0) == 0) uses = true;
+    if (!uses) continue;
+    if (output->every_dump[i] != nevery_release)
+      error->all(FLERR,
+                 "Bond_style cement store/local {} {}: dump {} writes these break records every "
+                 "{} steps, but they are released every {} steps, so records would be lost: use "
+                 "the same period in both (store/local {} {})",
+                 id, nevery_release, dump->id,
+                 output->every_dump[i] ? std::to_string(output->every_dump[i]) : "variable",
+                 nevery_release, id,
+                 output->every_dump[i] ? std::to_string(output->every_dump[i]) : "N");
+  }
+}
+
+/* ----------------------------------------------------------------------
+   released at the end of a step that is a multiple of N, never at a run's
+   set-up: a dump writes a given step once, so rows released by the set-up
+   of a second run at the same step would never be written. Rows made at a
+   set-up (a bond born beyond r2) go out with the next release.
+------------------------------------------------------------------------- */
+
+void FixCementBreakRecords::end_of_step()
+{
+  if (update->ntimestep % nevery_release == 0) release();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCementBreakRecords::release()
+{
+  released.swap(pending);
+  pending.clear();
+  size_local_rows = static_cast<int>(released.size() / NRECORD);
+  rows.resize(size_local_rows);
+  for (int r = 0; r < size_local_rows; r++) rows[r] = &released[(size_t) r * NRECORD];
+  array_local = rows.empty() ? nullptr : rows.data();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCementBreakRecords::add(const double *row)
+{
+  pending.insert(pending.end(), row, row + NRECORD);
+}
+
+/* ----------------------------------------------------------------------
+   rows read back from a restart file (by fix CEMENT_HISTORY, which keeps
+   them there), released with the next ones
+------------------------------------------------------------------------- */
+
+void FixCementBreakRecords::restore(const std::vector<double> &rows_back)
+{
+  pending.insert(pending.begin(), rows_back.begin(), rows_back.end());
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixCementBreakRecords::memory_usage()
+{
+  return (double) (pending.capacity() + released.capacity()) * sizeof(double) +
+      (double) rows.capacity() * sizeof(double *);
+}

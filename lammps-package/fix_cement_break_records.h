@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(CEMENT/BREAK/RECORDS,FixCementBreakRecords);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_CEMENT_BREAK_RECORDS_H
+#define LMP_FIX_CEMENT_BREAK_RECORDS_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// The break records of bond_style cement (keyword store/local fix-ID N): one row per break,
+// step time id1 id2 x y z zone, offered as a local array for dump local every N steps. Made
+// by the bond style under the user's fix-ID (never by a user). Unlike fix STORE/LOCAL, which it
+// replaces, no record is lost: the rows released at step N are all those made since the
+// previous release, a dump local of this fix with another period is an error, and the rows
+// made since the last release are kept in restart files (by fix CEMENT_HISTORY, which exists
+// when restart data is handed out; this fix must exist earlier, for the dumps that name it).
+class FixCementBreakRecords : public Fix {
+ public:
+  static constexpr int NRECORD = 8;    // step time id1 id2 x y z zone
+
+  FixCementBreakRecords(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void end_of_step() override;
+  double memory_usage() override;
+
+  void add(const double *row);
+  int every() const { return nevery_release; }
+  // the rows made since the last release (fix CEMENT_HISTORY keeps them in restart files)
+  const std::vector<double> &unreleased() const { return pending; }
+  void restore(const std::vector<double> &rows);
+
+ private:
+  int nevery_release;
+  std::vector<double> pending;     // rows made since the last release
+  std::vector<double> released;    // the rows dumps see now
+  std::vector<double *> rows;      // array_local: row pointers into `released`
+  void release();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
