@@ -14,6 +14,7 @@
 
 #include "bond_cement.h"
 
+#include "cement_compat.h"
 #include "cement_data_section.h"
 #include "cement_state.h"
 #include "fix_cement_break_records.h"
@@ -76,8 +77,10 @@ BondCement::BondCement(LAMMPS *_lmp) :
   // bond_style hybrid then only mixes the cement with styles that do the same (viscoelastic,
   // quartic, bpm/*), and passes type 0 back from the sub-style's list to the whole list
   partial_flag = 1;
-  single_extra = 4;
-  svector = new double[single_extra];
+  // b1-b4 of compute bond/local (single()), but none inside bond_style hybrid on a LAMMPS whose
+  // BondHybrid::copy_svector() would crash on them (cement_compat.h)
+  single_extra = CementCompat::single_extra_for(dynamic_cast<BondHybrid *>(force->bond), 4);
+  svector = new double[4];
 
   // the per-bond rest length and zone live in a FixBondHistory. It can only be made once
   // the bonds exist, so a placeholder keeps its place in the fix list (as BondBPM does);
@@ -586,6 +589,12 @@ void BondCement::init_style()
                atom->nangles, atom->ndihedrals, atom->nimpropers);
 
   breaks.init();
+  if (single_extra == 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Bond style cement inside bond_style hybrid offers no extra values (b1-b4 of "
+                   "compute bond/local) on this LAMMPS: its BondHybrid::copy_svector() would "
+                   "crash on them (fixed by lammps/lammps pull request 4809; tools/setup.sh "
+                   "patches LAMMPS 4Feb2025)");
 
   check_history();
   if (!fix_bond_history && atom->bond_per_atom > 0) {

@@ -52,26 +52,40 @@ int FixCementHistory::setmask()
 }
 
 /* ----------------------------------------------------------------------
-   the zones 1 <-> 2 of the state cache into the bond store (only between
-   those two: every other change is stored when it happens), then
-   FixBondHistory copies the store to the per-atom arrays
+   the zones 1 <-> 2 of the bond style's state cache into the history (the
+   bond store and the per-atom arrays of the owned copies), before atoms
+   migrate and the bond list is rebuilt: every other change of state was
+   stored when it happened. This history is made with update_flag 0 (the
+   style writes the per-atom arrays itself), so FixBondHistory's own
+   pre_exchange() copies nothing
 ------------------------------------------------------------------------- */
 
 void FixCementHistory::pre_exchange()
 {
   const CementStateCache *c = state_cache;
-  if (c && c->state && c->full_list && bondstore && c->ncalls == neighbor->ncalls &&
-      c->nbondlist == neighbor->nbondlist && update_flag && stored_flag) {
-    for (int n = 0; n < c->nbondlist; n++) {
-      const int now = c->state[n];
-      const double was = bondstore[n][1];
-      if ((now == 1 || now == 2) && (was == 1.0 || was == 2.0) && was != now) {
-        bondstore[n][1] = now;
-        updated_bond_flag = 1;
-      }
+  if (!c || !c->state || !c->full_list || !bondstore || c->ncalls != neighbor->ncalls ||
+      c->nbondlist != neighbor->nbondlist)
+    return;
+  int **bondlist = neighbor->bondlist;
+  double **stored = atom->darray[index];
+  for (int n = 0; n < c->nbondlist; n++) {
+    const int now = c->state[n];
+    const double was = bondstore[n][1];
+    if (!((now == 1 || now == 2) && (was == 1.0 || was == 2.0) && was != now)) continue;
+    bondstore[n][1] = now;
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;
+    const tagint t[2] = {atom->tag[bondlist[n][0]], atom->tag[bondlist[n][1]]};
+    for (int k = 0; k < 2; k++) {
+      const int a = atom->map(t[k]);
+      if (a < 0 || a >= atom->nlocal) continue;
+      for (int m = 0; m < atom->num_bond[a]; m++)
+        if (atom->bond_atom[a][m] == t[1 - k] && atom->bond_type[a][m] == type) {
+          stored[a][m * ndata + 1] = now;
+          break;
+        }
     }
   }
-  FixBondHistory::pre_exchange();
 }
 
 /* ----------------------------------------------------------------------

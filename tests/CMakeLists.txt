@@ -39,7 +39,8 @@ target_link_libraries(lammps INTERFACE MPI::MPI_CXX)
 set(LMP_EXECUTABLE ${LAMMPS_BUILD_DIR}/lmp)
 
 add_library(cement_lammps_test STATIC lammps/cement_test.cpp)
-target_include_directories(cement_lammps_test PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lammps)
+target_include_directories(cement_lammps_test PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lammps
+  ${PROJECT_SOURCE_DIR}/lammps-package)    # (the layout of what styles write to restart files)
 target_link_libraries(cement_lammps_test PUBLIC lammps cement_kernels GTest::gtest GTest::gmock)
 target_compile_definitions(cement_lammps_test PUBLIC
   CEMENT_PLUGIN="$<TARGET_FILE:cementplugin>"

@@ -321,3 +321,41 @@ INSTANTIATE_TEST_SUITE_P(NewtonAndMode, BondCementMPIHistory,
                          ::testing::Combine(::testing::Values(0, 1),
                                             ::testing::Values(std::string("irreversible"),
                                                               std::string("stateless"))));
+
+// Fragments part far beyond the ghost cutoff on two ranks with LAMMPS's defaults (thermo_modify
+// lost/bond error): broken bonds stay in the topology as type 0 and never count as lost bonds
+// (issue 11). Two cemented blocks, the right one pulled 18 m away onto the other rank.
+TEST(BondCementMPIPart, FragmentsPartWithLammpsDefaults)
+{
+  std::string s = "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+                  "comm_modify cutoff 2.0\nprocessors 2 1 1\nlattice sc 1.0\n"
+                  "region box block -2 30 -2 4 -2 4\n"
+                  "create_box 1 box bond/types 2 extra/bond/per/atom 6 extra/special/per/atom 12\n"
+                  "mass 1 1.0\npair_style zero 1.1\npair_coeff * *\n"
+                  "bond_style cement\nbond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative\n"
+                  "bond_coeff 2 zones 500 500 500 set 0.05 0.01 widths relative\n"
+                  "special_bonds lj/coul 0 1 1\n";
+  for (int iz = 0; iz < 2; ++iz)
+    for (int iy = 0; iy < 2; ++iy)
+      for (int ix = 0; ix < 4; ++ix)
+        s += "create_atoms 1 single " + std::to_string(ix) + " " + std::to_string(iy) + " " +
+            std::to_string(iz) + " units box\n";
+  s += "region left block -0.1 1.5 -0.1 1.1 -0.1 1.1 units box\n"
+       "region right block 1.5 3.1 -0.1 1.1 -0.1 1.1 units box\n"
+       "group left region left\ngroup right region right\n"
+       "create_bonds many left left 1 0.99 1.01\ncreate_bonds many right right 1 0.99 1.01\n"
+       "create_bonds many left right 2 0.99 1.01\n"
+       "compute nb all cement/breaks\ncompute ct all count/type bond\n"
+       "variable gap equal xcm(right,x)-xcm(left,x)\n"
+       "thermo_style custom step c_nb c_ct v_gap\nthermo 100\n"
+       "fix pull right move linear 6 0 0\ntimestep 1e-3\nrun 3000 post no\n";
+  auto *lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp, s);
+  EXPECT_EQ(lmp->comm->nprocs, 2);
+  // the blocks part far beyond the ghost cutoff (2): with partial_flag 0 this run stopped with
+  // "Bond atoms 2 3 missing on proc 0 at step 2334" (measured)
+  EXPECT_GT(equal(lmp, "v_gap"), 19.0);
+  EXPECT_EQ(equal(lmp, "c_nb"), 4.0);     // the four bonds between them, and no other
+  EXPECT_EQ(equal(lmp, "c_ct"), 4.0);
+  delete lmp;
+}
