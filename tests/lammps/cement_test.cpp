@@ -150,7 +150,14 @@ int run_lmp(const std::string &input, std::string &output, const std::string &ex
   FILE *fp = fdopen(fd, "w");
   fputs(input.c_str(), fp);
   fclose(fp);
-  std::string cmd = extra_env + " ";
+  std::string cmd;
+  // this test process is an MPI singleton: the PMIx/Open MPI variables it was given would make
+  // a child mpirun believe it is part of this job (it then starts nothing); keep only ours
+  if (nprocs > 1)
+    cmd = "for v in $(env | cut -d= -f1 | grep -E '^(PMIX_|OMPI_)' | grep -vE "
+          "'^OMPI_(ALLOW_RUN_AS_ROOT|ALLOW_RUN_AS_ROOT_CONFIRM|MCA_rmaps_base_oversubscribe)$'); "
+          "do unset $v; done; ";
+  cmd += extra_env + " ";
   if (nprocs > 1) cmd += "mpirun -np " + std::to_string(nprocs) + " ";
   cmd += std::string(LMP_EXECUTABLE) + " -nocite -log none -in " + tmpl + " 2>&1";
   FILE *pipe = popen(cmd.c_str(), "r");
