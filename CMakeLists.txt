@@ -24,6 +24,18 @@ if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/lammps.h")
     "(no src/lammps.h). Run tools/setup.sh, or pass -D LAMMPS_SOURCE_DIR=/path/to/lammps")
 endif()
 
+# the LAMMPS version as a number (yyyymmdd) from version.h, for lammps-package/cement_compat.h
+# and the tests
+file(STRINGS ${LAMMPS_SOURCE_DIR}/src/version.h _lammps_version REGEX "^#define LAMMPS_VERSION ")
+string(REGEX REPLACE ".*\"([0-9]+) ([A-Za-z]+) ([0-9]+)\".*" "\\3;\\2;\\1" _v "${_lammps_version}")
+list(GET _v 0 _year)
+list(GET _v 1 _month)
+list(GET _v 2 _day)
+set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+list(FIND _months ${_month} _m)
+math(EXPR CEMENT_LAMMPS_VERSION "${_year} * 10000 + (${_m} + 1) * 100 + ${_day}")
+message(STATUS "CEMENT: building against LAMMPS ${CEMENT_LAMMPS_VERSION}")
+
 set(MPI_CXX_SKIP_MPICXX TRUE)
 find_package(MPI REQUIRED COMPONENTS CXX)
 

@@ -18,17 +18,6 @@ foreach(_h IN LISTS CEMENT_STYLE_HEADERS)
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/cement_styles.h CONTENT "${_styles}")
 
-# the LAMMPS version as a number (yyyymmdd) from version.h, for cement_compat.h
-file(STRINGS ${LAMMPS_SOURCE_DIR}/src/version.h _lammps_version REGEX "^#define LAMMPS_VERSION ")
-string(REGEX REPLACE ".*\"([0-9]+) ([A-Za-z]+) ([0-9]+)\".*" "\\3;\\2;\\1" _v "${_lammps_version}")
-list(GET _v 0 _year)
-list(GET _v 1 _month)
-list(GET _v 2 _day)
-set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
-list(FIND _months ${_month} _m)
-math(EXPR CEMENT_LAMMPS_VERSION "${_year} * 10000 + (${_m} + 1) * 100 + ${_day}")
-message(STATUS "CEMENT: building against LAMMPS ${CEMENT_LAMMPS_VERSION}")
-
 add_library(cementplugin MODULE ${CEMENT_SOURCES})
 target_include_directories(cementplugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
   ${LAMMPS_SOURCE_DIR}/src ${LAMMPS_SOURCE_DIR}/src/BPM)

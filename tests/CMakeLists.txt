@@ -132,3 +132,15 @@ add_test(NAME bench.quick
           --build ${PROJECT_BINARY_DIR})
 set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 600
   ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
+
+# ---- the set-up itself (issue 11) -------------------------------------------------------------------
+# every script parses and passes shellcheck; and a first set-up's fetch of the LAMMPS source (the
+# Debian source package, its SHA256, its patches) into an empty cache, through the same code path
+# as tools/setup.sh on a fresh machine, without the build
+add_test(NAME setup.scripts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_scripts.sh)
+if(CEMENT_LAMMPS_VERSION EQUAL 20250204 OR CEMENT_LAMMPS_VERSION EQUAL 20260704)
+  add_test(NAME setup.fetch_fresh COMMAND sh -c
+    "cache=$(mktemp -d) && LAMMPS_CEMENT_CACHE=$cache LAMMPS_CEMENT_LAMMPS=${CEMENT_LAMMPS_VERSION} \
+     ${PROJECT_SOURCE_DIR}/tools/setup.sh --fetch-only; rc=$?; rm -rf $cache; exit $rc")
+  set_tests_properties(setup.fetch_fresh PROPERTIES TIMEOUT 600 ENVIRONMENT "LAMMPS_SOURCE_DIR=")
+endif()

@@ -6,7 +6,8 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
-source "$here/build/lammps.env"
+# shellcheck source=/dev/null
+source "$build/lammps.env"
 export LAMMPS_PLUGIN_PATH=$build LAMMPS_POTENTIALS=$here/potentials
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -34,10 +34,12 @@ while [ $# -gt 0 ]; do
 done
 [ -n "$OUT" ] || { [ $QUICK = 1 ] && OUT=$ROOT/build/bench-quick || OUT=$ROOT/doc; }
 BUILD=$(cd "$BUILD" && pwd)
+QUICK_ARG=()    # the scripts' own quick switch
+[ "$QUICK" = 1 ] && QUICK_ARG=(quick)
 mkdir -p "$OUT" "$OUT/img"
 OUT=$(cd "$OUT" && pwd)
 # shellcheck disable=SC1091
-[ -n "${LMP:-}" ] || source "$ROOT/build/lammps.env"
+[ -n "${LMP:-}" ] || source "$BUILD/lammps.env"
 export LAMMPS_PLUGIN_PATH=$BUILD LAMMPS_POTENTIALS=$ROOT/potentials OMP_NUM_THREADS=1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 [ -f "$BUILD/cementplugin.so" ] || { echo "no $BUILD/cementplugin.so: build first" >&2; exit 1; }
@@ -81,11 +83,11 @@ run() {    # run NAME INPUT ARGS...: one LAMMPS run, its log kept in $WORK/NAME.
   grep -q '^Loop time' "$WORK/$name.log" || { echo "no timing in $name" >&2; exit 1; }
 }
 if want costs; then
-  run bonds bonds.in -var n $NB -var steps $STEPS -var reps $REPS
-  run bonds_bpm bonds.in -var n $NB -var steps $STEPS -var reps $REPS -var newton_bond off \
+  run bonds bonds.in -var n "$NB" -var steps "$STEPS" -var reps "$REPS"
+  run bonds_bpm bonds.in -var n "$NB" -var steps "$STEPS" -var reps "$REPS" -var newton_bond off \
       -var styles "harmonic cement_zones bpm_spring"
-  run pairs pairs.in -var n $NP -var steps $STEPS -var reps $REPS
-  run ground ground.in -var n $NG -var steps $STEPS -var reps $REPS
+  run pairs pairs.in -var n "$NP" -var steps "$STEPS" -var reps "$REPS"
+  run ground ground.in -var n "$NG" -var steps "$STEPS" -var reps "$REPS"
 
   T_BONDS=$(python3 "$B/bench.py" "$WORK/bonds.log" Bond harmonic $NBONDS - \
             harmonic cement_zones cement_nodes cement_stateless cement_set table quartic)
@@ -145,20 +147,20 @@ else
   GG=$(ir ground 'FixGround::post_force\(int\)')
   T_CG="| compute function | instructions per evaluation | ratio to the built-in reference |
 |---|---|---|
-| BondHarmonic::compute | $(per $H $CGNB) | 1 |
-| BondCement::compute, zones (irreversible) | $(per $CZ $CGNB) | $(rat $CZ $H) |
-| BondCement::compute, nodes (irreversible) | $(per $CN $CGNB) | $(rat $CN $H) |
-| BondCement::compute, zones (stateless) | $(per $CS $CGNB) | $(rat $CS $H) |
-| BondCement::compute, zones (instant set) | $(per $CT $CGNB) | $(rat $CT $H) |
-| of which BondCement::law_general (zones: zone 3 and beyond) | $(per $LF $CGNB) | $(rat $LF $H) |
-| of which BondCement::store_state (zones: the first evaluation of each bond) | $(per $ST $CGNB) | $(rat $ST $H) |
-| BondTable::compute | $(per $TB $CGNB) | $(rat $TB $H) |
-| BondQuartic::compute | $(per $QU $CGNB) | $(rat $QU $H) |
-| PairHarmonicCut::compute | $(per $PH 3000) | 1 |
-| PairBumper::compute | $(per $PB 3000) | $(rat $PB $PH) |
-| PairGranHooke::compute | $(per $PG 3000) | $(rat $PG $PH) |
-| FixWallGran::post_force | $(per $GW $CGNG) | 1 |
-| FixGround::post_force | $(per $GG $CGNG) | $(rat $GG $GW) |
+| BondHarmonic::compute | $(per "$H" "$CGNB") | 1 |
+| BondCement::compute, zones (irreversible) | $(per "$CZ" "$CGNB") | $(rat "$CZ" "$H") |
+| BondCement::compute, nodes (irreversible) | $(per "$CN" "$CGNB") | $(rat "$CN" "$H") |
+| BondCement::compute, zones (stateless) | $(per "$CS" "$CGNB") | $(rat "$CS" "$H") |
+| BondCement::compute, zones (instant set) | $(per "$CT" "$CGNB") | $(rat "$CT" "$H") |
+| of which BondCement::law_general (zones: zone 3 and beyond) | $(per "$LF" "$CGNB") | $(rat "$LF" "$H") |
+| of which BondCement::store_state (zones: the first evaluation of each bond) | $(per "$ST" "$CGNB") | $(rat "$ST" "$H") |
+| BondTable::compute | $(per "$TB" "$CGNB") | $(rat "$TB" "$H") |
+| BondQuartic::compute | $(per "$QU" "$CGNB") | $(rat "$QU" "$H") |
+| PairHarmonicCut::compute | $(per "$PH" "3000") | 1 |
+| PairBumper::compute | $(per "$PB" "3000") | $(rat "$PB" "$PH") |
+| PairGranHooke::compute | $(per "$PG" "3000") | $(rat "$PG" "$PH") |
+| FixWallGran::post_force | $(per "$GW" "$CGNG") | 1 |
+| FixGround::post_force | $(per "$GG" "$CGNG") | $(rat "$GG" "$GW") |
 
     valgrind --tool=callgrind \$LMP -in tools/bench/bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles \"harmonic cement_zones table quartic\"
     callgrind_annotate --inclusive=yes callgrind.out.*    # (likewise pairs.in -var n 10, ground.in -var n 40)
@@ -216,7 +218,7 @@ fi
 # ---- whole scenes of the paper on 1 and 2 ranks ---------------------------------------------------
 if want scenes; then
   echo "== scenes: tools/bench/scenes.sh" >&2
-  T_SCENES=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/scenes.sh" $([ $QUICK = 1 ] && echo quick))
+  T_SCENES=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/scenes.sh" "${QUICK_ARG[@]}")
   save scenes T_SCENES
 else
   load scenes T_SCENES
@@ -225,7 +227,7 @@ fi
 # ---- speed against accuracy: the Figure 12 column -------------------------------------------------
 if want accuracy12; then
   echo "== speed against accuracy: tools/bench/accuracy.sh" >&2
-  T_ACC=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/accuracy.sh" "$OUT" $([ $QUICK = 1 ] && echo quick))
+  T_ACC=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/accuracy.sh" "$OUT" "${QUICK_ARG[@]}")
   save accuracy12 T_ACC
 else
   load accuracy12 T_ACC
@@ -233,7 +235,7 @@ fi
 if want accuracy15; then
   echo "== speed against accuracy: SCENE=fig15_lego_wall tools/bench/accuracy.sh" >&2
   T_ACC15=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build SCENE=fig15_lego_wall "$B/accuracy.sh" "$OUT" \
-            $([ $QUICK = 1 ] && echo quick))
+            "${QUICK_ARG[@]}")
   save accuracy15 T_ACC15
 else
   load accuracy15 T_ACC15

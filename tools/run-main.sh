@@ -5,9 +5,10 @@
 set -euo pipefail
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 MAIN_SCENE=inputs/fig12.in    # the paper's Figure 12: a cemented column broken by a pendulum
+BUILD=${CEMENT_BUILD_DIR:-$REPO/build}
 bash "$REPO/tools/setup.sh"
 # shellcheck source=/dev/null
-source "$REPO/build/lammps.env"
+source "$BUILD/lammps.env"
 cd "$REPO"
 input=${1:-$MAIN_SCENE}
 [ $# -gt 0 ] && shift

@@ -63,7 +63,7 @@ LAMMPS_CMAKE_FLAGS=(
 # Debian packages the project needs (build, MPI, tests, pictures and plots).
 DEB_PACKAGES=(build-essential cmake pkg-config xz-utils ca-certificates
   libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev libgmock-dev libyaml-dev
-  libpng-dev libjpeg-dev zlib1g-dev gnuplot-nox python3)
+  libpng-dev libjpeg-dev zlib1g-dev gnuplot-nox python3 patch shellcheck)
 
 say() { printf '[setup] %s\n' "$*" >&2; }
 die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
@@ -161,8 +161,9 @@ main() {
   patches_key=$(patch_files | xargs -r cat | sha256sum | cut -c1-8)
   if [ -n "${LAMMPS_SOURCE_DIR:-}" ]; then
     src=$(cd "$LAMMPS_SOURCE_DIR" 2>/dev/null && pwd) || die "LAMMPS_SOURCE_DIR=$LAMMPS_SOURCE_DIR does not exist"
-    [ -f "$src/src/lammps.h" ] && [ -f "$src/cmake/CMakeLists.txt" ] \
-      || die "LAMMPS_SOURCE_DIR=$src is not a LAMMPS source tree (no src/lammps.h or cmake/CMakeLists.txt)"
+    if [ ! -f "$src/src/lammps.h" ] || [ ! -f "$src/cmake/CMakeLists.txt" ]; then
+      die "LAMMPS_SOURCE_DIR=$src is not a LAMMPS source tree (no src/lammps.h or cmake/CMakeLists.txt)"
+    fi
   else
     # the patched source, keyed by version and by the patches applied to it
     src="$CACHE/src/lammps-$LAMMPS_TAG-p$patches_key"
@@ -189,11 +190,12 @@ main() {
   local build
   if [ -n "${LAMMPS_BUILD_DIR:-}" ]; then
     build=$(cd "$LAMMPS_BUILD_DIR" && pwd) || die "LAMMPS_BUILD_DIR=$LAMMPS_BUILD_DIR does not exist"
-    [ -x "$build/lmp" ] && ls "$build"/liblammps*.so >/dev/null 2>&1 \
-      || die "LAMMPS_BUILD_DIR=$build has no lmp and liblammps.so (build LAMMPS with -D BUILD_SHARED_LIBS=on -D PKG_PLUGIN=on)"
+    if [ ! -x "$build/lmp" ] || ! ls "$build"/liblammps*.so >/dev/null 2>&1; then
+      die "LAMMPS_BUILD_DIR=$build has no lmp and liblammps.so (build LAMMPS with -D BUILD_SHARED_LIBS=on -D PKG_PLUGIN=on)"
+    fi
   else
     local key
-    key=$( { echo "$src"; echo "$version"; echo "$patches_key"; printf '%s\n' "${LAMMPS_CMAKE_FLAGS[@]}"; c++ --version | head -n 1; mpicxx --showme:version 2>/dev/null || true; } \
+    key=$( { echo "$src"; echo "$version"; echo "$patches_key"; printf '%s\n' "${LAMMPS_CMAKE_FLAGS[@]}"; c++ --version | sed -n 1p; mpicxx --showme:version 2>/dev/null || true; } \
            | sha256sum | cut -c1-12)
     build="$CACHE/build-$LAMMPS_TAG-$key"
     if [ ! -f "$build/.complete" ]; then

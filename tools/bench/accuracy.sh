@@ -51,7 +51,7 @@ else
   MEMBERS=${MEMBERS:-"angle=49.9 angle=49.95 default angle=50.05 angle=50.1"}
 fi
 CASES=${ONLY:-$CASES}    # ONLY="case ...": run only those (pieces of a measurement)
-nmem=$(echo $MEMBERS | wc -w)
+nmem=$(echo "$MEMBERS" | wc -w)
 echo "| choice | broken bonds, mean (range) | fragments, mean (range) | first break s | 50 % broken s | 90 % broken s | energy error | CPU s | cost / default | wall-clock s | status |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
 : > "$WORK/plot.dat"
