@@ -77,9 +77,9 @@ BondCement::BondCement(LAMMPS *_lmp) :
   // bond_style hybrid then only mixes the cement with styles that do the same (viscoelastic,
   // quartic, bpm/*), and passes type 0 back from the sub-style's list to the whole list
   partial_flag = 1;
-  // b1-b4 of compute bond/local (single()), but none inside bond_style hybrid on a LAMMPS whose
-  // BondHybrid::copy_svector() would crash on them (cement_compat.h)
-  single_extra = CementCompat::single_extra_for(dynamic_cast<BondHybrid *>(force->bond), 4);
+  // b1-b4 of compute bond/local (single()), but none inside bond_style hybrid on a LAMMPS that
+  // would crash on them or pass wrong ones (cement_compat.h)
+  single_extra = CementCompat::bond_single_extra_for(dynamic_cast<BondHybrid *>(force->bond), 4);
   svector = new double[4];
 
   // the per-bond rest length and zone live in a FixBondHistory. It can only be made once
@@ -592,9 +592,9 @@ void BondCement::init_style()
   if (single_extra == 0 && comm->me == 0)
     error->warning(FLERR,
                    "Bond style cement inside bond_style hybrid offers no extra values (b1-b4 of "
-                   "compute bond/local) on this LAMMPS: its BondHybrid::copy_svector() would "
-                   "crash on them (fixed by lammps/lammps pull request 4809; tools/setup.sh "
-                   "patches LAMMPS 4Feb2025)");
+                   "compute bond/local) on this LAMMPS: its BondHybrid would crash on them or "
+                   "pass another bond's (see tools/lammps-patches/, which tools/setup.sh "
+                   "applies)");
 
   check_history();
   if (!fix_bond_history && atom->bond_per_atom > 0) {
@@ -657,7 +657,7 @@ void BondCement::init_style()
           const int j = atom->map(atom->bond_atom[i][m]);
           if (j < 0) continue;
           double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-          domain->minimum_image(del);
+          CementCompat::minimum_image(domain, del);
           r0 = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
         }
         r0_max_set[type] = MAX(r0_max_set[type], r0);

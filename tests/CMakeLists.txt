@@ -73,12 +73,18 @@ endforeach()
 
 # ---- LAMMPS's force-style harness on our styles --------------------------------------------------
 set(FS ${LAMMPS_SOURCE_DIR}/unittest/force-styles)
+# its YAML writer and error statistics sit in force-styles/ up to LAMMPS 4Feb2025, one folder up
+# (unittest/, shared with other testers) in LAMMPS 4Jul2026
+set(FS_SHARED ${FS})
+if(NOT EXISTS ${FS}/yaml_writer.cpp)
+  set(FS_SHARED ${LAMMPS_SOURCE_DIR}/unittest)
+endif()
 if(EXISTS ${FS}/test_bond_style.cpp)
-  add_library(style_tests STATIC ${FS}/yaml_writer.cpp ${FS}/error_stats.cpp
+  add_library(style_tests STATIC ${FS_SHARED}/yaml_writer.cpp ${FS_SHARED}/error_stats.cpp
     ${FS}/test_config_reader.cpp ${FS}/test_main.cpp)
   target_compile_definitions(style_tests PRIVATE
     TEST_INPUT_FOLDER=${CMAKE_CURRENT_SOURCE_DIR}/force-styles)
-  target_include_directories(style_tests PUBLIC ${FS} ${LAMMPS_SOURCE_DIR}/src)
+  target_include_directories(style_tests PUBLIC ${FS} ${FS_SHARED} ${LAMMPS_SOURCE_DIR}/src)
   target_link_libraries(style_tests PUBLIC GTest::gmock GTest::gtest PkgConfig::YAML lammps)
   foreach(kind bond pair fix)
     if(kind STREQUAL "fix")

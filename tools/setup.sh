@@ -35,14 +35,17 @@ select_lammps() {
     20260704) # LAMMPS 4Jul2026 (Debian forky/sid)
       DEB_VERSION=20260704+dfsg-2 DEB_SUITE=sid DEB_TARBALL=lammps_20260704+dfsg.orig.tar.gz
       DEB_SHA256=cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62
-      DEB_TOPDIR=.  LAMMPS_VERSION_STRING="4 Jul 2026" ;;  # (this tarball has no top folder)
+      DEB_TOPDIR=.  LAMMPS_VERSION_STRING="4 Jul 2026"  # (this tarball has no top folder)
+      VERSION_CMAKE_FLAGS=(-D PKG_GRAPHICS=on) ;;  # dump image moved to the GRAPHICS package
     20250204) # LAMMPS 4Feb2025 (Debian trixie, stable)
       DEB_VERSION=20250204+dfsg.1-2 DEB_SUITE=trixie DEB_TARBALL=lammps_20250204+dfsg.1.orig.tar.xz
       DEB_SHA256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
-      DEB_TOPDIR=lammps-4Feb2025  LAMMPS_VERSION_STRING="4 Feb 2025" ;;
+      DEB_TOPDIR=lammps-4Feb2025  LAMMPS_VERSION_STRING="4 Feb 2025"
+      VERSION_CMAKE_FLAGS=() ;;
     *) die "LAMMPS_CEMENT_LAMMPS=$1 is not supported; choose one of: ${SUPPORTED_LAMMPS[*]}" ;;
   esac
   LAMMPS_TAG=$1
+  LAMMPS_CMAKE_FLAGS+=("${VERSION_CMAKE_FLAGS[@]}")
 }
 DEB_PKG=lammps
 PATCH_DIR="$REPO/tools/lammps-patches"
