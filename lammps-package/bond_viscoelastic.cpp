@@ -137,16 +137,8 @@ void BondViscoelastic::coeff(int narg, char **arg)
   const double r0_one = utils::numeric(FLERR, arg[2], false, lmp);
   const double gamma_one = (narg == 4) ? utils::numeric(FLERR, arg[3], false, lmp) : 0.0;
 
-  if (!std::isfinite(k_one) || k_one < 0.0)
-    error->all(FLERR, "Bond_coeff viscoelastic {}: k = {} is out of range (must be finite and >= 0)",
-               arg[0], arg[1]);
-  if (!std::isfinite(r0_one) || r0_one < 0.0)
-    error->all(FLERR, "Bond_coeff viscoelastic {}: r0 = {} is out of range (must be finite and >= 0)",
-               arg[0], arg[2]);
-  if (!std::isfinite(gamma_one) || gamma_one < 0.0)
-    error->all(FLERR,
-               "Bond_coeff viscoelastic {}: gamma = {} is out of range (must be finite and >= 0)",
-               arg[0], arg[3]);
+  char *text[3] = {arg[1], arg[2], (narg == 4) ? arg[3] : (char *) "0"};
+  validate(fmt::format("Bond_coeff viscoelastic {}", arg[0]), k_one, r0_one, gamma_one, text);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -160,16 +152,43 @@ void BondViscoelastic::coeff(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   damping needs the velocities of ghost atoms
+   the checks of bond_coeff, also for the values read from a restart file and
+   those fix adapt sets: every bad value is named with its allowed range
+------------------------------------------------------------------------- */
+
+void BondViscoelastic::validate(const std::string &who, double k_one, double r0_one,
+                                double gamma_one, char **text)
+{
+  auto shown = [&](int m, double value) {
+    return text ? std::string(text[m]) : fmt::format("{}", value);
+  };
+  if (!std::isfinite(k_one) || k_one < 0.0)
+    error->all(FLERR, "{}: k = {} is out of range (must be finite and >= 0)", who, shown(0, k_one));
+  if (!std::isfinite(r0_one) || r0_one < 0.0)
+    error->all(FLERR, "{}: r0 = {} is out of range (must be finite and >= 0)", who,
+               shown(1, r0_one));
+  if (!std::isfinite(gamma_one) || gamma_one < 0.0)
+    error->all(FLERR, "{}: gamma = {} is out of range (must be finite and >= 0)", who,
+               shown(2, gamma_one));
+}
+
+/* ----------------------------------------------------------------------
+   the coefficients again (fix adapt changes them and calls this through
+   reinit()); damping needs the velocities of ghost atoms
 ------------------------------------------------------------------------- */
 
 void BondViscoelastic::init_style()
 {
   for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i])
+      validate(fmt::format("Bond viscoelastic type {} (as changed since bond_coeff, e.g. by fix "
+                           "adapt)", i),
+               k[i], r0[i], gamma[i]);
+  for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i] && gamma[i] > 0.0 && !comm->ghost_velocity)
       error->all(FLERR,
-                 "Bond style viscoelastic with gamma > 0 (bond type {}) needs the velocities of "
-                 "ghost atoms: use 'comm_modify vel yes'", i);
+                 "Bond style viscoelastic with gamma = {} > 0 (bond type {}) needs the velocities "
+                 "of ghost atoms: use 'comm_modify vel yes'", gamma[i], i);
 
   // with rRESPA the bonds act, and dissipate, at their own level's timestep
   dt_level = 1.0;
@@ -210,7 +229,12 @@ void BondViscoelastic::read_restart(FILE *fp)
   MPI_Bcast(&r0[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   MPI_Bcast(&gamma[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
 
-  for (int i = 1; i <= atom->nbondtypes; i++) setflag[i] = 1;
+  // as at bond_coeff: a damaged file must not run
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    validate(fmt::format("Bond viscoelastic type {} in the restart file", i), k[i], r0[i],
+             gamma[i]);
+    setflag[i] = 1;
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -14,6 +14,8 @@ BondStyle(viscoelastic,BondViscoelastic);
 #include "bond.h"
 #include "dissipation_ledger.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 // The unbreakable visco-elastic links inside an atom (paper section 4, SPEC 1.1).
@@ -39,6 +41,11 @@ class BondViscoelastic : public Bond {
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
 
   void allocate();
+  // The one check of a bond type's coefficients, wherever they come from: bond_coeff,
+  // read_restart, and init_style() (fix adapt changes them and calls it through reinit()).
+  // `who` names the type and the source; `text` are the arguments as typed (k, r0, gamma), or
+  // nullptr to print the values.
+  void validate(const std::string &who, double k, double r0, double gamma, char **text = nullptr);
 };
 
 }    // namespace LAMMPS_NS

@@ -16,6 +16,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -38,7 +39,7 @@ static constexpr double RELSTEP = 1.0e-5;    // finite-difference step, relative
 FixDtAdvisor::FixDtAdvisor(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nfixes(0), fix_ids(nullptr), list(nullptr), nmax(0), diag(nullptr),
     off(nullptr), dt_limit(std::numeric_limits<double>::infinity()), omega_max(0.0),
-    limiting_tag(0), last_eval(-1), warned_step_valid(0)
+    limiting_tag(0), last_eval(-1), warned_nothing(0)
 {
   scalar_flag = 1;
   vector_flag = 1;
@@ -124,6 +125,24 @@ void FixDtAdvisor::init_list(int, NeighList *ptr)
 void FixDtAdvisor::setup(int)
 {
   evaluate();
+  // nothing to advise on: say so once (a scene in free flight may meet its stiffness later)
+  if (!(omega_max > 0.0) && !warned_nothing) {
+    warned_nothing = 1;
+    const bigint natoms = group->count(igroup);
+    if (comm->me == 0) {
+      if (natoms == 0)
+        error->warning(FLERR,
+                       "Fix dt/advisor {}: nothing to advise on: group {} has no atoms (the "
+                       "stable limit f_{} is reported as inf)", id, group->names[igroup], id);
+      else
+        error->warning(FLERR,
+                       "Fix dt/advisor {}: nothing to advise on: no bond, no pair within its "
+                       "cutoff and no fix named with the 'fix' keyword puts a stiffness on the {} "
+                       "atoms of group {}, so the stable timestep is unbounded (f_{} is reported "
+                       "as inf) until one does; if a fix holds them (e.g. fix ground), name it "
+                       "with the keyword 'fix'", id, natoms, group->names[igroup], id);
+    }
+  }
   if (comm->me == 0 && update->dt > warn_fraction * dt_limit)
     error->warning(FLERR,
                    "Timestep {:.6g} is above the stable limit {:.6g} of this scene (stiffest at atom "
@@ -156,6 +175,7 @@ void FixDtAdvisor::evaluate()
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) diag[i] = off[i] = 0.0;
 
+  nonfinite = NonFinite();
   add_bonds();
   if (force->newton_bond) comm->reverse_comm(this);
   add_pairs();    // full list: each local atom sees all its neighbours, no reverse comm
@@ -169,11 +189,13 @@ void FixDtAdvisor::evaluate()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double w2 = CementKernel::stability_omega2(diag[i], off[i]);
+    if (!std::isfinite(w2)) record_nonfinite(4, atom->tag[i], 0, 0, 0, w2, mass_of(i));
     if (w2 > mine.value) {
       mine.value = w2;
       tag_mine = atom->tag[i];
     }
   }
+  report_nonfinite();
   MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   limiting_tag = tag_mine;
   MPI_Bcast(&limiting_tag, 1, MPI_LMP_TAGINT, best.rank, world);
@@ -231,6 +253,7 @@ void FixDtAdvisor::add_bonds()
       }
       k = CementKernel::slope_from_samples(f[0], f[1], f[2], h);
     }
+    if (!std::isfinite(k)) record_nonfinite(1, atom->tag[i1], atom->tag[i2], type, 0, k);
     if (!(k > 0.0)) continue;
     const double m1 = mass_of(i1), m2 = mass_of(i2);
     if (newton_bond || i1 < nlocal) CementKernel::stability_add(diag[i1], off[i1], k, m1, m2);
@@ -287,6 +310,7 @@ void FixDtAdvisor::add_pairs()
           k = std::max(k, CementKernel::slope_from_samples(f[0], f[1], f[2], h));
         }
       }
+      if (!std::isfinite(k)) record_nonfinite(2, atom->tag[i], atom->tag[j], itype, jtype, k);
       if (k > 0.0) CementKernel::stability_add(diag[i], off[i], k, mass_of(i), mass_of(j));
     }
   }
@@ -305,8 +329,60 @@ void FixDtAdvisor::add_fixes()
     // a tangential spring to the same anchor acts in the other directions
     const auto *kt = static_cast<double *>(ifix->extract("kt", dim));
     if (kt && dim == 0) k = std::max(k, *kt);
+    if (!std::isfinite(k) && atom->nlocal > 0) record_nonfinite(3, 0, 0, f, 0, k);
     for (int i = 0; i < atom->nlocal; i++)
       if (atom->mask[i] & ifix->groupbit) CementKernel::stability_add_anchor(diag[i], k, mass_of(i));
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a stiffness (or the sum of k/m at an atom) that is not a finite number:
+   the limit would be 0 or NaN. The first found on the lowest rank is named.
+------------------------------------------------------------------------- */
+
+void FixDtAdvisor::record_nonfinite(int kind, tagint a, tagint b, int t1, int t2, double value,
+                                    double mass)
+{
+  if (nonfinite.kind) return;
+  nonfinite.kind = kind;
+  nonfinite.tag1 = static_cast<double>(a);
+  nonfinite.tag2 = static_cast<double>(b);
+  nonfinite.type1 = t1;
+  nonfinite.type2 = t2;
+  nonfinite.value = value;
+  nonfinite.mass = mass;
+}
+
+void FixDtAdvisor::report_nonfinite()
+{
+  int mine = nonfinite.kind ? comm->me : comm->nprocs, first = 0;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == comm->nprocs) return;
+  double buf[7] = {static_cast<double>(nonfinite.kind), nonfinite.tag1, nonfinite.tag2,
+                   nonfinite.type1, nonfinite.type2, nonfinite.value, nonfinite.mass};
+  MPI_Bcast(buf, 7, MPI_DOUBLE, first, world);
+  const auto a = static_cast<tagint>(buf[1]), b = static_cast<tagint>(buf[2]);
+  const int t1 = static_cast<int>(buf[3]), t2 = static_cast<int>(buf[4]);
+  switch (static_cast<int>(buf[0])) {
+    case 1:
+      error->all(FLERR,
+                 "Fix dt/advisor {}: the stiffness of bond type {} (bond style {}) between atoms "
+                 "{} and {} is {}, not a finite number: its coefficients overflow (use smaller "
+                 "ones)", id, t1, force->bond_style, a, b, buf[5]);
+    case 2:
+      error->all(FLERR,
+                 "Fix dt/advisor {}: the stiffness of pair style {} between atom types {} {} "
+                 "(atoms {} and {}) is {}, not a finite number: its coefficients overflow (use "
+                 "smaller ones)", id, force->pair_style, t1, t2, a, b, buf[5]);
+    case 3:
+      error->all(FLERR,
+                 "Fix dt/advisor {}: the stiffness kn/kt of fix {} is {}, not a finite number",
+                 id, fix_ids[t1], buf[5]);
+    default:
+      error->all(FLERR,
+                 "Fix dt/advisor {}: at atom {} the sum of stiffness over mass (omega^2) is {}, "
+                 "not a finite number: the stiffnesses on it are too large for its mass {} (use "
+                 "smaller stiffnesses or larger masses)", id, a, buf[5], buf[6]);
   }
 }
 

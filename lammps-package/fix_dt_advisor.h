@@ -45,7 +45,19 @@ class FixDtAdvisor : public Fix {
   double dt_limit, omega_max;  // last evaluation
   tagint limiting_tag;
   bigint last_eval;
-  int warned_step_valid;
+  int warned_nothing;          // the warning that nothing puts a stiffness on the group was given
+
+  // the first stiffness or frequency found not finite on this processor (reported by evaluate())
+  struct NonFinite {
+    int kind = 0;             // 0 none, 1 bond, 2 pair, 3 fix, 4 the sum at an atom
+    double tag1 = 0.0, tag2 = 0.0;    // atom IDs
+    double type1 = 0.0, type2 = 0.0;  // bond type, pair types, or the fix's index in fix_ids
+    double value = 0.0;
+    double mass = 0.0;
+  } nonfinite;
+  void record_nonfinite(int kind, tagint a, tagint b, int t1, int t2, double value,
+                        double mass = 0.0);
+  void report_nonfinite();
 
   void evaluate();
   void add_bonds();

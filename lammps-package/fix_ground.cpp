@@ -31,11 +31,28 @@ using namespace CementKernel;
 static constexpr int NOUT = 6;    // per-step sums in step_local
 static constexpr double BIG = 1.0e300;
 
+// the global restart record: a tag that the record of before (4 values: started, the two
+// ledgers, the broken count) cannot begin with, a version, then the values below
+static constexpr double RESTART_TAG = -46368.0;
+static constexpr double RESTART_VERSION = 2.0;
+enum {
+  R_TAG, R_VERSION, R_STARTED, R_FRIC, R_DAMP, R_BROKEN, R_GEOMETRY, R_DIM, R_SIDE, R_COORD,
+  R_CX, R_CY, R_CZ, R_RADIUS, R_FOUNDATION, R_FGROUP, R_HOLDING, R_SIZE
+};
+
+static bool is_count(double x)
+{
+  return std::isfinite(x) && x >= 0.0 && x == std::floor(x);
+}
+
 /* ---------------------------------------------------------------------- */
 
 FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), geometry(PLANE), dim(2), side_lo(1), coord(0.0), center{0.0, 0.0, 0.0},
-    radius(0.0), foundation_flag(0), foundation_groupbit(0), hist(nullptr), started(0),
+    radius(0.0), foundation_flag(0), foundation_groupbit(0), foundation_igroup(-1),
+    foundation_check_pending(0), anchor_after_restart(0), restart_nhist(NHIST),
+    restart_bad_local(0.0), restart_bad_tag(0), restart_lost_local(0.0), hist(nullptr),
+    started(0),
     dissip_fric_local(0.0), dissip_damp_local(0.0),
     nbroken_local(0.0), step_local{}, step_all{}, dissip_all{}, nbroken_all(0.0), reduced(0),
     ilevel_respa(0), dt_ground(0.0)
@@ -60,9 +77,7 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     if (iarg >= narg)
       error->all(FLERR, "Fix ground: missing value for {}; expected: {}", name, usage);
     const double value = utils::numeric(FLERR, arg[iarg], false, lmp);
-    if (!std::isfinite(value) || (strict ? value <= 0.0 : value < 0.0))
-      error->all(FLERR, "Fix ground: {} = {} is out of range (must be {} 0)", name, arg[iarg],
-                 strict ? ">" : ">=");
+    check_range(name, value, arg[iarg], strict);
     return value;
   };
 
@@ -132,6 +147,7 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
       if (igroup_found < 0)
         error->all(FLERR, "Fix ground: foundation group {} does not exist", arg[iarg + 1]);
       foundation_flag = 1;
+      foundation_igroup = igroup_found;
       foundation_groupbit = group->bitmask[igroup_found];
       cement.r0 = 0.0;
       cement.k1 = 0.0;
@@ -146,19 +162,38 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
   }
   if (!have_kn) error->all(FLERR, "Fix ground: the keyword kn is required; expected: {}", usage);
   if (!have_mud) law.mu_d = law.mu_s;
-  if (law.mu_d > law.mu_s)
-    error->all(FLERR,
-               "Fix ground: mu_d = {} exceeds mu_s = {}: dynamic friction must not exceed static",
-               law.mu_d, law.mu_s);
-  if (law.mu_s > 0.0 && law.kt == 0.0)
-    error->all(FLERR, "Fix ground: mu_s = {} > 0 needs kt > 0 (the sticking spring)", law.mu_s);
+  check_law(nullptr);
   if (geometry == PLANE && domain->periodicity[dim])
     error->all(FLERR,
                "Fix ground: plane {} lies across a periodic dimension; "
                "use a non-periodic boundary (f, s or m) along {}",
                arg[4], arg[4]);
 
-  // per-atom history; foundations anchor where their atom is now
+  // a foundation acts on the atoms of the fix group only: a foundation group that reaches
+  // beyond it, or has none of its atoms, is a mistake
+  if (foundation_flag) {
+    bigint outside_local = 0, inside_local = 0, outside = 0, inside = 0;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (atom->mask[i] & foundation_groupbit) {
+        if (atom->mask[i] & groupbit) ++inside_local;
+        else ++outside_local;
+      }
+    MPI_Allreduce(&outside_local, &outside, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    MPI_Allreduce(&inside_local, &inside, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (outside > 0)
+      error->all(FLERR,
+                 "Fix ground: {} atoms of the foundation group {} are not in the fix group {}: a "
+                 "foundation binds atoms of the fix group only (use a foundation group inside {})",
+                 outside, group->names[foundation_igroup], group->names[igroup],
+                 group->names[igroup]);
+    if (inside == 0)
+      error->all(FLERR, "Fix ground: the foundation group {} has no atoms: nothing to bind",
+                 group->names[foundation_igroup]);
+    foundation_check_pending = 1;
+  }
+
+  // per-atom history; foundations anchor where their atom is now (a restart file's history,
+  // read after this, replaces it)
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -170,6 +205,66 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
       hist[i][FOUND] = FOUND_HOLD;
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   the one range check of a number: "must be > 0" (strict) or ">= 0", and
+   finite; where = nullptr for the command, else the source of the value
+------------------------------------------------------------------------- */
+
+void FixGround::check_range(const char *name, double value, const char *text, bool strict,
+                            const char *where)
+{
+  if (std::isfinite(value) && (strict ? value > 0.0 : value >= 0.0)) return;
+  const std::string shown = text ? std::string(text) : fmt::format("{}", value);
+  if (where)
+    error->all(FLERR, "Fix ground {} ({}): {} = {} is out of range (must be {} 0)", id, where,
+               name, shown, strict ? ">" : ">=");
+  error->all(FLERR, "Fix ground: {} = {} is out of range (must be {} 0)", name, shown,
+             strict ? ">" : ">=");
+}
+
+/* ----------------------------------------------------------------------
+   the contact law and the foundations as a whole: the relations between the
+   coefficients and the derived quantities that must stay finite
+------------------------------------------------------------------------- */
+
+void FixGround::check_law(const char *where)
+{
+  const std::string who =
+      where ? fmt::format("Fix ground {} ({})", id, where) : std::string("Fix ground");
+  if (law.mu_d > law.mu_s)
+    error->all(FLERR,
+               "{}: mu_d = {} exceeds mu_s = {}: dynamic friction must not exceed static", who,
+               law.mu_d, law.mu_s);
+  if (law.mu_s > 0.0 && law.kt == 0.0)
+    error->all(FLERR, "{}: mu_s = {} > 0 needs kt > 0 (the sticking spring)", who, law.mu_s);
+  if (foundation_flag) {
+    // the strength k2 z2 / 2, the energies k2 z2^2 / 4 and k3 z3^2 / 4, the reach z2 + z3
+    const double strength = 0.5 * cement.k2 * cement.z2;
+    const double e2 = 0.25 * cement.k2 * cement.z2 * cement.z2;
+    const double e3 = 0.25 * cement.k3 * cement.z3 * cement.z3;
+    const double reach = cement.z2 + cement.z3;
+    if (!std::isfinite(strength) || !std::isfinite(e2) || !std::isfinite(e3) ||
+        !std::isfinite(reach))
+      error->all(FLERR,
+                 "{}: foundation k2 = {:g}, k3 = {:g}, z2 = {:g}, z3 = {:g} overflow: the strength "
+                 "k2 z2 / 2 = {:g}, the energies k2 z2^2 / 4 = {:g}, k3 z3^2 / 4 = {:g} and the "
+                 "reach z2 + z3 = {:g} must be finite numbers", who, cement.k2, cement.k3, cement.z2, cement.z3,
+                 strength, e2, e3, reach);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the ground as the command gives it, for messages
+------------------------------------------------------------------------- */
+
+void FixGround::describe_geometry(std::string &out) const
+{
+  if (geometry == PLANE)
+    out = fmt::format("plane {} {} side {}", "xyz"[dim], coord, side_lo ? "lo" : "hi");
+  else
+    out = fmt::format("sphere {} {} {} {}", center[0], center[1], center[2], radius);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -197,6 +292,30 @@ int FixGround::setmask()
 
 void FixGround::init()
 {
+  // what the restart file gave each atom (read one atom at a time, reported together here)
+  double bad = 0.0;
+  MPI_Allreduce(&restart_bad_local, &bad, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (bad > 0.0) {
+    tagint mine = (restart_bad_local > 0.0) ? restart_bad_tag : MAXTAGINT, first = 0;
+    MPI_Allreduce(&mine, &first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+    error->all(FLERR,
+               "Fix ground {}: the restart file holds a corrupt ground history for {} atoms "
+               "(first: atom {}): a non-finite value, a contact state not 0, 1 or 2, or a "
+               "foundation state not 0, 1 or 2; the file is damaged", id,
+               static_cast<bigint>(bad), first);
+  }
+  double lost = 0.0;
+  MPI_Allreduce(&restart_lost_local, &lost, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (lost > 0.0)
+    error->all(FLERR,
+               "Fix ground {}: the restart file holds {} holding foundations, this command has no "
+               "'foundation' keyword: they would be lost (add the foundation keyword with the "
+               "group of the restart file to keep them)", id, static_cast<bigint>(lost));
+  if (foundation_check_pending) {
+    check_foundations();
+    foundation_check_pending = 0;
+  }
+
   if (geometry == PLANE && domain->periodicity[dim])
     error->all(FLERR,
                "Fix ground: plane lies across a periodic dimension ({}); use a non-periodic "
@@ -216,6 +335,11 @@ void FixGround::init()
       mlocal = std::min(mlocal, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
   MPI_Allreduce(&mlocal, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
   const double kmax = std::max(std::max(law.kn, law.kt), foundation_flag ? cement.k2 : 0.0);
+  if (mmin < BIG && mmin > 0.0 && !(std::isfinite(kmax / mmin) && kmax / mmin > 0.0))
+    error->all(FLERR,
+               "Fix ground: the stiffest ground spring k = {} on the lightest mass m = {} gives "
+               "k/m = {}, not a finite positive number: no timestep can integrate it (use a "
+               "smaller stiffness or larger masses)", kmax, mmin, kmax / mmin);
   if (mmin < BIG && mmin > 0.0 && comm->me == 0) {
     const double limit = ground_dt_limit(kmax, mmin);
     if (dt_ground > limit)
@@ -275,11 +399,12 @@ void FixGround::min_post_force(int /*vflag*/)
 
 /* ----------------------------------------------------------------------
    contact, friction and foundation forces. At the set-up of a run the force
-   comes from the stored history, which is not advanced (as fix wall/gran).
-   The ledger: the work of the force applied, by the trapezoidal rule over the
-   step (what velocity-Verlet conserves: x moves by v dt with v the half-step
-   velocity seen here), minus the change of the elastic energy, is what the
-   contacts dissipated; the dashpots' part is integrated from their power.
+   comes from the stored history and state, which are not advanced (as fix
+   wall/gran). The ledger: the work of the force applied, by the trapezoidal
+   rule over the step (what velocity-Verlet conserves: x moves by v dt with v
+   the half-step velocity seen here), minus the change of the elastic energy,
+   is what the contacts dissipated; the sliders' part (the kernel's slip work,
+   >= 0) is the friction, the rest the dashpots'.
 ------------------------------------------------------------------------- */
 
 void FixGround::ground_forces(bool setup)
@@ -304,7 +429,7 @@ void FixGround::ground_forces(bool setup)
                                              : ground_sphere(x[i], center, radius, n);
     int state = static_cast<int>(h[STATE]);
     GroundForce gf;
-    ground_contact(law, delta, n, v[i], dt, !setup, &h[XI0], state, gf);
+    ground_contact(law, delta, n, v[i], dt, !setup, &h[XI0], state, gf, &h[FT0]);
     if (!setup) h[STATE] = state;
 
     double fc[3] = {gf.f[0], gf.f[1], gf.f[2]};
@@ -338,18 +463,23 @@ void FixGround::ground_forces(bool setup)
     for (int d = 0; d < 3; ++d) f[i][d] += fc[d];
     step_local[4] += energy;
 
+    // the ledger: friction is what the sliders took (>= 0, exactly 0 on a frictionless ground
+    // or while everything sticks); the rest of what the contact took out of the mass over the
+    // step is the dashpots' (with the integrator's rounding where the contact begins and ends)
     if (!setup) {
       const double work = 0.5 * dt *
           ((h[FC0] + fc[0]) * v[i][0] + (h[FC1] + fc[1]) * v[i][1] + (h[FC2] + fc[2]) * v[i][2]);
       const double dtotal = -work - (energy - h[EPREV]);
-      const double ddamp = gf.pdamp * dt;
-      dissip_damp_local += ddamp;
-      dissip_fric_local += dtotal - ddamp;
+      dissip_fric_local += gf.slip_work;
+      dissip_damp_local += dtotal - gf.slip_work;
     }
     h[FC0] = fc[0];
     h[FC1] = fc[1];
     h[FC2] = fc[2];
     h[EPREV] = energy;
+    h[FT0] = gf.ft_vec[0];
+    h[FT1] = gf.ft_vec[1];
+    h[FT2] = gf.ft_vec[2];
   }
 }
 
@@ -380,6 +510,50 @@ void FixGround::warn_inside()
                    "Fix ground: {} atoms of group {} start inside the ground (deepest by {:.6g}, "
                    "normal force up to {:.6g}): they will be pushed out",
                    static_cast<bigint>(all[0]), group->names[igroup], -all[1], -all[1] * law.kn);
+}
+
+/* ----------------------------------------------------------------------
+   foundations anchored away from the ground: a foundation is cement to the
+   ground, an anchor farther than the cohesion width z2 from it binds its atom
+   to a point in the air. None touching is an error, some a warning.
+------------------------------------------------------------------------- */
+
+void FixGround::check_foundations()
+{
+  double count_local[2] = {0.0, 0.0}, count[2];    // anchored, of which away from the ground
+  double far_local[2] = {0.0, BIG}, far[2];        // farthest away, nearest (as -nearest)
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit) || hist[i][FOUND] != FOUND_HOLD) continue;
+    double a[3] = {hist[i][AN0], hist[i][AN1], hist[i][AN2]}, n[3];
+    domain->remap(a);
+    const double delta = (geometry == PLANE) ? ground_plane(a, dim, coord, side_lo, n)
+                                             : ground_sphere(a, center, radius, n);
+    const double away = -delta;    // distance from the ground, > 0 outside it
+    count_local[0] += 1.0;
+    if (away > cement.z2) {
+      count_local[1] += 1.0;
+      far_local[0] = std::max(far_local[0], away);
+    }
+    far_local[1] = std::min(far_local[1], away);
+  }
+  MPI_Allreduce(count_local, count, 2, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&far_local[0], &far[0], 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&far_local[1], &far[1], 1, MPI_DOUBLE, MPI_MIN, world);
+  if (count[1] == 0.0) return;
+  const std::string fgroup = group->names[foundation_igroup];
+  if (count[1] == count[0])
+    error->all(FLERR,
+               "Fix ground: none of the {} anchored atoms of the foundation group {} touches the "
+               "ground: the nearest is {:.6g} from it, farther than the cohesion width z2 = {:.6g} "
+               "(a foundation binds an atom within z2 of the ground; place the atoms on the "
+               "ground first)", static_cast<bigint>(count[0]), fgroup, far[1], cement.z2);
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Fix ground: {} of the {} atoms of the foundation group {} do not touch the "
+                   "ground (up to {:.6g} from it, farther than the cohesion width z2 = {:.6g}): "
+                   "their foundations bind them to where they are, not to the ground",
+                   static_cast<bigint>(count[1]), static_cast<bigint>(count[0]), fgroup, far[0],
+                   cement.z2);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -435,31 +609,145 @@ double FixGround::compute_vector(int n)
 }
 
 /* ----------------------------------------------------------------------
-   global state: started flag, ledgers, broken count
+   global state: started flag, ledgers, broken count, and the ground and
+   foundations the history belongs to (checked against the command that
+   reads it back)
 ------------------------------------------------------------------------- */
 
 void FixGround::write_restart(FILE *fp)
 {
   reduced = 0;
   reduce_output();
-  double list[4] = {static_cast<double>(started), dissip_all[0], dissip_all[1], nbroken_all};
+  double holding_local = 0.0, holding = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && hist[i][FOUND] == FOUND_HOLD) holding_local += 1.0;
+  MPI_Allreduce(&holding_local, &holding, 1, MPI_DOUBLE, MPI_SUM, world);
+
+  double list[R_SIZE];
+  list[R_TAG] = RESTART_TAG;
+  list[R_VERSION] = RESTART_VERSION;
+  list[R_STARTED] = started;
+  list[R_FRIC] = dissip_all[0];
+  list[R_DAMP] = dissip_all[1];
+  list[R_BROKEN] = nbroken_all;
+  list[R_GEOMETRY] = geometry;
+  list[R_DIM] = dim;
+  list[R_SIDE] = side_lo;
+  list[R_COORD] = coord;
+  list[R_CX] = center[0];
+  list[R_CY] = center[1];
+  list[R_CZ] = center[2];
+  list[R_RADIUS] = radius;
+  list[R_FOUNDATION] = foundation_flag;
+  list[R_FGROUP] = foundation_igroup;
+  list[R_HOLDING] = holding;
   if (comm->me == 0) {
-    int size = 4 * sizeof(double);
+    int size = R_SIZE * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 4, fp);
+    fwrite(list, sizeof(double), R_SIZE, fp);
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the values are checked as the command's are; the ground must be the one
+   the history was made on, and foundations in the file must be asked for
+------------------------------------------------------------------------- */
 
 void FixGround::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
-  started = static_cast<int>(list[0]);
+  const char *where = "read from the restart file";
+  auto corrupt = [&](const char *what, double value) {
+    error->all(FLERR,
+               "Fix ground {} ({}): corrupt {} = {}: the file is damaged or was not written by "
+               "fix ground", id, where, what, value);
+  };
+
+  double started_in, fric, damp, broken;
+  if (list[R_TAG] != RESTART_TAG) {
+    // the record of before (started, the two ledgers, the broken count): no ground to check
+    started_in = list[0];
+    fric = list[1];
+    damp = list[2];
+    broken = list[3];
+    restart_nhist = NHIST_V1;
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix ground {}: the restart file was written by an earlier fix ground that "
+                     "did not save its ground and foundations: they cannot be checked against "
+                     "this command", id);
+  } else {
+    if (list[R_VERSION] != RESTART_VERSION) corrupt("version", list[R_VERSION]);
+    started_in = list[R_STARTED];
+    fric = list[R_FRIC];
+    damp = list[R_DAMP];
+    broken = list[R_BROKEN];
+    restart_nhist = NHIST;
+
+    // the ground: checked as the command checks it, then against this command's
+    const double geom = list[R_GEOMETRY], dim_in = list[R_DIM], side_in = list[R_SIDE];
+    if (geom != PLANE && geom != SPHERE) corrupt("geometry", geom);
+    if (dim_in != 0.0 && dim_in != 1.0 && dim_in != 2.0) corrupt("plane dimension", dim_in);
+    if (side_in != 0.0 && side_in != 1.0) corrupt("side", side_in);
+    for (int m : {R_COORD, R_CX, R_CY, R_CZ})
+      if (!std::isfinite(list[m])) corrupt("coordinate", list[m]);
+    if (geom == SPHERE) check_range("R", list[R_RADIUS], nullptr, true, where);
+    const bool same = (geom == geometry) &&
+        ((geometry == PLANE)
+             ? (dim_in == dim && side_in == side_lo && list[R_COORD] == coord)
+             : (list[R_CX] == center[0] && list[R_CY] == center[1] && list[R_CZ] == center[2] &&
+                list[R_RADIUS] == radius));
+    if (!same) {
+      std::string mine, theirs;
+      describe_geometry(mine);
+      if (geom == PLANE)
+        theirs = fmt::format("plane {} {} side {}", "xyz"[static_cast<int>(dim_in)],
+                             list[R_COORD], side_in != 0.0 ? "lo" : "hi");
+      else
+        theirs = fmt::format("sphere {} {} {} {}", list[R_CX], list[R_CY], list[R_CZ],
+                             list[R_RADIUS]);
+      error->all(FLERR,
+                 "Fix ground {}: the restart file holds the contacts of the ground '{}', this "
+                 "command defines '{}': the stored contacts and anchors would be applied to "
+                 "another ground (define the fix with the ground of the restart file, or unfix "
+                 "it and define a new fix ID to start afresh)", id, theirs, mine);
+    }
+
+    // the foundations
+    const double found_in = list[R_FOUNDATION], holding = list[R_HOLDING];
+    if (found_in != 0.0 && found_in != 1.0) corrupt("foundation flag", found_in);
+    if (!is_count(holding)) corrupt("count of holding foundations", holding);
+    if (found_in == 1.0 && !foundation_flag)
+      error->all(FLERR,
+                 "Fix ground {}: the restart file holds foundations ({} holding, {} broken), this "
+                 "command has no 'foundation' keyword: they would be lost (add the foundation "
+                 "keyword with the group of the restart file to keep them, or unfix the ground "
+                 "and define it with a new fix ID to drop them)", id,
+                 static_cast<bigint>(holding), static_cast<bigint>(broken));
+    if (found_in == 1.0 && list[R_FGROUP] != foundation_igroup) {
+      const int g = static_cast<int>(list[R_FGROUP]);
+      const char *theirs = (list[R_FGROUP] == g && g >= 0 && g < group->ngroup && group->names[g])
+          ? group->names[g] : "(unknown)";
+      error->all(FLERR,
+                 "Fix ground {}: the restart file holds the foundations of group {}, this command "
+                 "names group {}: the anchors of the file would be kept for the wrong atoms (use "
+                 "foundation {} ...)", id, theirs, group->names[foundation_igroup], theirs);
+    }
+    // asked for now, none in the file: anchor them where the file puts the atoms
+    anchor_after_restart = (found_in == 0.0 && foundation_flag) ? 1 : 0;
+  }
+
+  if (started_in != 0.0 && started_in != 1.0) corrupt("started flag", started_in);
+  if (!std::isfinite(fric) || fric < 0.0)
+    check_range("friction ledger f_ID[5]", fric, nullptr, false, where);
+  if (!std::isfinite(damp)) corrupt("dashpot ledger f_ID[6]", damp);
+  if (!is_count(broken)) corrupt("count of broken foundations f_ID[7]", broken);
+
+  started = static_cast<int>(started_in);
   // the totals live on rank 0; the others start from 0
-  dissip_fric_local = (comm->me == 0) ? list[1] : 0.0;
-  dissip_damp_local = (comm->me == 0) ? list[2] : 0.0;
-  nbroken_local = (comm->me == 0) ? list[3] : 0.0;
+  dissip_fric_local = (comm->me == 0) ? fric : 0.0;
+  dissip_damp_local = (comm->me == 0) ? damp : 0.0;
+  nbroken_local = (comm->me == 0) ? broken : 0.0;
   reduced = 0;
 }
 
@@ -526,8 +814,37 @@ void FixGround::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < NHIST; ++k) hist[nlocal][k] = extra[nlocal][m++];
+  const double count = extra[nlocal][m++];
+  double *h = hist[nlocal];
+  set_arrays(nlocal);
+  // the values are checked here and reported together by init(): this runs on one rank
+  bool bad = (count != restart_nhist + 1);
+  if (!bad) {
+    for (int k = 0; k < restart_nhist; ++k) {
+      h[k] = extra[nlocal][m++];
+      if (!std::isfinite(h[k])) bad = true;
+    }
+    const double st = h[STATE], fo = h[FOUND];
+    if ((st != GROUND_FREE && st != GROUND_STICK && st != GROUND_SLIDE) ||
+        (fo != FOUND_NONE && fo != FOUND_HOLD && fo != FOUND_BROKEN))
+      bad = true;
+  }
+  if (bad) {
+    set_arrays(nlocal);
+    if (restart_bad_local == 0.0 || atom->tag[nlocal] < restart_bad_tag)
+      restart_bad_tag = atom->tag[nlocal];
+    restart_bad_local += 1.0;
+    return;
+  }
+  // a holding foundation that this command does not ask for (a file of before, which does not
+  // say whether it has foundations): it would break at once, silently
+  if (!foundation_flag && h[FOUND] == FOUND_HOLD) restart_lost_local += 1.0;
+  // foundations asked for by this command, none in the file: anchored where the atom is now
+  if (anchor_after_restart && (atom->mask[nlocal] & groupbit) &&
+      (atom->mask[nlocal] & foundation_groupbit)) {
+    domain->unmap(atom->x[nlocal], atom->image[nlocal], &h[AN0]);
+    h[FOUND] = FOUND_HOLD;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

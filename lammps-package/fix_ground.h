@@ -51,16 +51,23 @@ class FixGround : public Fix {
 
  private:
   enum { PLANE, SPHERE };
-  // per-atom history columns
-  enum { XI0, XI1, XI2, STATE, FC0, FC1, FC2, EPREV, AN0, AN1, AN2, FOUND, NHIST };
+  // per-atom history columns (restart files of before FT0-FT2 hold the first NHIST_V1)
+  enum { XI0, XI1, XI2, STATE, FC0, FC1, FC2, EPREV, AN0, AN1, AN2, FOUND, FT0, FT1, FT2, NHIST };
+  static constexpr int NHIST_V1 = 12;
   enum { FOUND_NONE = 0, FOUND_HOLD = 1, FOUND_BROKEN = 2 };
 
   int geometry;
   int dim, side_lo;
   double coord, center[3], radius;
   CementKernel::GroundContact law;
-  int foundation_flag, foundation_groupbit;
+  int foundation_flag, foundation_groupbit, foundation_igroup;
   CementKernel::CementZones cement;
+  int foundation_check_pending;    // the anchors are checked against the ground at the next init
+  int anchor_after_restart;        // the restart file had no foundations: anchor them as read
+  int restart_nhist;               // history columns per atom in the restart file being read
+  double restart_bad_local;        // atoms whose history in the restart file is corrupt
+  tagint restart_bad_tag;          // the first of them
+  double restart_lost_local;       // holding foundations in the file that this fix does not have
 
   double **hist;    // per-atom history, NHIST columns
   int started;      // 1 once a first set-up has been done (saved in restarts)
@@ -78,6 +85,13 @@ class FixGround : public Fix {
   void ground_forces(bool setup);
   void reduce_output();
   void warn_inside();
+  void check_foundations();
+  // the one range check of a number, for the command's arguments (text = as typed) and the
+  // values read back from a restart file (text = nullptr: the value is printed)
+  void check_range(const char *name, double value, const char *text, bool strict,
+                   const char *where = nullptr);
+  void check_law(const char *where);
+  void describe_geometry(std::string &) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -180,9 +180,7 @@ void PairBumper::settings(int narg, char **arg)
                "args", narg);
 
   const double cut_one = utils::numeric(FLERR, arg[0], false, lmp);
-  if (!std::isfinite(cut_one) || cut_one <= 0.0)
-    error->all(FLERR, "Pair_style bumper: cutoff Rc = {} is out of range (must be finite and > 0)",
-               arg[0]);
+  validate_cutoff("Pair_style bumper", cut_one, arg[0]);
   cut_global = cut_one;
 
   // a new global cutoff applies to the pairs already set, as pair_style lj/cut does;
@@ -213,25 +211,12 @@ void PairBumper::coeff(int narg, char **arg)
   const double gamma_one = (narg > 4) ? utils::numeric(FLERR, arg[4], false, lmp) : 0.0;
   const double cut_one = (narg > 5) ? utils::numeric(FLERR, arg[5], false, lmp) : cut_global;
 
-  if (!std::isfinite(k_one) || k_one < 0.0)
-    error->all(FLERR, "Pair_coeff bumper {} {}: k = {} is out of range (must be finite and >= 0)",
-               arg[0], arg[1], arg[2]);
-  if (!std::isfinite(L_one) || L_one <= 0.0)
-    error->all(FLERR, "Pair_coeff bumper {} {}: L = {} is out of range (must be finite and > 0)",
-               arg[0], arg[1], arg[3]);
-  if (!std::isfinite(gamma_one) || gamma_one < 0.0)
-    error->all(FLERR,
-               "Pair_coeff bumper {} {}: gamma = {} is out of range (must be finite and >= 0)",
-               arg[0], arg[1], arg[4]);
-  if (narg > 5 && (!std::isfinite(cut_one) || cut_one <= 0.0))
-    error->all(FLERR,
-               "Pair_coeff bumper {} {}: cutoff = {} is out of range (must be finite and > 0)",
-               arg[0], arg[1], arg[5]);
-  if (cut_one < L_one)
-    error->all(FLERR,
-               "Pair_coeff bumper {} {}: the cutoff {} is smaller than the threshold L = {}: "
-               "the bumper would be cut off (use a cutoff >= L)",
-               arg[0], arg[1], cut_one, arg[3]);
+  // as typed, for the messages; the cutoff's default is the global one
+  const std::string cut_text = (narg > 5) ? std::string(arg[5]) : fmt::format("{}", cut_global);
+  char *text[4] = {arg[2], arg[3], (narg > 4) ? arg[4] : (char *) "0",
+                   const_cast<char *>(cut_text.c_str())};
+  validate(fmt::format("Pair_coeff bumper {} {}", arg[0], arg[1]), k_one, L_one, gamma_one,
+           cut_one, text);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -280,14 +265,55 @@ void PairBumper::init_style()
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the checks of pair_coeff, also for the values read from a restart file and
+   those fix adapt sets: every bad value is named with its allowed range
+------------------------------------------------------------------------- */
 
-void PairBumper::check_cutoff(int i, int j, const char *what)
+// largest length whose square is a finite double (sqrt(DBL_MAX) = 1.34e154, rounded down)
+static constexpr double LENGTH_MAX = 1.0e154;
+
+void PairBumper::validate(const std::string &who, double k_one, double L_one, double gamma_one,
+                          double cut_one, char **text)
 {
-  if (cut[i][j] < L[i][j])
+  auto shown = [&](int m, double value) {
+    return text ? std::string(text[m]) : fmt::format("{}", value);
+  };
+  if (!std::isfinite(k_one) || k_one < 0.0)
+    error->all(FLERR, "{}: k = {} is out of range (must be finite and >= 0)", who, shown(0, k_one));
+  if (!std::isfinite(L_one) || L_one <= 0.0)
+    error->all(FLERR, "{}: L = {} is out of range (must be finite and > 0)", who, shown(1, L_one));
+  if (!std::isfinite(gamma_one) || gamma_one < 0.0)
+    error->all(FLERR, "{}: gamma = {} is out of range (must be finite and >= 0)", who,
+               shown(2, gamma_one));
+  if (!std::isfinite(cut_one) || cut_one <= 0.0)
+    error->all(FLERR, "{}: cutoff = {} is out of range (must be finite and > 0)", who,
+               shown(3, cut_one));
+  if (cut_one < L_one)
     error->all(FLERR,
-               "Pair bumper types {} {}: the cutoff {} is smaller than the threshold L = {} ({}): "
-               "the bumper would be cut off", i, j, cut[i][j], L[i][j], what);
+               "{}: the cutoff {} is smaller than the threshold L = {}: the bumper would be cut "
+               "off (use a cutoff >= L)", who, shown(3, cut_one), shown(1, L_one));
+  // derived quantities: the squares the inner loop and the neighbour lists use, the force and
+  // the energy of a full overlap (r = 0)
+  if (cut_one > LENGTH_MAX)
+    error->all(FLERR, "{}: cutoff = {} is out of range (must be <= {:g}: its square overflows)",
+               who, shown(3, cut_one), LENGTH_MAX);
+  const double fmax = k_one * L_one, emax = 0.5 * fmax * L_one;
+  if (!std::isfinite(fmax) || !std::isfinite(emax))
+    error->all(FLERR,
+               "{}: k = {} with L = {} overflows: the force k L = {} or the energy k L^2 / 2 = {} "
+               "of a full overlap is not a finite number (use a smaller k or L)",
+               who, shown(0, k_one), shown(1, L_one), fmax, emax);
+}
+
+void PairBumper::validate_cutoff(const std::string &who, double rc, const char *text)
+{
+  const std::string shown = text ? std::string(text) : fmt::format("{}", rc);
+  if (!std::isfinite(rc) || rc <= 0.0)
+    error->all(FLERR, "{}: cutoff Rc = {} is out of range (must be finite and > 0)", who, shown);
+  if (rc > LENGTH_MAX)
+    error->all(FLERR, "{}: cutoff Rc = {} is out of range (must be <= {:g}: its square overflows)",
+               who, shown, LENGTH_MAX);
 }
 
 /* ----------------------------------------------------------------------
@@ -298,15 +324,26 @@ void PairBumper::check_cutoff(int i, int j, const char *what)
 
 double PairBumper::init_one(int i, int j)
 {
+  // the coefficients are checked again here as at pair_coeff: fix adapt changes them (and
+  // calls this through reinit()), a later pair_style may change the global cutoff
   if (setflag[i][j] == 0) {
     k[i][j] = CementKernel::bumper_mix_series(k[i][i], k[j][j]);
     gamma[i][j] = CementKernel::bumper_mix_series(gamma[i][i], gamma[j][j]);
     L[i][j] = CementKernel::bumper_mix_threshold(L[i][i], L[j][j]);
-    cut[i][j] = 0.5 * (cut[i][i] + cut[j][j]);
-    check_cutoff(i, j, "mixed");
+    cut[i][j] = 0.5 * cut[i][i] + 0.5 * cut[j][j];
+    validate(fmt::format("Pair bumper types {} {} (mixed from types {} {} and {} {})", i, j, i, i,
+                         j, j),
+             k[i][j], L[i][j], gamma[i][j], cut[i][j]);
   } else {
-    check_cutoff(i, j, "after a change of the global cutoff or by fix adapt");
+    validate(fmt::format("Pair bumper types {} {} (as changed since pair_coeff: by fix adapt or "
+                         "a new global cutoff)", i, j),
+             k[i][j], L[i][j], gamma[i][j], cut[i][j]);
   }
+  // fix adapt may switch the damping on during a run
+  if (gamma[i][j] > 0.0 && !comm->ghost_velocity)
+    error->all(FLERR,
+               "Pair style bumper with gamma = {} > 0 (types {} {}) needs the velocities of ghost "
+               "atoms: use 'comm_modify vel yes'", gamma[i][j], i, j);
 
   k[j][i] = k[i][j];
   L[j][i] = L[i][j];
@@ -345,7 +382,7 @@ void PairBumper::read_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j]) {
+      if (setflag[i][j] == 1) {
         if (me == 0) {
           utils::sfread(FLERR, &k[i][j], sizeof(double), 1, fp, nullptr, error);
           utils::sfread(FLERR, &L[i][j], sizeof(double), 1, fp, nullptr, error);
@@ -356,6 +393,14 @@ void PairBumper::read_restart(FILE *fp)
         MPI_Bcast(&L[i][j], 1, MPI_DOUBLE, 0, world);
         MPI_Bcast(&gamma[i][j], 1, MPI_DOUBLE, 0, world);
         MPI_Bcast(&cut[i][j], 1, MPI_DOUBLE, 0, world);
+        // as at pair_coeff: a damaged file must not run
+        validate(fmt::format("Pair bumper types {} {} in the restart file", i, j), k[i][j],
+                 L[i][j], gamma[i][j], cut[i][j]);
+      } else if (setflag[i][j] != 0) {
+        error->all(FLERR,
+                   "Pair bumper types {} {} in the restart file: corrupt entry (set flag {}, "
+                   "must be 0 or 1): the file is damaged or was not written by pair_style bumper",
+                   i, j, setflag[i][j]);
       }
     }
 }
@@ -381,6 +426,12 @@ void PairBumper::read_restart_settings(FILE *fp)
   MPI_Bcast(&cut_global, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&offset_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
+  validate_cutoff("Pair_style bumper in the restart file", cut_global);
+  if ((offset_flag != 0 && offset_flag != 1) || mix_flag < 0 || mix_flag > 2)
+    error->all(FLERR,
+               "Pair_style bumper in the restart file: corrupt settings (offset flag {}, mix flag "
+               "{}): the file is damaged or was not written by pair_style bumper",
+               offset_flag, mix_flag);
 }
 
 /* ----------------------------------------------------------------------

@@ -14,6 +14,8 @@ PairStyle(bumper,PairBumper);
 #include "pair.h"
 #include "dissipation_ledger.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 // The visco-elastic bumpers between masses (paper 5.2, SPEC 1.3).
@@ -46,7 +48,14 @@ class PairBumper : public Pair {
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
 
   virtual void allocate();
-  void check_cutoff(int, int, const char *);
+  // The one check of a type pair's coefficients, wherever they come from: pair_coeff,
+  // read_restart, and init_one() (fix adapt changes them and calls it through reinit()). `who`
+  // names the pair and the source; `text` are the arguments as typed (k, L, gamma, cutoff), or
+  // nullptr to print the values.
+  void validate(const std::string &who, double k, double L, double gamma, double cut,
+                char **text = nullptr);
+  // the same for the global cutoff (pair_style and read_restart)
+  void validate_cutoff(const std::string &who, double rc, const char *text = nullptr);
 };
 
 }    // namespace LAMMPS_NS

@@ -16,6 +16,7 @@
 #define CEMENT_KERNEL_BUMPER_H
 
 #include <cmath>
+#include <limits>
 
 namespace CementKernel {
 
@@ -106,15 +107,24 @@ inline double bumper_pair_elastic(double k, double L, double rsq, double &fpair)
 // Each mass carries a shell; the bumper between i and j is the two shells in series, each of
 // stiffness 2 k_i so that like pairs give back k_i: k_ij = 2 k_i k_j / (k_i + k_j) (harmonic
 // mean; 0 if either is 0: a type without bumpers bumps nothing). Dashpots in series likewise.
+// 2 a b overflows from a = b = 1e154 on (and underflows below 1e-154): there the mean is worked
+// out as lo * 2 / (1 + lo/hi) (lo <= hi), which stays finite for any finite a, b (the mean lies
+// between lo and 2 lo, and below hi); elsewhere as 2 a b / (a + b), exact for round values.
 inline double bumper_mix_series(double a, double b)
 {
-  return (a + b > 0.0) ? 2.0 * a * b / (a + b) : 0.0;
+  const double lo = (a < b) ? a : b, hi = (a < b) ? b : a;
+  if (!(lo > 0.0)) return 0.0;
+  const double twice = 2.0 * a * b;
+  if (std::isfinite(twice) && twice >= std::numeric_limits<double>::min() && std::isfinite(a + b))
+    return twice / (a + b);
+  return lo * (2.0 / (1.0 + lo / hi));
 }
 
-// The threshold is a contact distance, like that of two spheres of diameters L_i and L_j.
+// The threshold is a contact distance, like that of two spheres of diameters L_i and L_j
+// (halves first: a + b overflows for finite a, b near the largest double).
 inline double bumper_mix_threshold(double a, double b)
 {
-  return 0.5 * (a + b);
+  return 0.5 * a + 0.5 * b;
 }
 
 // ---- the head-on collision of two masses (analytic, for docs and tests) ---------------------

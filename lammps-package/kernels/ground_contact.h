@@ -6,13 +6,25 @@
    unit normal n pointing out of the ground. With vn = v.n, vt = v - vn n:
 
      normal      Fn = max(kn delta - gamma_n vn, 0)          never pulls
-     tangential  xi += vt dt   (spring anchored where contact began)
+     tangential  a spring kt and a dashpot gamma_t side by side, from the mass
+                 to an anchor that sticks to the ground or slides on it (dry
+                 friction); xi = mass - anchor, xi += vt dt while it sticks
                  Ft' = -kt xi - gamma_t vt                   trial force
                  sticking: stays stuck while |Ft'| <= mu_s Fn
-                 sliding:  Ft = mu_d Fn Ft'/|Ft'|, anchor moved so that
-                           xi = -(Ft + gamma_t vt)/kt; keeps sliding while
-                           |Ft'| > mu_d Fn, sticks again below
+                 sliding:  Ft = mu_d Fn Ft'/|Ft'|; the anchor slides by
+                           lambda = (|Ft'| - mu_d Fn) / (kt + gamma_t/dt)
+                           along Ft'/|Ft'|, so that the spring and the dashpot
+                           (on the rate of change of xi) give Ft; keeps sliding
+                           while |Ft'| > mu_d Fn, sticks again below
      energy      kn delta^2/2 + kt |xi|^2/2
+   The slider alone dissipates by friction: lambda times its force, by the
+   trapezoidal rule from the tangential force of the step before to mu_d Fn
+   (what velocity-Verlet's trapezoidal work ledger books for it), >= 0. The
+   dashpot is not loaded into the spring: a mass that touches down sliding
+   stores kt |xi|^2/2 <= (mu_d Fn)^2 / (2 kt), not the dashpot's force.
+   At the set-up of a run (update = false) the state is the stored one: the
+   force is made from the stored history, capped at mu_d Fn if it exceeds the
+   state's limit, and nothing is decided or advanced.
    The history (xi, state) is reset when contact is lost. The kernel is
    stateless: the caller passes the history in and receives it back.
 ------------------------------------------------------------------------- */
@@ -37,12 +49,15 @@ struct GroundContact {
 
 // What one contact gives back besides the updated history.
 struct GroundForce {
-  double f[3] = {0.0, 0.0, 0.0};    // force on the mass (normal + tangential)
-  double fn = 0.0;                  // normal force, >= 0
-  double ft = 0.0;                  // magnitude of the tangential force
-  double energy = 0.0;              // elastic energy kn delta^2/2 + kt |xi|^2/2
-  double pdamp = 0.0;               // power dissipated by the dashpots (>= 0)
-  int state = GROUND_FREE;          // state after this call
+  double f[3] = {0.0, 0.0, 0.0};     // force on the mass (normal + tangential)
+  double ft_vec[3] = {0.0, 0.0, 0.0};    // its tangential part
+  double fn = 0.0;                   // normal force, >= 0
+  double ft = 0.0;                   // magnitude of the tangential force
+  double energy = 0.0;               // elastic energy kn delta^2/2 + kt |xi|^2/2
+  double pdamp = 0.0;                // power dissipated by the dashpots (>= 0)
+  double slip = 0.0;                 // distance the anchor slid in this step (>= 0)
+  double slip_work = 0.0;            // energy the slider dissipated in this step (>= 0)
+  int state = GROUND_FREE;           // state after this call
 };
 
 inline double dot3(const double a[3], const double b[3])
@@ -53,10 +68,12 @@ inline double dot3(const double a[3], const double b[3])
 // The contact of one mass. delta: penetration; n: unit normal out of the ground; v: velocity
 // of the mass; dt: timestep. xi (3) and state are the history, read and (if update) written.
 // With update = false (the set-up of a run) the force is computed from the stored history
-// without advancing it. Returns the state (GROUND_FREE when not in contact).
+// without advancing it, in the stored state. ft_prev (optional): the tangential force of the
+// step before (0 if there was no contact), for the slider's dissipation. Returns the state
+// (GROUND_FREE when not in contact).
 inline int ground_contact(const GroundContact &p, double delta, const double n[3],
                           const double v[3], double dt, bool update, double xi[3], int &state,
-                          GroundForce &out)
+                          GroundForce &out, const double *ft_prev = nullptr)
 {
   out = GroundForce();
   if (!(delta > 0.0)) {
@@ -103,28 +120,58 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
     if (len1 > 0.0)
       for (int d = 0; d < 3; ++d) s[d] *= len0 / len1;
   }
+  if (p.kt == 0.0) s[0] = s[1] = s[2] = 0.0;
+  const double s_old[3] = {s[0], s[1], s[2]};
   if (update && p.kt > 0.0)
     for (int d = 0; d < 3; ++d) s[d] += vt[d] * dt;
-  if (p.kt == 0.0) s[0] = s[1] = s[2] = 0.0;
 
   double ft[3];
   for (int d = 0; d < 3; ++d) ft[d] = -p.kt * s[d] - p.gamma_t * vt[d];
   const double ftrial = std::sqrt(dot3(ft, ft));
   const double mu = (state == GROUND_SLIDE) ? p.mu_d : p.mu_s;
+  const double cap = p.mu_d * fn;
   int newstate;
-  if (ftrial > mu * fn) {
-    newstate = GROUND_SLIDE;
-    const double scale = (ftrial > 0.0) ? p.mu_d * fn / ftrial : 0.0;
-    for (int d = 0; d < 3; ++d) {
-      ft[d] *= scale;
-      if (p.kt > 0.0) s[d] = -(ft[d] + p.gamma_t * vt[d]) / p.kt;
+  if (!update && state != GROUND_FREE) {
+    // set-up: the stored state, the stored spring; a force beyond the state's limit (the
+    // velocities were changed between runs) is what a slip would give
+    newstate = state;
+    if (ftrial > mu * fn) {
+      const double scale = (ftrial > 0.0) ? cap / ftrial : 0.0;
+      for (double &c : ft) c *= scale;
+    } else if (state == GROUND_STICK) {
+      out.pdamp += p.gamma_t * dot3(vt, vt);
     }
+  } else if (ftrial > mu * fn) {
+    newstate = GROUND_SLIDE;
+    // the anchor slides along u = Ft'/|Ft'| by lambda, the spring-dashpot then gives the capped
+    // force: -kt (s - lambda u) - gamma_t ((s - lambda u) - s_old) / dt = cap u
+    double u[3];
+    for (int d = 0; d < 3; ++d) u[d] = ft[d] / ftrial;
+    const double c = p.kt + ((dt > 0.0) ? p.gamma_t / dt : 0.0);
+    if (update && c > 0.0) {
+      const double lambda = (ftrial - cap) / c;
+      if (p.kt > 0.0)
+        for (int d = 0; d < 3; ++d) s[d] += lambda * u[d];
+      // the anchor slides along -u, driven by the reaction -Ft of the force on the mass: its
+      // force along the motion, Ft . u, goes from that of the step before to cap
+      const double f_before = ft_prev ? dot3(ft_prev, u) : cap;
+      out.slip = lambda;
+      out.slip_work = 0.5 * lambda * ((f_before > 0.0 ? f_before : 0.0) + cap);
+      // the dashpot works on the rate of change of the spring
+      if (dt > 0.0 && p.gamma_t > 0.0) {
+        double w[3];
+        for (int d = 0; d < 3; ++d) w[d] = (s[d] - s_old[d]) / dt;
+        out.pdamp += p.gamma_t * dot3(w, w);
+      }
+    }
+    for (int d = 0; d < 3; ++d) ft[d] = cap * u[d];
   } else {
     newstate = GROUND_STICK;
     out.pdamp += p.gamma_t * dot3(vt, vt);
   }
 
   for (int d = 0; d < 3; ++d) out.f[d] = fn * n[d] + ft[d];
+  for (int d = 0; d < 3; ++d) out.ft_vec[d] = ft[d];
   out.fn = fn;
   out.ft = std::sqrt(dot3(ft, ft));
   out.energy = 0.5 * p.kn * delta * delta + 0.5 * p.kt * dot3(s, s);

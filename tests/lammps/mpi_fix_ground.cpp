@@ -115,3 +115,36 @@ TEST(FixGroundMPI, SerialRestartMidSlideContinuesOnTwoRanks)
     std::remove(restart.c_str());
   }
 }
+
+TEST(FixGroundMPI, FrictionLedgerNeverDecreasesAndSlidesSurviveSetupsOnTwoRanks)
+{
+  // issue 11 on two ranks: the friction ledger (summed over the ranks) never decreases, and a
+  // run's set-up counts the sliders as sliding, as the step before it did
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  std::string scene = SCENE;
+  const auto cut = scene.find("run 2500 post no");
+  ASSERT_NE(cut, std::string::npos);
+  scene = scene.substr(0, cut) +
+      "variable fr equal f_floor[5]\nfix vfr all vector 1 v_fr\nrun 1500 post no\n"
+      "variable stick_end equal $(f_floor[2])\nvariable contact_end equal $(f_floor[1])\n"
+      "run 0 post no\n";
+  auto *lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp, scene);
+  const int nprocs = lmp->comm->nprocs;
+  double lo = 0.0;
+  for (int i = 2; i <= 1501; ++i)
+    lo = std::min(lo, equal(lmp, "f_vfr[" + std::to_string(i) + "]") -
+                          equal(lmp, "f_vfr[" + std::to_string(i - 1) + "]"));
+  const double stick_end = equal(lmp, "v_stick_end"), stick_setup = equal(lmp, "f_floor[2]");
+  const double contact = equal(lmp, "f_floor[1]"), friction = equal(lmp, "f_floor[5]");
+  delete lmp;
+  if (me == 0) {
+    EXPECT_EQ(nprocs, 2);
+    EXPECT_GE(lo, 0.0);
+    EXPECT_GT(friction, 1.0);
+    EXPECT_EQ(contact, 4.0);
+    EXPECT_EQ(stick_end, 0.0);       // all four still sliding at the end of the run
+    EXPECT_EQ(stick_setup, 0.0);     // and at the set-up of the next
+  }
+}

@@ -228,3 +228,92 @@ TEST(BondViscoelasticPlugin, LoadsFromPluginPathAndByName)
                                 "viscoelastic(.|\n)*"));
   EXPECT_THAT(out, HasSubstr("bond style plugin viscoelastic"));
 }
+
+// ---- issue 11: fix adapt and restart files are checked as bond_coeff is ---------------------------
+
+namespace {
+
+// overwrite the first stored double equal to `from` in a (restart) file with `to`
+bool patch_double(const std::string &file, double from, double to)
+{
+  std::FILE *fp = std::fopen(file.c_str(), "r+b");
+  if (!fp) return false;
+  std::string data;
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof(buf), fp)) > 0;) data.append(buf, n);
+  const auto at = data.find(std::string(reinterpret_cast<const char *>(&from), sizeof(double)));
+  const bool found = at != std::string::npos;
+  if (found) {
+    std::fseek(fp, static_cast<long>(at), SEEK_SET);
+    std::fwrite(&to, sizeof(double), 1, fp);
+  }
+  std::fclose(fp);
+  return found;
+}
+
+const char *TWO_MASSES = "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+                         "comm_modify vel yes\nregion box block -5 5 -5 5 -5 5\n"
+                         "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"
+                         "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.1 0 0\n"
+                         "bond_style viscoelastic\nbond_coeff 1 432.125 1.0625 3.0625\n"
+                         "create_bonds single/bond 1 1 2\nfix 1 all nve\n";
+
+}    // namespace
+
+TEST_F(BondViscoelastic, FixAdaptCheckedAsBondCoeff)
+{
+  commands(TWO_MASSES);
+  // a valid change works
+  commands("variable kk equal 1000\nfix ad all adapt 1 bond viscoelastic k 1 v_kk\nrun 0 post no");
+  EXPECT_NEAR(equal("fx[1]"), 1000 * 0.0375, 1e-9);
+  // a bad one is named as bond_coeff names it, before it reaches a force
+  EXPECT_THAT(error_of("variable kk delete\nvariable kk equal -1\nrun 0 post no"),
+              HasSubstr("Bond viscoelastic type 1 (as changed since bond_coeff, e.g. by fix "
+                        "adapt): k = -1 is out of range (must be finite and >= 0)"));
+  restart_instance();
+  commands(TWO_MASSES);
+  EXPECT_THAT(error_of("variable rr equal 1e200*1e200\n"
+                       "fix ad all adapt 1 bond viscoelastic r0 1 v_rr\nrun 0 post no"),
+              HasSubstr("r0 = inf is out of range"));
+  // during a run: the step where it goes wrong
+  restart_instance();
+  commands(TWO_MASSES);
+  EXPECT_THAT(error_of("variable gg equal 3-step\n"
+                       "fix ad all adapt 1 bond viscoelastic gamma 1 v_gg\nrun 10 post no"),
+              HasSubstr("gamma = -1 is out of range"));
+  // switching the damping on without ghost velocities
+  restart_instance();
+  commands(std::string(TWO_MASSES) + "comm_modify vel no\nbond_coeff 1 432.125 1.0625 0\n");
+  EXPECT_THAT(error_of("variable gg equal 2\n"
+                       "fix ad all adapt 1 bond viscoelastic gamma 1 v_gg\nrun 0 post no"),
+              HasSubstr("gamma = 2 > 0 (bond type 1) needs the velocities of ghost atoms"));
+}
+
+TEST_F(BondViscoelastic, RestartCoefficientsCheckedAsBondCoeff)
+{
+  const std::string file = std::string(CEMENT_BINARY_DIR) + "/bond_viscoelastic_corrupt.restart";
+  const struct {
+    double from, to;
+    const char *message;
+  } cases[] = {
+      {432.125, -1.0, "Bond viscoelastic type 1 in the restart file: k = -1 is out of range"},
+      {1.0625, std::nan(""), "Bond viscoelastic type 1 in the restart file: r0 = nan is out of "
+                             "range (must be finite and >= 0)"},
+      {3.0625, HUGE_VAL, "Bond viscoelastic type 1 in the restart file: gamma = inf is out of "
+                         "range"},
+  };
+  for (const auto &c : cases) {
+    restart_instance();
+    commands(std::string(TWO_MASSES) + "write_restart " + file);
+    ASSERT_TRUE(patch_double(file, c.from, c.to));
+    restart_instance();
+    EXPECT_THAT(error_of("read_restart " + file), HasSubstr(c.message));
+  }
+  // untouched, it reads back and runs
+  restart_instance();
+  commands(std::string(TWO_MASSES) + "write_restart " + file);
+  restart_instance();
+  commands("read_restart " + file + "\nfix 1 all nve\nrun 0 post no");
+  EXPECT_NEAR(equal("fx[1]"), 432.125 * 0.0375, 1e-9);
+  std::remove(file.c_str());
+}

@@ -141,3 +141,31 @@ TEST_F(FixDtAdvisor, BadInput)
   EXPECT_THAT(error_of("fix n all nve\nfix a all dt/advisor fix n\nrun 0"),
               HasSubstr("does not expose a stiffness 'kn'"));
 }
+
+// ---- issue 11: nothing to advise on; stiffnesses that are not finite numbers ---------------------
+
+TEST(FixDtAdvisorRuns, NothingToAdviseOnWarnsOnce)
+{
+  // two free masses: no bond, no pair, no fix: the limit is unbounded (inf), said once
+  std::string out;
+  const std::string input = "units si\natom_style atomic\nboundary f f f\n"
+                            "region box block -5 5 -5 5 -5 5\ncreate_box 1 box\nmass 1 1.0\n"
+                            "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
+                            "fix 1 all nve\nfix adv all dt/advisor\nrun 10\nrun 10\n"
+                            "print \"LIMIT $(f_adv) RATIO $(f_adv[4])\"\n";
+  ASSERT_EQ(run_lmp(input, out), 0) << out;
+  const std::string warning = "Fix dt/advisor adv: nothing to advise on: no bond, no pair within "
+                              "its cutoff and no fix named with the 'fix' keyword puts a stiffness "
+                              "on the 2 atoms of group all";
+  EXPECT_THAT(out, HasSubstr(warning));
+  EXPECT_EQ(out.find(warning), out.rfind(warning));    // once
+  EXPECT_THAT(out, HasSubstr("LIMIT inf RATIO 0"));
+}
+
+TEST_F(FixDtAdvisor, NonFiniteStiffnessOverMassNamesTheAtom)
+{
+  commands(pair_of_masses(1e300) + "mass 1 1e-20\nfix a all dt/advisor\n");
+  EXPECT_THAT(error_of("run 0 post no"),
+              ::testing::ContainsRegex("Fix dt/advisor a: at atom [12] the sum of stiffness over "
+                                       "mass \\(omega\\^2\\) is inf, not a finite number"));
+}

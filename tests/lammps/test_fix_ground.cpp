@@ -491,3 +491,198 @@ TEST(FixGroundLmp, SlopeAndFoundationExamples)
   EXPECT_EQ(nbroken, 5.0);
   EXPECT_EQ(nhold, 0.0);
 }
+
+// ---- issue 11: the friction ledger never decreases; the stick/slip state survives -------------
+
+namespace {
+
+// the smallest step-to-step increment of the fix vector `id` (one value per step) over n steps
+double min_increment(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int n)
+{
+  double lo = 0.0;
+  for (int i = 2; i <= n; ++i)
+    lo = std::min(lo, equal(lmp, "f_" + id + "[" + std::to_string(i) + "]") -
+                          equal(lmp, "f_" + id + "[" + std::to_string(i - 1) + "]"));
+  return lo;
+}
+
+// largest |f_vec[i] - f_vec[1]|
+double max_deviation(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int n)
+{
+  double dev = 0.0;
+  const double first = equal(lmp, "f_" + id + "[1]");
+  for (int i = 2; i <= n; ++i)
+    dev = std::max(dev, std::fabs(equal(lmp, "f_" + id + "[" + std::to_string(i) + "]") - first));
+  return dev;
+}
+
+// a unit mass 1 cm above the plane coming down at 0.5 m/s while moving along x at 2 m/s: it
+// touches down sliding, bounces, slides and stops; every step of the friction ledger, the
+// dashpot ledger and the energy ledger KE + PE + contact + dissipated is kept
+std::string touch_down_sliding(const std::string &law)
+{
+  return "units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+         "region box block -5 5 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n"
+         "create_atoms 1 single 0 0 0.01 units box\nvelocity all set 2 0 -0.5\n" +
+      ground(0, -1, law) +
+      "compute ke all ke\nvariable led equal c_ke+pe+f_floor[5]+f_floor[6]\n"
+      "variable fr equal f_floor[5]\nvariable dm equal f_floor[6]\n"
+      "fix vfr all vector 1 v_fr\nfix vdm all vector 1 v_dm\nfix vled all vector 1 v_led\n"
+      "timestep 1e-4\nrun 6000 post no\n";
+}
+
+}    // namespace
+
+TEST_F(FixGround, FrictionLedgerNeverDecreasesWhenTouchingDownSliding)
+{
+  // before issue 11 the anchor of a sliding mass was put at -(Ft + gamma_t vt)/kt: touching
+  // down at 2 m/s the spring took the dashpot's force, and the friction ledger booked the
+  // energy that came out of it again as negative friction (measured on this scene: -0.018 J in
+  // one step with gamma_t = 20, -5.5 J with gamma_t = 632)
+  for (const char *gt : {"20", "632"}) {
+    restart_instance();
+    commands(touch_down_sliding(std::string("kn 1e5 gamma_n 632 kt 1e5 gamma_t ") + gt +
+                                " mu_s 0.6 mu_d 0.5"));
+    const double e0 = equal("f_vled[1]");
+    const double dfr = min_increment(lmp, "vfr", 6001), ddm = min_increment(lmp, "vdm", 6001);
+    const double dev = max_deviation(lmp, "vled", 6001);
+    std::fprintf(stderr,
+                 "gamma_t %s: friction ledger min increment %.3g J, dashpot ledger min increment "
+                 "%.3g J, ledger max deviation %.3g of %.4g J; friction %.6g J, dashpots %.6g J\n",
+                 gt, dfr, ddm, dev, e0, equal("f_floor[5]"), equal("f_floor[6]"));
+    EXPECT_GE(dfr, 0.0);                   // measured: 0
+    EXPECT_GT(ddm, -1e-9 * e0);            // measured: -1.7e-11 J (rounding), 0
+    EXPECT_LT(dev, 2e-4 * e0);             // as before the change (velocity-Verlet's |F|^2 dt^2 / 8m)
+    EXPECT_GT(equal("f_floor[5]"), 0.5 * e0);    // the slide went into friction
+    EXPECT_EQ(equal("f_floor[1]"), 1.0);
+    EXPECT_EQ(equal("f_floor[2]"), 1.0);         // and it stopped
+  }
+}
+
+TEST_F(FixGround, FrictionlessGroundBooksNoFriction)
+{
+  // mu_s = mu_d = 0 (a spring and dashpot given for the tangent do nothing): the friction
+  // ledger is exactly 0 at every step, and the dashpots' ledger closes the energy alone (before
+  // issue 11 the dashpots' integration residue leaked into the friction: -0.014 J in one step)
+  for (const char *law : {"kn 1e5 gamma_n 632 kt 1e5 gamma_t 20", "kn 1e5 gamma_n 632",
+                          "kn 1e5"}) {
+    restart_instance();
+    commands(touch_down_sliding(law));
+    EXPECT_EQ(equal("max(f_vfr)"), 0.0) << law;
+    EXPECT_EQ(equal("min(f_vfr)"), 0.0) << law;
+    const double e0 = equal("f_vled[1]");
+    EXPECT_LT(max_deviation(lmp, "vled", 6001), 2e-4 * e0) << law;
+    // still sliding at 2 m/s: nothing tangential
+    EXPECT_NEAR(equal("vx[1]"), 2.0, 1e-12) << law;
+  }
+  // an elastic bounce: the dashpot ledger holds only velocity-Verlet's rounding where the
+  // contact begins and ends (measured: 4.5e-5 J of 2.2 J after two bounces)
+  EXPECT_LT(std::fabs(equal("f_floor[6]")), 1e-4);
+}
+
+TEST_F(FixGround, SlideStateSurvivesRunsAndRestarts)
+{
+  // before issue 11 the set-up of a run decided the state again from the stored spring, which
+  // holds mu_d Fn: a sliding mass was counted as sticking at every set-up
+  const std::string restart = std::string(CEMENT_BINARY_DIR) + "/fix_ground_slide_state.restart";
+  for (const char *gt : {"20", "0"}) {
+    restart_instance();
+    const std::string fixes = ground(0, -1, std::string("kn 1e5 gamma_n 632 kt 1e5 gamma_t ") + gt +
+                                                " mu_s 0.6 mu_d 0.5");
+    commands(box() + fixes + "timestep 1e-4\nrun 2000 post no\nvelocity all set 2 0 0\n"
+             "run 1000 post no");
+    ASSERT_EQ(equal("f_floor[2]"), 0.0) << gt;    // sliding
+    command("run 0 post no");
+    EXPECT_EQ(equal("f_floor[1]"), 1.0) << gt;
+    EXPECT_EQ(equal("f_floor[2]"), 0.0) << gt;    // still sliding at the set-up
+    EXPECT_NEAR(equal("f_floor[4]"), MU_D * G, 1e-6) << gt;
+    command("run 500 post no");
+    EXPECT_EQ(equal("f_floor[2]"), 0.0) << gt;
+    command("write_restart " + restart);
+    const double x = equal("x[1]"), fr = equal("f_floor[5]");
+    restart_instance();
+    command("read_restart " + restart);
+    commands(fixes + "run 0 post no");
+    EXPECT_EQ(equal("f_floor[2]"), 0.0) << gt;    // and after a restart
+    EXPECT_NEAR(equal("f_floor[4]"), MU_D * G, 1e-6) << gt;
+    EXPECT_EQ(equal("x[1]"), x);
+    EXPECT_EQ(equal("f_floor[5]"), fr);
+    command("run 4000 post no");
+    EXPECT_EQ(equal("f_floor[2]"), 1.0) << gt;    // it stops as before
+  }
+  std::remove(restart.c_str());
+}
+
+TEST_F(FixGround, RestartChecksTheGroundAndKeepsFoundations)
+{
+  const std::string restart = std::string(CEMENT_BINARY_DIR) + "/fix_ground_checks.restart";
+  const std::string law = "kn 1e5 kt 1e5 mu_s 0.5";
+  // a 2-atom row on the ground, one of them cemented
+  const std::string scene = "units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+                            "region box block -1 1 -1 1 -0.1 1\ncreate_box 1 box\nmass 1 0.01\n"
+                            "create_atoms 1 single 0 0 0 units box\n"
+                            "create_atoms 1 single 0.5 0 0 units box\ngroup one id 1\n"
+                            "fix 1 all nve\ntimestep 1e-4\n";
+  commands(scene + "fix floor all ground plane z 0 " + law + "\nrun 10 post no\nwrite_restart " +
+           restart);
+  // the same ground: fine; another: an error naming both
+  restart_instance();
+  commands("read_restart " + restart + "\nfix floor all ground plane z 0 " + law +
+           "\nrun 0 post no");
+  EXPECT_EQ(equal("f_floor[8]"), 0.0);
+  restart_instance();
+  command("read_restart " + restart);
+  EXPECT_THAT(error_of("fix floor all ground plane z 0.1 " + law),
+              HasSubstr("the restart file holds the contacts of the ground 'plane z 0 side lo', "
+                        "this command defines 'plane z 0.1 side lo'"));
+  // foundations asked for after a restart without them: anchored where the atoms are
+  restart_instance();
+  commands("read_restart " + restart + "\nfix floor all ground plane z 0 " + law +
+           " foundation one 1000 100 0.01 0.002\nrun 0 post no\nwrite_restart " + restart);
+  EXPECT_EQ(equal("f_floor[8]"), 1.0);
+  // and kept by the next restart; dropping them is an error
+  restart_instance();
+  command("read_restart " + restart);
+  EXPECT_THAT(error_of("fix floor all ground plane z 0 " + law),
+              HasSubstr("the restart file holds foundations (1 holding, 0 broken), this command "
+                        "has no 'foundation' keyword"));
+  restart_instance();
+  commands("read_restart " + restart + "\nfix floor all ground plane z 0 " + law +
+           " foundation one 1000 100 0.01 0.002\nrun 0 post no");
+  EXPECT_EQ(equal("f_floor[8]"), 1.0);
+  std::remove(restart.c_str());
+}
+
+TEST_F(FixGround, FoundationsMustTouchTheGroundAndBelongToTheFixGroup)
+{
+  const std::string scene = "units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+                            "region box block -1 1 -1 1 -0.1 1\ncreate_box 1 box\nmass 1 0.01\n"
+                            "create_atoms 1 single 0 0 0 units box\n"
+                            "create_atoms 1 single 0.5 0 0.3 units box\ngroup low id 1\n"
+                            "group high id 2\nfix 1 all nve\n";
+  commands(scene);
+  EXPECT_THAT(error_of("fix floor high ground plane z 0 kn 1e4 foundation all 100 100 0.01 0\n"),
+              HasSubstr("1 atoms of the foundation group all are not in the fix group high"));
+  restart_instance();
+  commands(scene);
+  EXPECT_THAT(error_of("fix floor all ground plane z 0 kn 1e4 foundation high 100 100 0.01 0\n"
+                       "run 0 post no"),
+              HasSubstr("none of the 1 anchored atoms of the foundation group high touches the "
+                        "ground: the nearest is 0.3 from it, farther than the cohesion width "
+                        "z2 = 0.01"));
+}
+
+TEST(FixGroundLmp, WarnsAboutFoundationsOffTheGround)
+{
+  std::string out;
+  const std::string input = "units si\natom_style atomic\nboundary p p f\n"
+                            "region box block -1 1 -1 1 -0.1 1\ncreate_box 1 box\nmass 1 0.01\n"
+                            "create_atoms 1 single 0 0 0 units box\n"
+                            "create_atoms 1 single 0.5 0 0.3 units box\n"
+                            "fix floor all ground plane z 0 kn 1e4 foundation all 100 100 0.01 0\n"
+                            "fix 1 all nve\nrun 0\n";
+  ASSERT_EQ(run_lmp(input, out), 0) << out;
+  EXPECT_THAT(out, HasSubstr("Fix ground: 1 of the 2 atoms of the foundation group all do not "
+                             "touch the ground (up to 0.3 from it, farther than the cohesion "
+                             "width z2 = 0.01)"));
+}

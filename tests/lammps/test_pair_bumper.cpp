@@ -482,3 +482,115 @@ TEST_F(PairBumper, BadInputClearErrors)
   commands(setup + "pair_style bumper 1.5\npair_coeff 1 1 5 1.0\n");
   EXPECT_THAT(error_of("run 0"), HasSubstr("All pair coeffs are not set"));
 }
+
+// ---- issue 11: fix adapt, restart files and derived quantities are checked as pair_coeff is ------
+
+namespace {
+
+// overwrite the first stored double equal to `from` in a (restart) file with `to`
+bool patch_double(const std::string &file, double from, double to)
+{
+  std::FILE *fp = std::fopen(file.c_str(), "r+b");
+  if (!fp) return false;
+  std::string data;
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof(buf), fp)) > 0;) data.append(buf, n);
+  const auto at = data.find(std::string(reinterpret_cast<const char *>(&from), sizeof(double)));
+  const bool found = at != std::string::npos;
+  if (found) {
+    std::fseek(fp, static_cast<long>(at), SEEK_SET);
+    std::fwrite(&to, sizeof(double), 1, fp);
+  }
+  std::fclose(fp);
+  return found;
+}
+
+}    // namespace
+
+TEST_F(PairBumper, FixAdaptCheckedAsPairCoeff)
+{
+  const std::string setup = two_masses(1.0, 3.0) +
+      "pair_style bumper 1.5\npair_coeff * * 1000 1.0\nset atom 2 x 0.9\nvelocity all set 0 0 0\n"
+      "fix nve all nve\n";
+  const struct {
+    const char *param, *types, *value, *message;
+  } cases[] = {
+      {"k", "* *", "-1", "Pair bumper types 1 1 (as changed since pair_coeff: by fix adapt or a "
+                         "new global cutoff): k = -1 is out of range (must be finite and >= 0)"},
+      {"k", "2 2", "1e200*1e200", "Pair bumper types 2 2 (as changed since pair_coeff: by fix "
+                                  "adapt or a new global cutoff): k = inf is out of range"},
+      {"L", "1 1", "0", "Pair bumper types 1 1 (as changed since pair_coeff: by fix adapt or a "
+                        "new global cutoff): L = 0 is out of range (must be finite and > 0)"},
+      {"gamma", "1 2", "-0.5", "Pair bumper types 1 2 (as changed since pair_coeff: by fix adapt "
+                               "or a new global cutoff): gamma = -0.5 is out of range"},
+      // a stiffness whose full-overlap energy k L^2 / 2 overflows
+      {"k", "* *", "1e308*10", "k = inf is out of range"},
+  };
+  for (const auto &c : cases) {
+    restart_instance();
+    commands(setup);
+    EXPECT_THAT(error_of(std::string("variable v equal ") + c.value + "\nfix ad all adapt 1 pair bumper " +
+                         c.param + " " + c.types + " v_v\nrun 0 post no"),
+                HasSubstr(c.message))
+        << c.param << " " << c.value;
+  }
+  // mid-run: at the step where the variable goes negative
+  restart_instance();
+  commands(setup);
+  EXPECT_THAT(error_of("variable v equal 1000-400*step\nfix ad all adapt 1 pair bumper k * * v_v\n"
+                       "run 10 post no"),
+              HasSubstr("k = -200 is out of range"));
+  // damping switched on by fix adapt needs ghost velocities as pair_coeff's does
+  restart_instance();
+  commands(setup + "comm_modify vel no\n");
+  EXPECT_THAT(error_of("variable v equal 5\nfix ad all adapt 1 pair bumper gamma 1 1 v_v\n"
+                       "run 0 post no"),
+              HasSubstr("Pair style bumper with gamma = 5 > 0 (types 1 1) needs the velocities of "
+                        "ghost atoms"));
+}
+
+TEST_F(PairBumper, RestartCoefficientsCheckedAsPairCoeff)
+{
+  const std::string file = std::string(CEMENT_BINARY_DIR) + "/pair_bumper_corrupt.restart";
+  const std::string setup = two_masses(1.0, 3.0) +
+      "pair_style bumper 1.375\npair_coeff 1 1 1234.5 1.0625 7.625\npair_coeff 2 2 1000 1.0\n"
+      "write_restart " + file + "\n";
+  const struct {
+    double from, to;
+    const char *message;
+  } cases[] = {
+      {1234.5, std::nan(""), "Pair bumper types 1 1 in the restart file: k = nan is out of range "
+                             "(must be finite and >= 0)"},
+      {1.0625, -1.0, "Pair bumper types 1 1 in the restart file: L = -1 is out of range"},
+      {7.625, HUGE_VAL, "Pair bumper types 1 1 in the restart file: gamma = inf is out of range"},
+      {1.375, 0.0, "Pair_style bumper in the restart file: cutoff Rc = 0 is out of range"},
+  };
+  for (const auto &c : cases) {
+    restart_instance();
+    commands(setup);
+    ASSERT_TRUE(patch_double(file, c.from, c.to));
+    restart_instance();
+    EXPECT_THAT(error_of("read_restart " + file), HasSubstr(c.message));
+  }
+  std::remove(file.c_str());
+}
+
+TEST_F(PairBumper, HugeFiniteStiffnessesMixWithoutOverflow)
+{
+  // k = 1e200 per type: 2 k1 k2 / (k1 + k2) overflowed to inf (a NaN force at contact); the
+  // series mixing now gives 1e200 and the force is k (L - r)
+  commands(two_masses(1.0, 1.0) +
+           "pair_style bumper 1.5\npair_coeff 1 1 1e200 1.0\npair_coeff 2 2 1e200 1.0\n"
+           "set atom 2 x 0.9\nvelocity all set 0 0 0\nrun 0 post no");
+  EXPECT_NEAR(equal("fx[2]") / 1e200, 0.1, 1e-12);
+  EXPECT_TRUE(std::isfinite(equal("pe")));
+  // and what cannot be a finite number is refused, naming the types
+  restart_instance();
+  commands(two_masses(1.0, 1.0) + "pair_style bumper 1.5\n");
+  EXPECT_THAT(error_of("pair_coeff * * 1e300 1e10 0 1e10"),
+              HasSubstr("k = 1e300 with L = 1e10 overflows: the force k L = inf"));
+  EXPECT_THAT(error_of("pair_coeff * * 1 1 0 1e200"),
+              HasSubstr("cutoff = 1e200 is out of range (must be <= 1e+154: its square overflows)"));
+  EXPECT_THAT(error_of("pair_style bumper 1e160"),
+              HasSubstr("cutoff Rc = 1e160 is out of range (must be <= 1e+154"));
+}

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 using namespace CementKernel;
 
@@ -175,6 +176,19 @@ TEST(Bumper, Mixing)
   EXPECT_DOUBLE_EQ(bumper_mix_series(0.0, 300.0), 0.0);              // no bumper, no contact
   EXPECT_DOUBLE_EQ(bumper_mix_series(0.0, 0.0), 0.0);
   EXPECT_DOUBLE_EQ(bumper_mix_threshold(1.0, 2.0), 1.5);             // contact of two spheres
+}
+
+TEST(Bumper, MixingNeverOverflowsFiniteValues)
+{
+  // issue 11: 2 k1 k2 / (k1 + k2) overflowed to inf for k = 1e200 per type
+  EXPECT_DOUBLE_EQ(bumper_mix_series(1e200, 1e200), 1e200);
+  EXPECT_DOUBLE_EQ(bumper_mix_series(1e200, 3e200), 1.5e200);
+  const double big = std::numeric_limits<double>::max();
+  EXPECT_DOUBLE_EQ(bumper_mix_series(big, big), big);
+  EXPECT_TRUE(std::isfinite(bumper_mix_series(1e308, big)));
+  EXPECT_DOUBLE_EQ(bumper_mix_series(1e-200, 1e-200), 1e-200);    // no underflow to 0 either
+  EXPECT_DOUBLE_EQ(bumper_mix_series(1e-300, 3e-300), 1.5e-300);
+  EXPECT_DOUBLE_EQ(bumper_mix_threshold(big, big), big);
 }
 
 TEST(Bumper, RestitutionFormulas)
