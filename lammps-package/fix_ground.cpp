@@ -505,6 +505,12 @@ void FixGround::warn_inside()
   double all[2], local[2] = {inside, -deepest};
   MPI_Allreduce(&local[0], &all[0], 1, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&local[1], &all[1], 1, MPI_DOUBLE, MPI_MIN, world);
+  if (all[0] > 0.0 && !std::isfinite(-all[1] * law.kn))
+    error->all(FLERR,
+               "Fix ground: {} atoms of group {} start inside the ground, the deepest by {:.6g}: "
+               "its normal force kn delta = {:.6g} is not a finite number (is the ground where "
+               "it should be?)", static_cast<bigint>(all[0]), group->names[igroup], -all[1],
+               -all[1] * law.kn);
   if (all[0] > 0.0 && comm->me == 0)
     error->warning(FLERR,
                    "Fix ground: {} atoms of group {} start inside the ground (deepest by {:.6g}, "

@@ -6,22 +6,24 @@
    unit normal n pointing out of the ground. With vn = v.n, vt = v - vn n:
 
      normal      Fn = max(kn delta - gamma_n vn, 0)          never pulls
-     tangential  a spring kt and a dashpot gamma_t side by side, from the mass
-                 to an anchor that sticks to the ground or slides on it (dry
-                 friction); xi = mass - anchor, xi += vt dt while it sticks
+     tangential  xi += vt dt   (spring anchored where contact began)
                  Ft' = -kt xi - gamma_t vt                   trial force
                  sticking: stays stuck while |Ft'| <= mu_s Fn
-                 sliding:  Ft = mu_d Fn Ft'/|Ft'|; the anchor slides by
-                           lambda = (|Ft'| - mu_d Fn) / (kt + gamma_t/dt)
-                           along Ft'/|Ft'|, so that the spring and the dashpot
-                           (on the rate of change of xi) give Ft; keeps sliding
-                           while |Ft'| > mu_d Fn, sticks again below
+                 sliding:  Ft = mu_d Fn Ft'/|Ft'|; the anchor slides along
+                           the motion, -Ft'/|Ft'|, just far enough that the
+                           spring holds no more than mu_d Fn:
+                           lambda = max(0, xi . (-u) - mu_d Fn / kt), u = Ft'/|Ft'|;
+                           the dashpot carries the rest of Ft (the spring is
+                           never loaded with the dashpot's force); keeps
+                           sliding while |Ft'| > mu_d Fn, sticks again below
      energy      kn delta^2/2 + kt |xi|^2/2
-   The slider alone dissipates by friction: lambda times its force, by the
-   trapezoidal rule from the tangential force of the step before to mu_d Fn
-   (what velocity-Verlet's trapezoidal work ledger books for it), >= 0. The
-   dashpot is not loaded into the spring: a mass that touches down sliding
-   stores kt |xi|^2/2 <= (mu_d Fn)^2 / (2 kt), not the dashpot's force.
+   A slip never raises the spring's energy. The slider alone dissipates by
+   friction: lambda times its force, by the trapezoidal rule from the
+   tangential force of the step before to mu_d Fn (what velocity-Verlet's
+   trapezoidal work ledger books for it; in a steady slide mu_d Fn v dt), >= 0.
+   (Before, xi = -(Ft + gamma_t vt)/kt put the dashpot's force into the spring:
+   touching down sliding, the spring took gamma_t v and gave it back as
+   energy, and sliding masses were stuck again while they still moved.)
    At the set-up of a run (update = false) the state is the stored one: the
    force is made from the stored history, capped at mu_d Fn if it exceeds the
    state's limit, and nothing is decided or advanced.
@@ -32,6 +34,7 @@
 #ifndef CEMENT_KERNEL_GROUND_CONTACT_H
 #define CEMENT_KERNEL_GROUND_CONTACT_H
 
+#include <algorithm>
 #include <cmath>
 
 namespace CementKernel {
@@ -121,7 +124,6 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
       for (int d = 0; d < 3; ++d) s[d] *= len0 / len1;
   }
   if (p.kt == 0.0) s[0] = s[1] = s[2] = 0.0;
-  const double s_old[3] = {s[0], s[1], s[2]};
   if (update && p.kt > 0.0)
     for (int d = 0; d < 3; ++d) s[d] += vt[d] * dt;
 
@@ -143,28 +145,26 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
     }
   } else if (ftrial > mu * fn) {
     newstate = GROUND_SLIDE;
-    // the anchor slides along u = Ft'/|Ft'| by lambda, the spring-dashpot then gives the capped
-    // force: -kt (s - lambda u) - gamma_t ((s - lambda u) - s_old) / dt = cap u
+    // the force is cap u, u = Ft'/|Ft'|; the anchor slides along the motion, -u, by lambda, just
+    // enough that the spring's part along it holds no more than cap (s = mass - anchor, so the
+    // spring shortens: s += lambda u); the dashpot carries the rest of the force
     double u[3];
     for (int d = 0; d < 3; ++d) u[d] = ft[d] / ftrial;
-    const double c = p.kt + ((dt > 0.0) ? p.gamma_t / dt : 0.0);
-    if (update && c > 0.0) {
-      const double lambda = (ftrial - cap) / c;
-      if (p.kt > 0.0)
-        for (int d = 0; d < 3; ++d) s[d] += lambda * u[d];
-      // the anchor slides along -u, driven by the reaction -Ft of the force on the mass: its
-      // force along the motion, Ft . u, goes from that of the step before to cap
+    if (update && p.kt > 0.0) {
+      const double along = -dot3(s, u);
+      const double lambda = std::max(0.0, along - cap / p.kt);
+      for (int d = 0; d < 3; ++d) s[d] += lambda * u[d];
+      // the anchor is driven by the reaction -Ft of the force on the mass: the slider's force
+      // along its motion, Ft . u, goes from that of the step before to cap
       const double f_before = ft_prev ? dot3(ft_prev, u) : cap;
       out.slip = lambda;
-      out.slip_work = 0.5 * lambda * ((f_before > 0.0 ? f_before : 0.0) + cap);
-      // the dashpot works on the rate of change of the spring
-      if (dt > 0.0 && p.gamma_t > 0.0) {
-        double w[3];
-        for (int d = 0; d < 3; ++d) w[d] = (s[d] - s_old[d]) / dt;
-        out.pdamp += p.gamma_t * dot3(w, w);
-      }
+      out.slip_work = 0.5 * lambda * (std::max(0.0, f_before) + cap);
     }
     for (int d = 0; d < 3; ++d) ft[d] = cap * u[d];
+    // the dashpot's share of the force, cap u + kt s, takes power -(cap u + kt s) . vt
+    double fd[3];
+    for (int d = 0; d < 3; ++d) fd[d] = ft[d] + p.kt * s[d];
+    out.pdamp += std::max(0.0, -dot3(fd, vt));
   } else {
     newstate = GROUND_STICK;
     out.pdamp += p.gamma_t * dot3(vt, vt);

@@ -1,7 +1,7 @@
 ---
 lammps_version: 4 Feb 2025
 tags: generated
-date_generated: Tue Dec 15 20:38:26 2026
+date_generated: Tue Dec 15 21:09:35 2026
 epsilon: 2e-13
 skip_tests:
 prerequisites: ! |

@@ -149,10 +149,10 @@ TEST(GroundContact, TangentialDampingInsideCoulombCap)
   ground_contact(p, 0.01, UP, v, 1e-3, true, xi, state, out);
   EXPECT_EQ(state, GROUND_SLIDE);
   EXPECT_NEAR(out.f[1], -4.0, 1e-12);
-  // the anchor slides so that the spring and the dashpot, on the spring's rate of change (from
-  // 0: the contact is new), give the capped force; the dashpot is not stored in the spring
-  EXPECT_NEAR(-p.kt * xi[1] - p.gamma_t * (xi[1] - 0.0) / 1e-3, -4.0, 1e-9);
-  EXPECT_NEAR(xi[1], 4.0 / (p.kt + p.gamma_t / 1e-3), 1e-15);
+  // the spring (0.1 N after one step) is below the cap: the anchor stays, the dashpot carries
+  // the rest of the capped force, and is not stored in the spring
+  EXPECT_NEAR(xi[1], 1e-3, 1e-15);
+  EXPECT_EQ(out.slip, 0.0);
   EXPECT_LE(out.energy - 0.5 * p.kn * 0.01 * 0.01, 4.0 * 4.0 / (2 * p.kt));
   // below the cap the dashpot acts and its power is counted
   const auto q = law(1000, 0, 100, 1.0, 0.5, 0.4);
@@ -211,30 +211,32 @@ TEST(GroundContact, TouchDownWhileSlidingStoresNoDashpotForce)
 {
   // issue 11: with the anchor set to -(Ft + gamma_t vt)/kt a mass touching down at 2 m/s
   // stored the dashpot's 40 N in the spring (8 J at kt = 100); now the spring holds at most
-  // mu_d Fn, and the slider's dissipation is >= 0 at every step
+  // mu_d Fn, never more than the motion stretched it, and the slider's dissipation is >= 0 at
+  // every step
   const auto p = law(1000, 0, 100, 20, 0.5, 0.4);
   const double dt = 1e-3, v[3] = {2.0, 0, 0};
   double xi[3] = {0, 0, 0}, ftprev[3] = {0, 0, 0};
   int state = GROUND_FREE;
   GroundForce out;
-  // the spring loads through its dashpot (time constant gamma_t / kt = 0.2 s = 200 steps)
-  for (int step = 0; step < 4000; ++step) {
+  // the spring stretches by v dt a step (the dashpot carrying the rest of the 4 N) until it
+  // holds the cap, after 20 steps; from then on the anchor slides with the mass
+  for (int step = 0; step < 40; ++step) {
     ground_contact(p, 0.01, UP, v, dt, true, xi, state, out, ftprev);
     ASSERT_EQ(state, GROUND_SLIDE);
     ASSERT_NEAR(out.ft, 4.0, 1e-12);
     ASSERT_LE(0.5 * p.kt * dot3(xi, xi), 4.0 * 4.0 / (2 * p.kt) * (1 + 1e-12));
     ASSERT_GE(out.slip_work, 0.0);
     if (step == 0) {
-      EXPECT_NEAR(out.slip_work, 0.5 * out.slip * 4.0, 1e-15);    // from 0 to 4 N
-      EXPECT_NEAR(xi[0], 4.0 / (p.kt + p.gamma_t / dt), 1e-15);
+      EXPECT_NEAR(xi[0], v[0] * dt, 1e-15);
+      EXPECT_EQ(out.slip_work, 0.0);
     }
     for (int d = 0; d < 3; ++d) ftprev[d] = out.ft_vec[d];
   }
   // steady: the spring holds mu_d Fn, the anchor follows the mass, the slider takes
   // mu_d Fn v dt
-  EXPECT_NEAR(p.kt * xi[0], 4.0, 1e-6);
-  EXPECT_NEAR(out.slip, v[0] * dt, 1e-9);
-  EXPECT_NEAR(out.slip_work, 4.0 * v[0] * dt, 1e-9);
+  EXPECT_NEAR(p.kt * xi[0], 4.0, 1e-12);
+  EXPECT_NEAR(out.slip, v[0] * dt, 1e-12);
+  EXPECT_NEAR(out.slip_work, 4.0 * v[0] * dt, 1e-12);
 }
 
 TEST(GroundContact, SetupKeepsTheStoredState)
