@@ -677,6 +677,8 @@ void FixGround::restart(char *buf)
     damp = list[2];
     broken = list[3];
     restart_nhist = NHIST_V1;
+    // foundations asked for: atoms of the group that the file has not anchored are anchored now
+    anchor_after_restart = foundation_flag ? 1 : 0;
     if (comm->me == 0)
       error->warning(FLERR,
                      "Fix ground {}: the restart file was written by an earlier fix ground that "
@@ -846,7 +848,7 @@ void FixGround::unpack_restart(int nlocal, int nth)
   // say whether it has foundations): it would break at once, silently
   if (!foundation_flag && h[FOUND] == FOUND_HOLD) restart_lost_local += 1.0;
   // foundations asked for by this command, none in the file: anchored where the atom is now
-  if (anchor_after_restart && (atom->mask[nlocal] & groupbit) &&
+  if (anchor_after_restart && h[FOUND] == FOUND_NONE && (atom->mask[nlocal] & groupbit) &&
       (atom->mask[nlocal] & foundation_groupbit)) {
     domain->unmap(atom->x[nlocal], atom->image[nlocal], &h[AN0]);
     h[FOUND] = FOUND_HOLD;
