@@ -9,10 +9,24 @@
      tangential  xi += vt dt   (spring anchored where contact began)
                  Ft' = -kt xi - gamma_t vt                   trial force
                  sticking: stays stuck while |Ft'| <= mu_s Fn
-                 sliding:  Ft = mu_d Fn Ft'/|Ft'|, anchor moved so that
-                           xi = -(Ft + gamma_t vt)/kt; keeps sliding while
-                           |Ft'| > mu_d Fn, sticks again below
+                 sliding:  Ft = mu_d Fn Ft'/|Ft'|; the anchor slides along
+                           the motion, -Ft'/|Ft'|, just far enough that the
+                           spring holds no more than mu_d Fn:
+                           lambda = max(0, xi . (-u) - mu_d Fn / kt), u = Ft'/|Ft'|;
+                           the dashpot carries the rest of Ft (the spring is
+                           never loaded with the dashpot's force); keeps
+                           sliding while |Ft'| > mu_d Fn, sticks again below
      energy      kn delta^2/2 + kt |xi|^2/2
+   A slip never raises the spring's energy. The slider alone dissipates by
+   friction: lambda times its force, by the trapezoidal rule from the
+   tangential force of the step before to mu_d Fn (what velocity-Verlet's
+   trapezoidal work ledger books for it; in a steady slide mu_d Fn v dt), >= 0.
+   (Before, xi = -(Ft + gamma_t vt)/kt put the dashpot's force into the spring:
+   touching down sliding, the spring took gamma_t v and gave it back as
+   energy, and sliding masses were stuck again while they still moved.)
+   At the set-up of a run (update = false) the state is the stored one: the
+   force is made from the stored history, capped at mu_d Fn if it exceeds the
+   state's limit, and nothing is decided or advanced.
    The history (xi, state) is reset when contact is lost. The kernel is
    stateless: the caller passes the history in and receives it back.
 ------------------------------------------------------------------------- */
@@ -20,6 +34,7 @@
 #ifndef CEMENT_KERNEL_GROUND_CONTACT_H
 #define CEMENT_KERNEL_GROUND_CONTACT_H
 
+#include <algorithm>
 #include <cmath>
 
 namespace CementKernel {
@@ -37,12 +52,15 @@ struct GroundContact {
 
 // What one contact gives back besides the updated history.
 struct GroundForce {
-  double f[3] = {0.0, 0.0, 0.0};    // force on the mass (normal + tangential)
-  double fn = 0.0;                  // normal force, >= 0
-  double ft = 0.0;                  // magnitude of the tangential force
-  double energy = 0.0;              // elastic energy kn delta^2/2 + kt |xi|^2/2
-  double pdamp = 0.0;               // power dissipated by the dashpots (>= 0)
-  int state = GROUND_FREE;          // state after this call
+  double f[3] = {0.0, 0.0, 0.0};     // force on the mass (normal + tangential)
+  double ft_vec[3] = {0.0, 0.0, 0.0};    // its tangential part
+  double fn = 0.0;                   // normal force, >= 0
+  double ft = 0.0;                   // magnitude of the tangential force
+  double energy = 0.0;               // elastic energy kn delta^2/2 + kt |xi|^2/2
+  double pdamp = 0.0;                // power dissipated by the dashpots (>= 0)
+  double slip = 0.0;                 // distance the anchor slid in this step (>= 0)
+  double slip_work = 0.0;            // energy the slider dissipated in this step (>= 0)
+  int state = GROUND_FREE;           // state after this call
 };
 
 inline double dot3(const double a[3], const double b[3])
@@ -53,10 +71,12 @@ inline double dot3(const double a[3], const double b[3])
 // The contact of one mass. delta: penetration; n: unit normal out of the ground; v: velocity
 // of the mass; dt: timestep. xi (3) and state are the history, read and (if update) written.
 // With update = false (the set-up of a run) the force is computed from the stored history
-// without advancing it. Returns the state (GROUND_FREE when not in contact).
+// without advancing it, in the stored state. ft_prev (optional): the tangential force of the
+// step before (0 if there was no contact), for the slider's dissipation. Returns the state
+// (GROUND_FREE when not in contact).
 inline int ground_contact(const GroundContact &p, double delta, const double n[3],
                           const double v[3], double dt, bool update, double xi[3], int &state,
-                          GroundForce &out)
+                          GroundForce &out, const double *ft_prev = nullptr)
 {
   out = GroundForce();
   if (!(delta > 0.0)) {
@@ -103,28 +123,55 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
     if (len1 > 0.0)
       for (int d = 0; d < 3; ++d) s[d] *= len0 / len1;
   }
+  if (p.kt == 0.0) s[0] = s[1] = s[2] = 0.0;
   if (update && p.kt > 0.0)
     for (int d = 0; d < 3; ++d) s[d] += vt[d] * dt;
-  if (p.kt == 0.0) s[0] = s[1] = s[2] = 0.0;
 
   double ft[3];
   for (int d = 0; d < 3; ++d) ft[d] = -p.kt * s[d] - p.gamma_t * vt[d];
   const double ftrial = std::sqrt(dot3(ft, ft));
   const double mu = (state == GROUND_SLIDE) ? p.mu_d : p.mu_s;
+  const double cap = p.mu_d * fn;
   int newstate;
-  if (ftrial > mu * fn) {
-    newstate = GROUND_SLIDE;
-    const double scale = (ftrial > 0.0) ? p.mu_d * fn / ftrial : 0.0;
-    for (int d = 0; d < 3; ++d) {
-      ft[d] *= scale;
-      if (p.kt > 0.0) s[d] = -(ft[d] + p.gamma_t * vt[d]) / p.kt;
+  if (!update && state != GROUND_FREE) {
+    // set-up: the stored state, the stored spring; a force beyond the state's limit (the
+    // velocities were changed between runs) is what a slip would give
+    newstate = state;
+    if (ftrial > mu * fn) {
+      const double scale = (ftrial > 0.0) ? cap / ftrial : 0.0;
+      for (double &c : ft) c *= scale;
+    } else if (state == GROUND_STICK) {
+      out.pdamp += p.gamma_t * dot3(vt, vt);
     }
+  } else if (ftrial > mu * fn) {
+    newstate = GROUND_SLIDE;
+    // the force is cap u, u = Ft'/|Ft'|; the anchor slides along the motion, -u, by lambda, just
+    // enough that the spring's part along it holds no more than cap (s = mass - anchor, so the
+    // spring shortens: s += lambda u); the dashpot carries the rest of the force
+    double u[3];
+    for (int d = 0; d < 3; ++d) u[d] = ft[d] / ftrial;
+    if (update && p.kt > 0.0) {
+      const double along = -dot3(s, u);
+      const double lambda = std::max(0.0, along - cap / p.kt);
+      for (int d = 0; d < 3; ++d) s[d] += lambda * u[d];
+      // the anchor is driven by the reaction -Ft of the force on the mass: the slider's force
+      // along its motion, Ft . u, goes from that of the step before to cap
+      const double f_before = ft_prev ? dot3(ft_prev, u) : cap;
+      out.slip = lambda;
+      out.slip_work = 0.5 * lambda * (std::max(0.0, f_before) + cap);
+    }
+    for (int d = 0; d < 3; ++d) ft[d] = cap * u[d];
+    // the dashpot's share of the force, cap u + kt s, takes power -(cap u + kt s) . vt
+    double fd[3];
+    for (int d = 0; d < 3; ++d) fd[d] = ft[d] + p.kt * s[d];
+    out.pdamp += std::max(0.0, -dot3(fd, vt));
   } else {
     newstate = GROUND_STICK;
     out.pdamp += p.gamma_t * dot3(vt, vt);
   }
 
   for (int d = 0; d < 3; ++d) out.f[d] = fn * n[d] + ft[d];
+  for (int d = 0; d < 3; ++d) out.ft_vec[d] = ft[d];
   out.fn = fn;
   out.ft = std::sqrt(dot3(ft, ft));
   out.energy = 0.5 * p.kn * delta * delta + 0.5 * p.kt * dot3(s, s);
