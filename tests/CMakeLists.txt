@@ -58,6 +58,18 @@ foreach(src IN LISTS LAMMPS_TESTS)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
+# the bad-input suite (tests/bad_input) runs cement-build for its builder cases; it and the fuzzer
+# bound every case themselves, the timeouts catch what they cannot
+if(TARGET lammps_test_bad_input AND TARGET cement-build)
+  add_dependencies(lammps_test_bad_input cement-build)
+endif()
+if(TEST lammps.test_bad_input)
+  set_tests_properties(lammps.test_bad_input PROPERTIES TIMEOUT 900)
+endif()
+if(TEST lammps.test_fuzz)
+  set_tests_properties(lammps.test_fuzz PROPERTIES TIMEOUT 300)
+endif()
+
 file(GLOB MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/mpi_*.cpp)
 foreach(src IN LISTS MPI_TESTS)
   get_filename_component(name ${src} NAME_WE)
