@@ -95,10 +95,14 @@ BondCement::BondCement(LAMMPS *_lmp) :
 BondCement::~BondCement()
 {
   delete[] svector;
+  // by ID, and only if they are there: an error while a fix was being made (a corrupt restart
+  // record, say) may have left the placeholder deleted or the history unassigned
   if (modify->nfix) {
-    if (id_fix_dummy_history) modify->delete_fix(id_fix_dummy_history);
-    if (fix_bond_history && !history_deleted) {
-      fix_bond_history->deleted_flag = nullptr;
+    if (id_fix_dummy_history && modify->get_fix_by_id(id_fix_dummy_history))
+      modify->delete_fix(id_fix_dummy_history);
+    Fix *history = history_deleted ? nullptr : modify->get_fix_by_id(id_fix_bond_history);
+    if (history && strcmp(history->style, "CEMENT_HISTORY") == 0) {
+      if (auto *mine = dynamic_cast<FixCementHistory *>(history)) mine->deleted_flag = nullptr;
       modify->delete_fix(id_fix_bond_history);
     }
   }

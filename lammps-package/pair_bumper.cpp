@@ -9,6 +9,7 @@
 #include "pair_bumper.h"
 
 #include "bumper.h"
+#include "cement_compat.h"
 #include "hybrid_substyles.h"
 
 #include "atom.h"
@@ -35,9 +36,12 @@ PairBumper::PairBumper(LAMMPS *_lmp) :
 {
   born_matrix_enable = 1;
   writedata = 1;
-  // compute pair/local: p1 = overlap L - r (0 if none), p2 = normal speed v_n
-  single_extra = 2;
-  svector = new double[single_extra];
+  // compute pair/local: p1 = overlap L - r (0 if none), p2 = normal speed v_n; but none inside
+  // a plain pair_style hybrid on a LAMMPS whose PairHybrid::copy_svector() would crash on them
+  // (cement_compat.h)
+  const bool plain_hybrid = force->pair && utils::strmatch(force->pair_style, "^hybrid$");
+  single_extra = CementCompat::pair_single_extra_for(plain_hybrid, 2);
+  svector = new double[2];
 }
 
 /* ---------------------------------------------------------------------- */

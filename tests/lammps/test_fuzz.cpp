@@ -35,7 +35,7 @@
 // CEMENT_FUZZ_KNOWN=run runs and fails them all. Whoever fixes one removes its line.
 #include "cement_test.h"
 
-#include "../../lammps-package/bond_cement.h"
+#include "cement_coeffs.h"    // LAMMPS_NS::CementLaw: the layout of the cement's restart record
 
 #include "atom.h"
 #include "domain.h"
@@ -767,14 +767,14 @@ FuzzCase gen_restart_law(Rng &r)
   const BaseFiles &b = g_base[s.name];
   const std::string bytes = read_file(g_workdir + "/" + c.mutation.base);
   if (b.law_begin < 0) return c;
-  const long law = sizeof(LAMMPS_NS::BondCement::Law);
+  const long law = sizeof(LAMMPS_NS::CementLaw);
   for (int k = 1 + r.below(3); k > 0; k--) {
     long at = b.law_begin + r.below(b.law_end - b.law_begin);
     if (r.chance(0.5)) {
       // one of the int fields of a law: kind, relative, set (offsets 0, 4, 8), nodes.n
       const long start = b.law_begin + ((at - b.law_begin) / law) * law;
       static const long fields[] = {0, 4, 8,
-                                    static_cast<long>(offsetof(LAMMPS_NS::BondCement::Law, nodes))};
+                                    static_cast<long>(offsetof(LAMMPS_NS::CementLaw, nodes))};
       at = start + fields[r.below(4)];
       corrupt_at(r, c, bytes, at, at, at + 4);
     } else {
@@ -938,19 +938,15 @@ const std::vector<Family> &families()
 // CEMENT_FUZZ_KNOWN=run. Whoever fixes one removes its line.
 // Whole families whose cases crash or hang the current code: their tests are skipped.
 const std::map<std::string, std::string> KNOWN = {
-    {"restart_law",
-     "F1: BondCement::read_restart takes the Law structs as they are: a node count or kind out of "
-     "range crashes in BondCement::break_distance() at the next init (issue 11's 'node count 1e8')"},
-    {"restart_mode",
-     "F2: a stateless restart read back with the mode flag of an irreversible one (separated states "
-     "11-14 in mode irreversible) crashes in BondCement::eval() (issue 11's 'separated stateless "
-     "state read into mode irreversible')"},
-    {"restart_counts",
-     "F3: after the clear error 'the restart file holds N break counts, expected 6', deleting the "
-     "instance raises 'Could not find fix ID BOND_CEMENT_DUMMY_n to delete' (~BondCement)"},
+    // (F1-F3, the cement's own, are fixed: its restart record is checked as bond_coeff is, a
+    // separated state reads into mode irreversible as a break from zone 4, and an error while
+    // its history is made no longer breaks the instance's deletion)
     {"restart_bumper",
-     "F4: PairBumper::read_restart takes setflag and the coefficients as they are: a NaN k or L "
-     "gives pe = NaN, a bad setflag crashes in Pair::init() or hangs at the instance's deletion"},
+     "F4 (LAMMPS's error path, not the bumper's check): PairBumper::read_restart now refuses a "
+     "corrupt record with a clear error, but an error thrown inside read_restart leaves "
+     "Modify's restart records half made, and deleting the LAMMPS instance afterwards "
+     "(library use only: the lmp executable exits) crashes or hangs in "
+     "Modify::restart_deallocate()"},
     {"restart_anywhere",
      "F5 (LAMMPS 4Feb2025, not the package): read_restart trusts the atoms' own records; a flipped "
      "byte there crashes AtomVec::unpack_restart, Special::build, NPairBin::build, ..."},
@@ -1059,14 +1055,17 @@ void load_base_files()
     b.restart_size = bytes.size();
     b.data_text = read_file(g_workdir + "/" + s.name + ".data");
     b.data_size = b.data_text.size();
-    // the bond style's part of the restart file: "cement\0", int mode, one Law per bond type
+    // the bond style's part of the restart file: "cement\0", int -2 (the format), int mode,
+    // int special/update, int store/local N, int n + n chars of its fix-ID, one Law per bond type
     const auto pos = bytes.find(std::string("cement") + '\0');
     const auto nt = b.data_text.find(" bond types");
     if (s.laws_in_restart && pos != std::string::npos && nt != std::string::npos) {
       const auto ls = b.data_text.rfind('\n', nt);
       const long ntypes = std::atol(b.data_text.substr(ls + 1, nt - ls - 1).c_str());
-      b.law_begin = static_cast<long>(pos + 7 + sizeof(int));
-      b.law_end = b.law_begin + ntypes * static_cast<long>(sizeof(LAMMPS_NS::BondCement::Law));
+      int idlen = 0;
+      std::memcpy(&idlen, bytes.data() + pos + 7 + 4 * sizeof(int), sizeof(int));
+      b.law_begin = static_cast<long>(pos + 7 + 5 * sizeof(int) + idlen);
+      b.law_end = b.law_begin + ntypes * static_cast<long>(sizeof(LAMMPS_NS::CementLaw));
     }
     const auto rec = b.data_text.find("d2_cement_bonds ");
     if (rec != std::string::npos) b.recipe_n = std::atoi(b.data_text.c_str() + rec + 16);
@@ -1081,7 +1080,8 @@ void load_base_files()
       return static_cast<long>(p);
     };
     // (not the int that frames a fix's record: LAMMPS's Modify reads it, not the fix)
-    if (pos != std::string::npos) b.records.push_back({"mode", (long) pos + 7, (long) pos + 11});
+    // (the format marker, the mode, special/update, store/local N and the fix-ID's length)
+    if (pos != std::string::npos) b.records.push_back({"mode", (long) pos + 7, (long) pos + 27});
     const long hist = at(std::string("CEMENT_HISTORY") + '\0', 2);    // the style, after the ID
     if (hist >= 0) b.records.push_back({"counts", hist + 15 + 4, hist + 15 + 4 + 64});
     const long bumper = at(std::string("bumper") + '\0', 1);
