@@ -43,10 +43,12 @@ OUT=$(cd "$OUT" && pwd)
 export LAMMPS_PLUGIN_PATH=$BUILD LAMMPS_POTENTIALS=$ROOT/potentials OMP_NUM_THREADS=1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 [ -f "$BUILD/cementplugin.so" ] || { echo "no $BUILD/cementplugin.so: build first" >&2; exit 1; }
+lammps_version() { "$1" -h | sed -n 's/^Large-scale Atomic.*- \(.*\)$/\1/p;2p' | sed -n 1p; }
+LV=$(lammps_version "$LMP")
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 B=$ROOT/tools/bench
-SECTIONS="costs callgrind wall scenes accuracy12 accuracy15"
+SECTIONS="costs versions callgrind wall scenes accuracy12 accuracy15"
 DATA=$OUT/bench-data
 mkdir -p "$DATA"
 if [ -n "$ONLY" ]; then
@@ -59,7 +61,7 @@ want() { [ -z "$ONLY" ] || [[ $ONLY == *",$1,"* ]]; }
 save() {
   local sec=$1; shift
   for v in "$@"; do printf '%s\n' "${!v}" > "$DATA/$v.md"; done
-  echo "$sec: $(date -u '+%F %H:%M UTC'), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown), load $(cut -d' ' -f1-3 /proc/loadavg), $REPS repetition(s) of $STEPS steps" > "$DATA/$sec.stamp"
+  echo "$sec: $(date -u '+%F %H:%M UTC'), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown), LAMMPS $LV, load $(cut -d' ' -f1-3 /proc/loadavg), $REPS repetition(s) of $STEPS steps" > "$DATA/$sec.stamp"
 }
 # load SECTION VAR...: the stored tables of a section that did not run this time
 load() {
@@ -101,6 +103,32 @@ if want costs; then
   save costs T_BONDS T_BPM T_PAIRS T_GROUND
 else
   load costs T_BONDS T_BPM T_PAIRS T_GROUND
+fi
+
+# ---- the same bond costs on each LAMMPS the project supports (issue 15) -----------------------------
+# VERSION_BUILDS: the plugin build folders to compare (default: build/ and build-20250204/, as
+# tools/setup.sh makes them for LAMMPS 4Jul2026 and 4Feb2025); each brings its own lmp.
+if want versions; then
+  T_VERSIONS=""
+  for vb in ${VERSION_BUILDS:-$ROOT/build $ROOT/build-20250204}; do
+    [ -f "$vb/lammps.env" ] || { echo "== versions: no $vb/lammps.env, skipped" >&2; continue; }
+    vlmp=$(sed -n 's/^export LMP="\(.*\)"$/\1/p' "$vb/lammps.env")
+    vname="bonds_$(basename "$vb")"
+    echo "== $vname: $vlmp -in tools/bench/bonds.in" >&2
+    (cd "$WORK" && LAMMPS_PLUGIN_PATH=$vb "$vlmp" -in "$B/bonds.in" -log "$vname.log" -screen none \
+       -var n "$NB" -var steps "$STEPS" -var reps "$REPS") ||
+      { echo "LAMMPS failed in $vname" >&2; tail -20 "$WORK/$vname.log" >&2; exit 1; }
+    T_VERSIONS+="**LAMMPS $(lammps_version "$vlmp")** (plugin build \`$(basename "$vb")\`):
+
+$(python3 "$B/bench.py" "$WORK/$vname.log" Bond harmonic $NBONDS - \
+  harmonic cement_zones cement_nodes cement_stateless cement_set table quartic)
+
+"
+  done
+  [ -n "$T_VERSIONS" ] || T_VERSIONS="(no build folder of a second LAMMPS: run tools/setup.sh with LAMMPS_CEMENT_LAMMPS=20250204 CEMENT_BUILD_DIR=build-20250204 first)"
+  save versions T_VERSIONS
+else
+  load versions T_VERSIONS
 fi
 
 # ---- instruction counts (callgrind: immune to the machine's load) -----------------------------
@@ -265,7 +293,6 @@ CPU=$(lscpu | sed -n 's/^Model name: *//p' | sed -n 1p)
 NCPU=$(nproc --all)
 MEM=$(free -g | awk '/^Mem:/ { print $2 " GB" }')
 LOAD=$(cut -d' ' -f1-3 /proc/loadavg)
-LV=$("$LMP" -h | sed -n 's/^Large-scale Atomic.*- \(.*\)$/\1/p;2p' | sed -n 1p)
 GITREV=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
 {
 cat <<MD
@@ -313,6 +340,13 @@ reference:
 $T_BPM
 
 Target: cement <= 1.10x harmonic.
+
+### The same on each LAMMPS version
+
+The first run above, with each plugin build's own LAMMPS in turn (\`--only versions\`; the
+build folders are \`VERSION_BUILDS\`, by default \`build\` and \`build-20250204\`):
+
+$T_VERSIONS
 
 ## Bumpers: pair_style bumper against harmonic/cut and gran/hooke
 
