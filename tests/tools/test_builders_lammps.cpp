@@ -204,7 +204,8 @@ TEST(BuilderLammps, ExecutableStatusAndBondCoeffsInData)
   EXPECT_EQ(run(std::string(CEMENT_BUILD_EXE) + " --help", out), 0);
   EXPECT_NE(out.find("usage: cement-build"), std::string::npos);
   EXPECT_EQ(run(std::string(CEMENT_BUILD_EXE) + " cube --spacing -1 -o " + dir + "/bad.data", out), 1);
-  EXPECT_NE(out.find("cement-build: error: --spacing must be a positive number"), std::string::npos) << out;
+  EXPECT_NE(out.find("cement-build: error: --spacing -1 is out of range (allowed range 1e-09 to 1e+06 m)"),
+            std::string::npos) << out;
   EXPECT_NE(access((dir + "/bad.data").c_str(), F_OK), 0);
 
   // --cement-types 0: the coefficients are in the data file (Bond Coeffs), no include needed

@@ -4,12 +4,56 @@
 
 #include "check.h"
 
+#include "sparse.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace CementBuild {
+
+namespace {
+
+// closest pair of masses: every pair in the same or neighbouring cells of side h (so every pair
+// closer than h is seen); O(N) for the atoms' nearly uniform density
+double closest_pair(const std::vector<Vec3> &x, double h)
+{
+  double best = std::numeric_limits<double>::infinity();
+  if (x.size() < 2 || !(h > 0.0)) return best;
+  auto cell = [&](double v) { return static_cast<long long>(std::floor(v / h)); };
+  auto key = [](long long i, long long j, long long k) {
+    return static_cast<unsigned long long>(i) * 73856093ULL ^
+        static_cast<unsigned long long>(j) * 19349663ULL ^ static_cast<unsigned long long>(k) * 83492791ULL;
+  };
+  std::unordered_map<unsigned long long, std::vector<int>> cells;
+  for (size_t n = 0; n < x.size(); ++n) {
+    const long long c[3] = {cell(x[n][0]), cell(x[n][1]), cell(x[n][2])};
+    for (long long i = c[0] - 1; i <= c[0] + 1; ++i)
+      for (long long j = c[1] - 1; j <= c[1] + 1; ++j)
+        for (long long k = c[2] - 1; k <= c[2] + 1; ++k) {
+          const auto found = cells.find(key(i, j, k));
+          if (found == cells.end()) continue;
+          for (int m : found->second) best = std::min(best, (x[m] - x[n]).norm());
+        }
+    cells[key(c[0], c[1], c[2])].push_back(static_cast<int>(n));
+  }
+  return best;
+}
+
+bool has_no_prestress(const Atom &a)
+{
+  bool any = false;
+  for (const LinkType &t : a.types)
+    if (t.prestressed) {
+      any = true;
+      if (t.r0 != t.built) return false;
+    }
+  return any;
+}
+
+}    // namespace
 
 AtomReport analyse_atom(const Atom &a)
 {
@@ -20,13 +64,21 @@ AtomReport analyse_atom(const Atom &a)
   Eigen::VectorXd f;
   r.energy = network_energy(a, x, &f);
   r.max_force = f.size() ? f.cwiseAbs().maxCoeff() : 0.0;
-  const Eigen::MatrixXd K = stiffness_matrix(a, x);
-  r.modes = stiffness_modes(K);
-  r.dt = timestep_bounds(a, K);
-  r.min_distance = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < a.nmasses(); ++i)
-    for (int j = i + 1; j < a.nmasses(); ++j)
-      r.min_distance = std::min(r.min_distance, (a.x[i] - a.x[j]).norm());
+  if (a.nmasses() <= kDenseMaxMasses) {
+    const Eigen::MatrixXd K = stiffness_matrix(a, x);
+    r.modes = stiffness_modes(K);
+  } else {
+    const double rel_tol = 1e-8;    // the dense check's zero band
+    const SparseModeReport s = sparse_modes(a, x, rel_tol);
+    r.sparse = true;
+    r.modes.lambda_max = s.lambda_max;
+    r.modes.lambda_min_nonzero = s.lambda_min_nonrigid;
+    const double band = rel_tol * s.lambda_max;
+    r.modes.zero = s.lambda_min_nonrigid > band ? 6 : (s.lambda_min_nonrigid >= -band ? 7 : 6);
+    r.modes.negative = s.lambda_min_nonrigid < -band ? 1 : 0;
+  }
+  r.dt = timestep_bounds(a, r.modes.lambda_max);
+  r.min_distance = closest_pair(a.x, a.spacing);
   return r;
 }
 
@@ -44,9 +96,16 @@ void check_atom(const Atom &a, const AtomReport &r)
   }
   if (a.volumetric && (r.modes.zero != 6 || r.modes.negative != 0)) {
     std::ostringstream s;
-    s << a.kind << " is not rigid: its stiffness matrix has " << r.modes.zero
-      << " zero modes (a rigid block has exactly 6) and " << r.modes.negative
-      << " negative ones; cube and parallelepiped need --prestress > 0";
+    if (!r.sparse) {
+      s << a.kind << " is not rigid: its stiffness matrix has " << r.modes.zero
+        << " zero modes (a rigid block has exactly 6) and " << r.modes.negative << " negative ones";
+    } else {
+      s << a.kind << " is not rigid: besides its 6 rigid motions, its stiffness matrix has an "
+        << "eigenvalue of " << r.modes.lambda_min_nonzero << " (zero band: within 1e-8 of the largest, "
+        << r.modes.lambda_max << "), so it has "
+        << (r.modes.negative ? "a negative mode" : "at least 7 zero modes (a rigid block has exactly 6)");
+    }
+    if (has_no_prestress(a)) s << "; cube, parallelepiped and Lego need --prestress > 0";
     throw BuildError(s.str());
   }
   double kmax = 0.0;
@@ -73,9 +132,14 @@ std::string describe(const Atom &a, const AtomReport &r)
     s << "  bond type " << t + 1 << ": " << count[t] << " x " << a.types[t].name << ", built "
       << a.types[t].built << ", k " << a.types[t].k << " r0 " << a.types[t].r0 << " gamma "
       << a.types[t].gamma << (a.types[t].prestressed ? " (prestressed strut)" : "") << "\n";
-  s << "  stiffness: " << r.modes.zero << " zero modes, " << r.modes.negative
-    << " negative, smallest non-zero eigenvalue " << r.modes.lambda_min_nonzero << ", largest "
-    << r.modes.lambda_max << "\n";
+  if (!r.sparse)
+    s << "  stiffness: " << r.modes.zero << " zero modes, " << r.modes.negative
+      << " negative, smallest non-zero eigenvalue " << r.modes.lambda_min_nonzero << ", largest "
+      << r.modes.lambda_max << "\n";
+  else
+    s << "  stiffness (sparse): " << r.modes.zero << " zero modes, " << r.modes.negative
+      << " negative, smallest non-zero eigenvalue " << r.modes.lambda_min_nonzero << " (LOBPCG), largest "
+      << r.modes.lambda_max << " (Lanczos)\n";
   s << "  at rest: energy " << r.energy << " (prestress), largest force " << r.max_force << "\n";
   s << "  timestep: single stiffest link limit " << r.dt.link_limit << ", whole atom limit "
     << r.dt.network_limit << ", suggested " << r.dt.suggested << "\n";

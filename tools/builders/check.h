@@ -15,9 +15,15 @@ namespace CementBuild {
 struct AtomReport {
   int masses = 0, links = 0;
   ModeReport modes;             // of the tangent stiffness at the written positions
+  // large atoms (more than kDenseMaxMasses): the modes come from sparse_modes() (sparse.h), which
+  // finds the largest eigenvalue and the smallest one beside the rigid motions (K's 7th), not every
+  // one: modes.zero is then 6 if that one is above the zero band and 7 ("at least 7") if inside it,
+  // modes.negative 1 ("at least 1") if below it, and modes.lambda_min_nonzero that eigenvalue
+  bool sparse = false;
   double max_force = 0.0;       // largest residual force at the written positions
   double energy = 0.0;          // elastic energy at rest: the prestress only
-  double min_distance = 0.0;    // closest pair of masses
+  double min_distance = 0.0;    // closest pair of masses (exact when closer than the spacing;
+                                // otherwise a value >= the spacing)
   Timestep dt;
 };
 

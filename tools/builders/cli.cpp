@@ -8,12 +8,18 @@
 #include "check.h"
 #include "geometry.h"
 #include "network.h"
+#include "size.h"
 #include "writer.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <new>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 namespace CementBuild {
@@ -40,33 +46,41 @@ WHAT (assemblies, each atom its own molecule ID, bottom row first):
   column                --blocks N triple-hexagonal atoms stacked (default 3)
   wall                  --of hexa|lego|ATOM --rows R --columns C [--stagger]
 
-Options (SI units; defaults in brackets):
+Options (SI units; defaults in brackets; allowed ranges after them):
   -o, --output FILE     file to write (required); FILE.coeffs is written next to it
   --format data|molecule                                            [data]
   --coeffs FILE         where to write the bond_coeff include file   [FILE.coeffs]
-  --spacing A           link length a (edge, nearest neighbour, helix c)  [0.02]
-  --mass M              mass of every point mass                     [0.01]
-  --k K                 link stiffness (N/m)                         [500]
-  --gamma G             link damping (N s/m)                         [0]
+                        (not the same file as -o)
+  --spacing A           link length a (edge, nearest neighbour, helix c)  [0.02]  1e-9 to 1e6
+  --mass M              mass of every point mass                     [0.01]  1e-30 to 1e30
+  --k K                 link stiffness (N/m)                         [500]   1e-30 to 1e30
+  --gamma G             link damping (N s/m)                         [0]     0 to 1e30
   --prestress P         struts (body diagonals, helix i-i+4) are P longer than built,
                         which puts the outer links under tension     [0.02; slat, helix 0]
-  --cells NX NY NZ      cells of the parallelepiped / Lego           [4 2 2]
-  --masses N            masses of the helix, 5..1000                 [100]
-  --blocks N            atoms in a column                            [3]
-  --rows R --columns C  atoms in a wall                              [2 x 3]
-  --of NAME             atom of a wall: hexa (= triple-hexagonal), lego, ...   [lego]
-  --gap G               clearance between neighbouring atoms         [0.002]
+                        0 to 0.5 (0.5 excluded); not for the slat (it has no struts)
+  --cells NX NY NZ      cells of the parallelepiped / Lego           [4 2 2]  1 to 100000 each,
+                        at most 1e6 masses (and the memory this machine has)
+  --masses N            masses of the helix                          [100]   5 to 450
+  --blocks N            atoms in a column (column only)              [3]     1 to 1e6
+  --rows R --columns C  atoms in a wall (wall only)                  [2 x 3] 1 to 1e6 each
+  --of NAME             atom of a wall (wall only): hexa (= triple-hexagonal), lego, ...   [lego]
+  --gap G               clearance between neighbouring atoms (also the cb_pitch_* of the
+                        .coeffs file)                                [0.002] 0 to 10 a
   --stagger             shift odd wall rows by half an atom (brick bond; not hexagonal)
-  --cement-types N      bond types reserved after the link types for the cement  [1]
+  --cement-types N      bond types reserved after the link types for the cement  [1]  0 to 100
                         (0: no reserved type, and Bond Coeffs are written in the data file)
-  --extra-bonds N       'extra bond per atom' headroom for cement bonds      [6]
-  --extra-specials N    'extra special per atom' headroom                    [6]
-  --margin M            box margin around the masses                 [2 a]
+  --extra-bonds N       'extra bond per atom' headroom for cement bonds (data files) [6] 0 to 1000
+  --extra-specials N    'extra special per atom' headroom (data files)         [6] 0 to 1000
+  --margin M            box margin around the masses (data files)    [2 a]   above 0 up to 1000 a
   --hybrid              bond_coeff lines name the viscoelastic sub-style (bond_style hybrid)
   --diameter D          molecule files: add Diameters (D) and Masses sections, for
                         atom_style hybrid bond sphere and fix pour (which needs them)
+                                                                     above 0 up to 10 a
   --quiet               print nothing on success
   -h, --help            this text
+
+An option that does not apply to WHAT (or to the --format) is an error, as is an option given
+twice. At most 2e7 masses are written (larger walls: inputs/large_wall.in).
 
 Bond types: 1..n are the atom's links (listed in the files and on output), n+1.. are reserved
 for cement bonds made in LAMMPS by create_bonds after the atoms have settled.
@@ -78,31 +92,87 @@ namespace {
 struct Request {
   std::string what, output, coeffs, format = "data", of = "lego";
   AtomParams atom;
-  bool prestress_given = false;
   int blocks = 3;
   WallParams wall;
   WriteOptions write;
   bool quiet = false, help = false;
+  std::set<std::string> given;             // options on the command line (canonical names)
+  std::map<std::string, std::string> text; // as typed, for the checks made once --spacing is known
 };
 
-double to_double(const std::string &opt, const std::string &v)
+std::string number_text(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+// Numbers: "not a number" and "out of range" are different errors, and both name the option.
+double parse_number(const std::string &opt, const std::string &v)
 {
   char *end = nullptr;
   errno = 0;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d))
+  const double d = v.empty() || std::isspace(static_cast<unsigned char>(v[0]))
+      ? NAN : std::strtod(v.c_str(), &end);
+  if (v.empty() || !end || *end != '\0' || std::isnan(d))
     throw BuildError(opt + " needs a number, got '" + v + "'");
+  return d;    // an overflow (1e400) is +-inf here, and out of every range below
+}
+
+// lo <= d <= hi, or lo < d (lo_open) / d < hi (hi_open); unit after the range, note after that
+void check_range(const std::string &opt, const std::string &v, double d, double lo, double hi,
+                 bool lo_open, bool hi_open, const std::string &unit = "", const std::string &note = "")
+{
+  const bool ok = (lo_open ? d > lo : d >= lo) && (hi_open ? d < hi : d <= hi);
+  if (ok) return;
+  std::string range = number_text(lo) + " to " + number_text(hi) + (unit.empty() ? "" : " " + unit);
+  if (lo_open && hi_open) range += ", both excluded";
+  else if (lo_open) range += ", " + number_text(lo) + " excluded";
+  else if (hi_open) range += ", " + number_text(hi) + " excluded";
+  throw BuildError(opt + " " + v + " is out of range (allowed range " + range +
+                   (note.empty() ? "" : "; " + note) + ")");
+}
+
+double number_in(const std::string &opt, const std::string &v, double lo, double hi, bool lo_open,
+                 bool hi_open, const std::string &unit = "", const std::string &note = "")
+{
+  const double d = parse_number(opt, v);
+  check_range(opt, v, d, lo, hi, lo_open, hi_open, unit, note);
   return d;
 }
 
-int to_int(const std::string &opt, const std::string &v)
+int integer_in(const std::string &opt, const std::string &v, long long lo, long long hi)
 {
-  char *end = nullptr;
+  size_t k = (!v.empty() && (v[0] == '-' || v[0] == '+')) ? 1 : 0;
+  bool digits = k < v.size();
+  for (size_t n = k; n < v.size(); ++n) digits = digits && std::isdigit(static_cast<unsigned char>(v[n]));
+  if (!digits) throw BuildError(opt + " needs an integer, got '" + v + "'");
   errno = 0;
-  const long n = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || errno == ERANGE || n < -1000000000L || n > 1000000000L)
-    throw BuildError(opt + " needs an integer, got '" + v + "'");
+  const long long n = std::strtoll(v.c_str(), nullptr, 10);
+  if (errno == ERANGE || n < lo || n > hi)
+    throw BuildError(opt + " " + v + " is out of range (allowed range " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ")");
   return static_cast<int>(n);
+}
+
+// the limits of the options (SI units); see --help and doc/builders.md
+constexpr double kMinSpacing = 1e-9, kMaxSpacing = 1e6;     // m
+constexpr double kMinPositive = 1e-30, kMaxPositive = 1e30; // mass, k, gamma
+constexpr long long kMaxCells = 100000, kMaxCopies = 1000000;
+constexpr int kMinHelix = 5, kMaxHelix = 450;
+
+bool is_atom(const std::string &name)
+{
+  for (const auto &n : atom_names())
+    if (n == name) return true;
+  return false;
+}
+
+std::string known_atoms()
+{
+  std::string known;
+  for (const auto &n : atom_names()) known += (known.empty() ? "" : ", ") + n;
+  return known;
 }
 
 Request parse(const std::vector<std::string> &args)
@@ -115,63 +185,136 @@ Request parse(const std::vector<std::string> &args)
     if (i + 1 >= args.size()) throw BuildError(opt + " needs a value");
     return args[++i];
   };
+  // a file or name value that is an option instead ("-o --quiet"): a forgotten value
+  auto name_value = [&](const std::string &opt, const char *what) -> const std::string & {
+    const std::string &v = value(opt);
+    if (v.size() > 1 && v[0] == '-')
+      throw BuildError(opt + " needs " + what + ", got '" + v + "' (an option: is the value missing?)");
+    return v;
+  };
+  auto mark = [&](const std::string &opt) {
+    if (opt != "--help" && !q.given.insert(opt).second)
+      throw BuildError((opt == "--output" ? std::string("-o (--output)") : opt) +
+                       " is given twice (give each option once)");
+  };
   for (; i < args.size(); ++i) {
-    const std::string &a = args[i];
-    if (a == "-h" || a == "--help") q.help = true;
-    else if (a == "-o" || a == "--output") q.output = value(a);
-    else if (a == "--coeffs") q.coeffs = value(a);
-    else if (a == "--format") q.format = value(a);
-    else if (a == "--spacing") q.atom.spacing = to_double(a, value(a));
-    else if (a == "--mass") q.atom.mass = to_double(a, value(a));
-    else if (a == "--k") q.atom.k = to_double(a, value(a));
-    else if (a == "--gamma") q.atom.gamma = to_double(a, value(a));
-    else if (a == "--prestress") {
-      q.atom.prestress = to_double(a, value(a));
-      q.prestress_given = true;
-    } else if (a == "--cells") {
-      q.atom.nx = to_int(a, value(a));
-      q.atom.ny = to_int(a, value(a));
-      q.atom.nz = to_int(a, value(a));
-    } else if (a == "--masses") q.atom.helix_masses = to_int(a, value(a));
-    else if (a == "--blocks") q.blocks = to_int(a, value(a));
-    else if (a == "--rows") q.wall.rows = to_int(a, value(a));
-    else if (a == "--columns") q.wall.columns = to_int(a, value(a));
-    else if (a == "--of") q.of = value(a);
-    else if (a == "--gap") {
-      q.wall.gap = to_double(a, value(a));
-      if (!(q.wall.gap >= 0.0)) throw BuildError("--gap must be >= 0 (atoms would overlap), got " + args[i]);
-    }
-    else if (a == "--stagger") q.wall.stagger = true;
-    else if (a == "--cement-types") q.write.cement_types = to_int(a, value(a));
-    else if (a == "--extra-bonds") q.write.extra_bonds = to_int(a, value(a));
-    else if (a == "--extra-specials") q.write.extra_specials = to_int(a, value(a));
-    else if (a == "--margin") q.write.margin = to_double(a, value(a));
-    else if (a == "--hybrid") q.write.hybrid = true;
-    else if (a == "--diameter") {
-      q.write.diameter = to_double(a, value(a));
-      if (!(q.write.diameter > 0.0)) throw BuildError("--diameter must be a positive number, got " + args[i]);
-    }
-    else if (a == "--quiet") q.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw BuildError("unknown option '" + a + "' (see --help)");
+    const std::string a = args[i];
+    const std::string opt = a == "-o" ? "--output" : (a == "-h" ? "--help" : a);
+    if (opt == "--help") q.help = true;
+    else if (opt == "--output") mark(opt), q.output = name_value(a, "a file name");
+    else if (opt == "--coeffs") mark(opt), q.coeffs = name_value(a, "a file name");
+    else if (opt == "--format") mark(opt), q.format = name_value(a, "'data' or 'molecule'");
+    else if (opt == "--of") mark(opt), q.of = name_value(a, "an atom name");
+    else if (opt == "--spacing")
+      mark(opt), q.atom.spacing = number_in(a, value(a), kMinSpacing, kMaxSpacing, false, false, "m");
+    else if (opt == "--mass")
+      mark(opt), q.atom.mass = number_in(a, value(a), kMinPositive, kMaxPositive, false, false, "kg");
+    else if (opt == "--k")
+      mark(opt), q.atom.k = number_in(a, value(a), kMinPositive, kMaxPositive, false, false, "N/m");
+    else if (opt == "--gamma")
+      mark(opt), q.atom.gamma = number_in(a, value(a), 0.0, kMaxPositive, false, false, "N s/m");
+    else if (opt == "--prestress")
+      mark(opt), q.atom.prestress = number_in(a, value(a), 0.0, 0.5, false, true, "",
+                                              "the fraction by which the struts are longer than built");
+    else if (opt == "--cells") {
+      mark(opt);
+      if (i + 3 >= args.size())
+        throw BuildError("--cells needs 3 integers NX NY NZ, got " + std::to_string(args.size() - i - 1));
+      q.atom.nx = integer_in("--cells NX", args[++i], 1, kMaxCells);
+      q.atom.ny = integer_in("--cells NY", args[++i], 1, kMaxCells);
+      q.atom.nz = integer_in("--cells NZ", args[++i], 1, kMaxCells);
+    } else if (opt == "--masses") mark(opt), q.atom.helix_masses = integer_in(a, value(a), kMinHelix, kMaxHelix);
+    else if (opt == "--blocks") mark(opt), q.blocks = integer_in(a, value(a), 1, kMaxCopies);
+    else if (opt == "--rows") mark(opt), q.wall.rows = integer_in(a, value(a), 1, kMaxCopies);
+    else if (opt == "--columns") mark(opt), q.wall.columns = integer_in(a, value(a), 1, kMaxCopies);
+    else if (opt == "--cement-types") mark(opt), q.write.cement_types = integer_in(a, value(a), 0, 100);
+    else if (opt == "--extra-bonds") mark(opt), q.write.extra_bonds = integer_in(a, value(a), 0, 1000);
+    else if (opt == "--extra-specials") mark(opt), q.write.extra_specials = integer_in(a, value(a), 0, 1000);
+    else if (opt == "--gap" || opt == "--margin" || opt == "--diameter") {
+      // checked against --spacing once every option is read
+      mark(opt);
+      q.text[opt] = value(a);
+      parse_number(a, q.text[opt]);
+    } else if (opt == "--stagger") mark(opt), q.wall.stagger = true;
+    else if (opt == "--hybrid") mark(opt), q.write.hybrid = true;
+    else if (opt == "--quiet") mark(opt), q.quiet = true;
+    else if (!a.empty() && a[0] == '-' && a.size() > 1) throw BuildError("unknown option '" + a + "' (see --help)");
+    else if (a.empty()) throw BuildError("an empty argument: give an atom, 'column' or 'wall' (see --help)");
     else if (q.what.empty()) q.what = a;
     else throw BuildError("unexpected argument '" + a + "' (one WHAT only, see --help)");
   }
   if (q.help) return q;
   if (q.what.empty()) throw BuildError("nothing to build: give an atom, 'column' or 'wall' (see --help)");
-  if (q.output.empty()) throw BuildError("no output file: give -o FILE");
+  if (!is_atom(q.what) && q.what != "column" && q.what != "wall")
+    throw BuildError("unknown atom '" + q.what + "' (known: " + known_atoms() + "; assemblies: column, wall)");
+  if (q.output.empty() && !q.given.count("--output")) throw BuildError("no output file: give -o FILE");
   if (q.format != "data" && q.format != "molecule")
     throw BuildError("--format must be 'data' or 'molecule', got '" + q.format + "'");
-  if (q.write.cement_types < 0 || q.write.cement_types > 100)
-    throw BuildError("--cement-types must be in [0, 100], got " + std::to_string(q.write.cement_types));
-  if (q.write.extra_bonds < 0 || q.write.extra_specials < 0)
-    throw BuildError("--extra-bonds and --extra-specials must be >= 0");
-  if (!(q.write.margin >= 0.0)) throw BuildError("--margin must be >= 0");
-  if (q.blocks < 1) throw BuildError("--blocks must be an integer >= 1, got " + std::to_string(q.blocks));
-  if (q.write.diameter > 0.0 && q.format != "molecule")
-    throw BuildError("--diameter is for molecule files (--format molecule)");
   if (q.of == "hexa") q.of = "triple-hexagonal";
-  if (q.coeffs.empty()) q.coeffs = q.output + ".coeffs";
+  if (q.what == "wall" && !is_atom(q.of))
+    throw BuildError("unknown atom '" + q.of + "' for --of (known: hexa, " + known_atoms() + ")");
+
+  // options that do not apply to what is built are errors, not silently ignored
+  const std::string atom = q.what == "column" ? "triple-hexagonal" : (q.what == "wall" ? q.of : q.what);
+  const std::string subject = q.what == "wall" ? "wall --of " + q.of : q.what;
+  struct Applies {
+    const char *option;
+    bool applies;
+    const char *to;
+  };
+  const Applies rules[] = {
+      {"--cells", atom == "parallelepiped" || atom == "lego", "parallelepiped and lego (also as a wall --of them)"},
+      {"--masses", atom == "helix", "helix (also as a wall --of helix)"},
+      {"--prestress", atom != "slat", "atoms with prestressed links: every atom but the slat"},
+      {"--blocks", q.what == "column", "column"},
+      {"--rows", q.what == "wall", "wall"},
+      {"--columns", q.what == "wall", "wall"},
+      {"--of", q.what == "wall", "wall; a column is made of triple-hexagonal atoms"},
+      {"--stagger", q.what == "wall", "wall"},
+  };
+  for (const Applies &r : rules)
+    if (q.given.count(r.option) && !r.applies)
+      throw BuildError(std::string(r.option) + " does not apply to " + subject + " (it is for " + r.to + ")");
+  for (const char *o : {"--margin", "--extra-bonds", "--extra-specials"})
+    if (q.given.count(o) && q.format != "data")
+      throw BuildError(std::string(o) + " does not apply to --format " + q.format +
+                       " (it is for data files, --format data)");
+  if (q.given.count("--diameter") && q.format != "molecule")
+    throw BuildError("--diameter does not apply to --format " + q.format +
+                     " (it is for molecule files, --format molecule)");
+
+  // the options whose range is in link lengths (--spacing)
+  const double a = q.atom.spacing;
+  const std::string links10 = "i.e. up to 10 link lengths --spacing";
+  if (q.text.count("--gap"))
+    q.wall.gap = number_in("--gap", q.text["--gap"], 0.0, 10.0 * a, false, false, "",
+                           links10 + "; farther apart, atoms could not be cemented");
+  else if (q.what == "column" || q.what == "wall")
+    check_range("--gap", number_text(q.wall.gap) + " (the default)", q.wall.gap, 0.0, 10.0 * a, false,
+                false, "", links10 + ": give --gap for a --spacing this small");
+  if (q.text.count("--margin"))
+    q.write.margin = number_in("--margin", q.text["--margin"], 0.0, 1000.0 * a, true, false, "",
+                               "i.e. up to 1000 link lengths --spacing");
+  if (q.text.count("--diameter"))
+    q.write.diameter = number_in("--diameter", q.text["--diameter"], 0.0, 10.0 * a, true, false, "", links10);
+  if (!q.given.count("--prestress")) q.atom.prestress = default_prestress(atom);
+  if (q.coeffs.empty() && !q.given.count("--coeffs")) q.coeffs = q.output + ".coeffs";
   return q;
+}
+
+// "parallelepiped --cells 30 30 30", "wall of 5 x 6 triple-hexagonal atoms", ...
+std::string build_name(const Request &q, const std::string &atom)
+{
+  std::string s;
+  if (q.what == "column") s = "column of " + std::to_string(q.blocks) + " triple-hexagonal atoms";
+  else if (q.what == "wall")
+    s = "wall of " + std::to_string(q.wall.rows) + " x " + std::to_string(q.wall.columns) + " " + atom + " atoms";
+  else s = atom;
+  if (atom == "parallelepiped" || atom == "lego")
+    s += " (--cells " + std::to_string(q.atom.nx) + " " + std::to_string(q.atom.ny) + " " +
+        std::to_string(q.atom.nz) + ")";
+  if (atom == "helix") s += " (--masses " + std::to_string(q.atom.helix_masses) + ")";
+  return s;
 }
 
 }    // namespace
@@ -187,11 +330,16 @@ int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostrea
     q.write.gap = q.wall.gap;
     q.write.command = "cement-build";
     for (const auto &a : args) q.write.command += " " + a;
-
-    // 1. geometry and 2. links of the one atom everything is made of
     const bool assembly = q.what == "column" || q.what == "wall";
     const std::string name = q.what == "column" ? "triple-hexagonal" : (q.what == "wall" ? q.of : q.what);
-    if (!q.prestress_given) q.atom.prestress = default_prestress(name);
+    const double copies = q.what == "column" ? q.blocks
+        : (q.what == "wall" ? static_cast<double>(q.wall.rows) * q.wall.columns : 1.0);
+
+    // 0. refused at once: what cannot fit, and outputs that cannot be written or name one file
+    check_size(estimate_size(name, q.atom, copies), available_memory(), build_name(q, name));
+    check_outputs({{"-o", q.output}, {"--coeffs", q.coeffs}});
+
+    // 1. geometry and 2. links of the one atom everything is made of
     Atom atom = make_atom(name, q.atom);
     // its prestressed equilibrium: the one regular shape, at rest
     relax(atom);
@@ -213,9 +361,10 @@ int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostrea
           " " + name + " atoms";
     }
     // 4. write, all files or none
-    const std::string text =
+    std::string text =
         q.format == "data" ? data_file_text(result, q.write) : molecule_file_text(result, q.write);
-    write_files_atomically({{q.output, text}, {q.coeffs, coeff_file_text(result, q.write)}});
+    write_files_atomically({{"-o", q.output, std::move(text)},
+                            {"--coeffs", q.coeffs, coeff_file_text(result, q.write)}});
     if (!q.quiet) {
       out << describe(atom, report);
       if (assembly)
@@ -227,6 +376,10 @@ int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostrea
     return 0;
   } catch (const BuildError &e) {
     err << "cement-build: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc &) {
+    err << "cement-build: error: out of memory (the build is larger than this machine can hold; "
+           "see doc/builders.md, Limits)\n";
     return 1;
   } catch (const std::exception &e) {
     err << "cement-build: error: " << e.what() << "\n";

@@ -5,9 +5,13 @@
 
 #include "geometry.h"
 
+#include "size.h"
+
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
 #include <sstream>
 
 namespace CementBuild {
@@ -15,7 +19,9 @@ namespace CementBuild {
 namespace {
 
 // Collects masses and links; merges masses that fall on the same place (within tol) and drops
-// duplicated links, so blocks can be glued by "merging the masses that coincide".
+// duplicated links, so blocks can be glued by "merging the masses that coincide". Both lookups are
+// hashed (masses by their tol-sized cell, links by their pair), so a block of 30 x 30 x 30 cells is
+// built in a fraction of a second.
 class NetworkBuilder {
  public:
   explicit NetworkBuilder(double tol) : tol_(tol) {}
@@ -32,20 +38,29 @@ class NetworkBuilder {
   // index of the mass at x (an existing one if it coincides)
   int mass(const Vec3 &x)
   {
-    for (size_t i = 0; i < x_.size(); ++i)
-      if ((x_[i] - x).norm() < tol_) return static_cast<int>(i);
+    const long long c[3] = {cell(x[0]), cell(x[1]), cell(x[2])};
+    for (long long i = c[0] - 1; i <= c[0] + 1; ++i)
+      for (long long j = c[1] - 1; j <= c[1] + 1; ++j)
+        for (long long k = c[2] - 1; k <= c[2] + 1; ++k) {
+          const auto found = cells_.find(key(i, j, k));
+          if (found == cells_.end()) continue;
+          for (int m : found->second)
+            if ((x_[m] - x).norm() < tol_) return m;
+        }
     x_.push_back(x);
-    return static_cast<int>(x_.size()) - 1;
+    const int m = static_cast<int>(x_.size()) - 1;
+    cells_[key(c[0], c[1], c[2])].push_back(m);
+    return m;
   }
 
   // link i-j of the given type; a link that already exists (either order) is kept once
   void link(int i, int j, int type)
   {
     if (i == j) throw BuildError("internal: a link joins a mass to itself");
-    const auto key = std::make_pair(std::min(i, j), std::max(i, j));
-    if (seen_.count(key)) return;
-    seen_[key] = type;
-    links_.push_back({key.first, key.second, type});
+    const int lo = std::min(i, j), hi = std::max(i, j);
+    const unsigned long long k = (static_cast<unsigned long long>(lo) << 32) | static_cast<unsigned>(hi);
+    if (!seen_.insert(k).second) return;
+    links_.push_back({lo, hi, type});
   }
 
   Atom finish(const std::string &kind, double mass, double spacing) const
@@ -62,11 +77,21 @@ class NetworkBuilder {
   }
 
  private:
+  long long cell(double v) const { return static_cast<long long>(std::floor(v / tol_)); }
+  static unsigned long long key(long long i, long long j, long long k)
+  {
+    // a hash, not an index: equal cells give equal keys; unequal cells may share one (the
+    // distance test above decides)
+    return static_cast<unsigned long long>(i) * 73856093ULL ^
+        static_cast<unsigned long long>(j) * 19349663ULL ^ static_cast<unsigned long long>(k) * 83492791ULL;
+  }
+
   double tol_;
   std::vector<Vec3> x_;
   std::vector<Link> links_;
   std::vector<LinkType> types_;
-  std::map<std::pair<int, int>, int> seen_;
+  std::unordered_map<unsigned long long, std::vector<int>> cells_;
+  std::unordered_set<unsigned long long> seen_;
 };
 
 // a box of nx*ny*nz cubic cells of edge a, min corner at the origin: 12 edges per cell (shared)
@@ -238,9 +263,11 @@ void check_params(const AtomParams &p)
   if (p.nx < 1 || p.ny < 1 || p.nz < 1)
     throw BuildError("--cells needs three integers >= 1, got " + std::to_string(p.nx) + " " +
                      std::to_string(p.ny) + " " + std::to_string(p.nz));
-  if (p.helix_masses < 5 || p.helix_masses > 1000)
-    throw BuildError("--masses (helix) must be in [5, 1000], got " +
-                     std::to_string(p.helix_masses));
+  // above 450 masses the helix's softest bending mode is inside the zero band of the rigidity
+  // check (1e-8 of its stiffest: 1.5e-8 at 450, 1.0e-8 at 500): it would be refused as not rigid
+  if (p.helix_masses < 5 || p.helix_masses > 450)
+    throw BuildError("--masses (helix) " + std::to_string(p.helix_masses) +
+                     " is out of range (allowed range 5 to 450)");
 }
 
 void set_link_coefficients(Atom &a, const AtomParams &p)
@@ -387,6 +414,8 @@ Atom make_helix(const AtomParams &p)
 Atom make_atom(const std::string &name, const AtomParams &p)
 {
   check_params(p);
+  // the builder's own size limits (not the machine's: the command line checks that)
+  check_size(estimate_size(name, p, 1.0), std::numeric_limits<double>::infinity(), name);
   if (name == "cube") return make_cube(p);
   if (name == "parallelepiped") return make_parallelepiped(p);
   if (name == "lego") return make_lego(p);

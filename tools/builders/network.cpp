@@ -4,6 +4,7 @@
 
 #include "network.h"
 
+#include "sparse.h"
 #include "viscoelastic_link.h"
 
 #include <algorithm>
@@ -112,6 +113,7 @@ Eigen::MatrixXd rigid_modes(const Eigen::VectorXd &x)
 
 double relax(Atom &a, int max_iter)
 {
+  if (a.nmasses() > kDenseMaxMasses) return relax_sparse(a, max_iter);
   Eigen::VectorXd x = positions(a);
   Eigen::VectorXd f;
   double kmax = 0.0;
@@ -157,12 +159,16 @@ double relax(Atom &a, int max_iter)
 
 Timestep timestep_bounds(const Atom &a, const Eigen::MatrixXd &K)
 {
+  return timestep_bounds(a, stiffness_modes(K).lambda_max);
+}
+
+Timestep timestep_bounds(const Atom &a, double lambda_max)
+{
   Timestep t;
   double kmax = 0.0;
   for (const LinkType &lt : a.types) kmax = std::max(kmax, lt.k);
   t.link_limit = CementKernel::link_dt_limit(kmax, a.mass, a.mass);
-  const ModeReport m = stiffness_modes(K);
-  const double omega_max = std::sqrt(m.lambda_max / a.mass);    // equal masses: M = m I
+  const double omega_max = std::sqrt(lambda_max / a.mass);    // equal masses: M = m I
   t.network_limit = 2.0 / omega_max;
   t.suggested = 0.1 * t.network_limit;
   return t;

@@ -30,8 +30,14 @@ struct ModeReport {
 };
 ModeReport stiffness_modes(const Eigen::MatrixXd &K, double rel_tol = 1e-8);
 
+// Atoms of more masses than this are relaxed and checked with sparse matrices (sparse.h): the
+// dense 3N x 3N ones take (3N)^2 x 8 bytes each and O(N^3) time (a 30 x 30 x 30 parallelepiped
+// would need 64 GB per matrix).
+constexpr int kDenseMaxMasses = 300;
+
 // Move the masses to the equilibrium of their links (Newton on the energy, rigid modes held):
-// the prestressed atom's one regular shape. Returns the largest remaining force.
+// the prestressed atom's one regular shape. Returns the largest remaining force. Above
+// kDenseMaxMasses this is relax_sparse() (sparse.h).
 double relax(Atom &a, int max_iter = 200);
 
 struct Timestep {
@@ -40,6 +46,8 @@ struct Timestep {
   double suggested = 0.0;        // network_limit / 10
 };
 Timestep timestep_bounds(const Atom &a, const Eigen::MatrixXd &K);
+// the same from the largest eigenvalue of the stiffness matrix
+Timestep timestep_bounds(const Atom &a, double lambda_max);
 
 }    // namespace CementBuild
 

@@ -10,8 +10,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <climits>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -189,66 +191,192 @@ std::string coeff_file_text(const Atom &a, const WriteOptions &w)
   return s.str();
 }
 
+namespace {
+
+std::string quoted(const std::string &path)
+{
+  return "'" + path + "'";
+}
+
+// folder and file name of a path ("a/b" -> "a", "b"; "b" -> ".", "b"; "/b" -> "/", "b")
+std::pair<std::string, std::string> split_path(const std::string &path)
+{
+  const auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return {".", path};
+  return {slash == 0 ? "/" : path.substr(0, slash), path.substr(slash + 1)};
+}
+
+std::string real_path(const std::string &path)
+{
+  char *r = ::realpath(path.c_str(), nullptr);
+  if (!r) return std::string();
+  std::string out(r);
+  std::free(r);
+  return out;
+}
+
+// remove a file if it is there; errors are of no interest (clean-up)
+void remove_quietly(const std::string &path)
+{
+  if (!path.empty()) ::unlink(path.c_str());
+}
+
+}    // namespace
+
+std::string resolve_output(const std::string &option, const std::string &path)
+{
+  const std::string who = option.empty() ? std::string("output") : option;
+  if (path.empty()) throw BuildError(who + " needs a file name, got ''");
+  const auto [dir, base] = split_path(path);
+  if (base.empty() || base == "." || base == "..")
+    throw BuildError("cannot write " + quoted(path) + " (" + who + "): it names a folder, not a file");
+  struct stat st;
+  if (::lstat(path.c_str(), &st) == 0) {
+    if (S_ISLNK(st.st_mode)) {
+      const std::string target = real_path(path);
+      if (target.empty())
+        throw BuildError("cannot write " + quoted(path) + " (" + who +
+                         "): it is a symbolic link to nothing (" + std::strerror(errno) + ")");
+      // the link is kept: the file it points to is the one replaced
+      return resolve_output(option, target);
+    }
+    if (S_ISDIR(st.st_mode))
+      throw BuildError("cannot write " + quoted(path) + " (" + who + "): it names a folder, not a file");
+    if (!S_ISREG(st.st_mode))
+      throw BuildError("cannot write " + quoted(path) + " (" + who +
+                       "): it exists and is not a regular file (a device, fifo or socket is never "
+                       "replaced)");
+  } else if (errno != ENOENT && errno != ENOTDIR) {
+    throw BuildError("cannot write " + quoted(path) + " (" + who + "): " + std::strerror(errno));
+  }
+  struct stat ds;
+  if (::stat(dir.c_str(), &ds) != 0)
+    throw BuildError("cannot write " + quoted(path) + " (" + who + "): its folder " + quoted(dir) +
+                     (errno == ENOENT ? " does not exist" : std::string(": ") + std::strerror(errno)));
+  if (!S_ISDIR(ds.st_mode))
+    throw BuildError("cannot write " + quoted(path) + " (" + who + "): " + quoted(dir) +
+                     " is not a folder");
+  const std::string rdir = real_path(dir);
+  if (rdir.empty())
+    throw BuildError("cannot write " + quoted(path) + " (" + who + "): " + std::strerror(errno));
+  return (rdir == "/" ? std::string() : rdir) + "/" + base;
+}
+
+void check_outputs(const std::vector<std::pair<std::string, std::string>> &option_paths)
+{
+  std::vector<std::string> canon;
+  for (const auto &op : option_paths) canon.push_back(resolve_output(op.first, op.second));
+  for (size_t i = 0; i < canon.size(); ++i)
+    for (size_t j = i + 1; j < canon.size(); ++j) {
+      bool same = canon[i] == canon[j];
+      struct stat a, b;
+      if (!same && ::stat(canon[i].c_str(), &a) == 0 && ::stat(canon[j].c_str(), &b) == 0)
+        same = a.st_dev == b.st_dev && a.st_ino == b.st_ino;    // hard links
+      if (same) {
+        const auto &p = option_paths[i], &q = option_paths[j];
+        throw BuildError(p.first + " " + quoted(p.second) + " and " + q.first + " " + quoted(q.second) +
+                         " name the same file (" + canon[i] + "): one would overwrite the other; "
+                         "give " + q.first + " another name");
+      }
+    }
+}
+
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>> &files)
 {
-  std::vector<std::string> temps;
+  std::vector<OutputFile> out;
+  for (const auto &f : files) out.push_back({"", f.first, f.second});
+  write_files_atomically(out);
+}
+
+void write_files_atomically(const std::vector<OutputFile> &files)
+{
+  std::vector<std::pair<std::string, std::string>> option_paths;
+  for (size_t n = 0; n < files.size(); ++n)
+    option_paths.emplace_back(files[n].option.empty() ? "output " + std::to_string(n + 1) : files[n].option,
+                              files[n].path);
+  check_outputs(option_paths);
+  std::vector<std::string> targets, temps, backups;
   auto cleanup = [&]() {
-    for (const auto &t : temps) std::remove(t.c_str());
+    for (const auto &t : temps) remove_quietly(t);
+    for (const auto &b : backups) remove_quietly(b);
   };
+  const mode_t mask = ::umask(0);    // mkstemp makes 0600 files: give the usual 0666 & ~umask
+  ::umask(mask);
   for (const auto &f : files) {
-    const std::string &path = f.first;
-    if (path.empty()) {
-      cleanup();
-      throw BuildError("empty output path");
-    }
-    const auto slash = path.find_last_of('/');
-    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-    const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-    if (base.empty()) {
-      cleanup();
-      throw BuildError("cannot write '" + path + "': it names a folder, not a file");
-    }
-    std::string tmpl = dir + "/." + base + ".tmpXXXXXX";
+    const std::string target = resolve_output(f.option, f.path);
+    targets.push_back(target);
+    const auto db = split_path(target);
+    std::string tmpl = db.first + "/." + db.second + ".tmpXXXXXX";
     std::vector<char> name(tmpl.begin(), tmpl.end());
     name.push_back('\0');
-    const int fd = mkstemp(name.data());
+    const int fd = ::mkstemp(name.data());
     if (fd < 0) {
       const std::string why = std::strerror(errno);
       cleanup();
-      throw BuildError("cannot write '" + path + "': " + why);
+      throw BuildError("cannot write " + quoted(f.path) + ": " + why);
     }
     temps.emplace_back(name.data());
-    const mode_t mask = ::umask(0);    // mkstemp makes 0600 files: give the usual 0666 & ~umask
-    ::umask(mask);
     ::fchmod(fd, 0666 & ~mask);
-    const char *p = f.second.data();
-    size_t left = f.second.size();
+    const char *p = f.text.data();
+    size_t left = f.text.size();
     bool ok = true;
+    int err = 0;
     while (left > 0) {
       const ssize_t n = ::write(fd, p, left);
       if (n <= 0) {
         if (n < 0 && errno == EINTR) continue;
+        err = n < 0 ? errno : ENOSPC;
         ok = false;
         break;
       }
       p += n;
       left -= static_cast<size_t>(n);
     }
-    if (ok && ::fsync(fd) != 0) ok = false;
-    const std::string why = std::strerror(errno);
-    if (::close(fd) != 0) ok = false;
+    if (ok && ::fsync(fd) != 0) ok = false, err = errno;
+    if (::close(fd) != 0 && ok) ok = false, err = errno;
     if (!ok) {
       cleanup();
-      throw BuildError("cannot write '" + path + "': " + why);
+      throw BuildError("cannot write " + quoted(f.path) + ": " + std::strerror(err));
     }
+  }
+  // the old files, kept (as hard links) until every rename has succeeded
+  backups.assign(files.size(), std::string());
+  std::vector<bool> existed(files.size(), false);
+  for (size_t n = 0; n < files.size(); ++n) {
+    struct stat st;
+    if (::stat(targets[n].c_str(), &st) != 0) continue;
+    existed[n] = true;
+    const auto db = split_path(targets[n]);
+    std::string tmpl = db.first + "/." + db.second + ".oldXXXXXX";
+    std::vector<char> name(tmpl.begin(), tmpl.end());
+    name.push_back('\0');
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) continue;
+    ::close(fd);
+    ::unlink(name.data());
+    if (::link(targets[n].c_str(), name.data()) == 0) backups[n] = name.data();
   }
   for (size_t n = 0; n < files.size(); ++n) {
-    if (std::rename(temps[n].c_str(), files[n].first.c_str()) != 0) {
-      const std::string why = std::strerror(errno);
-      cleanup();
-      throw BuildError("cannot write '" + files[n].first + "': " + why);
+    if (std::rename(temps[n].c_str(), targets[n].c_str()) == 0) {
+      temps[n].clear();
+      continue;
     }
+    const std::string why = std::strerror(errno);
+    // undo: the old contents back, or no file if there was none; an old file that could not be
+    // kept (a file system without hard links) is the one thing that cannot be undone: said so
+    std::string lost;
+    for (size_t m = 0; m < n; ++m) {
+      if (!existed[m]) remove_quietly(targets[m]);
+      else if (!backups[m].empty() && std::rename(backups[m].c_str(), targets[m].c_str()) == 0)
+        backups[m].clear();
+      else
+        lost += (lost.empty() ? "" : ", ") + quoted(files[m].path);
+    }
+    cleanup();
+    throw BuildError("cannot write " + quoted(files[n].path) + ": " + why +
+                     (lost.empty() ? std::string() : " (and the older " + lost + " could not be kept)"));
   }
+  for (const auto &b : backups) remove_quietly(b);
 }
 
 }    // namespace CementBuild

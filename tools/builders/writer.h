@@ -37,9 +37,29 @@ std::string molecule_file_text(const Atom &a, const WriteOptions &w);
 //   faces cb_gap apart; z: stacked, studs / nesting masses in the atom above)
 std::string coeff_file_text(const Atom &a, const WriteOptions &w);
 
-// Write every (path, text) or none: each text goes to a temporary file in its target folder,
-// which is renamed over the target only once all of them are complete. Throws BuildError
-// naming the path that cannot be written; temporaries are removed.
+// One output: the option that named it (for messages: "-o", "--coeffs"), its path and its text.
+struct OutputFile {
+  std::string option, path, text;
+};
+
+// The file an output path will replace or create, as a canonical absolute path (symbolic links and
+// "..", "." resolved, also when the file does not exist yet). Throws BuildError naming the option
+// and the path if it cannot be an output file: empty, a folder (or ending in '/'), a folder that
+// does not exist or is not a folder, an existing file that is not a regular file (a device, a
+// fifo, ...), a symbolic link to nothing.
+std::string resolve_output(const std::string &option, const std::string &path);
+
+// Throws BuildError if two of the (option, path) outputs name the same file (the same canonical
+// path, or the same existing file through a hard link), naming both options; and for any output
+// resolve_output() refuses. Called before anything is built, and again just before writing.
+void check_outputs(const std::vector<std::pair<std::string, std::string>> &option_paths);
+
+// Write every file or none: check_outputs(), then each text goes to a temporary file in its target
+// folder (".NAME.tmpXXXXXX", the mode a new file would get), and only once all of them are written
+// and synced are they renamed over their targets. If a rename fails, the targets already replaced
+// get their old contents back (kept as hard links until then) or are removed if they were new.
+// Throws BuildError naming the path that cannot be written; temporaries are removed.
+void write_files_atomically(const std::vector<OutputFile> &files);
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>> &files);
 
 }    // namespace CementBuild
