@@ -31,6 +31,8 @@ if(NOT LAMMPS_BUILD_DIR OR NOT EXISTS "${LAMMPS_BUILD_DIR}/lmp")
   message(WARNING "LAMMPS_BUILD_DIR not set (or has no lmp): only the kernel tests are built")
   return()
 endif()
+# (not cached: a build folder reconfigured for another LAMMPS_BUILD_DIR must link that one's)
+unset(LIBLAMMPS CACHE)
 find_library(LIBLAMMPS NAMES lammps PATHS ${LAMMPS_BUILD_DIR} NO_DEFAULT_PATH REQUIRED)
 add_library(lammps SHARED IMPORTED)
 set_target_properties(lammps PROPERTIES IMPORTED_LOCATION ${LIBLAMMPS}
