@@ -12,8 +12,14 @@
 #   cut-row FILE SECTION ID NCOL     keep only the first NCOL columns of that row
 #   copy-row FILE SECTION ID         insert a second copy of that row after it
 #   drop-row FILE SECTION ID         delete that row
-#   recipe FILE DELTA                print the fix property/atom line that reads the Cement Bonds
-#                                    section of FILE (doc/bond_cement.rst), with N + DELTA values
+#   recipe FILE DELTA [K]            print what reads the Cement Bonds sections of FILE back
+#                                    (doc/bond_cement.rst), made from the sections' header lines
+#                                    ("Cement Bonds[ K] # ... property/atom d2_NAME N ..."): one
+#                                    line 'fix NAME all property/atom d2_NAME N writedata no' per
+#                                    section, with N + DELTA values for the K-th section (default
+#                                    1, the "Cement Bonds" one), then the line
+#                                    variable cement_sections string 'fix NAME NULL "SECTION" ...'
+#                                    for `read_data FILE ${cement_sections}`
 #
 # TEXT may be preceded by "--nth K" to use its K-th occurrence. A failure (no such TEXT, section or
 # row) leaves FILE as it was and exits non-zero (LAMMPS then warns; the case's expect fails).
@@ -65,8 +71,21 @@ case $op in
   copy-row) edit_row "$1" "$2" copy ;;
   drop-row) edit_row "$1" "$2" drop ;;
   recipe)
-    n=$(sed -n 's/^Cement Bonds .*d2_cement_bonds \([0-9]*\).*/\1/p' "$file")
-    [ -n "$n" ] || { echo "corrupt.sh: no Cement Bonds section in $file" >&2; exit 1; }
-    echo "fix cement_bonds all property/atom d2_cement_bonds $((n + $1)) writedata no" ;;
+    LC_ALL=C awk -v delta="$1" -v which="${2:-1}" '
+      /^Cement Bonds( [0-9]+)? #/ && match($0, /d2_[A-Za-z0-9_]+ [0-9]+/) {
+        section = $0
+        sub(/ *#.*/, "", section)
+        split(substr($0, RSTART, RLENGTH), w, " ")
+        name = substr(w[1], 4)
+        k++
+        out = out sprintf("fix %s all property/atom %s %d writedata no\n", name, w[1],
+                          w[2] + (k == which ? delta : 0))
+        args = args (k > 1 ? " " : "") "fix " name " NULL \"" section "\""
+      }
+      END {
+        if (k < which) exit 1
+        printf "%svariable cement_sections string '"'"'%s'"'"'\n", out, args
+      }' "$file" ||
+      { echo "corrupt.sh: no Cement Bonds section ${2:-1} in $file" >&2; exit 1; } ;;
   *) echo "corrupt.sh: unknown operation $op" >&2; exit 2 ;;
 esac
