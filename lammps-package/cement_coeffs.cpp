@@ -181,6 +181,8 @@ int CementCoeffs::parse_keywords(CementLaw &p, int narg, char **arg, int iarg, b
 
 void CementCoeffs::check(const CementLaw &p, const std::string &type)
 {
+  if (p.kind != CementLaw::ZONES && p.kind != CementLaw::NODES)
+    error->all(FLERR, "{}: law kind {} is unknown (must be zones or nodes)", type, p.kind);
   if (p.kind == CementLaw::ZONES) {
     const CementZones &z = p.zones;
     if (!std::isfinite(z.k1) || z.k1 < 0.0)
@@ -216,8 +218,6 @@ void CementCoeffs::check(const CementLaw &p, const std::string &type)
                type, p.relative);
   if (p.set != 0 && p.set != 1)
     error->all(FLERR, "{}: set flag {} is out of range (must be 0 or 1)", type, p.set);
-  if (p.kind != CementLaw::ZONES && p.kind != CementLaw::NODES)
-    error->all(FLERR, "{}: law kind {} is unknown (must be zones or nodes)", type, p.kind);
   if (!std::isfinite(p.r0) || p.r0 < 0.0)
     error->all(FLERR, "{}: r0 = {} is out of range (must be >= 0 or 'set')", type, p.r0);
   if (!std::isfinite(p.gamma) || p.gamma < 0.0)
@@ -265,9 +265,9 @@ void CementCoeffs::read_file_entry(CementLaw &p, const char *file, const char *e
         try {
           if (kind == "zones") {
             if (values.count() != 8)
-              throw TokenizerException("a zones entry needs 'NAME zones k1 k2 k3 z2 z3 "
-                                       "relative|absolute'",
-                                       name);
+              throw std::runtime_error(fmt::format(
+                  "a zones entry needs 'NAME zones k1 k2 k3 z2 z3 relative|absolute': '{}'",
+                  name));
             CementZones z;
             z.k1 = values.next_double();
             z.k2 = values.next_double();

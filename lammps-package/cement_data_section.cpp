@@ -24,6 +24,7 @@ namespace {
 struct ImportedBond {
   tagint id[2];    // the atom of the row, the partner
   double r0, state;
+  int section;     // the section (0-based) the row came from
   int found;       // some processor holds a cement bond id[0]-id[1]
   int twice;       // ... and was given it already by another row
 };
@@ -104,10 +105,12 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
   std::vector<std::pair<double **, int>> arrays;
   std::string problem;
 
-  for (int m = 0;; m++) {
+  // every section's array that was defined (a recipe that skipped one still imports the others;
+  // the bonds of a missing section keep no rest length, which the log line's count shows)
+  for (int m = 0; m < MAX_SECTIONS; m++) {
     int flag, cols;
     const int index = atom->find_custom(array_name(m).c_str(), flag, cols);
-    if (index < 0) break;
+    if (index < 0) continue;
     if (flag != 1 || cols == 0 || cols % 3 != 0)
       lmp->error->all(
           FLERR,
@@ -135,7 +138,7 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
                 section_name(m), array_name(m), atom->tag[i], partner, r0, state);
           continue;
         }
-        rows.push_back({{atom->tag[i], static_cast<tagint>(partner)}, r0, state, 0, 0});
+        rows.push_back({{atom->tag[i], static_cast<tagint>(partner)}, r0, state, m, 0, 0});
       }
   }
   if (arrays.empty()) return;
@@ -150,28 +153,30 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
   for (const auto &row : rows) {
     if (!problem.empty()) break;
     if (!row.found)
-      problem = fmt::format("Bond style cement: section Cement Bonds names the bond {}-{}, which "
-                            "is not a cement bond here: the section must come from the same data "
-                            "file as the bonds",
-                            row.id[0], row.id[1]);
+      problem = fmt::format("Bond style cement: section {} names the bond {}-{}, which is not a "
+                            "cement bond here: the section must come from the same data file as "
+                            "the bonds",
+                            section_name(row.section), row.id[0], row.id[1]);
   }
   error_all_from_any(lmp, problem);
   // a bond named twice is seen by the processor owning it as the second row goes by; the ring
   // brings the flag back to the row's processor
   int twice = 0, any_twice;
   tagint pair[2] = {0, 0};
+  int twice_section = 0;
   for (const auto &row : rows)
     if (row.twice && !twice) {
       twice = 1;
       pair[0] = row.id[0];
       pair[1] = row.id[1];
+      twice_section = row.section;
     }
   MPI_Allreduce(&twice, &any_twice, 1, MPI_INT, MPI_MAX, lmp->world);
   if (any_twice)
     error_all_from_any(
-        lmp, twice ? fmt::format("Bond style cement: section Cement Bonds names the bond {}-{} "
-                                 "twice (each bond once: one row, at one of its atoms)",
-                                 pair[0], pair[1])
+        lmp, twice ? fmt::format("Bond style cement: section {} names the bond {}-{} twice (each "
+                                 "bond once: one row, at one of its atoms)",
+                                 section_name(twice_section), pair[0], pair[1])
                    : std::string());
 
   bigint nmine = rows.size(), nimported;

@@ -26,6 +26,7 @@ class FixBondHistory;
 namespace CementDataSection {
   // 4 bonds of at most 48 characters (" partner r0 state": 20 + 25 + 3) after an ID of at most 20
   constexpr int BONDS_PER_SECTION = 4;
+  constexpr int MAX_SECTIONS = 64;    // 256 bonds per atom: far more than bond_per_atom allows here
 
   // section m (0-based): its name in the data file and the name of its per-atom array
   std::string section_name(int m);

@@ -214,6 +214,11 @@ void FixCementHistory::restart(char *buf)
 void FixCementHistory::write_data_section_size(int mth, int &nx, int &ny)
 {
   if (mth == 0) {
+    if (wd_section > CementDataSection::MAX_SECTIONS)
+      error->all(FLERR,
+                 "Bond style cement: an atom has {} cement bonds with a captured state, more than "
+                 "the {} the Cement Bonds sections of a data file can hold: use write_restart",
+                 max_bonds, CementDataSection::MAX_SECTIONS * CementDataSection::BONDS_PER_SECTION);
     pre_exchange();    // the zones 1 <-> 2 of the bond style's cache into the history
     bigint n = 0;
     for (int i = 0; i < atom->nlocal; i++)
