@@ -122,7 +122,9 @@ inline std::vector<Case> load_cases(std::vector<std::string> *problems = nullptr
     const auto finish = [&]() {
       if (!cur) return;
       const std::string at = fname + ":" + std::to_string(cur->line);
-      if (in_header) bad.push_back(at + ": case '" + cur->name + "' has no '---' line");
+      // (a builder case, `command:`, has no script: its '---' may be left out)
+      if (in_header && cur->command.empty())
+        bad.push_back(at + ": case '" + cur->name + "' has no '---' line");
       if (cur->name.empty()) bad.push_back(at + ": case without a name");
       if (cur->expect.empty()) bad.push_back(at + ": case '" + cur->name + "' has no expect:");
       if (!cur->command.empty() && !trim(cur->script).empty())
