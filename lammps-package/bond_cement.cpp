@@ -671,6 +671,21 @@ void BondCement::init_style()
     for (int i = 0; i <= ntypes; i++) r0_max_set[i] = all[i];
   }
 
+  // a break distance a thousand times the box is a mistake of units or of a value, and LAMMPS,
+  // which sizes its ghost cutoff from it when there is no pair style, would crash on it
+  {
+    const double extent = MAX(domain->xprd, MAX(domain->yprd, domain->zprd));
+    for (int i = 1; i <= atom->nbondtypes; i++) {
+      if (!setflag[i]) continue;
+      const double r2 = break_distance(i, law[i].set ? r0_max_set[i] : law[i].r0);
+      if (!std::isfinite(r2) || r2 > 1e3 * extent)
+        error->all(FLERR,
+                   "Bond style cement: bond type {} breaks at r2 = {:.8g}, more than 1000 times "
+                   "the box ({:.8g}): check the law's widths and rest length (and their units)",
+                   i, r2, extent);
+    }
+  }
+
   // a bond must not go missing before it breaks: its partner must stay within the ghost cutoff
   if (comm->nprocs > 1 || domain->xperiodic || domain->yperiodic || domain->zperiodic) {
     double r2max = 0.0;

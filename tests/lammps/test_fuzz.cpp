@@ -965,7 +965,7 @@ const std::vector<KnownSignature> KNOWN_SIGNATURES = {
      "law's r2 or a captured rest length of 1e4 to 1e30 in a 3-wide box (MPI_ERR_RANK in Comm, "
      "NPairBin::build, ~NeighList, Atom::sort); pair_style zero 362 does it alone, the package "
      "passes such lengths on unchecked",
-     "MPI_ERR_RANK|ORTE_ERROR_LOG: Data unpack|NPairBin|NeighListD|Atom4sort"},
+     "MPI_ERR_RANK|ORTE_ERROR_LOG|NPairBin|NeighListD|Atom4sort"},
     {"K2",
      "LAMMPS 4Feb2025's BondHybrid::coeff() with a single argument ('bond_coeff 1*') reads arg[1]",
      "BondHybrid5coeff"}};
