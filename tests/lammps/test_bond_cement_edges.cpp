@@ -24,19 +24,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-// two unit masses on the x axis, `r` apart, one bond of type 1 of style `style`
-std::string pair_of_masses(double r, const std::string &style, const std::string &coeff)
-{
-  return "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
-         "region box block -3 3 -1 1 -1 1\n"
-         "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"
-         "create_atoms 1 single " + num(-0.5 * r) + " 0 0\ncreate_atoms 1 single " +
-      num(0.5 * r) + " 0 0\n" + "bond_style " + style + "\nbond_coeff 1 " + coeff +
-      "\ncreate_bonds single/bond 1 1 2\n"
-      "compute nb all cement/breaks\ncompute ct all count/type bond\n"
-      "variable r equal x[2]-x[1]\nvariable f equal fx[2]\n"
-      "thermo_style custom step pe ke etotal c_nb c_ct\ntimestep 1e-3\n";
-}
 
 std::string slurp(const std::string &file)
 {

@@ -86,8 +86,6 @@ ModeReport stiffness_modes(const Eigen::MatrixXd &K, double rel_tol)
   return m;
 }
 
-namespace {
-
 // the 6 rigid-body modes at x (orthonormal columns): translations and infinitesimal rotations
 Eigen::MatrixXd rigid_modes(const Eigen::VectorXd &x)
 {
@@ -108,6 +106,9 @@ Eigen::MatrixXd rigid_modes(const Eigen::VectorXd &x)
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(R);
   return qr.householderQ() * Eigen::MatrixXd::Identity(3 * n, 6);
 }
+
+namespace {
+
 
 }    // namespace
 

@@ -49,6 +49,10 @@ Timestep timestep_bounds(const Atom &a, const Eigen::MatrixXd &K);
 // the same from the largest eigenvalue of the stiffness matrix
 Timestep timestep_bounds(const Atom &a, double lambda_max);
 
+// the 6 rigid-body modes of an atom at positions x (3 per mass): orthonormal columns spanning the
+// translations and the infinitesimal rotations about the centroid (dense and sparse checks)
+Eigen::MatrixXd rigid_modes(const Eigen::VectorXd &x);
+
 }    // namespace CementBuild
 
 #endif

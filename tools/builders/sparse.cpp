@@ -232,30 +232,6 @@ double lanczos_max(const SparseMatrix &K, int steps)
   return es.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-// the 6 rigid motions at x (translations, infinitesimal rotations about the centroid), orthonormal
-Eigen::MatrixXd rigid_basis(const Eigen::VectorXd &x)
-{
-  const int n = static_cast<int>(x.size()) / 3;
-  Vec3 com = Vec3::Zero();
-  for (int i = 0; i < n; ++i) com += x.segment<3>(3 * i);
-  com /= n;
-  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(3 * n, 6);
-  for (int i = 0; i < n; ++i) {
-    const Vec3 r = x.segment<3>(3 * i) - com;
-    for (int d = 0; d < 3; ++d) {
-      R(3 * i + d, d) = 1.0;
-      Vec3 axis = Vec3::Zero();
-      axis[d] = 1.0;
-      R.block<3, 1>(3 * i, 3 + d) = axis.cross(r);
-    }
-  }
-  for (int k = 0; k < 6; ++k)    // Gram-Schmidt, twice
-    for (int pass = 0; pass < 2; ++pass) {
-      for (int j = 0; j < k; ++j) R.col(k) -= R.col(j).dot(R.col(k)) * R.col(j);
-      R.col(k).normalize();
-    }
-  return R;
-}
 
 }    // namespace
 
@@ -451,7 +427,7 @@ SparseModeReport sparse_modes(const Atom &a, const Eigen::VectorXd &x, double re
   // against the zero band. Every vector is kept orthogonal to R; the preconditioner is the one
   // of the held stiffness (sparse.h), between two projections: positive definite on that
   // complement, since no vector orthogonal to R vanishes on every coordinate that is not held.
-  const Eigen::MatrixXd R = rigid_basis(x);
+  const Eigen::MatrixXd R = rigid_modes(x);
   auto project = [&](Eigen::MatrixXd &V) { V -= R * (R.transpose() * V); };
   const Pinning pin = pin_rigid_motions(a, x);
   Preconditioner M;
