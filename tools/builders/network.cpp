@@ -86,6 +86,24 @@ ModeReport stiffness_modes(const Eigen::MatrixXd &K, double rel_tol)
   return m;
 }
 
+// one backtracking step on the energy: x + alpha step with alpha halved (at most 40 times)
+// until the energy does not rise; x, f (forces) and the returned energy are the new ones
+double backtrack(const Atom &a, const Eigen::VectorXd &step, Eigen::VectorXd &x, Eigen::VectorXd &f,
+                 double e)
+{
+  double alpha = 1.0, en = 0.0;
+  Eigen::VectorXd xn, fn;
+  for (int ls = 0; ls < 40; ++ls) {
+    xn = x + alpha * step;
+    en = network_energy(a, xn, &fn);
+    if (en <= e + 1e-14 * std::abs(e) + 1e-300) break;
+    alpha *= 0.5;
+  }
+  x = xn;
+  f = fn;
+  return en;
+}
+
 // the 6 rigid-body modes at x (orthonormal columns): translations and infinitesimal rotations
 Eigen::MatrixXd rigid_modes(const Eigen::VectorXd &x)
 {
@@ -140,19 +158,7 @@ double relax(Atom &a, int max_iter)
       shift = shift == 0.0 ? 1e-8 * scale : 10.0 * shift;
     }
     if (step.size() == 0) break;
-    // backtracking on the energy
-    double alpha = 1.0;
-    Eigen::VectorXd xn, fn;
-    double en = 0.0;
-    for (int ls = 0; ls < 40; ++ls) {
-      xn = x + alpha * step;
-      en = network_energy(a, xn, &fn);
-      if (en <= e + 1e-14 * std::abs(e) + 1e-300) break;
-      alpha *= 0.5;
-    }
-    x = xn;
-    f = fn;
-    e = en;
+    e = backtrack(a, step, x, f, e);
   }
   set_positions(a, x);
   return f.size() ? f.cwiseAbs().maxCoeff() : 0.0;

@@ -49,6 +49,11 @@ Timestep timestep_bounds(const Atom &a, const Eigen::MatrixXd &K);
 // the same from the largest eigenvalue of the stiffness matrix
 Timestep timestep_bounds(const Atom &a, double lambda_max);
 
+// one backtracking step of the relaxation on the energy along `step` (dense and sparse): x, f
+// (forces) and the returned energy are those of the accepted point
+double backtrack(const Atom &a, const Eigen::VectorXd &step, Eigen::VectorXd &x, Eigen::VectorXd &f,
+                 double e);
+
 // the 6 rigid-body modes of an atom at positions x (3 per mass): orthonormal columns spanning the
 // translations and the infinitesimal rotations about the centroid (dense and sparse checks)
 Eigen::MatrixXd rigid_modes(const Eigen::VectorXd &x);

@@ -369,7 +369,7 @@ double relax_sparse(Atom &a, int max_iter)
       if (network_energy(a, xs) < network_energy(a, x)) x = xs;
     }
   }
-  Eigen::VectorXd f, fn, xn;
+  Eigen::VectorXd f;
   double e = network_energy(a, x, &f);
   const Pinning pin = pin_rigid_motions(a, x);
   Preconditioner M;
@@ -400,17 +400,7 @@ double relax_sparse(Atom &a, int max_iter)
       shift = shift == 0.0 ? 1e-8 * scale : 10.0 * shift;
     }
     if (!ok) break;
-    const Eigen::VectorXd step = scatter(dr, pin);
-    double alpha = 1.0, en = 0.0;
-    for (int ls = 0; ls < 40; ++ls) {
-      xn = x + alpha * step;
-      en = network_energy(a, xn, &fn);
-      if (en <= e + 1e-14 * std::abs(e) + 1e-300) break;
-      alpha *= 0.5;
-    }
-    x = xn;
-    f = fn;
-    e = en;
+    e = backtrack(a, scatter(dr, pin), x, f, e);
   }
   set_positions(a, x);
   return f.size() ? f.cwiseAbs().maxCoeff() : 0.0;
