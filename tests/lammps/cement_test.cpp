@@ -170,6 +170,25 @@ int run_lmp(const std::string &input, std::string &output, const std::string &ex
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/* ---------------------------------------------------------------------- */
+
+bool patch_double(const std::string &file, double from, double to)
+{
+  std::FILE *fp = std::fopen(file.c_str(), "r+b");
+  if (!fp) return false;
+  std::string data;
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof(buf), fp)) > 0;) data.append(buf, n);
+  const auto at = data.find(std::string(reinterpret_cast<const char *>(&from), sizeof(double)));
+  const bool found = at != std::string::npos;
+  if (found) {
+    std::fseek(fp, static_cast<long>(at), SEEK_SET);
+    std::fwrite(&to, sizeof(double), 1, fp);
+  }
+  std::fclose(fp);
+  return found;
+}
+
 }    // namespace CementTest
 
 int main(int argc, char **argv)

@@ -60,6 +60,10 @@ double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b);
 // The entries of a `dump local` file, one row of numbers per entry, all snapshots in order.
 std::vector<std::vector<double>> read_dump_local(const std::string &file);
 
+// Overwrite the first stored double equal to `from` in a (restart) file with `to`; false if no
+// such double is there (the tests that corrupt one coefficient of a restart file).
+bool patch_double(const std::string &file, double from, double to);
+
 // A number written in full precision (%.17g) for an input line.
 std::string num(double x);
 

@@ -233,24 +233,6 @@ TEST(BondViscoelasticPlugin, LoadsFromPluginPathAndByName)
 
 namespace {
 
-// overwrite the first stored double equal to `from` in a (restart) file with `to`
-bool patch_double(const std::string &file, double from, double to)
-{
-  std::FILE *fp = std::fopen(file.c_str(), "r+b");
-  if (!fp) return false;
-  std::string data;
-  char buf[4096];
-  for (size_t n; (n = std::fread(buf, 1, sizeof(buf), fp)) > 0;) data.append(buf, n);
-  const auto at = data.find(std::string(reinterpret_cast<const char *>(&from), sizeof(double)));
-  const bool found = at != std::string::npos;
-  if (found) {
-    std::fseek(fp, static_cast<long>(at), SEEK_SET);
-    std::fwrite(&to, sizeof(double), 1, fp);
-  }
-  std::fclose(fp);
-  return found;
-}
-
 const char *TWO_MASSES = "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
                          "comm_modify vel yes\nregion box block -5 5 -5 5 -5 5\n"
                          "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"

@@ -485,28 +485,6 @@ TEST_F(PairBumper, BadInputClearErrors)
 
 // ---- issue 11: fix adapt, restart files and derived quantities are checked as pair_coeff is ------
 
-namespace {
-
-// overwrite the first stored double equal to `from` in a (restart) file with `to`
-bool patch_double(const std::string &file, double from, double to)
-{
-  std::FILE *fp = std::fopen(file.c_str(), "r+b");
-  if (!fp) return false;
-  std::string data;
-  char buf[4096];
-  for (size_t n; (n = std::fread(buf, 1, sizeof(buf), fp)) > 0;) data.append(buf, n);
-  const auto at = data.find(std::string(reinterpret_cast<const char *>(&from), sizeof(double)));
-  const bool found = at != std::string::npos;
-  if (found) {
-    std::fseek(fp, static_cast<long>(at), SEEK_SET);
-    std::fwrite(&to, sizeof(double), 1, fp);
-  }
-  std::fclose(fp);
-  return found;
-}
-
-}    // namespace
-
 TEST_F(PairBumper, FixAdaptCheckedAsPairCoeff)
 {
   const std::string setup = two_masses(1.0, 3.0) +
