@@ -193,17 +193,10 @@ void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
     fix_special->add_broken_bond(lo, hi);
 
   int counted = 0;
-  const tagint t[2] = {atom->tag[lo], atom->tag[hi]};
-  for (int k = 0; k < 2; k++) {
-    const int a = atom->map(t[k]);
-    if (a < 0 || a >= atom->nlocal) continue;
-    for (int m = 0; m < atom->num_bond[a]; m++) {
-      if (atom->bond_atom[a][m] != t[1 - k] || atom->bond_type[a][m] != type) continue;
-      atom->bond_type[a][m] = 0;
-      if (force->newton_bond || k == 0) counted = 1;
-      break;
-    }
-  }
+  for_each_owned_copy(atom, lo, hi, type, [&](int a, int m, int k) {
+    atom->bond_type[a][m] = 0;
+    if (force->newton_bond || k == 0) counted = 1;
+  });
   if (!counted) return;
 
   count[from_zone] += 1.0;

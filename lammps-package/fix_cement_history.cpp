@@ -10,6 +10,7 @@
 
 #include "fix_cement_history.h"
 
+#include "cement_breaks.h"
 #include "cement_data_section.h"
 
 #include "atom.h"
@@ -75,16 +76,8 @@ void FixCementHistory::pre_exchange()
     bondstore[n][1] = now;
     const int type = bondlist[n][2];
     if (type <= 0) continue;
-    const tagint t[2] = {atom->tag[bondlist[n][0]], atom->tag[bondlist[n][1]]};
-    for (int k = 0; k < 2; k++) {
-      const int a = atom->map(t[k]);
-      if (a < 0 || a >= atom->nlocal) continue;
-      for (int m = 0; m < atom->num_bond[a]; m++)
-        if (atom->bond_atom[a][m] == t[1 - k] && atom->bond_type[a][m] == type) {
-          stored[a][m * ndata + 1] = now;
-          break;
-        }
-    }
+    for_each_owned_copy(atom, bondlist[n][0], bondlist[n][1], type,
+                        [&](int a, int m, int) { stored[a][m * ndata + 1] = now; });
   }
 }
 
