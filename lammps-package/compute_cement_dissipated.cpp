@@ -23,11 +23,11 @@ using namespace LAMMPS_NS;
 namespace {
 
 // this processor's ledger of a style, 0 for a style that keeps none
-template <class Style> double ledger_of(Style *style)
+template <class Style> double ledger_of(Style *style, const char *name = "dissipated")
 {
   if (!style) return 0.0;
   int dim = -1;
-  auto *ptr = static_cast<double *>(style->extract("dissipated", dim));
+  auto *ptr = static_cast<double *>(style->extract(name, dim));
   return (ptr && dim == 0) ? *ptr : 0.0;
 }
 
@@ -48,7 +48,7 @@ ComputeCementDissipated::ComputeCementDissipated(LAMMPS *_lmp, int narg, char **
                "Compute cement/dissipated: group '{}' is not allowed, the ledger is of the whole "
                "system (use group all)", arg[1]);
   scalar_flag = vector_flag = 1;
-  size_vector = 4;
+  size_vector = 6;
   extscalar = extvector = 1;
   vector = new double[size_vector];
 }
@@ -68,29 +68,39 @@ ComputeCementDissipated::~ComputeCementDissipated()
 void ComputeCementDissipated::init() {}
 
 /* ----------------------------------------------------------------------
-   all[0] total, all[1] bond styles, all[2] pair styles, all[3] fix ground
+   all[0] total, all[1] bond styles, all[2] pair styles, all[3] fix ground;
+   the friction's parts: all[4] of the pair styles (in all[2]), all[5] of
+   fix ground (in all[3])
 ------------------------------------------------------------------------- */
 
 void ComputeCementDissipated::sum(double *all)
 {
   // hybrid/scaled: its scale factors are not applied to the sub-styles' ledgers
-  double local[2] = {0.0, 0.0};
+  double local[3] = {0.0, 0.0, 0.0};
   for (auto *bond : CementHybrid::bond_styles(force->bond)) local[0] += ledger_of(bond);
-  for (auto *pair : CementHybrid::pair_styles(force->pair)) local[1] += ledger_of(pair);
+  for (auto *pair : CementHybrid::pair_styles(force->pair)) {
+    local[1] += ledger_of(pair);
+    local[2] += ledger_of(pair, "dissipated_friction");
+  }
 
-  double styles[2];
-  MPI_Allreduce(local, styles, 2, MPI_DOUBLE, MPI_SUM, world);
+  double styles[3];
+  MPI_Allreduce(local, styles, 3, MPI_DOUBLE, MPI_SUM, world);
 
   // fix ground keeps its own ledger, already summed over processors: friction + dashpots
   // (its output vector [5] and [6]); compute_vector() is collective, as is this compute
-  double ground = 0.0;
+  double ground = 0.0, ground_friction = 0.0;
   for (auto *fix : modify->get_fix_by_style("^ground$"))
-    if (fix->vector_flag && fix->size_vector >= 6)
-      ground += fix->compute_vector(4) + fix->compute_vector(5);
+    if (fix->vector_flag && fix->size_vector >= 6) {
+      const double fric = fix->compute_vector(4);
+      ground += fric + fix->compute_vector(5);
+      ground_friction += fric;
+    }
 
   all[1] = styles[0];
   all[2] = styles[1];
   all[3] = ground;
+  all[4] = styles[2];
+  all[5] = ground_friction;
   all[0] = all[1] + all[2] + all[3];
 }
 
@@ -99,7 +109,7 @@ void ComputeCementDissipated::sum(double *all)
 double ComputeCementDissipated::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
-  double all[4];
+  double all[6];
   sum(all);
   scalar = all[0];
   return scalar;

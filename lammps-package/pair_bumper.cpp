@@ -15,8 +15,10 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "respa.h"
@@ -27,12 +29,19 @@
 
 using namespace LAMMPS_NS;
 using CementKernel::Bumper;
+using CementKernel::GroundContact;
+using CementKernel::GroundForce;
+
+// the fix that keeps the friction history: one frictional bumper style per run (its ID must be
+// the same in the run that reads a restart file as in the one that wrote it)
+static const char HISTORY_ID[] = "NEIGH_HISTORY_BUMPER";
 
 /* ---------------------------------------------------------------------- */
 
 PairBumper::PairBumper(LAMMPS *_lmp) :
     Pair(_lmp), cut_global(0.0), k(nullptr), L(nullptr), gamma(nullptr), cut(nullptr),
-    Lsq(nullptr), dt_level(1.0)
+    kt(nullptr), gamma_t(nullptr), mu_s(nullptr), mu_d(nullptr), friction(0),
+    fix_history(nullptr), dissip_fric(0.0), Lsq(nullptr), dt_level(1.0)
 {
   born_matrix_enable = 1;
   writedata = 1;
@@ -42,6 +51,10 @@ PairBumper::PairBumper(LAMMPS *_lmp) :
   const bool plain_hybrid = force->pair && utils::strmatch(force->pair_style, "^hybrid$");
   single_extra = CementCompat::pair_single_extra_for(plain_hybrid, 2);
   svector = new double[2];
+  // the friction history (fix NEIGH_HISTORY) is kept for every pair of the neighbour list, not
+  // only those closer than a sum of radii (there are none): the style resets what it leaves
+  nondefault_history_transfer = 1;
+  beyond_contact = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -50,6 +63,7 @@ PairBumper::~PairBumper()
 {
   if (copymode) return;
   delete[] svector;
+  if (fix_history && modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -58,6 +72,10 @@ PairBumper::~PairBumper()
     memory->destroy(gamma);
     memory->destroy(cut);
     memory->destroy(Lsq);
+    memory->destroy(kt);
+    memory->destroy(gamma_t);
+    memory->destroy(mu_s);
+    memory->destroy(mu_d);
   }
 }
 
@@ -68,7 +86,15 @@ void PairBumper::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
 
   // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for
-  if (evflag) {
+  if (friction) {
+    if (evflag) {
+      if (force->newton_pair) eval_friction<1, 1>();
+      else eval_friction<1, 0>();
+    } else {
+      if (force->newton_pair) eval_friction<0, 1>();
+      else eval_friction<0, 0>();
+    }
+  } else if (evflag) {
     if (force->newton_pair) eval<1, 1>();
     else eval<1, 0>();
   } else {
@@ -154,6 +180,167 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
   if (update->whichflag == 1) ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
 }
 
+/* ----------------------------------------------------------------------
+   with friction: the type pairs with mu_s > 0 are the ground's contact law on
+   the relative motion (kernels/bumper.h, bumper_friction_pair()), their
+   history in fix NEIGH_HISTORY; the others as in eval(). The ledger of a
+   frictional pair is that of fix ground: the work of its force over the step
+   by the trapezoidal rule (what velocity-Verlet conserves) minus the change
+   of its elastic energy (normal and tangential springs, both in pe) is what
+   it dissipated; the slider's part (the kernel's slip work, >= 0) is the
+   friction, the rest the dashpots'. The step at which a contact ends books
+   the work of its last force. At the set-up of a run the force comes from
+   the stored history, which is not advanced (as fix ground, gran/hooke/history).
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double *special_lj = force->special_lj;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthist = fix_history->firstvalue;
+
+  // advance the histories and book the ledger only in the steps of a run (not at its set-up,
+  // not in a minimization, where velocities mean nothing)
+  const bool dynamics = (update->whichflag == 1);
+  const bool advance = dynamics && !update->setupflag;
+  const double dt = update->dt * dt_level;
+
+  double power = 0.0;    // of the dashpots of the pairs without friction
+  double contact = 0.0, slipped = 0.0;    // dissipated by the pairs with friction, slip part
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double *Lsqi = Lsq[itype];
+    const double *ki = k[itype], *Li = L[itype], *gammai = gamma[itype];
+    const double *mui = mu_s[itype];
+    int *touch = firsttouch[i];
+    double *allhist = firsthist[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    double fxtmp = 0.0, fytmp = 0.0, fztmp = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const double factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+      if (factor_lj == 0.0) continue;    // 0 or 1 with friction (init_style)
+
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const int jtype = type[j];
+      // counted once over all processors, as ev_tally() counts the energy
+      const double share = (NEWTON_PAIR || j < nlocal) ? 1.0 : 0.5;
+
+      if (mui[jtype] == 0.0) {
+        // no friction for this type pair: the law of eval()
+        if (rsq >= Lsqi[jtype]) continue;
+        double fpair, ebump;
+        if (gammai[jtype] != 0.0) {
+          const Bumper law{ki[jtype], Li[jtype], gammai[jtype]};
+          const double dxdv = delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) +
+              delz * (v[i][2] - v[j][2]);
+          double pdamp;
+          ebump = factor_lj * CementKernel::bumper_pair(law, rsq, dxdv, fpair, &pdamp);
+          power += share * factor_lj * pdamp;
+        } else {
+          ebump = factor_lj * CementKernel::bumper_pair_elastic(ki[jtype], Li[jtype], rsq, fpair);
+        }
+        fpair *= factor_lj;
+        fxtmp += delx * fpair;
+        fytmp += dely * fpair;
+        fztmp += delz * fpair;
+        if (NEWTON_PAIR || j < nlocal) {
+          f[j][0] -= delx * fpair;
+          f[j][1] -= dely * fpair;
+          f[j][2] -= delz * fpair;
+        }
+        if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, ebump, 0.0, fpair, delx, dely, delz);
+        continue;
+      }
+
+      double *h = &allhist[NHISTORY * jj];
+      const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+
+      if (rsq >= Lsqi[jtype]) {
+        // apart: a contact that has just ended books the work of its last force, then its
+        // history is cleared (at a set-up, nothing moves: kept)
+        if (touch[jj] && advance) {
+          const double work = 0.5 * dt * (h[H_FC] * dv[0] + h[H_FC + 1] * dv[1] + h[H_FC + 2] * dv[2]);
+          contact += share * (-work + h[H_EPREV]);
+          for (int m = 0; m < NHISTORY; m++) h[m] = 0.0;
+          touch[jj] = 0;
+        }
+        continue;
+      }
+
+      const GroundContact law = CementKernel::bumper_friction_law(
+          Bumper{ki[jtype], Li[jtype], gammai[jtype]},
+          CementKernel::BumperFriction{kt[itype][jtype], gamma_t[itype][jtype], mui[jtype],
+                                       mu_d[itype][jtype]});
+      const double dx[3] = {delx, dely, delz};
+      int state = touch[jj] ? static_cast<int>(h[H_STATE]) : CementKernel::GROUND_FREE;
+      if (!touch[jj])
+        for (int m = 0; m < NHISTORY; m++) h[m] = 0.0;
+      GroundForce gf;
+      CementKernel::bumper_friction_pair(law, Li[jtype], dx, rsq, dv, dt, advance, &h[H_XI],
+                                         state, gf, &h[H_FT]);
+      if (advance) h[H_STATE] = state;
+      if (advance || touch[jj] == 0) touch[jj] = 1;
+
+      const double *fc = gf.f;
+      if (advance) {
+        const double work = 0.5 * dt *
+            ((h[H_FC] + fc[0]) * dv[0] + (h[H_FC + 1] + fc[1]) * dv[1] +
+             (h[H_FC + 2] + fc[2]) * dv[2]);
+        contact += share * (-work - (gf.energy - h[H_EPREV]));
+        slipped += share * gf.slip_work;
+      }
+      if (dynamics) {
+        for (int d = 0; d < 3; d++) {
+          h[H_FC + d] = fc[d];
+          h[H_FT + d] = gf.ft_vec[d];
+        }
+        h[H_EPREV] = gf.energy;
+      }
+
+      fxtmp += fc[0];
+      fytmp += fc[1];
+      fztmp += fc[2];
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= fc[0];
+        f[j][1] -= fc[1];
+        f[j][2] -= fc[2];
+      }
+      if (EVFLAG)
+        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, gf.energy, 0.0, fc[0], fc[1], fc[2], delx, dely,
+                     delz);
+    }
+    f[i][0] += fxtmp;
+    f[i][1] += fytmp;
+    f[i][2] += fztmp;
+  }
+
+  if (dynamics) {
+    ledger.add(power, update->setupflag ? 0.0 : dt);
+    ledger.total += contact;
+    dissip_fric += slipped;
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairBumper::allocate()
@@ -171,6 +358,12 @@ void PairBumper::allocate()
   memory->create(gamma, np1, np1, "pair:gamma");
   memory->create(cut, np1, np1, "pair:cut");
   memory->create(Lsq, np1, np1, "pair:Lsq");
+  memory->create(kt, np1, np1, "pair:kt");
+  memory->create(gamma_t, np1, np1, "pair:gamma_t");
+  memory->create(mu_s, np1, np1, "pair:mu_s");
+  memory->create(mu_d, np1, np1, "pair:mu_d");
+  for (int i = 0; i < np1; i++)
+    for (int j = 0; j < np1; j++) kt[i][j] = gamma_t[i][j] = mu_s[i][j] = mu_d[i][j] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -196,14 +389,25 @@ void PairBumper::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J k L [gamma [cutoff]]
+   pair_coeff I J k L [gamma [cutoff]] [kt V] [gamma_t V] [mu_s V] [mu_d V]
 ------------------------------------------------------------------------- */
+
+static bool is_friction_keyword(const char *word)
+{
+  return strcmp(word, "kt") == 0 || strcmp(word, "gamma_t") == 0 || strcmp(word, "mu_s") == 0 ||
+      strcmp(word, "mu_d") == 0;
+}
 
 void PairBumper::coeff(int narg, char **arg)
 {
-  if (narg < 4 || narg > 6)
-    error->all(FLERR, "Incorrect number of args for pair_coeff bumper: expected "
-               "'pair_coeff I J k L [gamma [cutoff]]', got {} args", narg);
+  const char *usage = "'pair_coeff I J k L [gamma [cutoff]] [kt V] [gamma_t V] [mu_s V] [mu_d V]'";
+  // the positional values end at the first keyword
+  int npos = 0;
+  while (npos < narg && !is_friction_keyword(arg[npos])) npos++;
+  if (npos < 4 || npos > 6)
+    error->all(FLERR, "Incorrect number of args for pair_coeff bumper: expected 'pair_coeff I J k "
+               "L [gamma [cutoff]]', got {} args (then optionally the friction keywords kt, "
+               "gamma_t, mu_s, mu_d, each with a value)", npos);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -212,15 +416,40 @@ void PairBumper::coeff(int narg, char **arg)
 
   const double k_one = utils::numeric(FLERR, arg[2], false, lmp);
   const double L_one = utils::numeric(FLERR, arg[3], false, lmp);
-  const double gamma_one = (narg > 4) ? utils::numeric(FLERR, arg[4], false, lmp) : 0.0;
-  const double cut_one = (narg > 5) ? utils::numeric(FLERR, arg[5], false, lmp) : cut_global;
+  const double gamma_one = (npos > 4) ? utils::numeric(FLERR, arg[4], false, lmp) : 0.0;
+  const double cut_one = (npos > 5) ? utils::numeric(FLERR, arg[5], false, lmp) : cut_global;
+
+  // friction keywords, as those of fix ground; mu_d defaults to mu_s
+  double fric[4] = {0.0, 0.0, 0.0, 0.0};    // kt, gamma_t, mu_s, mu_d
+  char *fric_text[4] = {(char *) "0", (char *) "0", (char *) "0", nullptr};
+  bool mu_d_given = false;
+  for (int iarg = npos; iarg < narg; iarg += 2) {
+    if (!is_friction_keyword(arg[iarg]))
+      error->all(FLERR, "Pair_coeff bumper {} {}: unknown keyword '{}' (expected kt, gamma_t, "
+                 "mu_s or mu_d): {}", arg[0], arg[1], arg[iarg], usage);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Pair_coeff bumper {} {}: keyword '{}' needs a value", arg[0], arg[1],
+                 arg[iarg]);
+    const int m = strcmp(arg[iarg], "kt") == 0 ? 0
+        : strcmp(arg[iarg], "gamma_t") == 0    ? 1
+        : strcmp(arg[iarg], "mu_s") == 0       ? 2
+                                               : 3;
+    fric[m] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    fric_text[m] = arg[iarg + 1];
+    if (m == 3) mu_d_given = true;
+  }
+  if (!mu_d_given) {
+    fric[3] = fric[2];
+    fric_text[3] = fric_text[2];
+  }
 
   // as typed, for the messages; the cutoff's default is the global one
-  const std::string cut_text = (narg > 5) ? std::string(arg[5]) : fmt::format("{}", cut_global);
-  char *text[4] = {arg[2], arg[3], (narg > 4) ? arg[4] : (char *) "0",
+  const std::string cut_text = (npos > 5) ? std::string(arg[5]) : fmt::format("{}", cut_global);
+  char *text[4] = {arg[2], arg[3], (npos > 4) ? arg[4] : (char *) "0",
                    const_cast<char *>(cut_text.c_str())};
-  validate(fmt::format("Pair_coeff bumper {} {}", arg[0], arg[1]), k_one, L_one, gamma_one,
-           cut_one, text);
+  const std::string who = fmt::format("Pair_coeff bumper {} {}", arg[0], arg[1]);
+  validate(who, k_one, L_one, gamma_one, cut_one, text);
+  validate_friction(who, fric[0], fric[1], fric[2], fric[3], fric_text);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -229,6 +458,10 @@ void PairBumper::coeff(int narg, char **arg)
       L[i][j] = L_one;
       gamma[i][j] = gamma_one;
       cut[i][j] = cut_one;
+      kt[i][j] = fric[0];
+      gamma_t[i][j] = fric[1];
+      mu_s[i][j] = fric[2];
+      mu_d[i][j] = fric[3];
       setflag[i][j] = 1;
       count++;
     }
@@ -250,7 +483,37 @@ void PairBumper::init_style()
         error->all(FLERR,
                    "Pair style bumper with gamma > 0 (types {} {}) needs the velocities of ghost "
                    "atoms: use 'comm_modify vel yes'", i, j);
-  neighbor->add_request(this);
+
+  // friction is decided per run: without it the style requests no history and keeps its loop
+  // (the unlike pairs are mixed only later, in init_one(): a pair with friction has like pairs
+  // with friction, mu_ij being a geometric mean)
+  friction = any_friction();
+  if (friction) {
+    if (!comm->ghost_velocity)
+      error->all(FLERR, "Pair style bumper with friction (mu_s > 0) needs the velocities of "
+                 "ghost atoms: use 'comm_modify vel yes'");
+    for (int m = 1; m < 4; m++)
+      if (force->special_lj[m] != 0.0 && force->special_lj[m] != 1.0)
+        error->all(FLERR,
+                   "Pair style bumper with friction: special_bonds lj weight {} = {} is not "
+                   "supported (a contact with friction is either there or not: use 0 or 1)", m,
+                   force->special_lj[m]);
+    neighbor->add_request(this, NeighConst::REQ_HISTORY);
+    // the history fix, made once (read_restart gives it back its per-pair values when it is
+    // made with the same ID at the first run, before the restart data are dropped)
+    if (!fix_history) {
+      if (modify->get_fix_by_id(HISTORY_ID))
+        error->all(FLERR, "Pair style bumper with friction: fix {} exists already; only one "
+                   "pair_style bumper with friction per run (one sub-style of a hybrid)",
+                   HISTORY_ID);
+      fix_history = dynamic_cast<FixNeighHistory *>(
+          modify->add_fix(fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, (int) NHISTORY), 1));
+      fix_history->pair = this;
+    }
+  } else {
+    neighbor->add_request(this);
+  }
+  // a frictionless run after one with friction: the history fix stays, unused
 
   // with rRESPA the bumpers act, and dissipate, at their level's timestep: that of the pair
   // style, or the one run_style respa's 'hybrid' keyword gives this sub-style
@@ -320,6 +583,41 @@ void PairBumper::validate_cutoff(const std::string &who, double rc, const char *
                who, shown, LENGTH_MAX);
 }
 
+void PairBumper::validate_friction(const std::string &who, double kt_one, double gamma_t_one,
+                                   double mu_s_one, double mu_d_one, char **text)
+{
+  auto shown = [&](int m, double value) {
+    return (text && text[m]) ? std::string(text[m]) : fmt::format("{}", value);
+  };
+  if (!std::isfinite(kt_one) || kt_one < 0.0)
+    error->all(FLERR, "{}: kt = {} is out of range (must be finite and >= 0)", who,
+               shown(0, kt_one));
+  if (!std::isfinite(gamma_t_one) || gamma_t_one < 0.0)
+    error->all(FLERR, "{}: gamma_t = {} is out of range (must be finite and >= 0)", who,
+               shown(1, gamma_t_one));
+  if (!std::isfinite(mu_s_one) || mu_s_one < 0.0)
+    error->all(FLERR, "{}: mu_s = {} is out of range (must be finite and >= 0)", who,
+               shown(2, mu_s_one));
+  if (!std::isfinite(mu_d_one) || mu_d_one < 0.0)
+    error->all(FLERR, "{}: mu_d = {} is out of range (must be finite and >= 0)", who,
+               shown(3, mu_d_one));
+  if (mu_d_one > mu_s_one)
+    error->all(FLERR, "{}: mu_d = {} exceeds mu_s = {}: dynamic friction must not exceed static",
+               who, shown(3, mu_d_one), shown(2, mu_s_one));
+  if (mu_s_one > 0.0 && !(kt_one > 0.0))
+    error->all(FLERR, "{}: mu_s = {} > 0 needs kt > 0 (the sticking spring; kt = {})", who,
+               shown(2, mu_s_one), shown(0, kt_one));
+}
+
+int PairBumper::any_friction() const
+{
+  if (!allocated) return 0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && mu_s[i][j] > 0.0) return 1;
+  return 0;
+}
+
 /* ----------------------------------------------------------------------
    unlike types: series springs and dashpots, mean threshold (kernels/bumper.h);
    pair_modify mix does not apply. The mean of the cutoffs is never smaller
@@ -335,14 +633,25 @@ double PairBumper::init_one(int i, int j)
     gamma[i][j] = CementKernel::bumper_mix_series(gamma[i][i], gamma[j][j]);
     L[i][j] = CementKernel::bumper_mix_threshold(L[i][i], L[j][j]);
     cut[i][j] = 0.5 * cut[i][i] + 0.5 * cut[j][j];
-    validate(fmt::format("Pair bumper types {} {} (mixed from types {} {} and {} {})", i, j, i, i,
-                         j, j),
-             k[i][j], L[i][j], gamma[i][j], cut[i][j]);
+    kt[i][j] = CementKernel::bumper_mix_series(kt[i][i], kt[j][j]);
+    gamma_t[i][j] = CementKernel::bumper_mix_series(gamma_t[i][i], gamma_t[j][j]);
+    mu_s[i][j] = CementKernel::bumper_mix_friction(mu_s[i][i], mu_s[j][j]);
+    mu_d[i][j] = CementKernel::bumper_mix_friction(mu_d[i][i], mu_d[j][j]);
+    const std::string who = fmt::format("Pair bumper types {} {} (mixed from types {} {} and {} {})",
+                                        i, j, i, i, j, j);
+    validate(who, k[i][j], L[i][j], gamma[i][j], cut[i][j]);
+    validate_friction(who, kt[i][j], gamma_t[i][j], mu_s[i][j], mu_d[i][j]);
   } else {
-    validate(fmt::format("Pair bumper types {} {} (as changed since pair_coeff: by fix adapt or "
-                         "a new global cutoff)", i, j),
-             k[i][j], L[i][j], gamma[i][j], cut[i][j]);
+    const std::string who = fmt::format("Pair bumper types {} {} (as changed since pair_coeff: "
+                                        "by fix adapt or a new global cutoff)", i, j);
+    validate(who, k[i][j], L[i][j], gamma[i][j], cut[i][j]);
+    validate_friction(who, kt[i][j], gamma_t[i][j], mu_s[i][j], mu_d[i][j]);
   }
+  // fix adapt may switch friction on for a run that began without (no history kept)
+  if (mu_s[i][j] > 0.0 && !friction && update->whichflag != 0 && !fix_history)
+    error->all(FLERR, "Pair bumper types {} {}: mu_s = {} > 0 but the run began without "
+               "friction (no history): give mu_s > 0 in pair_coeff before the run", i, j,
+               mu_s[i][j]);
   // fix adapt may switch the damping on during a run
   if (gamma[i][j] > 0.0 && !comm->ghost_velocity)
     error->all(FLERR,
@@ -353,6 +662,10 @@ double PairBumper::init_one(int i, int j)
   L[j][i] = L[i][j];
   gamma[j][i] = gamma[i][j];
   cut[j][i] = cut[i][j];
+  kt[j][i] = kt[i][j];
+  gamma_t[j][i] = gamma_t[i][j];
+  mu_s[j][i] = mu_s[i][j];
+  mu_d[j][i] = mu_d[i][j];
   Lsq[i][j] = Lsq[j][i] = L[i][j] * L[i][j];
   return cut[i][j];
 }
@@ -372,6 +685,19 @@ void PairBumper::write_restart(FILE *fp)
         fwrite(&cut[i][j], sizeof(double), 1, fp);
       }
     }
+  // the friction coefficients after all the rest (the layout above is that of the files
+  // written before friction existed): a flag, then kt, gamma_t, mu_s, mu_d of every set pair
+  const int with_friction = any_friction();
+  fwrite(&with_friction, sizeof(int), 1, fp);
+  if (with_friction)
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++)
+        if (setflag[i][j]) {
+          fwrite(&kt[i][j], sizeof(double), 1, fp);
+          fwrite(&gamma_t[i][j], sizeof(double), 1, fp);
+          fwrite(&mu_s[i][j], sizeof(double), 1, fp);
+          fwrite(&mu_d[i][j], sizeof(double), 1, fp);
+        }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -407,6 +733,29 @@ void PairBumper::read_restart(FILE *fp)
                    i, j, setflag[i][j]);
       }
     }
+
+  int with_friction = 0;
+  if (me == 0) utils::sfread(FLERR, &with_friction, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&with_friction, 1, MPI_INT, 0, world);
+  if (with_friction != 0 && with_friction != 1)
+    error->all(FLERR,
+               "Pair bumper in the restart file: corrupt friction flag {} (must be 0 or 1): the "
+               "file is damaged or was not written by this version of pair_style bumper",
+               with_friction);
+  if (with_friction)
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++) {
+        if (!setflag[i][j]) continue;
+        double q[4];
+        if (me == 0) utils::sfread(FLERR, q, sizeof(double), 4, fp, nullptr, error);
+        MPI_Bcast(q, 4, MPI_DOUBLE, 0, world);
+        validate_friction(fmt::format("Pair bumper types {} {} in the restart file", i, j), q[0],
+                          q[1], q[2], q[3]);
+        kt[i][j] = q[0];
+        gamma_t[i][j] = q[1];
+        mu_s[i][j] = q[2];
+        mu_d[i][j] = q[3];
+      }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -442,10 +791,21 @@ void PairBumper::read_restart_settings(FILE *fp)
    full precision, so that a data-file round trip gives the same forces
 ------------------------------------------------------------------------- */
 
+// the friction keywords of a type pair, written only for one with friction
+static std::string friction_text(double kt, double gamma_t, double mu_s, double mu_d)
+{
+  if (mu_s == 0.0) return "";
+  char buf[160];
+  snprintf(buf, sizeof(buf), " kt %.17g gamma_t %.17g mu_s %.17g mu_d %.17g", kt, gamma_t, mu_s,
+           mu_d);
+  return buf;
+}
+
 void PairBumper::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    fprintf(fp, "%d %.17g %.17g %.17g %.17g\n", i, k[i][i], L[i][i], gamma[i][i], cut[i][i]);
+    fprintf(fp, "%d %.17g %.17g %.17g %.17g%s\n", i, k[i][i], L[i][i], gamma[i][i], cut[i][i],
+            friction_text(kt[i][i], gamma_t[i][i], mu_s[i][i], mu_d[i][i]).c_str());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -454,8 +814,8 @@ void PairBumper::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      fprintf(fp, "%d %d %.17g %.17g %.17g %.17g\n", i, j, k[i][j], L[i][j], gamma[i][j],
-              cut[i][j]);
+      fprintf(fp, "%d %d %.17g %.17g %.17g %.17g%s\n", i, j, k[i][j], L[i][j], gamma[i][j],
+              cut[i][j], friction_text(kt[i][j], gamma_t[i][j], mu_s[i][j], mu_d[i][j]).c_str());
 }
 
 /* ----------------------------------------------------------------------
@@ -484,6 +844,19 @@ double PairBumper::single(int i, int j, int itype, int jtype, double rsq, double
   fforce = factor_lj * fpair;
   svector[0] = law.L - r;
   svector[1] = (r > 0.0) ? (dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2]) / r : 0.0;
+  // with friction: fforce is the normal force only (a central factor cannot hold a tangential
+  // one); the energy adds the tangential spring's, from the pair's history (if i holds it)
+  if (friction && fix_history && mu_s[itype][jtype] > 0.0 && i < atom->nlocal && list) {
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++)
+      if ((jlist[jj] & NEIGHMASK) == j) {
+        const double *h = &fix_history->firstvalue[i][NHISTORY * jj];
+        if (fix_history->firstflag[i][jj] && h[H_STATE] != CementKernel::GROUND_FREE)
+          return factor_lj * (ebump + 0.5 * kt[itype][jtype] * CementKernel::dot3(h, h));
+        break;
+      }
+  }
   return factor_lj * ebump;
 }
 
@@ -511,9 +884,30 @@ void *PairBumper::extract(const char *str, int &dim)
     dim = 0;
     return (void *) &ledger.total;
   }
+  // the friction's part of it (sliding contacts), >= 0 and never decreasing
+  if (strcmp(str, "dissipated_friction") == 0) {
+    dim = 0;
+    return (void *) &dissip_fric;
+  }
   dim = 2;
   if (strcmp(str, "k") == 0) return (void *) k;
   if (strcmp(str, "L") == 0) return (void *) L;
   if (strcmp(str, "gamma") == 0) return (void *) gamma;
+  if (strcmp(str, "kt") == 0) return (void *) kt;
+  if (strcmp(str, "gamma_t") == 0) return (void *) gamma_t;
+  if (strcmp(str, "mu_s") == 0) return (void *) mu_s;
+  if (strcmp(str, "mu_d") == 0) return (void *) mu_d;
   return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   the history of pair (j, i) from that of (i, j): the vectors change sign
+   (dx, dv and the forces do), the state and the energy do not
+------------------------------------------------------------------------- */
+
+void PairBumper::transfer_history(double *source, double *target, int /*itype*/, int /*jtype*/)
+{
+  for (int m = 0; m < NHISTORY; m++) target[m] = -source[m];
+  target[H_STATE] = source[H_STATE];
+  target[H_EPREV] = source[H_EPREV];
 }

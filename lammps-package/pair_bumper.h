@@ -38,11 +38,23 @@ class PairBumper : public Pair {
   double single(int, int, int, int, double, double, double, double &) override;
   void born_matrix(int, int, int, int, double, double, double, double &, double &) override;
   void *extract(const char *, int &) override;
+  void transfer_history(double *, double *, int, int) override;
+
+  // the per-pair history of a contact with friction (fix NEIGH_HISTORY, seen from atom i of
+  // the pair): the tangential spring, the stick/slide state, the tangential force, the total
+  // force on i and the elastic energy of the step before (for the ledger)
+  enum { H_XI = 0, H_STATE = 3, H_FT = 4, H_FC = 7, H_EPREV = 10, NHISTORY = 11 };
 
  protected:
   template <int EVFLAG, int NEWTON_PAIR> void eval();
+  // the same loop when some type pair has friction (mu_s > 0): the other pairs as in eval()
+  template <int EVFLAG, int NEWTON_PAIR> void eval_friction();
   double cut_global;
   double **k, **L, **gamma, **cut;
+  double **kt, **gamma_t, **mu_s, **mu_d;    // friction (issue 14); mu_s = 0: none
+  int friction;    // some type pair has mu_s > 0: history requested, eval_friction() runs
+  class FixNeighHistory *fix_history;
+  double dissip_fric;    // this processor's friction ledger (part of ledger.total), >= 0
   double **Lsq;    // L^2, the contact test of the inner loop (set by init_one)
   CementKernel::DissipationLedger ledger;    // what the dashpots took out on this processor
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
@@ -54,6 +66,10 @@ class PairBumper : public Pair {
   // nullptr to print the values.
   void validate(const std::string &who, double k, double L, double gamma, double cut,
                 char **text = nullptr);
+  // the same for the friction of a type pair (kt, gamma_t, mu_s, mu_d as typed, or nullptr)
+  void validate_friction(const std::string &who, double kt, double gamma_t, double mu_s,
+                         double mu_d, char **text = nullptr);
+  int any_friction() const;
   // the same for the global cutoff (pair_style and read_restart)
   void validate_cutoff(const std::string &who, double rc, const char *text = nullptr);
 };

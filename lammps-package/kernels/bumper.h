@@ -15,6 +15,8 @@
 #ifndef CEMENT_KERNEL_BUMPER_H
 #define CEMENT_KERNEL_BUMPER_H
 
+#include "ground_contact.h"
+
 #include <cmath>
 #include <limits>
 
@@ -125,6 +127,67 @@ inline double bumper_mix_series(double a, double b)
 inline double bumper_mix_threshold(double a, double b)
 {
   return 0.5 * a + 0.5 * b;
+}
+
+// ---- dry friction between two masses (issue 14) ---------------------------------------------
+// The frictional bumper is the ground's contact law (ground_contact.h) applied to the relative
+// motion of the two masses: the "ground" of mass i is mass j, its outward normal n = dx / r,
+// its penetration L - r, its velocity v_i - v_j. One implementation for both: the normal part
+// is the bumper above (max(0, k (L - r) - gamma v_n), the same pdamp), the tangential part the
+// ground's spring anchored at first contact (history xi, kept by the caller per pair), its
+// dashpot gamma_t, static/dynamic coefficients mu_s >= mu_d with true stick, the anchor sliding
+// just far enough at a slip, slip_work >= 0 the friction's share of the dissipation. Point
+// masses: no radius, no torque; the force on j is -out.f. The spring xi lives in the tangent
+// plane of the current line of centres (the kernel projects it there and keeps its length).
+struct BumperFriction {
+  double kt = 0.0;         // tangential spring (force/length); > 0 when mu_s > 0
+  double gamma_t = 0.0;    // tangential damping (force*time/length)
+  double mu_s = 0.0;       // static friction coefficient
+  double mu_d = 0.0;       // dynamic friction coefficient, <= mu_s
+};
+
+// The contact law of a pair with friction, as a ground contact.
+inline GroundContact bumper_friction_law(const Bumper &p, const BumperFriction &q)
+{
+  GroundContact law;
+  law.kn = p.k;
+  law.gamma_n = p.gamma;
+  law.kt = q.kt;
+  law.gamma_t = q.gamma_t;
+  law.mu_s = q.mu_s;
+  law.mu_d = q.mu_d;
+  return law;
+}
+
+// One pair with friction: dx = x_i - x_j (rsq = |dx|^2 < L^2, checked by the caller), dv = v_i
+// - v_j, dt the timestep; update = false at the set-up of a run (the stored history gives the
+// force, nothing is advanced). xi (3), state and ft_prev (3, the tangential force of the step
+// before, for the slip work) are the pair's history, seen from i. out.f is the force on i and
+// out.energy the elastic energy k (L - r)^2/2 + kt |xi|^2/2. At r = 0 there is no direction: no
+// force, the history is kept, the energy is k L^2 / 2 + kt |xi|^2 / 2.
+inline int bumper_friction_pair(const GroundContact &law, double L, const double dx[3],
+                                double rsq, const double dv[3], double dt, bool update,
+                                double xi[3], int &state, GroundForce &out,
+                                const double *ft_prev)
+{
+  const double r = std::sqrt(rsq);
+  if (r == 0.0) {
+    out = GroundForce();
+    out.energy = 0.5 * law.kn * L * L + 0.5 * law.kt * dot3(xi, xi);
+    out.state = state;
+    return state;
+  }
+  const double n[3] = {dx[0] / r, dx[1] / r, dx[2] / r};
+  return ground_contact(law, L - r, n, dv, dt, update, xi, state, out, ft_prev);
+}
+
+// Mixing of the friction of unlike types: the tangential spring and dashpot in series as the
+// normal ones (bumper_mix_series), the coefficients by their geometric mean, as LAMMPS's
+// granular pair styles mix them: 0 when either type is frictionless, and mu_d <= mu_s holds
+// for the mixture when it holds for both types.
+inline double bumper_mix_friction(double a, double b)
+{
+  return (a > 0.0 && b > 0.0) ? std::sqrt(a) * std::sqrt(b) : 0.0;
 }
 
 // ---- the head-on collision of two masses (analytic, for docs and tests) ---------------------
