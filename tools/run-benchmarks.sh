@@ -5,8 +5,8 @@
 #   tools/run-benchmarks.sh --quick [DIR]    # smoke test (CI): tiny sizes, 1 repetition, writes
 #                                            # DIR/benchmarks.md (default build/bench-quick)
 # Options: --build DIR (plugin folder, default build), --reps N, --steps N,
-#   --only SECTIONS   rerun only these (comma-separated: costs, callgrind, wall, scenes, accuracy12,
-#                     accuracy15) and keep the others' last results, which every run stores in
+#   --only SECTIONS   rerun only these (comma-separated: costs, friction, callgrind, wall, scenes,
+#                     accuracy12, accuracy15) and keep the others' last results, which every run stores in
 #                     OUT/bench-data/ (one file per table, plus the date and commit of its section);
 #                     --only none rewrites the page from the stored results (e.g. after editing
 #                     tools/bench/notes.md).
@@ -48,7 +48,7 @@ LV=$(lammps_version "$LMP")
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 B=$ROOT/tools/bench
-SECTIONS="costs versions callgrind wall scenes accuracy12 accuracy15"
+SECTIONS="costs friction versions callgrind wall scenes accuracy12 accuracy15"
 DATA=$OUT/bench-data
 mkdir -p "$DATA"
 if [ -n "$ONLY" ]; then
@@ -103,6 +103,21 @@ if want costs; then
   save costs T_BONDS T_BPM T_PAIRS T_GROUND
 else
   load costs T_BONDS T_BPM T_PAIRS T_GROUND
+fi
+
+# ---- friction between masses: pair_style bumper with friction against pair_style granular (issue 14)
+# the same packing as pairs.in, jiggled; one run, styles round-robin: the frictionless bumper
+# against harmonic/cut, the bumper with friction against granular hooke + mindlin (and
+# linear_history, the tangential model closest to the bumper's)
+if want friction; then
+  run friction friction.in -var n "$NP" -var steps "$STEPS" -var reps "$REPS"
+  T_FRIC_BASE=$(python3 "$B/bench.py" "$WORK/friction.log" Pair harmonic_cut $NPAIRS - \
+                harmonic_cut bumper)
+  T_FRIC=$(python3 "$B/bench.py" "$WORK/friction.log" Pair granular_mindlin $NPAIRS - \
+           granular_mindlin bumper_friction granular_linear_history)
+  save friction T_FRIC_BASE T_FRIC
+else
+  load friction T_FRIC_BASE T_FRIC
 fi
 
 # ---- the same bond costs on each LAMMPS the project supports (issue 15) -----------------------------
@@ -369,6 +384,27 @@ history active). Modify time minus that of a run with fix nve alone:
 $T_GROUND
 
 Target: ground <= 1.0x wall/gran.
+
+## Friction between masses: pair_style bumper with friction against pair_style granular
+
+The packing of the bumper table ($NPAIRS contacts of ${NP}^3 spheres), jiggled (\`velocity
+create 0.05\`: contacts stick and slide), the same normal law k (L - r) with damping, the same
+tangential spring kt and coefficient mu. pair_style granular needs \`atom_style sphere\` and
+integrates no torques here (fix nve), but computes them; the bumper's masses have none. One run,
+styles round-robin:
+
+    \$LMP -in tools/bench/friction.in -var n $NP -var steps $STEPS -var reps $REPS
+
+The frictionless bumper in the same run (its path is unchanged by the friction option; target
+<= 1.05x harmonic/cut):
+
+$T_FRIC_BASE
+
+With friction (\`pair_coeff * * k L gamma kt KT gamma_t GAMMA mu_s MU mu_d MU\` against
+\`pair_coeff * * hooke k gamma tangential mindlin KT 1.0 MU damping mass_velocity\`; target
+<= 1.0x granular mindlin):
+
+$T_FRIC
 
 ## Instruction counts (callgrind)
 
