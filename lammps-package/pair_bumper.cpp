@@ -675,29 +675,26 @@ double PairBumper::init_one(int i, int j)
 void PairBumper::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
+  // per set pair: a code (0 = not set, 1 = set, 2 = set with friction), k, L, gamma, cutoff,
+  // and for code 2 kt, gamma_t, mu_s, mu_d: a file without friction has the layout of the files
+  // written before friction existed, and those read as before
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
+      const int code = setflag[i][j] ? (mu_s[i][j] > 0.0 ? 2 : 1) : 0;
+      fwrite(&code, sizeof(int), 1, fp);
+      if (code) {
         fwrite(&k[i][j], sizeof(double), 1, fp);
         fwrite(&L[i][j], sizeof(double), 1, fp);
         fwrite(&gamma[i][j], sizeof(double), 1, fp);
         fwrite(&cut[i][j], sizeof(double), 1, fp);
       }
+      if (code == 2) {
+        fwrite(&kt[i][j], sizeof(double), 1, fp);
+        fwrite(&gamma_t[i][j], sizeof(double), 1, fp);
+        fwrite(&mu_s[i][j], sizeof(double), 1, fp);
+        fwrite(&mu_d[i][j], sizeof(double), 1, fp);
+      }
     }
-  // the friction coefficients after all the rest (the layout above is that of the files
-  // written before friction existed): a flag, then kt, gamma_t, mu_s, mu_d of every set pair
-  const int with_friction = any_friction();
-  fwrite(&with_friction, sizeof(int), 1, fp);
-  if (with_friction)
-    for (int i = 1; i <= atom->ntypes; i++)
-      for (int j = i; j <= atom->ntypes; j++)
-        if (setflag[i][j]) {
-          fwrite(&kt[i][j], sizeof(double), 1, fp);
-          fwrite(&gamma_t[i][j], sizeof(double), 1, fp);
-          fwrite(&mu_s[i][j], sizeof(double), 1, fp);
-          fwrite(&mu_d[i][j], sizeof(double), 1, fp);
-        }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -710,9 +707,12 @@ void PairBumper::read_restart(FILE *fp)
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j] == 1) {
+      int code = 0;
+      if (me == 0) utils::sfread(FLERR, &code, sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&code, 1, MPI_INT, 0, world);
+      setflag[i][j] = (code == 1 || code == 2) ? 1 : 0;
+      kt[i][j] = gamma_t[i][j] = mu_s[i][j] = mu_d[i][j] = 0.0;
+      if (code == 1 || code == 2) {
         if (me == 0) {
           utils::sfread(FLERR, &k[i][j], sizeof(double), 1, fp, nullptr, error);
           utils::sfread(FLERR, &L[i][j], sizeof(double), 1, fp, nullptr, error);
@@ -726,36 +726,26 @@ void PairBumper::read_restart(FILE *fp)
         // as at pair_coeff: a damaged file must not run
         validate(fmt::format("Pair bumper types {} {} in the restart file", i, j), k[i][j],
                  L[i][j], gamma[i][j], cut[i][j]);
-      } else if (setflag[i][j] != 0) {
+      } else if (code != 0) {
         error->all(FLERR,
                    "Pair bumper types {} {} in the restart file: corrupt entry (set flag {}, "
-                   "must be 0 or 1): the file is damaged or was not written by pair_style bumper",
-                   i, j, setflag[i][j]);
+                   "must be 0 or 1, or 2 with friction): the file is damaged or was not written "
+                   "by pair_style bumper", i, j, code);
       }
-    }
-
-  int with_friction = 0;
-  if (me == 0) utils::sfread(FLERR, &with_friction, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&with_friction, 1, MPI_INT, 0, world);
-  if (with_friction != 0 && with_friction != 1)
-    error->all(FLERR,
-               "Pair bumper in the restart file: corrupt friction flag {} (must be 0 or 1): the "
-               "file is damaged or was not written by this version of pair_style bumper",
-               with_friction);
-  if (with_friction)
-    for (int i = 1; i <= atom->ntypes; i++)
-      for (int j = i; j <= atom->ntypes; j++) {
-        if (!setflag[i][j]) continue;
+      if (code == 2) {
         double q[4];
         if (me == 0) utils::sfread(FLERR, q, sizeof(double), 4, fp, nullptr, error);
         MPI_Bcast(q, 4, MPI_DOUBLE, 0, world);
-        validate_friction(fmt::format("Pair bumper types {} {} in the restart file", i, j), q[0],
-                          q[1], q[2], q[3]);
+        const std::string who = fmt::format("Pair bumper types {} {} in the restart file", i, j);
+        validate_friction(who, q[0], q[1], q[2], q[3]);
+        if (!(q[2] > 0.0))
+          error->all(FLERR, "{}: corrupt entry (a pair with friction but mu_s = {})", who, q[2]);
         kt[i][j] = q[0];
         gamma_t[i][j] = q[1];
         mu_s[i][j] = q[2];
         mu_d[i][j] = q[3];
       }
+    }
 }
 
 /* ---------------------------------------------------------------------- */
