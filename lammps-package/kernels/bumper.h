@@ -185,9 +185,14 @@ inline int bumper_friction_pair(const GroundContact &law, double L, const double
 // normal ones (bumper_mix_series), the coefficients by their geometric mean, as LAMMPS's
 // granular pair styles mix them: 0 when either type is frictionless, and mu_d <= mu_s holds
 // for the mixture when it holds for both types.
+// (sqrt(a b), exact for round values; sqrt(a) sqrt(b) where a b would overflow or underflow)
 inline double bumper_mix_friction(double a, double b)
 {
-  return (a > 0.0 && b > 0.0) ? std::sqrt(a) * std::sqrt(b) : 0.0;
+  if (!(a > 0.0 && b > 0.0)) return 0.0;
+  if (a == b) return a;
+  const double ab = a * b;
+  if (std::isfinite(ab) && ab >= std::numeric_limits<double>::min()) return std::sqrt(ab);
+  return std::sqrt(a) * std::sqrt(b);
 }
 
 // ---- the head-on collision of two masses (analytic, for docs and tests) ---------------------

@@ -284,7 +284,7 @@ TEST_F(PairBumperFriction, DataFileAndMixing)
   char buf[400];
   std::snprintf(buf, sizeof(buf), "kt %.17g gamma_t %.17g mu_s %.17g mu_d %.17g",
                 2.0 * 600.0 * 400.0 / 1000.0, 2.0 * 1.0 * 2.0 / 3.0,
-                std::sqrt(0.6) * std::sqrt(0.4), std::sqrt(0.4) * std::sqrt(0.3));
+                std::sqrt(0.6 * 0.4), std::sqrt(0.4 * 0.3));
   EXPECT_THAT(mixed, HasSubstr(buf));
   const auto before = gather(lmp, "f");
   restart_instance();

@@ -1,0 +1,103 @@
+// Kernel tests of the bumper's dry friction (issue 14): bumper_friction_pair() is the ground's
+// contact law on the relative motion of two masses, the same normal force as the bumper, the
+// history equal and opposite seen from the other mass, and the mixing rules.
+#include "bumper.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+
+using namespace CementKernel;
+
+namespace {
+
+GroundContact friction_law()
+{
+  return bumper_friction_law(Bumper{1000.0, 1.0, 5.0}, BumperFriction{800.0, 2.0, 0.6, 0.4});
+}
+
+}    // namespace
+
+TEST(BumperFriction, LawIsTheGroundsWithTheBumpersNormal)
+{
+  const GroundContact law = friction_law();
+  EXPECT_EQ(law.kn, 1000.0);
+  EXPECT_EQ(law.gamma_n, 5.0);
+  EXPECT_EQ(law.kt, 800.0);
+  EXPECT_EQ(law.gamma_t, 2.0);
+  EXPECT_EQ(law.mu_s, 0.6);
+  EXPECT_EQ(law.mu_d, 0.4);
+}
+
+TEST(BumperFriction, NormalForceIsTheBumpers)
+{
+  // a pair approaching along a tilted line, sliding across it
+  const double dx[3] = {0.5, 0.3, 0.6}, dv[3] = {-0.4, 0.9, 0.2};
+  const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+  double xi[3] = {0.0, 0.0, 0.0}, ftp[3] = {0.0, 0.0, 0.0};
+  int state = GROUND_FREE;
+  GroundForce out;
+  bumper_friction_pair(friction_law(), 1.0, dx, rsq, dv, 1e-3, true, xi, state, out, ftp);
+  double fpair, pdamp;
+  const double dxdv = dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2];
+  bumper_pair(Bumper{1000.0, 1.0, 5.0}, rsq, dxdv, fpair, &pdamp);
+  const double r = std::sqrt(rsq);
+  EXPECT_NEAR(out.fn, fpair * r, 1e-12 * out.fn);
+  // the normal part of the force is the bumper's, the tangential part is normal to dx
+  EXPECT_NEAR(dot3(out.f, dx) / r, fpair * r, 1e-12 * out.fn);
+  EXPECT_NEAR(dot3(out.ft_vec, dx), 0.0, 1e-12 * out.fn);
+  EXPECT_GT(out.ft, 0.0);
+  EXPECT_EQ(state, GROUND_STICK);    // first contact: the spring is short
+}
+
+TEST(BumperFriction, TheOtherMassSeesTheOppositeHistory)
+{
+  // i-j and j-i stepped side by side: forces opposite, springs opposite, the same state
+  const GroundContact law = friction_law();
+  double xa[3] = {0, 0, 0}, xb[3] = {0, 0, 0}, fa[3] = {0, 0, 0}, fb[3] = {0, 0, 0};
+  int sa = GROUND_FREE, sb = GROUND_FREE;
+  for (int step = 0; step < 200; ++step) {
+    const double t = 1e-3 * step;
+    const double dx[3] = {0.9 + 0.01 * std::sin(40 * t), 0.05 * t, 0.1};
+    const double dv[3] = {0.4 * std::cos(40 * t), 3.0 * std::sin(7 * t), -0.2};
+    const double mdx[3] = {-dx[0], -dx[1], -dx[2]}, mdv[3] = {-dv[0], -dv[1], -dv[2]};
+    const double rsq = dot3(dx, dx);
+    GroundForce a, b;
+    bumper_friction_pair(law, 1.0, dx, rsq, dv, 1e-3, true, xa, sa, a, fa);
+    bumper_friction_pair(law, 1.0, mdx, rsq, mdv, 1e-3, true, xb, sb, b, fb);
+    for (int d = 0; d < 3; ++d) {
+      fa[d] = a.ft_vec[d];
+      fb[d] = b.ft_vec[d];
+      ASSERT_NEAR(a.f[d], -b.f[d], 1e-12);
+      ASSERT_NEAR(xa[d], -xb[d], 1e-15);
+    }
+    ASSERT_EQ(sa, sb);
+    ASSERT_NEAR(a.slip_work, b.slip_work, 1e-15);
+    ASSERT_GE(a.slip_work, 0.0);
+  }
+  EXPECT_EQ(sa, GROUND_SLIDE);    // 3 m/s across: it slid
+}
+
+TEST(BumperFriction, CoincidentMassesNoForceNoNaN)
+{
+  const double dx[3] = {0, 0, 0}, dv[3] = {1, 2, 3};
+  double xi[3] = {0.01, 0, 0}, ftp[3] = {0, 0, 0};
+  int state = GROUND_STICK;
+  GroundForce out;
+  bumper_friction_pair(friction_law(), 1.0, dx, 0.0, dv, 1e-3, true, xi, state, out, ftp);
+  for (double c : out.f) EXPECT_EQ(c, 0.0);
+  EXPECT_EQ(state, GROUND_STICK);
+  EXPECT_EQ(xi[0], 0.01);
+  EXPECT_DOUBLE_EQ(out.energy, 0.5 * 1000.0 + 0.5 * 800.0 * 1e-4);
+}
+
+TEST(BumperFriction, MixingByTheGeometricMean)
+{
+  EXPECT_DOUBLE_EQ(bumper_mix_friction(0.4, 0.9), 0.6);
+  EXPECT_EQ(bumper_mix_friction(0.0, 0.9), 0.0);
+  EXPECT_EQ(bumper_mix_friction(0.5, 0.5), 0.5);
+  // mu_d <= mu_s survives the mixing
+  EXPECT_LE(bumper_mix_friction(0.3, 0.2), bumper_mix_friction(0.5, 0.25));
+  // no overflow for huge finite values
+  EXPECT_TRUE(std::isfinite(bumper_mix_friction(1e300, 1e300)));
+}
