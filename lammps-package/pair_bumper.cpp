@@ -791,8 +791,18 @@ static std::string friction_text(double kt, double gamma_t, double mu_s, double 
   return buf;
 }
 
+// data files hold coefficients only: say so when there is a friction history to lose
+static void warn_history_not_in_data(Error *error, int friction)
+{
+  if (friction)
+    error->warning(FLERR, "Pair bumper: the friction history of the contacts (the sticking "
+                   "springs) is not written to data files; read_data starts every contact afresh "
+                   "(use write_restart to keep it)");
+}
+
 void PairBumper::write_data(FILE *fp)
 {
+  warn_history_not_in_data(error, fix_history != nullptr);
   for (int i = 1; i <= atom->ntypes; i++)
     fprintf(fp, "%d %.17g %.17g %.17g %.17g%s\n", i, k[i][i], L[i][i], gamma[i][i], cut[i][i],
             friction_text(kt[i][i], gamma_t[i][i], mu_s[i][i], mu_d[i][i]).c_str());
@@ -802,6 +812,7 @@ void PairBumper::write_data(FILE *fp)
 
 void PairBumper::write_data_all(FILE *fp)
 {
+  warn_history_not_in_data(error, fix_history != nullptr);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       fprintf(fp, "%d %d %.17g %.17g %.17g %.17g%s\n", i, j, k[i][j], L[i][j], gamma[i][j],
