@@ -100,7 +100,7 @@ for c in $CASES; do
   [ "$(get mode)" = stateless ] && nbs="0; separated at the end $(echo "$nsep" | mean_range) of $tot"
   label=${c//$OFF/damping off}
   echo "| $label | $nbs | $(echo "$nfrag" | mean_range) | $(echo "$t1" | med) | $(echo "$t50" | med) | $(echo "$t90" | med) | $(echo "$eerr" | med) | $cpu | $ratio | $(echo "$walls" | med) | $status |"
-  echo "${label// /_} $(get dt) $cpu $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $(echo "$nfrag" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $ratio $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | sed -n 1p) $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | tail -n 1)" >> "$WORK/plot.dat"
+  echo "${label// /_} $(get dt_s) $cpu $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $(echo "$nfrag" | tr ' ' '\n' | sed '/^$/d' | awk '{ s += $1 } END { print s / NR }') $ratio $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | sed -n 1p) $(echo "$nb" | tr ' ' '\n' | sed '/^$/d' | sort -g | tail -n 1)" >> "$WORK/plot.dat"
 done
 echo
 echo "Each row: $nmem runs ($MEMBERS); times and energy error: medians; CPU s: median CPU time of the strike."

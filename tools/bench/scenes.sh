@@ -25,7 +25,7 @@ import re, sys
 txt = open(sys.argv[1]).read()
 m = re.search(r'^SUMMARY (.*)$', txt, re.M)
 kv = dict(re.findall(r'(\w+) (\S+)', m.group(1)))
-dt, wall, sim = float(kv['dt']), float(kv['wall_s']), float(kv['simulated_s'])
+dt, wall, sim = float(kv['dt_s']), float(kv['wall_s']), float(kv['simulated_s'])
 atoms = re.findall(r'Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms', txt)[-1]
 sps = sim / dt / wall if wall > 0 else float('nan')
 print(f"| {sys.argv[2]} | {sys.argv[3]} | {atoms} | {dt:g} | {sps:.3g} | {sim / wall:.3g} | {sps / 1000:.3g} "
