@@ -42,7 +42,7 @@ using namespace CementKernel;
 /* ---------------------------------------------------------------------- */
 
 BondCement::BondCement(LAMMPS *_lmp) :
-    Bond(_lmp), dt_level(1.0), law(nullptr), stateless(0), r0_max_set(nullptr),
+    Bond(_lmp), set_check(_lmp, this), dt_level(1.0), law(nullptr), stateless(0), r0_max_set(nullptr),
     fast_form(nullptr), prepared(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
     set_zones_type(nullptr),
     gamma_of(nullptr), any_damped(0), bond_state(nullptr), maxbond_state(0),
@@ -326,6 +326,7 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
     if (!previous) check_set_rest_length(i1, i2, type, r0);
   }
   const double force_r = law_eval<ENERGY>(type, r0, r, energy, zone);
+  if (!previous) set_check.first_evaluation(i1, i2, type, r0, r);
 
   const int state = cement_next_state(previous, zone, stateless);
   bond_state[n] = static_cast<unsigned char>(state);
@@ -370,6 +371,7 @@ void BondCement::check_watched()
     }
     const double r0 = law[type].r0;
     const int state = (r - r0 < 0.0) ? ZONE_STOP : ZONE_COHESION;
+    if (!previous) set_check.first_evaluation(i1, i2, type, r0, r);
     bond_state[n] = static_cast<unsigned char>(state);
     change_state(n, i1, i2, type, r0, previous, state);
   }
@@ -911,6 +913,10 @@ void *BondCement::extract(const char *str, int &dim)
   dim = 0;
   if (strcmp(str, "stateless") == 0) return (void *) &stateless;
   if (strcmp(str, "dissipated") == 0) return (void *) &ledger.total;
+  if (strcmp(str, "set_check") == 0) {    // the last set report's figures (cement_set_check.h)
+    dim = 1;
+    return (void *) set_check.last;
+  }
   return nullptr;
 }
 

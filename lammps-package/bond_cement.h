@@ -16,6 +16,7 @@ BondStyle(cement,BondCement);
 #include "cement_breaks.h"
 #include "cement_coeffs.h"
 #include "cement_law.h"
+#include "cement_set_check.h"
 #include "dissipation_ledger.h"
 #include "fix_cement_history.h"
 
@@ -56,6 +57,8 @@ class BondCement : public Bond {
   // force (positive = repulsive), energy and zone of law `type` at distance r, rest length r0
   double law_force(int type, double r0, double r, double &energy, int &zone) const;
   double break_distance(int type, double r0) const;
+  const CementLaw &law_of(int type) const { return law[type]; }
+  CementSetCheck set_check;    // P1: the force the set adds (reported by fix CEMENT_HISTORY)
 
   // the energy the damping (gamma) took out on this processor since the style was made
   CementKernel::DissipationLedger ledger;

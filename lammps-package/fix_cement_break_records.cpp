@@ -13,6 +13,7 @@
 #include "output.h"
 #include "update.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
@@ -25,8 +26,13 @@ namespace {
 // name the member, and the member pointer applies to any Dump (as hybrid_substyles.h does)
 struct DumpAccess : public Dump {
   static constexpr std::map<std::string, int> Dump::*key2col_of = &DumpAccess::key2col;
+  static constexpr std::vector<std::string> Dump::*keyword_user_of = &DumpAccess::keyword_user;
 };
 }    // namespace
+
+// the names of the columns, in the header of a dump local (ITEM: ENTRIES step time ...)
+const char *const FixCementBreakRecords::column_names[NRECORD] = {"step", "time", "id1", "id2",
+                                                                  "x",    "y",    "z",   "zone"};
 
 /* ---------------------------------------------------------------------- */
 
@@ -54,7 +60,10 @@ int FixCementBreakRecords::setmask()
 /* ----------------------------------------------------------------------
    a dump local of these records every M != N steps would miss the rows of
    the releases between two of its snapshots (M a multiple of N), or see
-   none (LAMMPS refuses M not a multiple of N): the periods must be equal
+   none (LAMMPS refuses M not a multiple of N): the periods must be equal.
+   The dump's header names the columns (step time id1 id2 x y z zone) where
+   the user gave no name of their own (dump_modify colname): Modify::init()
+   runs before Output::init(), where the dump assembles its header.
 ------------------------------------------------------------------------- */
 
 void FixCementBreakRecords::init()
@@ -64,8 +73,15 @@ void FixCementBreakRecords::init()
     Dump *dump = output->dump[i];
     if (strcmp(dump->style, "local") != 0) continue;
     bool uses = false;
-    for (const auto &field : dump->*DumpAccess::key2col_of)
+    auto &names = dump->*DumpAccess::keyword_user_of;
+    for (const auto &field : dump->*DumpAccess::key2col_of) {
       if (field.first == mine || field.first.rfind(mine + "[", 0) == 0) uses = true;
+      if (field.first.rfind(mine + "[", 0) != 0) continue;
+      const int k = atoi(field.first.c_str() + mine.size() + 1);
+      const auto col = static_cast<std::size_t>(field.second);
+      if (k >= 1 && k <= NRECORD && col < names.size() && names[col].empty())
+        names[col] = column_names[k - 1];
+    }
     if (!uses) continue;
     if (output->every_dump[i] != nevery_release)
       error->all(FLERR,

@@ -27,6 +27,7 @@ namespace LAMMPS_NS {
 class FixCementBreakRecords : public Fix {
  public:
   static constexpr int NRECORD = 8;    // step time id1 id2 x y z zone
+  static const char *const column_names[NRECORD];
 
   FixCementBreakRecords(class LAMMPS *, int, char **);
   int setmask() override;

@@ -10,6 +10,7 @@
 
 #include "fix_cement_history.h"
 
+#include "bond_cement.h"
 #include "cement_breaks.h"
 #include "cement_data_section.h"
 
@@ -125,6 +126,24 @@ void FixCementHistory::update_wd_section()
 void FixCementHistory::post_run()
 {
   update_wd_section();
+  if (auto *bond = dynamic_cast<BondCement *>(force->bond_match("cement")))
+    bond->set_check.report("run");
+}
+
+/* ----------------------------------------------------------------------
+   the set check (cement_set_check.h): the bonds set by the set-up's force
+   computation, reported after it (all processors)
+------------------------------------------------------------------------- */
+
+void FixCementHistory::setup(int)
+{
+  if (auto *bond = dynamic_cast<BondCement *>(force->bond_match("cement")))
+    bond->set_check.report("set-up");
+}
+
+void FixCementHistory::min_setup(int vflag)
+{
+  setup(vflag);
 }
 
 /* ----------------------------------------------------------------------

@@ -45,6 +45,8 @@ class FixCementHistory : public FixBondHistory {
   void pre_exchange() override;
   void min_pre_exchange() override { pre_exchange(); }
   void min_post_neighbor() override { post_neighbor(); }
+  void setup(int) override;
+  void min_setup(int) override;
   void post_run() override;
   void write_restart(FILE *) override;
   void restart(char *) override;

@@ -1,0 +1,169 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   The set check of bond_style cement (property P1): what force the set
+   adds, reported once per set-up and run. See cement_set_check.h and
+   doc/bond_cement.rst ("The set check").
+------------------------------------------------------------------------- */
+
+#include "cement_set_check.h"
+
+#include "atom.h"
+#include "bond_cement.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "neighbor.h"
+#include "pair.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+namespace {
+// where the cement stops holding (the end of the cohesion zone, zone 2/3) and its largest
+// attraction, for law `p` at rest length r0
+void reach_and_strength(const CementLaw &p, double r0, double &reach, double &strength)
+{
+  const double scale = p.relative ? r0 : 1.0;
+  if (p.kind == CementLaw::ZONES) {
+    reach = r0 + scale * p.zones.z2;
+    strength = 0.5 * p.zones.k2 * scale * p.zones.z2;
+    return;
+  }
+  reach = r0 + scale * CementKernel::cement_nodes_bonded_extension(p.nodes);
+  double fmin = 0.0;
+  for (int k = 0; k < p.nodes.n; k++)
+    if (p.nodes.d[k] >= 0.0) fmin = std::min(fmin, p.nodes.f[k]);
+  strength = -fmin * scale;
+}
+
+// LAMMPS's own pair exclusions (neigh_modify exclude type/group/molecule), as NPair::exclusion()
+bool excluded(const Neighbor *neighbor, const Atom *atom, int i, int j)
+{
+  if (!neighbor->exclude) return false;
+  const int itype = atom->type[i], jtype = atom->type[j];
+  const int *mask = atom->mask;
+  if (neighbor->nex_type && neighbor->ex_type[itype][jtype]) return true;
+  for (int m = 0; m < neighbor->nex_group; m++) {
+    if ((mask[i] & neighbor->ex1_bit[m]) && (mask[j] & neighbor->ex2_bit[m])) return true;
+    if ((mask[i] & neighbor->ex2_bit[m]) && (mask[j] & neighbor->ex1_bit[m])) return true;
+  }
+  const tagint *molecule = atom->molecule;
+  for (int m = 0; m < neighbor->nex_mol && molecule; m++) {
+    if (!(mask[i] & neighbor->ex_mol_bit[m]) || !(mask[j] & neighbor->ex_mol_bit[m])) continue;
+    if (neighbor->ex_mol_intra[m] ? molecule[i] == molecule[j] : molecule[i] != molecule[j])
+      return true;
+  }
+  return false;
+}
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   the pair style's force across i1-i2 at distance r (positive = repulsive)
+   as the pair sees a bonded 1-2 pair (special_bonds lj weight), 0 if the
+   pair style has no single() or excludes the pair; threshold: the pair's
+   reach for these types (pair_style bumper's L, else its cutoff)
+------------------------------------------------------------------------- */
+
+double CementSetCheck::pair_force(int i1, int i2, double r, double &threshold) const
+{
+  threshold = 0.0;
+  Pair *pair = force->pair;
+  if (!pair || !pair->single_enable || !pair->cutsq) return 0.0;
+  const int itype = atom->type[i1], jtype = atom->type[i2];
+  const double rsq = r * r;
+  if (rsq >= pair->cutsq[itype][jtype]) return 0.0;
+  const double factor_lj = force->special_lj[1];
+  if (factor_lj == 0.0 || excluded(neighbor, atom, i1, i2)) return 0.0;
+  int dim = -1;
+  auto **threshold_of = static_cast<double **>(pair->extract("L", dim));
+  threshold = (threshold_of && dim == 2) ? threshold_of[itype][jtype]
+                                         : std::sqrt(pair->cutsq[itype][jtype]);
+  double fforce = 0.0;
+  pair->single(i1, i2, itype, jtype, rsq, force->special_coul[1], factor_lj, fforce);
+  return fforce * r;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, double r)
+{
+  // with newton_bond off a bond between two processors is on both lists: counted where the atom
+  // of the lower ID is owned (as the break records)
+  const tagint *tag = atom->tag;
+  const int lo = (tag[i1] < tag[i2]) ? i1 : i2;
+  const bool counted = force->newton_bond || lo < atom->nlocal;
+  double energy;
+  int zone;
+  const double fcement = bond->law_force(type, r0, r, energy, zone);
+  if (counted) nset += 1.0;
+  fcement_max = std::max(fcement_max, std::fabs(fcement));
+
+  double threshold;
+  const double fpair = pair_force(i1, i2, r, threshold);
+  if (fpair == 0.0) return;
+  if (counted) npushed += 1.0;
+  if (std::fabs(fpair) <= std::fabs(worst[FPAIR])) return;
+  double reach, strength;
+  reach_and_strength(bond->law_of(type), r0, reach, strength);
+  worst[FPAIR] = fpair;
+  worst[TAG1] = static_cast<double>(std::min(tag[i1], tag[i2]));
+  worst[TAG2] = static_cast<double>(std::max(tag[i1], tag[i2]));
+  worst[TYPE] = type;
+  worst[R] = r;
+  worst[R0] = r0;
+  worst[REACH] = reach;
+  worst[STRENGTH] = strength;
+  worst[THRESHOLD] = threshold;
+  double unused;
+  worst[FMID] = pair_force(i1, i2, 0.5 * (r0 + reach), unused);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementSetCheck::report(const char *when)
+{
+  double mine[3] = {nset, npushed, 0.0}, all[3];
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  double fmax = 0.0;
+  MPI_Allreduce(&fcement_max, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  struct {
+    double f;
+    int rank;
+  } in{std::fabs(worst[FPAIR]), comm->me}, out{0.0, 0};
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  double w[NWORST];
+  std::copy(worst, worst + NWORST, w);
+  MPI_Bcast(w, NWORST, MPI_DOUBLE, out.rank, world);
+
+  nset = npushed = fcement_max = 0.0;
+  std::fill(worst, worst + NWORST, 0.0);
+  if (all[0] == 0.0) return;    // nothing set since the last report: keep the last figures
+  last[0] = all[0];
+  last[1] = fmax;
+  last[2] = all[1];
+  last[3] = w[FPAIR];
+
+  if (comm->me != 0) return;
+  utils::logmesg(lmp,
+                 "Bond style cement: set {:.0f} bonds at the {}; largest cement force at the set "
+                 "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach "
+                 "(largest pair force {:.6g})\n",
+                 all[0], when, fmax, all[1], w[FPAIR]);
+  if (all[1] == 0.0) return;
+  // the set holds if the cement, where it pulls hardest, out-pulls the pair there
+  const bool holds = w[FMID] < w[STRENGTH];
+  error->warning(FLERR,
+                 "Bond style cement: {:.0f} cement pairs are inside the pair style's reach when "
+                 "they set, so the set adds a force (property P1 does not hold){}: e.g. bond "
+                 "{:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}, pair force {:.6g} (positive = "
+                 "repulsive; threshold {:.6g}) against the cement's reach r1 = {:.6g} (end of its "
+                 "cohesion zone) and strength {:.6g} (pair force {:.6g} where the cement pulls "
+                 "hardest). Make the bumper threshold shorter than the "
+                 "rest length, or keep the pair out of cement pairs (special_bonds lj 0 for 1-2, "
+                 "neigh_modify exclude)",
+                 all[1], holds ? ", the blocks move" : ", the set will not hold", w[TAG1],
+                 w[TAG2], w[TYPE], w[R], w[FPAIR], w[THRESHOLD], w[REACH], w[STRENGTH], w[FMID]);
+}

@@ -1,0 +1,52 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+------------------------------------------------------------------------- */
+
+#ifndef LMP_CEMENT_SET_CHECK_H
+#define LMP_CEMENT_SET_CHECK_H
+
+#include "pointers.h"
+
+namespace LAMMPS_NS {
+
+class BondCement;
+
+// The paper's property P1 (setting the cement adds no force, section 5.1), checked by the
+// package at the moment each cement bond is first evaluated ("set"): the force of the cement
+// law itself there (0 for an instant-set law by construction; a fixed-r0 law may start
+// stretched or compressed), and the force the pair style exerts across the same two masses at
+// that moment (a cement pair inside a bumper threshold is pushed apart although the cement has
+// no force: the set does not hold, or moves the blocks). bond_style cement calls
+// first_evaluation() wherever a bond is evaluated for the first time; fix CEMENT_HISTORY calls
+// report() after each set-up and at the end of each run (all processors), which prints one line
+// when bonds were set since the last report and a warning when a pair pushes across them.
+class CementSetCheck : protected Pointers {
+ public:
+  CementSetCheck(class LAMMPS *lmp, const BondCement *bond) : Pointers(lmp), bond(bond) {}
+
+  // bond i1-i2 (local or ghost indices) of `type`, evaluated for the first time at distance r
+  // with rest length r0
+  void first_evaluation(int i1, int i2, int type, double r0, double r);
+
+  // all processors: the line about the bonds set since the last report, then start again
+  void report(const char *when);
+
+  // the last report's figures, over all processors (also for the tests: extract("set_check"))
+  // [0] bonds set, [1] largest |cement force| at the set, [2] cement pairs a pair style pushes
+  // across at the set, [3] largest such pair force (positive = repulsive)
+  double last[4] = {0.0, 0.0, 0.0, 0.0};
+
+ private:
+  const BondCement *bond;
+  double nset = 0.0, fcement_max = 0.0, npushed = 0.0;
+  // the pair pushed hardest on this processor: force, tags, type, r, r0, reach, strength,
+  // threshold, the pair force in the middle of the cohesion zone (where the cement pulls
+  // hardest); the worst over all processors is named in the warning
+  enum { FPAIR, TAG1, TAG2, TYPE, R, R0, REACH, STRENGTH, THRESHOLD, FMID, NWORST };
+  double worst[NWORST] = {0.0};
+  double pair_force(int i1, int i2, double r, double &threshold) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
