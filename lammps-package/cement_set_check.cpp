@@ -86,6 +86,24 @@ double CementSetCheck::pair_force(int i1, int i2, double r, double &threshold) c
   return fforce * r;
 }
 
+/* ----------------------------------------------------------------------
+   the pair's force across i1-i2 if they were at distance r: pair_style
+   bumper's elastic law k (L - r) (its extract("k"), extract("L")); for
+   another pair style, its force now (single() takes the distance from the
+   positions), `fnow`
+------------------------------------------------------------------------- */
+
+double CementSetCheck::pair_force_at(int i1, int i2, double r, double fnow) const
+{
+  Pair *pair = force->pair;
+  int dimk = -1, diml = -1;
+  auto **k = static_cast<double **>(pair->extract("k", dimk));
+  auto **L = static_cast<double **>(pair->extract("L", diml));
+  if (!k || !L || dimk != 2 || diml != 2) return fnow;
+  const int itype = atom->type[i1], jtype = atom->type[i2];
+  return force->special_lj[1] * k[itype][jtype] * std::max(0.0, L[itype][jtype] - r);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, double r)
@@ -105,9 +123,18 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   const double fpair = pair_force(i1, i2, r, threshold);
   if (fpair == 0.0) return;
   if (counted) npushed += 1.0;
-  if (std::fabs(fpair) <= std::fabs(worst[FPAIR])) return;
+
+  // the cement holds against the pair if it out-pulls it where it pulls hardest (the middle of
+  // its cohesion zone, for the 4-zone law), and the pair no longer pushes at the cement's reach
   double reach, strength;
   reach_and_strength(bond->law_of(type), r0, reach, strength);
+  const double fmid = pair_force_at(i1, i2, 0.5 * (r0 + reach), fpair);
+  const bool fails = fmid >= strength || threshold >= reach;
+  if (fails && counted) nfailing += 1.0;
+  // the pair named in the warning: the hardest pushed of those that fail, else of all
+  const bool worse = (fails && !worst[FAILS]) ||
+      (fails == (worst[FAILS] != 0.0) && std::fabs(fpair) > std::fabs(worst[FPAIR]));
+  if (!worse) return;
   worst[FPAIR] = fpair;
   worst[TAG1] = static_cast<double>(std::min(tag[i1], tag[i2]));
   worst[TAG2] = static_cast<double>(std::max(tag[i1], tag[i2]));
@@ -117,53 +144,55 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   worst[REACH] = reach;
   worst[STRENGTH] = strength;
   worst[THRESHOLD] = threshold;
-  double unused;
-  worst[FMID] = pair_force(i1, i2, 0.5 * (r0 + reach), unused);
+  worst[FMID] = fmid;
+  worst[FAILS] = fails ? 1.0 : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void CementSetCheck::report(const char *when)
 {
-  double mine[3] = {nset, npushed, 0.0}, all[3];
+  double mine[3] = {nset, npushed, nfailing}, all[3];
   MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
   double fmax = 0.0;
   MPI_Allreduce(&fcement_max, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  // the pair to name: the worst failing one over all processors, else the hardest pushed
   struct {
-    double f;
+    double key;
     int rank;
-  } in{std::fabs(worst[FPAIR]), comm->me}, out{0.0, 0};
+  } in{2.0 * worst[FAILS] + std::fabs(worst[FPAIR]) / (1.0 + std::fabs(worst[FPAIR])), comm->me},
+      out{0.0, 0};    // (a failing pair above any other, then by the force, in [0, 1))
   MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   double w[NWORST];
   std::copy(worst, worst + NWORST, w);
   MPI_Bcast(w, NWORST, MPI_DOUBLE, out.rank, world);
 
-  nset = npushed = fcement_max = 0.0;
+  nset = npushed = nfailing = fcement_max = 0.0;
   std::fill(worst, worst + NWORST, 0.0);
   if (all[0] == 0.0) return;    // nothing set since the last report: keep the last figures
   last[0] = all[0];
   last[1] = fmax;
   last[2] = all[1];
   last[3] = w[FPAIR];
+  last[4] = all[2];
 
   if (comm->me != 0) return;
   utils::logmesg(lmp,
                  "Bond style cement: set {:.0f} bonds at the {}; largest cement force at the set "
                  "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach "
-                 "(largest pair force {:.6g})\n",
-                 all[0], when, fmax, all[1], w[FPAIR]);
-  if (all[1] == 0.0) return;
-  // the set holds if the cement, where it pulls hardest, out-pulls the pair there
-  const bool holds = w[FMID] < w[STRENGTH];
+                 "(largest pair force {:.6g}), {:.0f} of them will not hold\n",
+                 all[0], when, fmax, all[1], w[FPAIR], all[2]);
+  if (all[2] == 0.0) return;
   error->warning(FLERR,
-                 "Bond style cement: {:.0f} cement pairs are inside the pair style's reach when "
-                 "they set, so the set adds a force (property P1 does not hold){}: e.g. bond "
-                 "{:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}, pair force {:.6g} (positive = "
-                 "repulsive; threshold {:.6g}) against the cement's reach r1 = {:.6g} (end of its "
-                 "cohesion zone) and strength {:.6g} (pair force {:.6g} where the cement pulls "
-                 "hardest). Make the bumper threshold shorter than the "
-                 "rest length, or keep the pair out of cement pairs (special_bonds lj 0 for 1-2, "
-                 "neigh_modify exclude)",
-                 all[1], holds ? ", the blocks move" : ", the set will not hold", w[TAG1],
-                 w[TAG2], w[TYPE], w[R], w[FPAIR], w[THRESHOLD], w[REACH], w[STRENGTH], w[FMID]);
+                 "Bond style cement: {:.0f} cement pairs set inside the pair style's reach will "
+                 "not hold: the pair pushes them apart harder than the cement can pull, or still "
+                 "pushes at the end of its cohesion zone. E.g. bond {:.0f}-{:.0f} (type {:.0f}) "
+                 "set at r = {:.6g}: pair force {:.6g} there and {:.6g} in the middle of the "
+                 "cohesion zone (positive = repulsive), pair threshold {:.6g}, against the "
+                 "cement's strength {:.6g} and reach r1 = {:.6g} (the end of its cohesion zone). "
+                 "Make the pair's threshold shorter than the cement's rest length (the distance "
+                 "at the set), or keep the pair out of cement pairs (special_bonds lj 0 for 1-2 "
+                 "neighbors, neigh_modify exclude)",
+                 all[2], w[TAG1], w[TAG2], w[TYPE], w[R], w[FPAIR], w[FMID], w[THRESHOLD],
+                 w[STRENGTH], w[REACH]);
 }

@@ -16,10 +16,12 @@ class BondCement;
 // law itself there (0 for an instant-set law by construction; a fixed-r0 law may start
 // stretched or compressed), and the force the pair style exerts across the same two masses at
 // that moment (a cement pair inside a bumper threshold is pushed apart although the cement has
-// no force: the set does not hold, or moves the blocks). bond_style cement calls
+// no force there: if the pair pushes harder than the cement can pull, the set does not hold and
+// the object blows itself apart; if not, the pair's force is only what it was before the set,
+// e.g. the weight a settled block rests on). bond_style cement calls
 // first_evaluation() wherever a bond is evaluated for the first time; fix CEMENT_HISTORY calls
 // report() after each set-up and at the end of each run (all processors), which prints one line
-// when bonds were set since the last report and a warning when a pair pushes across them.
+// when bonds were set since the last report and a warning when a set will not hold.
 class CementSetCheck : protected Pointers {
  public:
   CementSetCheck(class LAMMPS *lmp, const BondCement *bond) : Pointers(lmp), bond(bond) {}
@@ -33,18 +35,20 @@ class CementSetCheck : protected Pointers {
 
   // the last report's figures, over all processors (also for the tests: extract("set_check"))
   // [0] bonds set, [1] largest |cement force| at the set, [2] cement pairs a pair style pushes
-  // across at the set, [3] largest such pair force (positive = repulsive)
-  double last[4] = {0.0, 0.0, 0.0, 0.0};
+  // across at the set, [3] largest such pair force (positive = repulsive), [4] how many of those
+  // will not hold (the pair out-pushes the cement where it pulls hardest, or pushes at its reach)
+  double last[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
 
  private:
   const BondCement *bond;
-  double nset = 0.0, fcement_max = 0.0, npushed = 0.0;
+  double nset = 0.0, fcement_max = 0.0, npushed = 0.0, nfailing = 0.0;
   // the pair pushed hardest on this processor: force, tags, type, r, r0, reach, strength,
   // threshold, the pair force in the middle of the cohesion zone (where the cement pulls
   // hardest); the worst over all processors is named in the warning
-  enum { FPAIR, TAG1, TAG2, TYPE, R, R0, REACH, STRENGTH, THRESHOLD, FMID, NWORST };
+  enum { FPAIR, TAG1, TAG2, TYPE, R, R0, REACH, STRENGTH, THRESHOLD, FMID, FAILS, NWORST };
   double worst[NWORST] = {0.0};
   double pair_force(int i1, int i2, double r, double &threshold) const;
+  double pair_force_at(int i1, int i2, double r, double fnow) const;
 };
 
 }    // namespace LAMMPS_NS

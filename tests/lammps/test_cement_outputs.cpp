@@ -45,7 +45,7 @@ std::vector<double> set_figures(LAMMPS_NS::LAMMPS *lmp)
   int dim = -1;
   auto *v = static_cast<double *>(lmp->force->bond->extract("set_check", dim));
   if (!v || dim != 1) return {};
-  return {v[0], v[1], v[2], v[3]};
+  return {v[0], v[1], v[2], v[3], v[4]};
 }
 
 // "Bond style cement: set N bonds ...; K cement pairs ..." of an output: {N, F, K, F2}
@@ -54,10 +54,10 @@ std::vector<double> set_line(const std::string &output)
   static const std::regex line("Bond style cement: set ([0-9]+) bonds at the set-up; largest "
                                "cement force at the set ([-+0-9.eE]+) \\(force units\\); "
                                "([0-9]+) cement pairs inside the pair style's reach \\(largest "
-                               "pair force ([-+0-9.eE]+)\\)");
+                               "pair force ([-+0-9.eE]+)\\), ([0-9]+) of them will not hold");
   std::smatch m;
   if (!std::regex_search(output, m, line)) return {};
-  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4])};
+  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5])};
 }
 
 // a simple-cubic block of unit masses 1 m apart, nearest neighbours cemented (set), bumpers of
@@ -94,11 +94,12 @@ TEST_F(CementOutputs, SetCheckSoundSceneReportsNoForce)
   // threshold 0.9 m < the rest length 1.0 m: no pair force across the cement at the set
   commands(pair_scene(0.9, 1000.0, "1"));
   const auto fig = set_figures(lmp);
-  ASSERT_EQ(fig.size(), 4u);
+  ASSERT_EQ(fig.size(), 5u);
   EXPECT_EQ(fig[0], 1.0);    // one bond set
   EXPECT_EQ(fig[1], 0.0);    // an instant-set law: no force at the set
   EXPECT_EQ(fig[2], 0.0);
   EXPECT_EQ(fig[3], 0.0);
+  EXPECT_EQ(fig[4], 0.0);
 
   std::string output;
   ASSERT_EQ(run_lmp(pair_scene(0.9, 1000.0, "1"), output), 0) << output;
@@ -114,26 +115,34 @@ TEST_F(CementOutputs, SetCheckWarnsWhenTheBumperPushesAcrossTheCement)
   std::string output;
   ASSERT_EQ(run_lmp(pair_scene(1.2, 1000.0, "1"), output), 0) << output;
   const auto fig = set_line(output);
-  ASSERT_EQ(fig.size(), 4u) << output;
+  ASSERT_EQ(fig.size(), 5u) << output;
   EXPECT_EQ(fig[0], 1.0);
   EXPECT_EQ(fig[2], 1.0);
   EXPECT_NEAR(fig[3], 200.0, 1e-9);
-  EXPECT_THAT(output, HasSubstr("WARNING: Bond style cement: 1 cement pairs are inside the pair "
-                                "style's reach when they set"));
-  EXPECT_THAT(output, HasSubstr("the set will not hold"));
-  EXPECT_THAT(output, HasSubstr("bond 1-2 (type 1) set at r = 1, pair force 200"));
-  EXPECT_THAT(output, HasSubstr("threshold 1.2"));
-  EXPECT_THAT(output, HasSubstr("reach r1 = 1.1"));
+  EXPECT_EQ(fig[4], 1.0);
+  EXPECT_THAT(output, HasSubstr("WARNING: Bond style cement: 1 cement pairs set inside the pair "
+                                "style's reach will not hold"));
+  EXPECT_THAT(output, HasSubstr("bond 1-2 (type 1) set at r = 1: pair force 200 there and 150 in "
+                                "the middle of the cohesion zone"));
+  EXPECT_THAT(output, HasSubstr("pair threshold 1.2, against the cement's strength 25 and reach "
+                                "r1 = 1.1"));
 
-  // a weak bumper (threshold 1.02 m, 100 N/m: 2 N at the set, none at 1.05 m): the set holds,
-  // but moves the blocks
+  // a weak bumper (threshold 1.02 m, 100 N/m: 2 N at the set, none at 1.05 m): the cement holds
+  // (the pair's force is then what it was before the set, e.g. a weight the pair carries)
   commands(pair_scene(1.02, 100.0, "1"));
   auto weak = set_figures(lmp);
-  ASSERT_EQ(weak.size(), 4u);
+  ASSERT_EQ(weak.size(), 5u);
   EXPECT_EQ(weak[2], 1.0);
   EXPECT_NEAR(weak[3], 2.0, 1e-9);
+  EXPECT_EQ(weak[4], 0.0);
   ASSERT_EQ(run_lmp(pair_scene(1.02, 100.0, "1"), output), 0) << output;
-  EXPECT_THAT(output, HasSubstr("the blocks move"));
+  EXPECT_THAT(output, HasSubstr("1 cement pairs inside the pair style's reach (largest pair force "
+                                "2), 0 of them will not hold"));
+  EXPECT_THAT(output, Not(HasSubstr("WARNING")));
+  // a weak bumper that still pushes at the cement's reach (threshold 1.15 m > r1 = 1.1 m)
+  restart_instance();
+  commands(pair_scene(1.15, 10.0, "1"));
+  EXPECT_EQ(set_figures(lmp)[4], 1.0);
 }
 
 TEST_F(CementOutputs, SetCheckFollowsSpecialBondsAndExclusions)
@@ -157,7 +166,7 @@ TEST_F(CementOutputs, SetCheckReportsTheForceOfAFixedLawAtItsFirstEvaluation)
            "bond_style cement\nbond_coeff 1 zones 500 500 500 1.0 0.2 0.02\n"
            "create_bonds single/bond 1 1 2\nrun 0 post no\n");
   const auto fig = set_figures(lmp);
-  ASSERT_EQ(fig.size(), 4u);
+  ASSERT_EQ(fig.size(), 5u);
   EXPECT_EQ(fig[0], 1.0);
   EXPECT_NEAR(fig[1], 500.0 * 0.05, 1e-9);
   EXPECT_EQ(fig[2], 0.0);
@@ -174,12 +183,13 @@ TEST_F(CementOutputs, SetCheckSameOnOneAndTwoRanksNewtonOnOff)
       std::string output;
       ASSERT_EQ(run_lmp(block_scene(1.2, newton), output, "", np), 0) << output;
       const auto fig = set_line(output);
-      ASSERT_EQ(fig.size(), 4u) << output;
+      ASSERT_EQ(fig.size(), 5u) << output;
       const double nbonds = after(output, "BONDS");
       EXPECT_EQ(fig[0], nbonds) << newton << " np " << np;    // every bond set once
       EXPECT_EQ(fig[2], nbonds) << newton << " np " << np;    // and every one pushed
       EXPECT_NEAR(fig[3], 200.0, 1e-6);
-      EXPECT_THAT(output, HasSubstr("the set will not hold"));
+      EXPECT_EQ(fig[4], nbonds) << newton << " np " << np;
+      EXPECT_THAT(output, HasSubstr("will not hold: the pair pushes"));
       if (ref.empty()) ref = fig;
       else EXPECT_EQ(fig, ref) << newton;
     }
