@@ -143,6 +143,27 @@ foreach(src IN LISTS TOOL_TESTS)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
+# ---- Python and the docs as tests (issue 12) ----------------------------------------------------
+# Debian's python3 (python3-numpy, python3-matplotlib from tools/setup.sh), with LAMMPS's own
+# Python module from the source tree the plugin is built against and its liblammps.so
+find_program(CEMENT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT CEMENT_PYTHON)
+  find_program(CEMENT_PYTHON NAMES python3 REQUIRED)
+endif()
+set(CEMENT_PYTHON_ENV "PYTHONPATH=${LAMMPS_SOURCE_DIR}/python" "LD_LIBRARY_PATH=${LAMMPS_BUILD_DIR}")
+add_test(NAME python.test_python_scene
+  COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_python_scene.py
+          ${CMAKE_CURRENT_BINARY_DIR}/python_scene.png)
+set_tests_properties(python.test_python_scene PROPERTIES TIMEOUT 300
+  ENVIRONMENT "${CEMENT_TEST_ENV};${CEMENT_PYTHON_ENV}" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# every code example of README.md, doc/*.md, doc/*.rst, run as written (tests/docs/run_doc_examples.py;
+# the convention is in doc/CONTRIBUTING.md); needs the build's lammps.env (tools/setup.sh writes it)
+add_test(NAME docs.examples
+  COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.py ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR})
+set_tests_properties(docs.examples PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
+  ENVIRONMENT "DOC_TEST_PYTHON=${CEMENT_PYTHON}")
+
 # ---- benchmark smoke run (issue 7) ----------------------------------------------------------------
 # tools/run-benchmarks.sh --quick: the benchmark inputs run on tiny sizes and their logs are parsed
 # into a benchmarks page in the build folder. Fails only on a LAMMPS error or an unreadable log,

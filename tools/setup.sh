@@ -66,7 +66,8 @@ LAMMPS_CMAKE_FLAGS=(
 # Debian packages the project needs (build, MPI, tests, pictures and plots).
 DEB_PACKAGES=(build-essential cmake pkg-config xz-utils ca-certificates
   libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev libgmock-dev libyaml-dev
-  libpng-dev libjpeg-dev zlib1g-dev gnuplot-nox python3 patch shellcheck)
+  libpng-dev libjpeg-dev zlib1g-dev gnuplot-nox python3 python3-numpy python3-matplotlib patch
+  shellcheck)
 
 say() { printf '[setup] %s\n' "$*" >&2; }
 die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
@@ -236,6 +237,11 @@ export LAMMPS_BUILD_DIR="$build"
 export LMP="$build/lmp"
 export LAMMPS_PLUGIN_PATH="$BUILD"
 export LAMMPS_POTENTIALS="$REPO/potentials"
+# cement-build on PATH; LAMMPS's Python module (its source tree's python/ folder) and the
+# liblammps.so it loads, for "from lammps import lammps" (README.md, Python)
+export PATH="$BUILD:\$PATH"
+export PYTHONPATH="$src/python\${PYTHONPATH:+:\$PYTHONPATH}"
+export LD_LIBRARY_PATH="$build\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}"
 export MPIRUN="mpirun"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
