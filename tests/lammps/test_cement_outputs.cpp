@@ -276,7 +276,9 @@ std::string fragments_scene(const std::string &dump)
          "bond_style harmonic\nbond_coeff 1 100 1.0\ncreate_bonds many all all 1 0.99 1.01\n"
          "compute agg all aggregate/atom 1e-6\ncompute frag all cement/fragments c_agg largest 4\n"
          "thermo_style custom step c_frag c_frag[1] c_frag[2] c_frag[3] c_frag[4]\n" +
-      (dump.empty() ? "" : "dump fr all local 1 " + dump + " c_frag[1] c_frag[2] c_frag[3]\n") +
+      (dump.empty() ? "" : "dump fr all local 1 " + dump + " c_frag[1] c_frag[2] c_frag[3]\n" +
+                                "fix hist all ave/histo 1 1 1 0.0 10.0 10 c_frag[3] mode vector "
+                                "kind local file " + dump + ".histo\n") +
       "run 0 post no\n"
       "print \"FRAGMENTS $(c_frag) $(c_frag[1]) $(c_frag[2]) $(c_frag[3]) $(c_frag[4])\"\n";
 }
@@ -302,6 +304,23 @@ TEST_F(CementOutputs, FragmentsCountAndMassesOfKnownPieces)
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_THAT(text, HasSubstr("ITEM: ENTRIES c_frag[1] c_frag[2] c_frag[3]"));
   std::remove(file.c_str());
+  // the mass histogram by LAMMPS's fix ave/histo on the local array: bins of 1 kg from 0 to
+  // 10 kg, one count each in [1, 2), [5, 6), [6, 7)
+  commands("unfix hist");
+  std::ifstream histo(file + ".histo");
+  std::vector<double> counts;
+  double total = -1;
+  for (std::string line; std::getline(histo, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    std::vector<double> v;
+    for (double x; in >> x;) v.push_back(x);
+    if (v.size() == 6) total = v[2];    // TimeStep Nbins Total Missing Min Max
+    if (v.size() == 4) counts.push_back(v[2]);
+  }
+  EXPECT_EQ(total, 3.0);
+  EXPECT_EQ(counts, (std::vector<double>{0, 1, 0, 0, 0, 1, 1, 0, 0, 0}));
+  std::remove((file + ".histo").c_str());
 
   // on 2 ranks (the pieces on both sides of x = 0, the middle one across it): the same
   std::string output;
