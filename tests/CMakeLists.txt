@@ -163,6 +163,11 @@ add_test(NAME docs.examples
           ${PROJECT_BINARY_DIR})
 set_tests_properties(docs.examples PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
   ENVIRONMENT "DOC_TEST_PYTHON=${CEMENT_PYTHON}")
+# the extractor itself: failing examples and convention errors are caught and named
+add_test(NAME docs.extractor
+  COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_doc_examples.py ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR})
+set_tests_properties(docs.extractor PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # ---- benchmark smoke run (issue 7) ----------------------------------------------------------------
 # tools/run-benchmarks.sh --quick: the benchmark inputs run on tiny sizes and their logs are parsed

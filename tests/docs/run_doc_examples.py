@@ -39,6 +39,7 @@ RUN_LANGS = {"sh": "sh", "bash": "sh", "shell": "sh", "console": "sh", "lammps":
              "python": "python"}
 TEXT_LANGS = {"text", "none", "output", "log"}
 TIMEOUT = 300    # seconds per block
+FAILING_OUTPUT = r"^(ERROR|Open of file .* failed|WARNING: Bond style cement: .* will not hold)"
 
 
 class Block:
@@ -205,9 +206,11 @@ def run_block(block, repo, build, work):
         rc, out = proc.returncode, proc.stdout + proc.stderr
     except subprocess.TimeoutExpired as e:
         rc, out = -1, f"timed out after {TIMEOUT} s\n{e.stdout or ''}"
-    # LAMMPS ends a script on its first error with status 1, but a "print ... ; quit 1" or an
-    # error in an included file as well: ERROR lines fail the block whatever the status
-    if rc == 0 and re.search(r"^ERROR", out, re.M):
+    # a block fails on its status, and on what LAMMPS reports without failing: an ERROR line
+    # (whatever the status), a plugin that did not load ("plugin load cementplugin.so" without
+    # a path prints "Open of file ... failed" and goes on, the styles then missing), and the
+    # set check's warning of a scene that blows itself apart
+    if rc == 0 and re.search(FAILING_OUTPUT, out, re.M):
         rc = 1
     return rc, out, time.time() - t0
 
