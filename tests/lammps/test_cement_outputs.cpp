@@ -257,6 +257,16 @@ TEST_F(CementOutputs, DamageOfAPulledBlockIsTwiceTheBreaks)
   EXPECT_EQ(nb, 9.0);    // the 3 x 3 bonds across the plane x = 2.5
   EXPECT_EQ(equal("c_sd"), 2.0 * nb);
   EXPECT_EQ(equal("c_mx"), 1.0);
+
+  // the broken bonds (type 0) are kept in restart files: the same damage read back
+  const std::string file = CEMENT_BINARY_DIR "/tests/cement_damage.restart";
+  commands("write_restart " + file + "\nclear\nread_restart " + file + "\n"
+           "pair_style zero 1.5\npair_coeff * *\n"
+           "compute dmg all cement/damage/atom\ncompute sd all reduce sum c_dmg\n"
+           "compute mx all reduce max c_dmg\nthermo_style custom step c_sd c_mx\nrun 0 post no\n");
+  EXPECT_EQ(equal("c_sd"), 18.0);
+  EXPECT_EQ(equal("c_mx"), 1.0);
+  std::remove(file.c_str());
 }
 
 // ---------------------------------------------------------------------------------------------
