@@ -124,12 +124,24 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   if (fpair == 0.0) return;
   if (counted) npushed += 1.0;
 
-  // the cement holds against the pair if it out-pulls it where it pulls hardest (the middle of
-  // its cohesion zone, for the 4-zone law), and the pair no longer pushes at the cement's reach
+  // will the set hold? The pair, released at rest at the set, carries the two masses beyond the
+  // cement's reach (the end of its cohesion zone, where the cement stops pulling) if the work of
+  // the pair's push minus the cement's pull stays positive all the way from r0 to the reach
+  // (other forces and the masses' inertia aside). Sampled on 64 intervals: exact for the
+  // bumper's and the 4-zone law's straight pieces up to the sampling of their kinks.
   double reach, strength;
   reach_and_strength(bond->law_of(type), r0, reach, strength);
   const double fmid = pair_force_at(i1, i2, 0.5 * (r0 + reach), fpair);
-  const bool fails = fmid >= strength || threshold >= reach;
+  bool fails = fpair > 0.0 && reach > r0;
+  constexpr int NSAMPLE = 64;
+  double work = 0.0, previous = fpair;
+  for (int k = 1; k <= NSAMPLE && fails; k++) {
+    const double rk = r0 + (reach - r0) * k / NSAMPLE;
+    const double fk = pair_force_at(i1, i2, rk, fpair) + bond->law_force(type, r0, rk, energy, zone);
+    work += 0.5 * (previous + fk) * (reach - r0) / NSAMPLE;
+    previous = fk;
+    if (work <= 0.0) fails = false;
+  }
   if (fails && counted) nfailing += 1.0;
   // the pair named in the warning: the hardest pushed of those that fail, else of all
   const bool worse = (fails && !worst[FAILS]) ||
@@ -185,8 +197,8 @@ void CementSetCheck::report(const char *when)
   if (all[2] == 0.0) return;
   error->warning(FLERR,
                  "Bond style cement: {:.0f} cement pairs set inside the pair style's reach will "
-                 "not hold: the pair pushes them apart harder than the cement can pull, or still "
-                 "pushes at the end of its cohesion zone. E.g. bond {:.0f}-{:.0f} (type {:.0f}) "
+                 "not hold: from rest, the pair pushes them beyond the end of the cement's "
+                 "cohesion zone (its push does more work than the cement's pull can take). E.g. bond {:.0f}-{:.0f} (type {:.0f}) "
                  "set at r = {:.6g}: pair force {:.6g} there and {:.6g} in the middle of the "
                  "cohesion zone (positive = repulsive), pair threshold {:.6g}, against the "
                  "cement's strength {:.6g} and reach r1 = {:.6g} (the end of its cohesion zone). "

@@ -36,7 +36,7 @@ class CementSetCheck : protected Pointers {
   // the last report's figures, over all processors (also for the tests: extract("set_check"))
   // [0] bonds set, [1] largest |cement force| at the set, [2] cement pairs a pair style pushes
   // across at the set, [3] largest such pair force (positive = repulsive), [4] how many of those
-  // will not hold (the pair out-pushes the cement where it pulls hardest, or pushes at its reach)
+  // will not hold (released at rest, the pair pushes them beyond the cement's reach)
   double last[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
 
  private:

@@ -139,10 +139,27 @@ TEST_F(CementOutputs, SetCheckWarnsWhenTheBumperPushesAcrossTheCement)
   EXPECT_THAT(output, HasSubstr("1 cement pairs inside the pair style's reach (largest pair force "
                                 "2), 0 of them will not hold"));
   EXPECT_THAT(output, Not(HasSubstr("WARNING")));
-  // a weak bumper that still pushes at the cement's reach (threshold 1.15 m > r1 = 1.1 m)
+  // a weak bumper that still pushes at the cement's reach (threshold 1.15 m > r1 = 1.1 m,
+  // 10 N/m: 1.5 N at the set): the cement out-pulls it 3 mm out, the set holds
   restart_instance();
   commands(pair_scene(1.15, 10.0, "1"));
+  EXPECT_EQ(set_figures(lmp)[2], 1.0);
+  EXPECT_EQ(set_figures(lmp)[4], 0.0);
+  // a stiff bumper whose threshold is inside the cohesion zone (1.09 m < r1, 1e5 N/m: 9000 N at
+  // the set against a strength of 25 N): an equilibrium exists near 1.09 m, but from rest the
+  // push throws the masses beyond the reach
+  restart_instance();
+  commands(pair_scene(1.09, 1e5, "1"));
   EXPECT_EQ(set_figures(lmp)[4], 1.0);
+  // the work criterion on both sides of its edge: the push k (L - r) against the tent's pull,
+  // k = k2 = 500 N/m, L inside the cohesion zone: from rest the masses reach r1 = 1.1 m only if
+  // the push's whole work k (L - r0)^2 / 2 exceeds the pull's work to r1, k2 z2^2 / 4 = 1.25 J,
+  // i.e. L - r0 > sqrt(0.005) = 0.0707 m
+  for (const double L : {1.06, 1.08}) {
+    restart_instance();
+    commands(pair_scene(L, 500.0, "1"));
+    EXPECT_EQ(set_figures(lmp)[4], L > 1.0707 ? 1.0 : 0.0) << L;
+  }
 }
 
 TEST_F(CementOutputs, SetCheckFollowsSpecialBondsAndExclusions)
@@ -189,7 +206,7 @@ TEST_F(CementOutputs, SetCheckSameOnOneAndTwoRanksNewtonOnOff)
       EXPECT_EQ(fig[2], nbonds) << newton << " np " << np;    // and every one pushed
       EXPECT_NEAR(fig[3], 200.0, 1e-6);
       EXPECT_EQ(fig[4], nbonds) << newton << " np " << np;
-      EXPECT_THAT(output, HasSubstr("will not hold: the pair pushes"));
+      EXPECT_THAT(output, HasSubstr("will not hold: from rest, the pair pushes them beyond"));
       if (ref.empty()) ref = fig;
       else EXPECT_EQ(fig, ref) << newton;
     }
