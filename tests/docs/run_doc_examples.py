@@ -22,8 +22,9 @@ The convention (doc/CONTRIBUTING.md, "Examples in the docs are tests"):
                          repository: e.g. a box with atoms for a snippet of a doc page)
     lmp-args ARGS        sh: every $LMP of the block gets ARGS appended (e.g. -var t_strike 0.02
                          to shorten a scene)
-- Each file's blocks run in order in one fresh copy of the repository's tracked files (so a block
-  may use the files an earlier block of the same page wrote), with `build` there a link to
+- Each file's blocks run in order in one fresh copy of the repository's files (tracked, or
+  untracked and not ignored by git; so a block may use the files an earlier block of the same
+  page wrote), with `build` there a link to
   BUILD, after `source BUILD/lammps.env` (LMP, LAMMPS_PLUGIN_PATH, LAMMPS_POTENTIALS,
   cement-build on PATH, the Python module).
 """
@@ -157,9 +158,11 @@ def doc_files(repo):
 
 
 def copy_repo(repo, dest):
-    """the repository's tracked files (git ls-files), else the tree without build folders"""
+    """the repository's files (tracked, and untracked ones git does not ignore: a page and the
+    input it names may be new), else the tree without build folders"""
     try:
-        out = subprocess.run(["git", "-C", repo, "ls-files", "-z"], check=True,
+        out = subprocess.run(["git", "-C", repo, "ls-files", "-z", "--cached", "--others",
+                              "--exclude-standard"], check=True,
                              capture_output=True).stdout.decode().split("\0")
         for rel in filter(None, out):
             src = os.path.join(repo, rel)
