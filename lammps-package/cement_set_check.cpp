@@ -127,25 +127,38 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   // will the set hold? The pair, released at rest at the set, carries the two masses beyond the
   // cement's reach (the end of its cohesion zone, where the cement stops pulling) if the work of
   // the pair's push minus the cement's pull stays positive all the way from r0 to the reach
-  // (other forces and the masses' inertia aside). Sampled on 64 intervals: exact for the
-  // bumper's and the 4-zone law's straight pieces up to the sampling of their kinks.
+  // (other forces and the masses' inertia aside): it will not hold. In an object the waves of
+  // the set gather the energy of several pairs (a block whose every pair's push did 72 % of the
+  // work its cement can take lost 9 of 117 bonds): a pair whose push does more than half that
+  // work is at risk. Sampled on 64 intervals: exact for the bumper's and the 4-zone law's
+  // straight pieces up to the sampling of their kinks.
   double reach, strength;
   reach_and_strength(bond->law_of(type), r0, reach, strength);
   const double fmid = pair_force_at(i1, i2, 0.5 * (r0 + reach), fpair);
-  bool fails = fpair > 0.0 && reach > r0;
-  constexpr int NSAMPLE = 64;
-  double work = 0.0, previous = fpair;
-  for (int k = 1; k <= NSAMPLE && fails; k++) {
-    const double rk = r0 + (reach - r0) * k / NSAMPLE;
-    const double fk = pair_force_at(i1, i2, rk, fpair) + bond->law_force(type, r0, rk, energy, zone);
-    work += 0.5 * (previous + fk) * (reach - r0) / NSAMPLE;
-    previous = fk;
-    if (work <= 0.0) fails = false;
+  int status = HOLDS;
+  if (fpair > 0.0 && reach > r0) {
+    constexpr int NSAMPLE = 64;
+    const double dr = (reach - r0) / NSAMPLE;
+    double push = 0.0, pull = 0.0, push_prev = fpair, pull_prev = 0.0;
+    bool always_ahead = true;    // the push's work ahead of the pull's all the way
+    for (int k = 1; k <= NSAMPLE; k++) {
+      const double rk = r0 + dr * k;
+      const double pk = pair_force_at(i1, i2, rk, fpair);
+      const double ck = -bond->law_force(type, r0, rk, energy, zone);
+      push += 0.5 * (push_prev + pk) * dr;
+      pull += 0.5 * (pull_prev + ck) * dr;
+      push_prev = pk;
+      pull_prev = ck;
+      if (push <= pull) always_ahead = false;
+    }
+    if (always_ahead) status = FAILS_TWO_BODY;
+    else if (push > 0.5 * pull) status = AT_RISK;
   }
-  if (fails && counted) nfailing += 1.0;
-  // the pair named in the warning: the hardest pushed of those that fail, else of all
-  const bool worse = (fails && !worst[FAILS]) ||
-      (fails == (worst[FAILS] != 0.0) && std::fabs(fpair) > std::fabs(worst[FPAIR]));
+  if (status == FAILS_TWO_BODY && counted) nfailing += 1.0;
+  if (status == AT_RISK && counted) natrisk += 1.0;
+  // the pair named in the warning: the hardest pushed of the worst status
+  const bool worse = status > worst[FAILS] ||
+      (status == worst[FAILS] && std::fabs(fpair) > std::fabs(worst[FPAIR]));
   if (!worse) return;
   worst[FPAIR] = fpair;
   worst[TAG1] = static_cast<double>(std::min(tag[i1], tag[i2]));
@@ -157,15 +170,15 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   worst[STRENGTH] = strength;
   worst[THRESHOLD] = threshold;
   worst[FMID] = fmid;
-  worst[FAILS] = fails ? 1.0 : 0.0;
+  worst[FAILS] = status;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void CementSetCheck::report(const char *when)
 {
-  double mine[3] = {nset, npushed, nfailing}, all[3];
-  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  double mine[4] = {nset, npushed, nfailing, natrisk}, all[4];
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
   double fmax = 0.0;
   MPI_Allreduce(&fcement_max, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
   // the pair to name: the worst failing one over all processors, else the hardest pushed
@@ -173,13 +186,13 @@ void CementSetCheck::report(const char *when)
     double key;
     int rank;
   } in{2.0 * worst[FAILS] + std::fabs(worst[FPAIR]) / (1.0 + std::fabs(worst[FPAIR])), comm->me},
-      out{0.0, 0};    // (a failing pair above any other, then by the force, in [0, 1))
+      out{0.0, 0};    // (by status, then by the force, in [0, 1))
   MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   double w[NWORST];
   std::copy(worst, worst + NWORST, w);
   MPI_Bcast(w, NWORST, MPI_DOUBLE, out.rank, world);
 
-  nset = npushed = nfailing = fcement_max = 0.0;
+  nset = npushed = nfailing = natrisk = fcement_max = 0.0;
   std::fill(worst, worst + NWORST, 0.0);
   if (all[0] == 0.0) return;    // nothing set since the last report: keep the last figures
   last[0] = all[0];
@@ -187,24 +200,28 @@ void CementSetCheck::report(const char *when)
   last[2] = all[1];
   last[3] = w[FPAIR];
   last[4] = all[2];
+  last[5] = all[3];
 
   if (comm->me != 0) return;
   utils::logmesg(lmp,
                  "Bond style cement: set {:.0f} bonds at the {}; largest cement force at the set "
                  "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach "
-                 "(largest pair force {:.6g}), {:.0f} of them will not hold\n",
-                 all[0], when, fmax, all[1], w[FPAIR], all[2]);
+                 "(largest pair force {:.6g}), {:.0f} of them will not hold, {:.0f} more at "
+                 "risk\n",
+                 all[0], when, fmax, all[1], w[FPAIR], all[2], all[3]);
+  // at risk only: no warning (a settled pair carrying the weight above it is pushed as hard,
+  // and the set adds nothing to that: inputs/cement_construction.in has 4 such pairs)
   if (all[2] == 0.0) return;
   error->warning(FLERR,
                  "Bond style cement: {:.0f} cement pairs set inside the pair style's reach will "
                  "not hold: from rest, the pair pushes them beyond the end of the cement's "
-                 "cohesion zone (its push does more work than the cement's pull can take). E.g. bond {:.0f}-{:.0f} (type {:.0f}) "
-                 "set at r = {:.6g}: pair force {:.6g} there and {:.6g} in the middle of the "
-                 "cohesion zone (positive = repulsive), pair threshold {:.6g}, against the "
-                 "cement's strength {:.6g} and reach r1 = {:.6g} (the end of its cohesion zone). "
-                 "Make the pair's threshold shorter than the cement's rest length (the distance "
-                 "at the set), or keep the pair out of cement pairs (special_bonds lj 0 for 1-2 "
-                 "neighbors, neigh_modify exclude)",
+                 "cohesion zone (its push does more work than the cement's pull can take). E.g. "
+                 "bond {:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}: pair force {:.6g} there "
+                 "and {:.6g} in the middle of the cohesion zone (positive = repulsive), pair "
+                 "threshold {:.6g}, against the cement's strength {:.6g} and reach r1 = {:.6g} "
+                 "(the end of its cohesion zone). Make the pair's threshold shorter than the "
+                 "cement's rest length (the distance at the set), or keep the pair out of cement "
+                 "pairs (special_bonds lj 0 for 1-2 neighbors, neigh_modify exclude)",
                  all[2], w[TAG1], w[TAG2], w[TYPE], w[R], w[FPAIR], w[FMID], w[THRESHOLD],
                  w[STRENGTH], w[REACH]);
 }

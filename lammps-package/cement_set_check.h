@@ -36,12 +36,14 @@ class CementSetCheck : protected Pointers {
   // the last report's figures, over all processors (also for the tests: extract("set_check"))
   // [0] bonds set, [1] largest |cement force| at the set, [2] cement pairs a pair style pushes
   // across at the set, [3] largest such pair force (positive = repulsive), [4] how many of those
-  // will not hold (released at rest, the pair pushes them beyond the cement's reach)
-  double last[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  // will not hold (released at rest, the pair pushes them beyond the cement's reach), [5] how
+  // many more are at risk (the push does more than half the work the cement's pull can take)
+  double last[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
  private:
   const BondCement *bond;
-  double nset = 0.0, fcement_max = 0.0, npushed = 0.0, nfailing = 0.0;
+  double nset = 0.0, fcement_max = 0.0, npushed = 0.0, nfailing = 0.0, natrisk = 0.0;
+  enum { HOLDS = 0, AT_RISK = 1, FAILS_TWO_BODY = 2 };
   // the pair pushed hardest on this processor: force, tags, type, r, r0, reach, strength,
   // threshold, the pair force in the middle of the cohesion zone (where the cement pulls
   // hardest); the worst over all processors is named in the warning

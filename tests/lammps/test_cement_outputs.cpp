@@ -45,7 +45,7 @@ std::vector<double> set_figures(LAMMPS_NS::LAMMPS *lmp)
   int dim = -1;
   auto *v = static_cast<double *>(lmp->force->bond->extract("set_check", dim));
   if (!v || dim != 1) return {};
-  return {v[0], v[1], v[2], v[3], v[4]};
+  return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 
 // "Bond style cement: set N bonds ...; K cement pairs ..." of an output: {N, F, K, F2}
@@ -54,10 +54,11 @@ std::vector<double> set_line(const std::string &output)
   static const std::regex line("Bond style cement: set ([0-9]+) bonds at the set-up; largest "
                                "cement force at the set ([-+0-9.eE]+) \\(force units\\); "
                                "([0-9]+) cement pairs inside the pair style's reach \\(largest "
-                               "pair force ([-+0-9.eE]+)\\), ([0-9]+) of them will not hold");
+                               "pair force ([-+0-9.eE]+)\\), ([0-9]+) of them will not hold, ([0-9]+) more at risk");
   std::smatch m;
   if (!std::regex_search(output, m, line)) return {};
-  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5])};
+  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5]),
+          std::stod(m[6])};
 }
 
 // a simple-cubic block of unit masses 1 m apart, nearest neighbours cemented (set), bumpers of
@@ -94,12 +95,13 @@ TEST_F(CementOutputs, SetCheckSoundSceneReportsNoForce)
   // threshold 0.9 m < the rest length 1.0 m: no pair force across the cement at the set
   commands(pair_scene(0.9, 1000.0, "1"));
   const auto fig = set_figures(lmp);
-  ASSERT_EQ(fig.size(), 5u);
+  ASSERT_EQ(fig.size(), 6u);
   EXPECT_EQ(fig[0], 1.0);    // one bond set
   EXPECT_EQ(fig[1], 0.0);    // an instant-set law: no force at the set
   EXPECT_EQ(fig[2], 0.0);
   EXPECT_EQ(fig[3], 0.0);
   EXPECT_EQ(fig[4], 0.0);
+  EXPECT_EQ(fig[5], 0.0);
 
   std::string output;
   ASSERT_EQ(run_lmp(pair_scene(0.9, 1000.0, "1"), output), 0) << output;
@@ -115,7 +117,7 @@ TEST_F(CementOutputs, SetCheckWarnsWhenTheBumperPushesAcrossTheCement)
   std::string output;
   ASSERT_EQ(run_lmp(pair_scene(1.2, 1000.0, "1"), output), 0) << output;
   const auto fig = set_line(output);
-  ASSERT_EQ(fig.size(), 5u) << output;
+  ASSERT_EQ(fig.size(), 6u) << output;
   EXPECT_EQ(fig[0], 1.0);
   EXPECT_EQ(fig[2], 1.0);
   EXPECT_NEAR(fig[3], 200.0, 1e-9);
@@ -131,13 +133,13 @@ TEST_F(CementOutputs, SetCheckWarnsWhenTheBumperPushesAcrossTheCement)
   // (the pair's force is then what it was before the set, e.g. a weight the pair carries)
   commands(pair_scene(1.02, 100.0, "1"));
   auto weak = set_figures(lmp);
-  ASSERT_EQ(weak.size(), 5u);
+  ASSERT_EQ(weak.size(), 6u);
   EXPECT_EQ(weak[2], 1.0);
   EXPECT_NEAR(weak[3], 2.0, 1e-9);
   EXPECT_EQ(weak[4], 0.0);
   ASSERT_EQ(run_lmp(pair_scene(1.02, 100.0, "1"), output), 0) << output;
   EXPECT_THAT(output, HasSubstr("1 cement pairs inside the pair style's reach (largest pair force "
-                                "2), 0 of them will not hold"));
+                                "2), 0 of them will not hold, 0 more at risk"));
   EXPECT_THAT(output, Not(HasSubstr("WARNING")));
   // a weak bumper that still pushes at the cement's reach (threshold 1.15 m > r1 = 1.1 m,
   // 10 N/m: 1.5 N at the set): the cement out-pulls it 3 mm out, the set holds
@@ -145,6 +147,7 @@ TEST_F(CementOutputs, SetCheckWarnsWhenTheBumperPushesAcrossTheCement)
   commands(pair_scene(1.15, 10.0, "1"));
   EXPECT_EQ(set_figures(lmp)[2], 1.0);
   EXPECT_EQ(set_figures(lmp)[4], 0.0);
+  EXPECT_EQ(set_figures(lmp)[5], 0.0);
   // a stiff bumper whose threshold is inside the cohesion zone (1.09 m < r1, 1e5 N/m: 9000 N at
   // the set against a strength of 25 N): an equilibrium exists near 1.09 m, but from rest the
   // push throws the masses beyond the reach
@@ -154,12 +157,16 @@ TEST_F(CementOutputs, SetCheckWarnsWhenTheBumperPushesAcrossTheCement)
   // the work criterion on both sides of its edge: the push k (L - r) against the tent's pull,
   // k = k2 = 500 N/m, L inside the cohesion zone: from rest the masses reach r1 = 1.1 m only if
   // the push's whole work k (L - r0)^2 / 2 exceeds the pull's work to r1, k2 z2^2 / 4 = 1.25 J,
-  // i.e. L - r0 > sqrt(0.005) = 0.0707 m
-  for (const double L : {1.06, 1.08}) {
+  // i.e. L - r0 > sqrt(0.005) = 0.0707 m; at risk above half that work, L - r0 > 0.05 m
+  for (const double L : {1.04, 1.06, 1.08}) {
     restart_instance();
     commands(pair_scene(L, 500.0, "1"));
     EXPECT_EQ(set_figures(lmp)[4], L > 1.0707 ? 1.0 : 0.0) << L;
+    EXPECT_EQ(set_figures(lmp)[5], L > 1.05 && L < 1.0707 ? 1.0 : 0.0) << L;
   }
+  ASSERT_EQ(run_lmp(pair_scene(1.06, 500.0, "1"), output), 0) << output;
+  EXPECT_THAT(output, HasSubstr("0 of them will not hold, 1 more at risk"));
+  EXPECT_THAT(output, Not(HasSubstr("WARNING")));    // at risk: reported, not warned about
 }
 
 TEST_F(CementOutputs, SetCheckFollowsSpecialBondsAndExclusions)
@@ -183,7 +190,7 @@ TEST_F(CementOutputs, SetCheckReportsTheForceOfAFixedLawAtItsFirstEvaluation)
            "bond_style cement\nbond_coeff 1 zones 500 500 500 1.0 0.2 0.02\n"
            "create_bonds single/bond 1 1 2\nrun 0 post no\n");
   const auto fig = set_figures(lmp);
-  ASSERT_EQ(fig.size(), 5u);
+  ASSERT_EQ(fig.size(), 6u);
   EXPECT_EQ(fig[0], 1.0);
   EXPECT_NEAR(fig[1], 500.0 * 0.05, 1e-9);
   EXPECT_EQ(fig[2], 0.0);
@@ -200,7 +207,7 @@ TEST_F(CementOutputs, SetCheckSameOnOneAndTwoRanksNewtonOnOff)
       std::string output;
       ASSERT_EQ(run_lmp(block_scene(1.2, newton), output, "", np), 0) << output;
       const auto fig = set_line(output);
-      ASSERT_EQ(fig.size(), 5u) << output;
+      ASSERT_EQ(fig.size(), 6u) << output;
       const double nbonds = after(output, "BONDS");
       EXPECT_EQ(fig[0], nbonds) << newton << " np " << np;    // every bond set once
       EXPECT_EQ(fig[2], nbonds) << newton << " np " << np;    // and every one pushed
