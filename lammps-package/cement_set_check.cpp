@@ -1,0 +1,227 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+
+   The set check of bond_style cement (property P1): what force the set
+   adds, reported once per set-up and run. See cement_set_check.h and
+   doc/bond_cement.rst ("The set check").
+------------------------------------------------------------------------- */
+
+#include "cement_set_check.h"
+
+#include "atom.h"
+#include "bond_cement.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "neighbor.h"
+#include "pair.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+namespace {
+// where the cement stops holding (the end of the cohesion zone, zone 2/3) and its largest
+// attraction, for law `p` at rest length r0
+void reach_and_strength(const CementLaw &p, double r0, double &reach, double &strength)
+{
+  const double scale = p.relative ? r0 : 1.0;
+  if (p.kind == CementLaw::ZONES) {
+    reach = r0 + scale * p.zones.z2;
+    strength = 0.5 * p.zones.k2 * scale * p.zones.z2;
+    return;
+  }
+  reach = r0 + scale * CementKernel::cement_nodes_bonded_extension(p.nodes);
+  double fmin = 0.0;
+  for (int k = 0; k < p.nodes.n; k++)
+    if (p.nodes.d[k] >= 0.0) fmin = std::min(fmin, p.nodes.f[k]);
+  strength = -fmin * scale;
+}
+
+// LAMMPS's own pair exclusions (neigh_modify exclude type/group/molecule), as NPair::exclusion()
+bool excluded(const Neighbor *neighbor, const Atom *atom, int i, int j)
+{
+  if (!neighbor->exclude) return false;
+  const int itype = atom->type[i], jtype = atom->type[j];
+  const int *mask = atom->mask;
+  if (neighbor->nex_type && neighbor->ex_type[itype][jtype]) return true;
+  for (int m = 0; m < neighbor->nex_group; m++) {
+    if ((mask[i] & neighbor->ex1_bit[m]) && (mask[j] & neighbor->ex2_bit[m])) return true;
+    if ((mask[i] & neighbor->ex2_bit[m]) && (mask[j] & neighbor->ex1_bit[m])) return true;
+  }
+  const tagint *molecule = atom->molecule;
+  for (int m = 0; m < neighbor->nex_mol && molecule; m++) {
+    if (!(mask[i] & neighbor->ex_mol_bit[m]) || !(mask[j] & neighbor->ex_mol_bit[m])) continue;
+    if (neighbor->ex_mol_intra[m] ? molecule[i] == molecule[j] : molecule[i] != molecule[j])
+      return true;
+  }
+  return false;
+}
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   the pair style's force across i1-i2 at distance r (positive = repulsive)
+   as the pair sees a bonded 1-2 pair (special_bonds lj weight), 0 if the
+   pair style has no single() or excludes the pair; threshold: the pair's
+   reach for these types (pair_style bumper's L, else its cutoff)
+------------------------------------------------------------------------- */
+
+double CementSetCheck::pair_force(int i1, int i2, double r, double &threshold) const
+{
+  threshold = 0.0;
+  Pair *pair = force->pair;
+  if (!pair || !pair->single_enable || !pair->cutsq) return 0.0;
+  const int itype = atom->type[i1], jtype = atom->type[i2];
+  const double rsq = r * r;
+  if (rsq >= pair->cutsq[itype][jtype]) return 0.0;
+  const double factor_lj = force->special_lj[1];
+  if (factor_lj == 0.0 || excluded(neighbor, atom, i1, i2)) return 0.0;
+  int dim = -1;
+  auto **threshold_of = static_cast<double **>(pair->extract("L", dim));
+  threshold = (threshold_of && dim == 2) ? threshold_of[itype][jtype]
+                                         : std::sqrt(pair->cutsq[itype][jtype]);
+  double fforce = 0.0;
+  pair->single(i1, i2, itype, jtype, rsq, force->special_coul[1], factor_lj, fforce);
+  return fforce * r;
+}
+
+/* ----------------------------------------------------------------------
+   the pair's force across i1-i2 if they were at distance r: pair_style
+   bumper's elastic law k (L - r) (its extract("k"), extract("L")); for
+   another pair style, its force now (single() takes the distance from the
+   positions), `fnow`
+------------------------------------------------------------------------- */
+
+double CementSetCheck::pair_force_at(int i1, int i2, double r, double fnow) const
+{
+  Pair *pair = force->pair;
+  int dimk = -1, diml = -1;
+  auto **k = static_cast<double **>(pair->extract("k", dimk));
+  auto **L = static_cast<double **>(pair->extract("L", diml));
+  if (!k || !L || dimk != 2 || diml != 2) return fnow;
+  const int itype = atom->type[i1], jtype = atom->type[i2];
+  return force->special_lj[1] * k[itype][jtype] * std::max(0.0, L[itype][jtype] - r);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, double r)
+{
+  // with newton_bond off a bond between two processors is on both lists: counted where the atom
+  // of the lower ID is owned (as the break records)
+  const tagint *tag = atom->tag;
+  const int lo = (tag[i1] < tag[i2]) ? i1 : i2;
+  const bool counted = force->newton_bond || lo < atom->nlocal;
+  double energy;
+  int zone;
+  const double fcement = bond->law_force(type, r0, r, energy, zone);
+  if (counted) nset += 1.0;
+  fcement_max = std::max(fcement_max, std::fabs(fcement));
+
+  double threshold;
+  const double fpair = pair_force(i1, i2, r, threshold);
+  if (fpair == 0.0) return;
+  if (counted) npushed += 1.0;
+
+  // will the set hold? The pair, released at rest at the set, carries the two masses beyond the
+  // cement's reach (the end of its cohesion zone, where the cement stops pulling) if the work of
+  // the pair's push minus the cement's pull stays positive all the way from r0 to the reach
+  // (other forces and the masses' inertia aside): it will not hold. In an object the waves of
+  // the set gather the energy of several pairs (a block whose every pair's push did 72 % of the
+  // work its cement can take lost 9 of 117 bonds): a pair whose push does more than half that
+  // work is at risk. Sampled on 64 intervals: exact for the bumper's and the 4-zone law's
+  // straight pieces up to the sampling of their kinks.
+  double reach, strength;
+  reach_and_strength(bond->law_of(type), r0, reach, strength);
+  const double fmid = pair_force_at(i1, i2, 0.5 * (r0 + reach), fpair);
+  int status = HOLDS;
+  if (fpair > 0.0 && reach > r0) {
+    constexpr int NSAMPLE = 64;
+    const double dr = (reach - r0) / NSAMPLE;
+    double push = 0.0, pull = 0.0, push_prev = fpair, pull_prev = 0.0;
+    bool always_ahead = true;    // the push's work ahead of the pull's all the way
+    for (int k = 1; k <= NSAMPLE; k++) {
+      const double rk = r0 + dr * k;
+      const double pk = pair_force_at(i1, i2, rk, fpair);
+      const double ck = -bond->law_force(type, r0, rk, energy, zone);
+      push += 0.5 * (push_prev + pk) * dr;
+      pull += 0.5 * (pull_prev + ck) * dr;
+      push_prev = pk;
+      pull_prev = ck;
+      if (push <= pull) always_ahead = false;
+    }
+    if (always_ahead) status = FAILS_TWO_BODY;
+    else if (push > 0.5 * pull) status = AT_RISK;
+  }
+  if (status == FAILS_TWO_BODY && counted) nfailing += 1.0;
+  if (status == AT_RISK && counted) natrisk += 1.0;
+  // the pair named in the warning: the hardest pushed of the worst status
+  const bool worse = status > worst[FAILS] ||
+      (status == worst[FAILS] && std::fabs(fpair) > std::fabs(worst[FPAIR]));
+  if (!worse) return;
+  worst[FPAIR] = fpair;
+  worst[TAG1] = static_cast<double>(std::min(tag[i1], tag[i2]));
+  worst[TAG2] = static_cast<double>(std::max(tag[i1], tag[i2]));
+  worst[TYPE] = type;
+  worst[R] = r;
+  worst[R0] = r0;
+  worst[REACH] = reach;
+  worst[STRENGTH] = strength;
+  worst[THRESHOLD] = threshold;
+  worst[FMID] = fmid;
+  worst[FAILS] = status;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementSetCheck::report(const char *when)
+{
+  double mine[4] = {nset, npushed, nfailing, natrisk}, all[4];
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  double fmax = 0.0;
+  MPI_Allreduce(&fcement_max, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  // the pair to name: the worst failing one over all processors, else the hardest pushed
+  struct {
+    double key;
+    int rank;
+  } in{2.0 * worst[FAILS] + std::fabs(worst[FPAIR]) / (1.0 + std::fabs(worst[FPAIR])), comm->me},
+      out{0.0, 0};    // (by status, then by the force, in [0, 1))
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  double w[NWORST];
+  std::copy(worst, worst + NWORST, w);
+  MPI_Bcast(w, NWORST, MPI_DOUBLE, out.rank, world);
+
+  nset = npushed = nfailing = natrisk = fcement_max = 0.0;
+  std::fill(worst, worst + NWORST, 0.0);
+  if (all[0] == 0.0) return;    // nothing set since the last report: keep the last figures
+  last[0] = all[0];
+  last[1] = fmax;
+  last[2] = all[1];
+  last[3] = w[FPAIR];
+  last[4] = all[2];
+  last[5] = all[3];
+
+  if (comm->me != 0) return;
+  utils::logmesg(lmp,
+                 "Bond style cement: set {:.0f} bonds at the {}; largest cement force at the set "
+                 "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach "
+                 "(largest pair force {:.6g}), {:.0f} of them will not hold, {:.0f} more at "
+                 "risk\n",
+                 all[0], when, fmax, all[1], w[FPAIR], all[2], all[3]);
+  // at risk only: no warning (a settled pair carrying the weight above it is pushed as hard,
+  // and the set adds nothing to that: inputs/cement_construction.in has 4 such pairs)
+  if (all[2] == 0.0) return;
+  error->warning(FLERR,
+                 "Bond style cement: {:.0f} cement pairs set inside the pair style's reach will "
+                 "not hold: from rest, the pair pushes them beyond the end of the cement's "
+                 "cohesion zone (its push does more work than the cement's pull can take). E.g. "
+                 "bond {:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}: pair force {:.6g} there "
+                 "and {:.6g} in the middle of the cohesion zone (positive = repulsive), pair "
+                 "threshold {:.6g}, against the cement's strength {:.6g} and reach r1 = {:.6g} "
+                 "(the end of its cohesion zone). Make the pair's threshold shorter than the "
+                 "cement's rest length (the distance at the set), or keep the pair out of cement "
+                 "pairs (special_bonds lj 0 for 1-2 neighbors, neigh_modify exclude)",
+                 all[2], w[TAG1], w[TAG2], w[TYPE], w[R], w[FPAIR], w[FMID], w[THRESHOLD],
+                 w[STRENGTH], w[REACH]);
+}
