@@ -5,6 +5,7 @@
 #include "assembly.h"
 
 #include "geometry.h"
+#include "network.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,18 @@ void move_to_origin(Atom &a)
     p -= lo;
     for (int d = 0; d < 3; ++d)
       if (std::abs(p[d]) < 1e-12 * a.spacing) p[d] = 0.0;    // round-off of the relaxation
+  }
+}
+
+void relax_in_frame(Atom &a)
+{
+  if (a.kind == "wedge") {
+    const Atom built = a;
+    relax(a);
+    centre_wedge(a, built);
+  } else {
+    relax(a);
+    move_to_origin(a);
   }
 }
 

@@ -13,6 +13,11 @@ namespace CementBuild {
 // Translate the atom so that its lowest corner (min x, min y, min z) is at the origin.
 void move_to_origin(Atom &a);
 
+// relax() the atom to its prestressed equilibrium and put it in its own frame: the lowest corner
+// at the origin (move_to_origin), or for a wedge its arch centre (centre_wedge). What cement-build
+// writes for one atom, and what a scene places.
+void relax_in_frame(Atom &a);
+
 // Distances between copies of an atom in a wall: along x and y (side by side, faces a gap apart) and
 // along z (stacked, the Lego studs / hexagonal nesting masses in the hollows of the atom above,
 // bottom face a gap above the top face, or the nesting layer a gap below the hcp site above).

@@ -11,6 +11,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CementBuild {
@@ -48,6 +49,9 @@ struct Atom {
   bool volumetric = true;           // a "block": must be rigid (exactly 6 zero modes)
   int paper_masses = 0, paper_links = 0;    // the paper's counts (SPEC section 2), 0 = none
   double spacing = 0.0;             // the characteristic link length a (for tolerances)
+  std::vector<Link> cement;         // cement bonds between atoms (cement-build scene --cement),
+                                    // written after the links as LAMMPS bond type n + 1
+  std::vector<std::pair<std::string, double>> vars;    // more cb_* variables for the .coeffs file
 
   int nmasses() const { return static_cast<int>(x.size()); }
   int nlinks() const { return static_cast<int>(links.size()); }
@@ -63,6 +67,8 @@ struct AtomParams {
                               // which puts the outer links under tension (see doc/builders.md)
   int nx = 4, ny = 2, nz = 2; // cells of the parallelepiped / Lego (paper: 4 x 2 x 2)
   int helix_masses = 100;     // N of the helix (paper Figure 9: 100)
+  double wedge_angle = 20.0;  // wedge (voussoir): the angle of arch it fills, degrees (--angle)
+  double wedge_gap = 0.002;   // wedge: clearance to the next voussoir at mid-thickness (m, --gap)
 };
 
 }    // namespace CementBuild

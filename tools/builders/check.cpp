@@ -130,19 +130,20 @@ std::string describe(const Atom &a, const AtomReport &r)
   for (const Link &l : a.links) ++count[l.type];
   for (size_t t = 0; t < a.types.size(); ++t)
     s << "  bond type " << t + 1 << ": " << count[t] << " x " << a.types[t].name << ", built "
-      << a.types[t].built << ", k " << a.types[t].k << " r0 " << a.types[t].r0 << " gamma "
-      << a.types[t].gamma << (a.types[t].prestressed ? " (prestressed strut)" : "") << "\n";
+      << a.types[t].built << " m, k " << a.types[t].k << " N/m, r0 " << a.types[t].r0 << " m, gamma "
+      << a.types[t].gamma << " N s/m" << (a.types[t].prestressed ? " (prestressed strut)" : "") << "\n";
   if (!r.sparse)
     s << "  stiffness: " << r.modes.zero << " zero modes, " << r.modes.negative
-      << " negative, smallest non-zero eigenvalue " << r.modes.lambda_min_nonzero << ", largest "
-      << r.modes.lambda_max << "\n";
+      << " negative, smallest non-zero eigenvalue " << r.modes.lambda_min_nonzero << " N/m, largest "
+      << r.modes.lambda_max << " N/m\n";
   else
     s << "  stiffness (sparse): " << r.modes.zero << " zero modes, " << r.modes.negative
-      << " negative, smallest non-zero eigenvalue " << r.modes.lambda_min_nonzero << " (LOBPCG), largest "
-      << r.modes.lambda_max << " (Lanczos)\n";
-  s << "  at rest: energy " << r.energy << " (prestress), largest force " << r.max_force << "\n";
-  s << "  timestep: single stiffest link limit " << r.dt.link_limit << ", whole atom limit "
-    << r.dt.network_limit << ", suggested " << r.dt.suggested << "\n";
+      << " negative, smallest non-zero eigenvalue " << r.modes.lambda_min_nonzero << " N/m (LOBPCG), largest "
+      << r.modes.lambda_max << " N/m (Lanczos)\n";
+  s << "  at rest: energy " << r.energy << " J (prestress), largest force " << r.max_force << " N\n";
+  s << "  timestep: single stiffest link limit " << r.dt.link_limit << " s, whole atom limit "
+    << r.dt.network_limit << " s, suggested " << r.dt.suggested << " s (for the --mass " << a.mass
+    << " kg of each mass)\n";
   return s.str();
 }
 

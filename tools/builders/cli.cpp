@@ -8,6 +8,9 @@
 #include "check.h"
 #include "geometry.h"
 #include "network.h"
+#include "options.h"
+#include "scale.h"
+#include "scene.h"
 #include "size.h"
 #include "writer.h"
 
@@ -42,9 +45,17 @@ WHAT (one atom):
   triple-hexagonal      3 stackable prisms in a row, 8 masses merged: 52 masses (193, paper 191)
   slat                  flat 2 x 6 grid: 12 masses, 38 links
   helix                 N masses, 3N-6 + N-4 links  (--masses N, default 100)
+  wedge                 a voussoir: the parallelepiped's cells bent round an arch centre (the
+                        origin), filling --angle degrees of arch  (--cells NX NY NZ, --angle)
 WHAT (assemblies, each atom its own molecule ID, bottom row first):
   column                --blocks N triple-hexagonal atoms stacked (default 3)
   wall                  --of hexa|lego|ATOM --rows R --columns C [--stagger]
+WHAT (sub-commands):
+  scene FILE            any structure: atoms placed by a scene file, with their cement bonds
+                        (cement-build scene --help for the format)
+  check DATA            the scales of a scene before it runs: stable timestep, wave speed
+                        against the impact, the standing structure's cement forces against
+                        its strength, with verdicts (cement-build check --help)
 
 Options (SI units; defaults in brackets; allowed ranges after them):
   -o, --output FILE     file to write (required); FILE.coeffs is written next to it
@@ -58,8 +69,10 @@ Options (SI units; defaults in brackets; allowed ranges after them):
   --prestress P         struts (body diagonals, helix i-i+4) are P longer than built,
                         which puts the outer links under tension     [0.02; slat, helix 0]
                         0 to 0.5 (0.5 excluded); not for the slat (it has no struts)
-  --cells NX NY NZ      cells of the parallelepiped / Lego           [4 2 2]  1 to 100000 each,
+  --cells NX NY NZ      cells of the parallelepiped / Lego / wedge        [4 2 2]  1 to 100000 each,
                         at most 1e6 masses (and the memory this machine has)
+  --angle DEG           the angle of arch a wedge fills, degrees      [20]    0 to 90, 0 excluded
+                        (two wedges turned by DEG about y are --gap apart at mid-thickness)
   --masses N            masses of the helix                          [100]   5 to 450
   --blocks N            atoms in a column (column only)              [3]     1 to 1e6
   --rows R --columns C  atoms in a wall (wall only)                  [2 x 3] 1 to 1e6 each
@@ -99,61 +112,6 @@ struct Request {
   std::set<std::string> given;             // options on the command line (canonical names)
   std::map<std::string, std::string> text; // as typed, for the checks made once --spacing is known
 };
-
-std::string number_text(double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
-
-// Numbers: "not a number" and "out of range" are different errors, and both name the option.
-double parse_number(const std::string &opt, const std::string &v)
-{
-  char *end = nullptr;
-  errno = 0;
-  const double d = v.empty() || std::isspace(static_cast<unsigned char>(v[0]))
-      ? NAN : std::strtod(v.c_str(), &end);
-  if (v.empty() || !end || *end != '\0' || std::isnan(d))
-    throw BuildError(opt + " needs a number, got '" + v + "'");
-  return d;    // an overflow (1e400) is +-inf here, and out of every range below
-}
-
-// lo <= d <= hi, or lo < d (lo_open) / d < hi (hi_open); unit after the range, note after that
-void check_range(const std::string &opt, const std::string &v, double d, double lo, double hi,
-                 bool lo_open, bool hi_open, const std::string &unit = "", const std::string &note = "")
-{
-  const bool ok = (lo_open ? d > lo : d >= lo) && (hi_open ? d < hi : d <= hi);
-  if (ok) return;
-  std::string range = number_text(lo) + " to " + number_text(hi) + (unit.empty() ? "" : " " + unit);
-  if (lo_open && hi_open) range += ", both excluded";
-  else if (lo_open) range += ", " + number_text(lo) + " excluded";
-  else if (hi_open) range += ", " + number_text(hi) + " excluded";
-  throw BuildError(opt + " " + v + " is out of range (allowed range " + range +
-                   (note.empty() ? "" : "; " + note) + ")");
-}
-
-double number_in(const std::string &opt, const std::string &v, double lo, double hi, bool lo_open,
-                 bool hi_open, const std::string &unit = "", const std::string &note = "")
-{
-  const double d = parse_number(opt, v);
-  check_range(opt, v, d, lo, hi, lo_open, hi_open, unit, note);
-  return d;
-}
-
-int integer_in(const std::string &opt, const std::string &v, long long lo, long long hi)
-{
-  size_t k = (!v.empty() && (v[0] == '-' || v[0] == '+')) ? 1 : 0;
-  bool digits = k < v.size();
-  for (size_t n = k; n < v.size(); ++n) digits = digits && std::isdigit(static_cast<unsigned char>(v[n]));
-  if (!digits) throw BuildError(opt + " needs an integer, got '" + v + "'");
-  errno = 0;
-  const long long n = std::strtoll(v.c_str(), nullptr, 10);
-  if (errno == ERANGE || n < lo || n > hi)
-    throw BuildError(opt + " " + v + " is out of range (allowed range " + std::to_string(lo) + " to " +
-                     std::to_string(hi) + ")");
-  return static_cast<int>(n);
-}
 
 // the limits of the options (SI units); see --help and doc/builders.md
 constexpr double kMinSpacing = 1e-9, kMaxSpacing = 1e6;     // m
@@ -263,7 +221,9 @@ Request parse(const std::vector<std::string> &args)
     const char *to;
   };
   const Applies rules[] = {
-      {"--cells", atom == "parallelepiped" || atom == "lego", "parallelepiped and lego (also as a wall --of them)"},
+      {"--cells", atom == "parallelepiped" || atom == "lego" || atom == "wedge",
+       "parallelepiped, lego and wedge (also as a wall --of them)"},
+      {"--angle", atom == "wedge", "wedge"},
       {"--masses", atom == "helix", "helix (also as a wall --of helix)"},
       {"--prestress", atom != "slat", "atoms with prestressed links: every atom but the slat"},
       {"--blocks", q.what == "column", "column"},
@@ -298,6 +258,7 @@ Request parse(const std::vector<std::string> &args)
   if (q.text.count("--diameter"))
     q.write.diameter = number_in("--diameter", q.text["--diameter"], 0.0, 10.0 * a, true, false, "", links10);
   if (!q.given.count("--prestress")) q.atom.prestress = default_prestress(atom);
+  q.atom.wedge_gap = q.wall.gap;
   if (q.coeffs.empty() && !q.given.count("--coeffs")) q.coeffs = q.output + ".coeffs";
   return q;
 }
@@ -321,6 +282,10 @@ std::string build_name(const Request &q, const std::string &atom)
 
 int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
 {
+  if (!args.empty() && args[0] == "scene")
+    return run_scene(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
+  if (!args.empty() && args[0] == "check")
+    return run_check(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   try {
     Request q = parse(args);
     if (q.help) {
@@ -342,8 +307,7 @@ int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostrea
     // 1. geometry and 2. links of the one atom everything is made of
     Atom atom = make_atom(name, q.atom);
     // its prestressed equilibrium: the one regular shape, at rest
-    relax(atom);
-    move_to_origin(atom);
+    relax_in_frame(atom);
     // 3. check
     const AtomReport report = analyse_atom(atom);
     check_atom(atom, report);

@@ -239,7 +239,7 @@ const std::vector<std::string> &atom_names()
 {
   static const std::vector<std::string> names = {
       "cube", "parallelepiped", "lego", "hexagonal-compact", "hexagonal-stackable",
-      "triple-hexagonal", "slat", "helix"};
+      "triple-hexagonal", "slat", "helix", "wedge"};
   return names;
 }
 
@@ -411,6 +411,90 @@ Atom make_helix(const AtomParams &p)
   return atom;
 }
 
+Atom make_wedge(const AtomParams &p)
+{
+  // The parallelepiped's cells bent round the arch centre (the origin): node (i, j, k) at angle
+  // phi_i = (i / nx - 1/2) theta_in from +z, radius R_k = R_in + k a, depth y = j a. Radial and
+  // depth edges keep the length a; tangential edges are chords 2 R_k sin(dphi / 2), one length
+  // (one bond type) per layer k; the 4 body diagonals of a cell layer share one length. R_mid is
+  // chosen so that the chord at mid-thickness is a. theta_in is the wedge's --angle less the
+  // clearance: two wedges turned by --angle about the y axis are --gap apart at mid-thickness.
+  const double a = p.spacing;
+  const double pi = std::acos(-1.0);
+  const int nx = p.nx, ny = p.ny, nz = p.nz;
+  const double theta = p.wedge_angle * pi / 180.0;
+  if (!(p.wedge_angle > 0.0 && p.wedge_angle <= 90.0))
+    throw BuildError("--angle " + std::to_string(p.wedge_angle) +
+                     " is out of range (allowed range 0 to 90 degrees, 0 excluded)");
+  double theta_in = theta, r_mid = 0.0;
+  for (int it = 0; it < 50; ++it) {
+    r_mid = a / (2.0 * std::sin(0.5 * theta_in / nx));
+    theta_in = theta - 2.0 * std::asin(std::min(1.0, p.wedge_gap / (2.0 * r_mid)));
+  }
+  if (!(theta_in > 0.0))
+    throw BuildError("--gap is too large for a wedge of --angle " + std::to_string(p.wedge_angle) +
+                     " degrees: nothing of the wedge is left");
+  const double r_in = r_mid - 0.5 * nz * a;
+  if (!(r_in > 0.0))
+    throw BuildError("a wedge of --angle " + std::to_string(p.wedge_angle) + " degrees and " +
+                     std::to_string(nz) + " radial cells would reach past its arch centre: "
+                     "give a smaller --angle or fewer cells NZ");
+  NetworkBuilder b(1e-6 * a);
+  const int edge = b.add_type("edge (radial, depth)", false);
+  std::vector<int> chord(nz + 1), diag(nz);
+  for (int k = 0; k <= nz; ++k) chord[k] = b.add_type("tangential edge, layer " + std::to_string(k), false);
+  for (int k = 0; k < nz; ++k) diag[k] = b.add_type("body diagonal, layer " + std::to_string(k), true);
+  std::vector<int> node((nx + 1) * (ny + 1) * (nz + 1));
+  auto id = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        const double phi = (static_cast<double>(i) / nx - 0.5) * theta_in, r = r_in + k * a;
+        node[id(i, j, k)] = b.mass(Vec3(r * std::sin(phi), j * a, r * std::cos(phi)));
+      }
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        if (i < nx) b.link(node[id(i, j, k)], node[id(i + 1, j, k)], chord[k]);
+        if (j < ny) b.link(node[id(i, j, k)], node[id(i, j + 1, k)], edge);
+        if (k < nz) b.link(node[id(i, j, k)], node[id(i, j, k + 1)], edge);
+      }
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        b.link(node[id(i, j, k)], node[id(i + 1, j + 1, k + 1)], diag[k]);
+        b.link(node[id(i + 1, j, k)], node[id(i, j + 1, k + 1)], diag[k]);
+        b.link(node[id(i, j + 1, k)], node[id(i + 1, j, k + 1)], diag[k]);
+        b.link(node[id(i + 1, j + 1, k)], node[id(i, j, k + 1)], diag[k]);
+      }
+  Atom atom = b.finish("wedge", p.mass, a);
+  set_link_coefficients(atom, p);
+  atom.vars = {{"cb_wedge_angle", p.wedge_angle},
+               {"cb_wedge_r_in", r_in},
+               {"cb_wedge_r_out", r_in + nz * a}};
+  return atom;
+}
+
+void centre_wedge(Atom &relaxed, const Atom &built)
+{
+  // the relaxed wedge is (to the prestress's first order) the built one grown about its centroid
+  // c by a factor s: moving it by (s - 1) c makes that growth about the arch centre (the origin),
+  // which keeps the angles of its faces, so that wedges turned by --angle about y stay --gap apart
+  Vec3 c = Vec3::Zero(), c0 = Vec3::Zero();
+  for (const Vec3 &p : relaxed.x) c += p;
+  for (const Vec3 &p : built.x) c0 += p;
+  c /= relaxed.nmasses();
+  c0 /= built.nmasses();
+  double r2 = 0.0, b2 = 0.0;
+  for (const Vec3 &p : relaxed.x) r2 += (p - c).squaredNorm();
+  for (const Vec3 &p : built.x) b2 += (p - c0).squaredNorm();
+  const double s = std::sqrt(r2 / b2);
+  const Vec3 shift = s * c0 - c;    // the centroid goes where a growth about the origin puts it
+  for (Vec3 &p : relaxed.x) p += shift;
+  for (auto &v : relaxed.vars)
+    if (v.first != "cb_wedge_angle") v.second *= s;
+}
+
 Atom make_atom(const std::string &name, const AtomParams &p)
 {
   check_params(p);
@@ -424,6 +508,7 @@ Atom make_atom(const std::string &name, const AtomParams &p)
   if (name == "triple-hexagonal") return make_triple_hexagonal(p);
   if (name == "slat") return make_slat(p);
   if (name == "helix") return make_helix(p);
+  if (name == "wedge") return make_wedge(p);
   std::string known;
   for (const auto &n : atom_names()) known += (known.empty() ? "" : ", ") + n;
   throw BuildError("unknown atom '" + name + "' (known: " + known + ")");

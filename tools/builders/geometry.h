@@ -28,6 +28,13 @@ Atom make_hexagonal_stackable(const AtomParams &p);
 Atom make_triple_hexagonal(const AtomParams &p);
 Atom make_slat(const AtomParams &p);
 Atom make_helix(const AtomParams &p);
+// A voussoir: the parallelepiped's cells (--cells NX NY NZ: along the arch, its depth, its
+// thickness) bent round the arch centre, filling --angle degrees of arch less the --gap; the
+// arch centre is the origin and the wedge's axis is +z (doc/builders.md, Wedges).
+Atom make_wedge(const AtomParams &p);
+// After relax(): put the relaxed wedge back on its arch centre (it grows a little about its
+// centroid as the prestress settles).
+void centre_wedge(Atom &relaxed, const Atom &built);
 
 // Check the parameters every atom needs (positive sizes, prestress in [0, 0.5), ...).
 void check_params(const AtomParams &p);

@@ -20,7 +20,7 @@ namespace {
 double atom_masses(const std::string &name, const AtomParams &p)
 {
   const double nx = p.nx, ny = p.ny, nz = p.nz;
-  if (name == "parallelepiped") return (nx + 1) * (ny + 1) * (nz + 1);
+  if (name == "parallelepiped" || name == "wedge") return (nx + 1) * (ny + 1) * (nz + 1);
   if (name == "lego") return (nx + 1) * (ny + 1) * (nz + 1) + nx * ny;
   if (name == "helix") return p.helix_masses;
   // the fixed atoms (tests/tools/test_builders_limits.cpp checks these against make_atom)

@@ -34,9 +34,13 @@ std::string bond_type_comment(const Atom &a, const WriteOptions &w)
   std::vector<int> count(a.types.size(), 0);
   for (const Link &l : a.links) ++count[l.type];
   s << "# bond types: 1.." << a.types.size() << " links inside the atoms (bond_style viscoelastic)";
-  if (w.cement_types > 0)
+  if (w.cement_types > 0 && a.cement.empty())
     s << ", " << a.types.size() + 1 << ".." << a.types.size() + w.cement_types
       << " reserved for cement (create_bonds, not written here)";
+  else if (w.cement_types > 0)
+    s << ", " << a.types.size() + 1 << " the " << a.cement.size()
+      << " cement bonds written here (bond_style cement, r0 set), " << a.types.size() + 1 << ".."
+      << a.types.size() + w.cement_types << " reserved for cement";
   s << "\n";
   for (size_t t = 0; t < a.types.size(); ++t)
     s << "#   " << t + 1 << " " << a.types[t].name << ": " << count[t] << " links, built length "
@@ -80,7 +84,10 @@ std::string data_file_text(const Atom &a, const WriteOptions &w)
     s << "# bond coefficients: include the .coeffs file next to this file (no Bond Coeffs here, "
          "the cement types have another style)\n";
   s << "\n";
-  s << a.nmasses() << " atoms\n" << a.nlinks() << " bonds\n1 atom types\n" << ntypes << " bond types\n";
+  if (!a.cement.empty() && w.cement_types == 0)
+    throw BuildError("cement bonds need a cement bond type: --cement-types must be at least 1");
+  s << a.nmasses() << " atoms\n" << a.nlinks() + a.cement.size() << " bonds\n1 atom types\n" << ntypes
+    << " bond types\n";
   s << w.extra_bonds << " extra bond per atom\n" << w.extra_specials << " extra special per atom\n\n";
   s << num(lo[0] - m) << " " << num(hi[0] + m) << " xlo xhi\n";
   s << num(lo[1] - m) << " " << num(hi[1] + m) << " ylo yhi\n";
@@ -100,6 +107,9 @@ std::string data_file_text(const Atom &a, const WriteOptions &w)
   for (int n = 0; n < a.nlinks(); ++n)
     s << n + 1 << " " << a.links[n].type + 1 << " " << a.links[n].i + 1 << " " << a.links[n].j + 1
       << "\n";
+  for (size_t n = 0; n < a.cement.size(); ++n)
+    s << a.nlinks() + n + 1 << " " << cement_bond_type(a) << " " << a.cement[n].i + 1 << " "
+      << a.cement[n].j + 1 << "\n";
   return s.str();
 }
 
@@ -159,6 +169,7 @@ std::string coeff_file_text(const Atom &a, const WriteOptions &w)
   s << "variable cb_bond_types equal " << a.types.size() + w.cement_types << "\n";
   s << "variable cb_masses equal " << a.nmasses() << "\n";
   s << "variable cb_links equal " << a.nlinks() << "\n";
+  s << "variable cb_cement_bonds equal " << a.cement.size() << "    # written in the data file\n";
   double longest = 0.0;
   for (const LinkType &t : a.types) longest = std::max({longest, t.built, t.r0});
   s << "variable cb_max_length equal " << num(longest)
@@ -181,6 +192,7 @@ std::string coeff_file_text(const Atom &a, const WriteOptions &w)
   s << "variable cb_pitch_x equal " << num(pt.x) << "\n";
   s << "variable cb_pitch_y equal " << num(pt.y) << "\n";
   s << "variable cb_pitch_z equal " << num(pt.z) << "\n";
+  for (const auto &v : a.vars) s << "variable " << v.first << " equal " << num(v.second) << "\n";
   // the sizes above may be read before create_box (bond_coeff may not): set cb_vars_only to 1
   // for that first include, as inputs/large_wall.in does
   s << "variable cb_vars_only index 0\n";
