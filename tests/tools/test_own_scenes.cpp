@@ -1,0 +1,268 @@
+/* ----------------------------------------------------------------------
+   lammps-cement: cement-build scene and check, and the example scenes of
+   inputs/own/ (doc/own_scene.md) run in LAMMPS: each stands under gravity
+   with no cement bond broken, then, loaded, breaks where a mason expects.
+   Where it broke is read from the cement bonds left at the end (the script's
+   bonds.txt, dump local) against those of the data file, per interface
+   (pair of molecule IDs).
+------------------------------------------------------------------------- */
+
+#include "scene.h"
+
+#include "shell_run.h"
+
+#include "gtest/gtest.h"
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+using namespace CementBuild;
+
+namespace {
+
+using CementTest::run;
+using Interface = std::pair<int, int>;
+
+std::string scratch_dir()
+{
+  char tmpl[] = "/tmp/cement_own_scene_XXXXXX";
+  const char *d = mkdtemp(tmpl);
+  return d ? std::string(d) : std::string("/tmp");
+}
+
+struct Breaks {
+  std::map<Interface, int> total, broken;
+  double fraction(int a, int b) const
+  {
+    const Interface k{std::min(a, b), std::max(a, b)};
+    return total.count(k) ? static_cast<double>(broken.count(k) ? broken.at(k) : 0) / total.at(k) : -1.0;
+  }
+};
+
+// cement bonds of the data file against those left in bonds.txt (dump local: type atom1 atom2)
+Breaks where_broken(const std::string &data, const std::string &left, int cement_type)
+{
+  std::ifstream in(data);
+  std::string line, sec;
+  std::map<int, int> mol;
+  std::vector<std::pair<int, int>> cement;
+  while (std::getline(in, line)) {
+    std::istringstream w(line.substr(0, line.find('#')));
+    std::string first;
+    if (!(w >> first)) continue;
+    if (first == "Atoms" || first == "Bonds" || first == "Masses") {
+      sec = first;
+      continue;
+    }
+    if (!std::isdigit(static_cast<unsigned char>(first[0]))) {
+      sec.clear();
+      continue;
+    }
+    std::istringstream v(line);
+    int id, a, b, c;
+    if (sec == "Atoms" && (v >> id >> a)) mol[id] = a;
+    if (sec == "Bonds" && (v >> id >> a >> b >> c) && a == cement_type) cement.push_back({std::min(b, c), std::max(b, c)});
+  }
+  std::set<std::pair<int, int>> kept;
+  std::ifstream lf(left);
+  bool entries = false;
+  while (std::getline(lf, line)) {
+    if (line.rfind("ITEM: ENTRIES", 0) == 0) {
+      entries = true;
+      continue;
+    }
+    if (line.rfind("ITEM:", 0) == 0) {
+      entries = false;
+      continue;
+    }
+    if (!entries) continue;
+    std::istringstream v(line);
+    int t, a, b;
+    if ((v >> t >> a >> b) && t == cement_type) kept.insert({std::min(a, b), std::max(a, b)});
+  }
+  Breaks r;
+  for (const auto &c : cement) {
+    const Interface k{std::min(mol[c.first], mol[c.second]), std::max(mol[c.first], mol[c.second])};
+    ++r.total[k];
+    if (!kept.count(c)) ++r.broken[k];
+  }
+  return r;
+}
+
+struct SceneRun {
+  std::string out, dir;
+  int status = -1;
+  Breaks breaks;
+};
+
+SceneRun run_scene_script(const std::string &scene)
+{
+  SceneRun s;
+  s.dir = scratch_dir();
+  const std::string cmd = std::string("cd " CEMENT_SOURCE_DIR " && " LMP_EXECUTABLE " -nocite -echo none -log none -in inputs/own/") +
+      scene + ".in -var builder " CEMENT_BUILD_EXE " -var out " + s.dir;
+  s.status = run(cmd, s.out);
+  const double ct = CementTest::tagged_value(s.out, "STAND", "scene") == 0 ? 0 : 0;
+  (void)ct;
+  // the cement type from the .coeffs file
+  std::ifstream cf(s.dir + "/" + scene + ".data.coeffs");
+  std::string line;
+  int cement_type = 0;
+  while (std::getline(cf, line))
+    if (line.rfind("variable cb_cement_type equal ", 0) == 0) cement_type = std::atoi(line.c_str() + 30);
+  s.breaks = where_broken(s.dir + "/" + scene + ".data", s.dir + "/bonds.txt", cement_type);
+  return s;
+}
+
+void expect_stands(const SceneRun &s)
+{
+  ASSERT_EQ(s.status, 0) << s.out;
+  EXPECT_EQ(CementTest::tagged_value(s.out, "STAND", "broken_bonds"), 0.0) << s.out;
+  EXPECT_GT(CementTest::tagged_value(s.out, "SUMMARY", "broken_bonds"), 0.0) << s.out;
+  EXPECT_EQ(s.out.find("WARNING"), std::string::npos) << s.out;
+}
+
+}    // namespace
+
+// arch of 9 voussoirs, a mass falls on the crown: the joints beside the keystone break most, then
+// the haunches; the joints between them (3-4, 6-7) hold (the hinges of a masonry arch under a
+// crown load)
+TEST(OwnScenes, ArchBreaksAtCrownAndHaunches)
+{
+  const SceneRun s = run_scene_script("arch");
+  expect_stands(s);
+  const Breaks &b = s.breaks;
+  EXPECT_GT(b.fraction(4, 5), 0.5);
+  EXPECT_GT(b.fraction(5, 6), 0.5);
+  EXPECT_GT(b.fraction(1, 2) + b.fraction(8, 9), 0.5);
+  for (auto [i, j] : {Interface{3, 4}, Interface{6, 7}}) {
+    EXPECT_LT(b.fraction(i, j), b.fraction(4, 5)) << i << "-" << j;
+    EXPECT_LT(b.fraction(i, j), b.fraction(5, 6)) << i << "-" << j;
+  }
+}
+
+// tower of 8 cubes tilted and dropped: it breaks through, at a joint of its middle third (the
+// falling chimney), and its top joint breaks least
+TEST(OwnScenes, TowerDroppedBreaksInItsMiddle)
+{
+  const SceneRun s = run_scene_script("tower");
+  expect_stands(s);
+  const Breaks &b = s.breaks;
+  double worst = 0.0;
+  int at = 0;
+  for (int j = 1; j < 8; ++j)
+    if (b.fraction(j, j + 1) > worst) worst = b.fraction(j, j + 1), at = j;
+  EXPECT_EQ(worst, 1.0) << "no joint broke through";
+  EXPECT_GE(at, 3);
+  EXPECT_LE(at, 5);
+  for (int j = 1; j < 7; ++j) EXPECT_LE(b.fraction(7, 8), b.fraction(j, j + 1) + 1e-12);
+}
+
+// bridge: molecules 1-12 are the piers (3 x 2 cubes each), 13-17 the deck slabs. A mass on
+// midspan: the deck's joints between the slabs break through; the joints inside the piers hold
+TEST(OwnScenes, BridgeDeckBreaksAtItsJoints)
+{
+  const SceneRun s = run_scene_script("bridge");
+  expect_stands(s);
+  const Breaks &b = s.breaks;
+  for (int j = 14; j <= 15; ++j) EXPECT_EQ(b.fraction(j, j + 1), 1.0) << "deck joint " << j << "-" << j + 1;
+  double pier = 0.0;
+  int n = 0;
+  for (const auto &kv : b.total)
+    if (kv.first.second <= 12) pier += b.fraction(kv.first.first, kv.first.second), ++n;
+  EXPECT_LT(pier / n, 0.2) << "the piers' own joints should mostly hold";
+}
+
+// running-bond wall (rows 1-4, 5-7, 8-11, 12-14), hit from above a quarter of its length from the
+// left: a stepped crack (head and bed joints) on the struck side; the far bottom joints hold
+TEST(OwnScenes, WallCracksAlongStaggeredJoints)
+{
+  const SceneRun s = run_scene_script("wall");
+  expect_stands(s);
+  const Breaks &b = s.breaks;
+  EXPECT_EQ(b.fraction(12, 13), 1.0) << "top course head joint under the impact";
+  EXPECT_GT(b.fraction(8, 12) + b.fraction(9, 12), 1.0) << "bed joint under the struck block";
+  EXPECT_LT(b.fraction(2, 3), 0.2);
+  EXPECT_LT(b.fraction(3, 4), 0.2);
+}
+
+// the scene format: errors name the file, line and field
+TEST(OwnScenes, SceneErrorsNameLineAndField)
+{
+  auto error = [](const std::string &text) {
+    try {
+      build_scene(text, "s.scene");
+    } catch (const BuildError &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("cube 0 0 abc\n").find("s.scene:1: field 4 (Z)"), std::string::npos) << error("cube 0 0 abc\n");
+  EXPECT_NE(error("\nbrick 0 0 0\n").find("s.scene:2: field 1 (KIND): unknown atom 'brick'"), std::string::npos);
+  EXPECT_NE(error("cube 0 0 0\ncube 0 0 0\n").find("s.scene:2: this cube overlaps the cube of line 1"),
+            std::string::npos);
+  EXPECT_NE(error("cube 0 0 0 --mass 2\n").find("set --mass"), std::string::npos);
+  EXPECT_NE(error("cube 0 0 0 rotate 0 0 0 10\n").find("no direction"), std::string::npos);
+  EXPECT_NE(error("cement 0.05\ncube 0 0 0\n").find("1.1 link lengths"), std::string::npos);
+  EXPECT_NE(error("cube 0 0 0 --angle 100\n").find("field 6 (--angle)"), std::string::npos);
+}
+
+// placing: repeat along z stacks copies the cube's size + the gap apart; the distance rule makes
+// 4 facing + 8 neighbour bonds per face-to-face joint of two cubes; a rotated wedge fits
+TEST(OwnScenes, PlacementAndCement)
+{
+  const Scene s = build_scene("cement 0.0205\ncube 0 0 0 repeat 3 z\n", "t.scene");
+  EXPECT_EQ(s.all.nmasses(), 24);
+  EXPECT_EQ(s.placed.size(), 3u);
+  EXPECT_EQ(s.all.cement.size(), 2u * 12u);
+  double zmax = 0.0;
+  for (const Vec3 &p : s.all.x) zmax = std::max(zmax, p[2]);
+  const Scene one = build_scene("cube 0 0 0\n", "t.scene");
+  double h = 0.0;
+  for (const Vec3 &p : one.all.x) h = std::max(h, p[2]);
+  EXPECT_NEAR(zmax, 3 * h + 2 * 0.002, 1e-12);
+  // two wedges of 30 degrees turned by 30 degrees: a gap of 2 mm at mid-thickness (less inside,
+  // more outside: 1.7 to 2.3 mm)
+  const Scene w = build_scene("set --angle 30\ncement 0.003\nwedge 0 0 0\nwedge 0 0 0 rotate 0 1 0 30\n", "w.scene");
+  double dmin = 1e9;
+  for (const Link &c : w.all.cement) dmin = std::min(dmin, (w.all.x[c.i] - w.all.x[c.j]).norm());
+  EXPECT_GT(dmin, 0.0015);
+  EXPECT_LT(dmin, 0.0021);
+  EXPECT_EQ(w.all.cement.size(), 9u) << "3 x 3 facing masses across the joint";
+}
+
+// check: verdicts on a sound tower, and on the same tower made of light atoms hit fast (jelly),
+// or too soft (standing tension / compression), or not held (an atom without cement)
+TEST(OwnScenes, CheckVerdicts)
+{
+  const std::string dir = scratch_dir();
+  auto write_scene = [&](const std::string &name, const std::string &text) {
+    std::ofstream(dir + "/" + name) << text;
+  };
+  write_scene("t.scene", "set --mass 0.002 --k 5000\ncement 0.0205\ncube 0 0 0 repeat 8 z\n");
+  write_scene("loose.scene", "set --mass 0.002 --k 5000\ncube 0 0 0 repeat 2 z\n");
+  std::string out;
+  const std::string cb = CEMENT_BUILD_EXE;
+  const std::string law = " --cement-file " CEMENT_SOURCE_DIR "/inputs/own/own.cement --cement mortar";
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " scene t.scene -o t.data --quiet", out), 0) << out;
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " check t.data" + law + " --impact-speed 1 --dt 2e-5", out), 0) << out;
+  EXPECT_EQ(CementTest::tagged_value(out, "SCALE", "not_sound"), 0.0) << out;
+  EXPECT_NEAR(CementTest::tagged_value(out, "SCALE", "wave_speed_m_s"), 0.02 * std::sqrt(5000 / 0.002), 1e-2);
+  // the tower weighs 64 x 0.002 x 9.81 = 1.256 N; its foot joint carries most of it in compression
+  EXPECT_GT(CementTest::tagged_value(out, "SCALE", "max_compression_N"), 0.05);
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " check t.data" + law + " --impact-speed 20", out), 0) << out;
+  EXPECT_NE(out.find("squash like jelly"), std::string::npos) << out;
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " check t.data" + law + " --gravity 2000", out), 0) << out;
+  EXPECT_NE(out.find("VERDICT compression NOT SOUND"), std::string::npos) << out;
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " check t.data" + law + " --dt 1e-3", out), 0) << out;
+  EXPECT_NE(out.find("VERDICT timestep NOT SOUND"), std::string::npos) << out;
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " scene loose.scene -o loose.data --quiet", out), 0) << out;
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " check loose.data" + law, out), 0) << out;
+  EXPECT_NE(out.find("NOT HELD"), std::string::npos) << out;
+  EXPECT_EQ(run("cd " + dir + " && " + cb + " check loose.data --cement-file nofile --cement x", out), 1);
+  EXPECT_NE(out.find("cannot read the cement file"), std::string::npos) << out;
+}
