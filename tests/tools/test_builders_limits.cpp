@@ -353,7 +353,7 @@ TEST(BuilderOptions, OptionsThatDoNotApplyAreErrors)
     std::string message;
   };
   const std::vector<Case> cases = {
-      {{"cube", "--cells", "2", "2", "2"}, "--cells does not apply to cube (it is for parallelepiped and lego"},
+      {{"cube", "--cells", "2", "2", "2"}, "--cells does not apply to cube (it is for parallelepiped, lego and wedge"},
       {{"helix", "--cells", "2", "2", "2"}, "--cells does not apply to helix"},
       {{"wall", "--of", "hexa", "--cells", "2", "2", "2"}, "--cells does not apply to wall --of triple-hexagonal"},
       {{"column", "--cells", "2", "2", "2"}, "--cells does not apply to column"},

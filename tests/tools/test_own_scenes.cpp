@@ -13,7 +13,9 @@
 
 #include "gtest/gtest.h"
 
+#include <cmath>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -265,4 +267,88 @@ TEST(OwnScenes, CheckVerdicts)
   EXPECT_NE(out.find("NOT HELD"), std::string::npos) << out;
   EXPECT_EQ(run("cd " + dir + " && " + cb + " check loose.data --cement-file nofile --cement x", out), 1);
   EXPECT_NE(out.find("cannot read the cement file"), std::string::npos) << out;
+}
+
+// material: a bar of 6 cubes built from cement-build material (E 1 MPa, tensile strength 10 kPa,
+// fracture energy 2 J/m^2, 2 cm cubes), pulled slowly in LAMMPS along its axis (one end cube
+// held, the other moved at 1 cm/s, the rest lightly damped): the modulus (stress / strain between
+// the centroids of cubes 2 and 5, strain below half the peak) and the strength (the peak stress)
+// are within 10 % of what was asked
+TEST(OwnScenes, MaterialBarHasTheModulusAndStrengthAsked)
+{
+  const std::string dir = scratch_dir();
+  const std::string cb = CEMENT_BUILD_EXE;
+  const double E = 1e6, S = 1e4;
+  std::string out;
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " material --E 1e6 --tensile-strength 1e4 --fracture-energy 2 --spacing 0.02 -o mat.cement", out), 0) << out;
+  const double k = CementTest::tagged_value(out, "MATERIAL", "k");
+  const double m = CementTest::tagged_value(out, "MATERIAL", "mass");
+  const double p = CementTest::tagged_value(out, "MATERIAL", "pitch");
+  {
+    std::ostringstream sc;
+    sc.precision(10);
+    sc << "set --spacing 0.02 --k " << k << " --mass " << m << "\ncement 0.003\ncube 0 0 0 repeat 6 x\n";
+    std::ofstream(dir + "/bar.scene") << sc.str();
+  }
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " scene bar.scene -o bar.data --hybrid --quiet", out), 0) << out;
+  std::ostringstream in;
+  in.precision(10);
+  in << R"LMP(units si
+atom_style bond
+atom_modify map array
+boundary m m m
+read_data bar.data extra/special/per/atom 20
+change_box all x final -0.05 0.25 units box
+bond_style hybrid viscoelastic cement
+include bar.data.coeffs
+bond_coeff ${cb_cement_type} cement file mat.cement material
+special_bonds lj/coul 0 1 1
+pair_style zero 0.03
+pair_coeff * *
+comm_modify cutoff 0.05
+group left molecule 1
+group right molecule 6
+group c2 molecule 2
+group c5 molecule 5
+group inner subtract all left right
+fix hold left move linear 0 0 0
+fix pull right move linear 0.01 0 0
+fix nve inner nve
+fix air inner viscous 0.005
+timestep 1e-5
+variable L0 equal $(xcm(c5,x)-xcm(c2,x))
+variable strain equal (xcm(c5,x)-xcm(c2,x))/v_L0-1
+variable stress equal -fcm(right,x)/)LMP" << p * p << R"LMP(
+compute nb all cement/breaks
+fix rec all print 100 "${strain} ${stress}" file ss.txt screen no
+thermo 5000
+run 25000
+print "BAR broken $(c_nb)"
+)LMP";
+  std::ofstream(dir + "/in.bar") << in.str();
+  ASSERT_EQ(run("cd " + dir + " && " LMP_EXECUTABLE " -nocite -log none -echo none -in in.bar", out), 0) << out;
+  EXPECT_GE(CementTest::tagged_value(out, "BAR", "broken"), 4.0) << "the bar did not break through";
+  std::ifstream ss(dir + "/ss.txt");
+  std::string line;
+  std::vector<std::pair<double, double>> curve;
+  std::getline(ss, line);
+  while (std::getline(ss, line)) {
+    std::istringstream w(line);
+    double e, s;
+    if (w >> e >> s) curve.push_back({e, s});
+  }
+  double peak = 0.0, sxy = 0.0, sxx = 0.0;
+  size_t at = 0;
+  for (size_t n = 0; n < curve.size(); ++n)
+    if (curve[n].second > peak) peak = curve[n].second, at = n;
+  // the loading branch before the peak (after it the broken bar rings)
+  for (size_t n = 0; n < at; ++n) {
+    const double e = curve[n].first, s = curve[n].second;
+    if (s > 0.1 * S && s < 0.5 * S) sxy += e * s, sxx += e * e;    // fit through 0
+  }
+  ASSERT_GT(sxx, 0.0);
+  const double modulus = sxy / sxx;
+  EXPECT_NEAR(modulus / E, 1.0, 0.1) << "measured modulus " << modulus << " Pa";
+  EXPECT_NEAR(peak / S, 1.0, 0.1) << "measured strength " << peak << " Pa";
+  std::cout << "bar: modulus " << modulus << " Pa (asked " << E << "), strength " << peak << " Pa (asked " << S << ")\n";
 }

@@ -56,6 +56,8 @@ WHAT (sub-commands):
   check DATA            the scales of a scene before it runs: stable timestep, wave speed
                         against the impact, the standing structure's cement forces against
                         its strength, with verdicts (cement-build check --help)
+  material              links and cement from a Young's modulus, a tensile strength and a
+                        fracture energy (cement-build material --help)
 
 Options (SI units; defaults in brackets; allowed ranges after them):
   -o, --output FILE     file to write (required); FILE.coeffs is written next to it
@@ -69,7 +71,7 @@ Options (SI units; defaults in brackets; allowed ranges after them):
   --prestress P         struts (body diagonals, helix i-i+4) are P longer than built,
                         which puts the outer links under tension     [0.02; slat, helix 0]
                         0 to 0.5 (0.5 excluded); not for the slat (it has no struts)
-  --cells NX NY NZ      cells of the parallelepiped / Lego / wedge        [4 2 2]  1 to 100000 each,
+  --cells NX NY NZ      cells of the parallelepiped / Lego / wedge [4 2 2]  1 to 100000 each,
                         at most 1e6 masses (and the memory this machine has)
   --angle DEG           the angle of arch a wedge fills, degrees      [20]    0 to 90, 0 excluded
                         (two wedges turned by DEG about y are --gap apart at mid-thickness)
@@ -284,6 +286,8 @@ int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostrea
 {
   if (!args.empty() && args[0] == "scene")
     return run_scene(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
+  if (!args.empty() && args[0] == "material")
+    return run_material(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   if (!args.empty() && args[0] == "check")
     return run_check(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   try {

@@ -30,6 +30,29 @@ struct ScaleReport {
   int verdicts_failed = 0;         // how many verdicts are not "sound"
 };
 
+// The link and cement parameters of a material (doc/own_scene.md, "From a material"): a bar of
+// cube atoms of edge `spacing`, `gap` apart, cemented face to face by the 4 facing pairs, pulled
+// along its axis, has Young's modulus E, tensile strength and fracture energy as asked.
+struct Material {
+  double E = 0, strength = 0, fracture_energy = 0, spacing = 0, gap = 0, density = 0;
+  double joint_compliance = 0.5;    // share of the bar's compliance in the cement joints
+  // results
+  double pitch = 0;          // m, relaxed cube size + gap
+  double mass = 0;           // kg per point mass (density x pitch^3 / 8)
+  double link_k = 0;         // N/m, every link of the cube
+  double cube_stiffness = 0; // N/m, axial stiffness of one cube with those links
+  double cement_k = 0;       // N/m, slope of a cement bond up to its peak (and in compression)
+  double peak = 0;           // N, peak pull of a cement bond (strength x pitch^2 / 4)
+  double d_peak = 0, d_break = 0;    // m, extension at the peak and where the bond breaks
+};
+Material material_parameters(Material m);
+// the bond_style cement file entry NAME (nodes, absolute widths)
+std::string material_cement_entry(const Material &m, const std::string &name);
+
+// cement-build material --E .. --tensile-strength .. --fracture-energy .. --spacing .. (args
+// without "material")
+int run_material(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+
 // cement-build check DATA --cement-file FILE --cement ENTRY [options] (args without "check")
 int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 
