@@ -352,3 +352,36 @@ print "BAR broken $(c_nb)"
   EXPECT_NEAR(peak / S, 1.0, 0.1) << "measured strength " << peak << " Pa";
   std::cout << "bar: modulus " << modulus << " Pa (asked " << E << "), strength " << peak << " Pa (asked " << S << ")\n";
 }
+
+// list atoms: a regular tetrahedron of masses and links (rigid without prestress) placed twice and
+// turned; a flat square of 4 links (not rigid) refused, naming the scene line; a bad link line
+TEST(OwnScenes, ListAtoms)
+{
+  const std::string dir = scratch_dir();
+  std::ofstream(dir + "/tet.atom") << "# a tetrahedron of edge 2 cm\nmass 0 0 0\nmass 0.02 0 0\nmass 0.01 0.017320508075688773 0\n"
+                                      "mass 0.01 0.005773502691896258 0.016329931618554522\n"
+                                      "link 1 2\nlink 1 3\nlink 1 4\nlink 2 3\nlink 2 4\nlink 3 4\n";
+  std::ofstream(dir + "/square.atom") << "mass 0 0 0\nmass 0.02 0 0\nmass 0.02 0.02 0\nmass 0 0.02 0\n"
+                                         "link 1 2\nlink 2 3\nlink 3 4\nlink 4 1\n";
+  std::ofstream(dir + "/bad.atom") << "mass 0 0 0\nmass 0.02 0 0\nlink 1 3\n";
+  const Scene s = build_scene("list tet.atom 0 0 0\nlist tet.atom 0.1 0 0 rotate 0 0 1 90\n", dir + "/t.scene");
+  EXPECT_EQ(s.all.nmasses(), 8);
+  EXPECT_EQ(s.all.nlinks(), 12);
+  EXPECT_EQ(s.all.types.size(), 1u) << "6 links of one length: one bond type";
+  // the turned copy keeps its shape (edges 2 cm)
+  for (const Link &l : s.all.links) EXPECT_NEAR((s.all.x[l.i] - s.all.x[l.j]).norm(), 0.02, 1e-9);
+  auto error = [&](const std::string &text) {
+    try {
+      build_scene(text, dir + "/t.scene");
+    } catch (const BuildError &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("cube 0 0 0\nlist square.atom 0 0 0.1\n").find("t.scene:2: list square.atom"), std::string::npos)
+      << error("cube 0 0 0\nlist square.atom 0 0 0.1\n");
+  EXPECT_NE(error("cube 0 0 0\nlist square.atom 0 0 0.1\n").find("zero modes"), std::string::npos);
+  EXPECT_NE(error("list bad.atom 0 0 0\n").find("bad.atom:3: field 3 (I J): no such mass yet"), std::string::npos)
+      << error("list bad.atom 0 0 0\n");
+  EXPECT_NE(error("list none.atom 0 0 0\n").find("cannot read the list atom file"), std::string::npos);
+}

@@ -183,7 +183,9 @@ Request parse(const std::vector<std::string> &args)
       q.atom.nx = integer_in("--cells NX", args[++i], 1, kMaxCells);
       q.atom.ny = integer_in("--cells NY", args[++i], 1, kMaxCells);
       q.atom.nz = integer_in("--cells NZ", args[++i], 1, kMaxCells);
-    } else if (opt == "--masses") mark(opt), q.atom.helix_masses = integer_in(a, value(a), kMinHelix, kMaxHelix);
+    } else if (opt == "--angle")
+      mark(opt), q.atom.wedge_angle = number_in(a, value(a), 0.0, 90.0, true, false, "degrees");
+    else if (opt == "--masses") mark(opt), q.atom.helix_masses = integer_in(a, value(a), kMinHelix, kMaxHelix);
     else if (opt == "--blocks") mark(opt), q.blocks = integer_in(a, value(a), 1, kMaxCopies);
     else if (opt == "--rows") mark(opt), q.wall.rows = integer_in(a, value(a), 1, kMaxCopies);
     else if (opt == "--columns") mark(opt), q.wall.columns = integer_in(a, value(a), 1, kMaxCopies);
