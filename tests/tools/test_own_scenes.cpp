@@ -101,15 +101,14 @@ struct SceneRun {
   Breaks breaks;
 };
 
-SceneRun run_scene_script(const std::string &scene)
+SceneRun run_scene_script(const std::string &scene, int nprocs = 1)
 {
   SceneRun s;
   s.dir = scratch_dir();
-  const std::string cmd = std::string("cd " CEMENT_SOURCE_DIR " && " LMP_EXECUTABLE " -nocite -echo none -log none -in inputs/own/") +
+  const std::string mpi = nprocs > 1 ? "mpirun -np " + std::to_string(nprocs) + " " : std::string();
+  const std::string cmd = std::string("cd " CEMENT_SOURCE_DIR " && ") + mpi + std::string(LMP_EXECUTABLE " -nocite -echo none -log none -in inputs/own/") +
       scene + ".in -var builder " CEMENT_BUILD_EXE " -var out " + s.dir;
   s.status = run(cmd, s.out);
-  const double ct = CementTest::tagged_value(s.out, "STAND", "scene") == 0 ? 0 : 0;
-  (void)ct;
   // the cement type from the .coeffs file
   std::ifstream cf(s.dir + "/" + scene + ".data.coeffs");
   std::string line;
@@ -190,6 +189,22 @@ TEST(OwnScenes, WallCracksAlongStaggeredJoints)
   EXPECT_GT(b.fraction(8, 12) + b.fraction(9, 12), 1.0) << "bed joint under the struck block";
   EXPECT_LT(b.fraction(2, 3), 0.2);
   EXPECT_LT(b.fraction(3, 4), 0.2);
+}
+
+// 1 and 2 ranks: the arch stands with no bond broken on both and breaks alike (the same number of
+// broken bonds within 5 %: after the first breaks the summation order of 2 ranks may make the
+// fragments differ, as any fragmentation does; measured equal for the arch, the tower and the
+// bridge, 327 against 307 for the wall)
+TEST(OwnScenes, ArchOnTwoRanks)
+{
+  const SceneRun one = run_scene_script("arch");
+  const SceneRun two = run_scene_script("arch", 2);
+  expect_stands(two);
+  const double b1 = CementTest::tagged_value(one.out, "SUMMARY", "broken_bonds");
+  const double b2 = CementTest::tagged_value(two.out, "SUMMARY", "broken_bonds");
+  EXPECT_NEAR(b2, b1, 0.05 * b1);
+  EXPECT_GT(two.breaks.fraction(4, 5), 0.5);
+  EXPECT_GT(two.breaks.fraction(5, 6), 0.5);
 }
 
 // the scene format: errors name the file, line and field
