@@ -507,7 +507,7 @@ Material material_parameters(Material m)
     e << "the fracture energy " << m.fracture_energy << " J/m^2 is too small for E " << m.E << " Pa and strength "
       << m.strength << " Pa at the pitch " << m.pitch << " m: the cement would break (at " << m.d_break
       << " m) before its peak (at " << m.d_peak << " m). It needs fracture energy > strength^2 x pitch x "
-      << "joint-compliance / E = " << m.strength * m.strength * m.pitch * m.joint_compliance / m.E
+      << "joint-compliance / (2 E) = " << 0.5 * m.strength * m.strength * m.pitch * m.joint_compliance / m.E
       << " J/m^2: give a smaller --spacing, a smaller --joint-compliance or a larger --fracture-energy";
     throw BuildError(e.str());
   }
