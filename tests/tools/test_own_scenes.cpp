@@ -400,3 +400,43 @@ TEST(OwnScenes, ListAtoms)
       << error("list bad.atom 0 0 0\n");
   EXPECT_NE(error("list none.atom 0 0 0\n").find("cannot read the list atom file"), std::string::npos);
 }
+
+// check's standing forces (a linear static solve, the foot held) against LAMMPS: the tower and
+// the arch stand 1 s under gravity with strong air (settled), and the largest compressive and
+// tensile forces on a cement bond (compute bond/local) agree with what check printed, within 10 %
+// (measured: tower 0.2771 N against 0.2774 N; arch 0.377 N against 0.355 N in compression,
+// 0.0751 against 0.0743 N in tension: the arch's foot stands on foundation springs, not clamped)
+TEST(OwnScenes, CheckStandingForcesMatchLammps)
+{
+  for (const std::string scene : {"tower", "arch"}) {
+    const std::string dir = scratch_dir();
+    std::ofstream(dir + "/in.stand") << "variable scene index " << scene << "\nvariable load index none\n"
+        << "variable t_stand index 1.0\nvariable air index 0.05\nvariable t_load index 0\nvariable out index " << dir << "\n"
+        << "variable builder index " CEMENT_BUILD_EXE "\ninclude inputs/own/own_scene.in\n"
+        << "compute bf all bond/local force\ncompute bt all property/local btype\n"
+        << "dump bfd all local 1 " << dir << "/bf.txt c_bt c_bf\nrun 0 post no\n";
+    std::string out;
+    ASSERT_EQ(run("cd " CEMENT_SOURCE_DIR " && " LMP_EXECUTABLE " -nocite -echo none -log none -in " + dir + "/in.stand", out), 0) << out;
+    EXPECT_EQ(CementTest::tagged_value(out, "STAND", "broken_bonds"), 0.0);
+    std::ifstream cf(dir + "/" + scene + ".data.coeffs");
+    std::string line;
+    int ct = 0;
+    while (std::getline(cf, line))
+      if (line.rfind("variable cb_cement_type equal ", 0) == 0) ct = std::atoi(line.c_str() + 30);
+    std::ifstream bf(dir + "/bf.txt");
+    bool entries = false;
+    double fmax = 0.0, fmin = 0.0;    // bond/local force: > 0 pushes apart (compression)
+    while (std::getline(bf, line)) {
+      if (line.rfind("ITEM: ENTRIES", 0) == 0) { entries = true; continue; }
+      if (line.rfind("ITEM:", 0) == 0) { entries = false; continue; }
+      std::istringstream w(line);
+      int t;
+      double f;
+      if (entries && (w >> t >> f) && t == ct) fmax = std::max(fmax, f), fmin = std::min(fmin, f);
+    }
+    ASSERT_EQ(run(std::string(CEMENT_BUILD_EXE) + " check " + dir + "/" + scene + ".data --cement-file " CEMENT_SOURCE_DIR
+                  "/inputs/own/own.cement --cement mortar", out), 0) << out;
+    EXPECT_NEAR(fmax / CementTest::tagged_value(out, "SCALE", "max_compression_N"), 1.0, 0.1) << scene << ": LAMMPS " << fmax;
+    EXPECT_NEAR(-fmin / CementTest::tagged_value(out, "SCALE", "max_tension_N"), 1.0, 0.1) << scene << ": LAMMPS " << fmin;
+  }
+}

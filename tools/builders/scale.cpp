@@ -407,10 +407,8 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
         if (bd.type == c.cement_type) {
           const double f = kbond[b] * stretch;    // > 0: tension
           strength = law.strength(r0b[b]);
-          if (f < 0.0 && -f / law.capacity(r0b[b]) > r.max_compression / std::max(1e-300, cap_at)) {
-            r.max_compression = -f;
-            cap_at = law.capacity(r0b[b]);
-          }
+          if (f < 0.0 && -f > r.max_compression) r.max_compression = -f, cap_at = law.capacity(r0b[b]);
+          if (f < 0.0) r.max_crush = std::max(r.max_crush, -f / law.capacity(r0b[b]));
           r.max_tension = std::max(r.max_tension, f);
         } else
           r.max_link_strain = std::max(r.max_link_strain, std::abs(stretch) / r0b[b]);
@@ -421,10 +419,11 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       for (int i = 0; i < n; ++i) weight += m[i] * g;
       s << "standing under " << g << " m/s^2 (weight " << weight << " N, held at its foot):\n"
         << "  most compressed cement bond " << r.max_compression << " N against " << cap_at
-        << " N carried before its masses meet (k1 r0)\n"
+        << " N carried before its masses meet (k1 r0); the most loaded against its own k1 r0: "
+        << r.max_crush << " of it\n"
         << "  most stretched cement bond " << r.max_tension << " N against the cement's peak pull " << strength << " N\n"
         << "  largest link strain " << r.max_link_strain << "\n";
-      const bool okc = cap_at <= 0.0 || r.max_compression < 0.5 * cap_at;
+      const bool okc = r.max_crush < 0.5;
       const bool okt = r.max_tension < 0.5 * strength;
       const bool okl = r.max_link_strain < 0.05;
       r.verdicts_failed += !okc + !okt + !okl;
@@ -455,7 +454,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
     }
     s << "SCALE dt_limit_s " << r.dt_limit << " wave_speed_m_s " << r.wave_speed << " impact_ratio " << r.impact_ratio
       << " max_compression_N " << r.max_compression << " compression_capacity_N " << r.compression_capacity
-      << " max_tension_N " << r.max_tension << " strength_N " << r.strength << " max_link_strain "
+      << " crush_ratio " << r.max_crush << " max_tension_N " << r.max_tension << " strength_N " << r.strength << " max_link_strain "
       << r.max_link_strain << " held " << (r.held ? 1 : 0) << " not_sound " << r.verdicts_failed << "\n";
     out << s.str();
     return 0;

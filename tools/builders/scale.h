@@ -23,6 +23,7 @@ struct ScaleReport {
   double impact_ratio = 0.0;       // impact speed / wave speed
   double max_compression = 0.0;    // N, largest compressive force on one cement bond, standing
   double compression_capacity = 0.0;   // N, k1 r0 of that bond (the stop's travel)
+  double max_crush = 0.0;          // largest compression / (k1 r0) of a cement bond (sound below 0.5)
   double max_tension = 0.0;        // N, largest tensile force on one cement bond, standing
   double strength = 0.0;           // N, the cement's peak pull
   double max_link_strain = 0.0;    // largest |r - r_rest| / r0 of a link under the weight
