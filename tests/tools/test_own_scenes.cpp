@@ -7,6 +7,9 @@
    (pair of molecule IDs).
 ------------------------------------------------------------------------- */
 
+#include "assembly.h"
+#include "check.h"
+#include "geometry.h"
 #include "scene.h"
 
 #include "shell_run.h"
@@ -14,6 +17,7 @@
 #include "gtest/gtest.h"
 
 #include <cmath>
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -277,6 +281,18 @@ TEST(OwnScenes, CheckVerdicts)
   EXPECT_NE(out.find("VERDICT compression NOT SOUND"), std::string::npos) << out;
   ASSERT_EQ(run("cd " + dir + " && " + cb + " check t.data" + law + " --dt 1e-3", out), 0) << out;
   EXPECT_NE(out.find("VERDICT timestep NOT SOUND"), std::string::npos) << out;
+  // bumpers: a 2 mm threshold stays inside the cemented pairs; 22 mm reaches the neighbours across
+  // a joint cemented by its facing masses only (cement 0.003): 4 x 4 pairs per joint of 2 cubes
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " check t.data" + law + " --bumper 0.002", out), 0) << out;
+  EXPECT_NE(out.find("VERDICT bumpers sound"), std::string::npos) << out;
+  write_scene("t3.scene", "cement 0.003\ncube 0 0 0 repeat 3 z\n");
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " scene t3.scene -o t3.data --quiet", out), 0) << out;
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " check t3.data" + law + " --bumper 0.022 --gravity 0", out), 0) << out;
+  EXPECT_NE(out.find("16 pairs of masses of different atoms closer than it and not cemented"), std::string::npos) << out;
+  EXPECT_NE(out.find("VERDICT bumpers NOT SOUND"), std::string::npos) << out;
+  // ... and that tower's joints of parallel bonds shear freely: not held
+  ASSERT_EQ(run("cd " + dir + " && " + cb + " check t3.data" + law, out), 0) << out;
+  EXPECT_NE(out.find("NOT HELD"), std::string::npos) << out;
   ASSERT_EQ(run("cd " + dir + " && " + cb + " scene loose.scene -o loose.data --quiet", out), 0) << out;
   ASSERT_EQ(run("cd " + dir + " && " + cb + " check loose.data" + law, out), 0) << out;
   EXPECT_NE(out.find("NOT HELD"), std::string::npos) << out;
@@ -439,4 +455,35 @@ TEST(OwnScenes, CheckStandingForcesMatchLammps)
     EXPECT_NEAR(fmax / CementTest::tagged_value(out, "SCALE", "max_compression_N"), 1.0, 0.1) << scene << ": LAMMPS " << fmax;
     EXPECT_NEAR(-fmin / CementTest::tagged_value(out, "SCALE", "max_tension_N"), 1.0, 0.1) << scene << ": LAMMPS " << fmin;
   }
+}
+
+// the wedge: the parallelepiped's counts, rigid, and once relaxed its end faces still lie on
+// planes through the arch centre (the origin) at +-(angle - clearance)/2 from +z
+TEST(OwnScenes, WedgeFrame)
+{
+  AtomParams p;
+  p.wedge_angle = 20.0;
+  Atom w = make_wedge(p);
+  EXPECT_EQ(w.nmasses(), 45);
+  EXPECT_EQ(w.nlinks(), 160);
+  relax_in_frame(w);
+  const AtomReport r = analyse_atom(w);
+  EXPECT_EQ(r.modes.zero, 6);
+  EXPECT_EQ(r.modes.negative, 0);
+  double lo = 1e9, hi = -1e9, lo_face = 1e9;
+  for (const Vec3 &x : w.x) {
+    const double a = std::atan2(x[0], x[2]);
+    lo = std::min(lo, a), hi = std::max(hi, a);
+  }
+  for (const Vec3 &x : w.x) lo_face = std::min(lo_face, std::abs(std::atan2(x[0], x[2]) - lo));
+  EXPECT_NEAR(lo, -hi, 1e-9) << "symmetric about +z";
+  // the 9 masses of an end face: angles within 2e-3 rad of each other (measured 1.0e-3: the relaxed
+  // prestress bows the face a little, 0.25 mm at the gap), the next column of masses far off
+  std::vector<double> ang;
+  for (const Vec3 &x : w.x) ang.push_back(std::atan2(x[0], x[2]));
+  std::sort(ang.begin(), ang.end());
+  EXPECT_LT(ang[8] - ang[0], 2e-3) << "the 3 x 3 masses of an end face lie on one plane through the arch centre";
+  EXPECT_GT(ang[9] - ang[8], 0.05);
+  EXPECT_LT(hi - lo, 20.0 * std::acos(-1.0) / 180.0);
+  EXPECT_GT(hi - lo, 18.0 * std::acos(-1.0) / 180.0);
 }

@@ -205,7 +205,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
 {
   try {
     std::string data, coeffs, law_file, entry;
-    double g = 9.81, speed = 0.0, imass = 0.0, dt = 0.0;
+    double g = 9.81, speed = 0.0, imass = 0.0, dt = 0.0, bumper = 0.0;
     std::set<std::string> given;
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string a = args[i];
@@ -217,7 +217,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
         throw BuildError(a + " is given twice (give each option once)");
       if (a == "-h" || a == "--help") {
         out << "usage: cement-build check DATA --cement-file FILE --cement ENTRY [--coeffs FILE]\n"
-               "       [--gravity G] [--impact-speed V] [--impactor-mass M] [--dt DT]\n\n"
+               "       [--gravity G] [--impact-speed V] [--impactor-mass M] [--dt DT] [--bumper L]\n\n"
                "The scales of a scene written by cement-build (SI units), each with a verdict:\n"
                "  timestep     the velocity-Verlet limit of the links and cement (s), against --dt\n"
                "  wave speed   spacing x sqrt(k / m) of the softest of links and cement (m/s), against\n"
@@ -229,6 +229,9 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
                "               sound below half of each; the largest strain of a link\n"
                "  impact       the kinetic energy of --impactor-mass (kg) at --impact-speed (J) against\n"
                "               the energy to break every cement bond\n"
+               "  bumpers      --bumper L, the threshold of pair_style bumper between atoms (m): the pairs\n"
+               "               of masses of different atoms closer than L that no cement bond joins, which\n"
+               "               the bumpers push apart from the first step\n"
                "Exit status 0 whatever the verdicts (they are on the VERDICT lines), 1 on bad input.\n";
         return 0;
       } else if (a == "--coeffs") coeffs = value();
@@ -238,6 +241,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       else if (a == "--impact-speed") speed = number_in(a, value(), 0.0, 1e6, false, false, "m/s");
       else if (a == "--impactor-mass") imass = number_in(a, value(), 0.0, 1e30, false, false, "kg");
       else if (a == "--dt") dt = number_in(a, value(), 0.0, 1e6, true, false, "s");
+      else if (a == "--bumper") bumper = number_in(a, value(), 0.0, 1e6, true, false, "m");
       else if (a.size() > 1 && a[0] == '-') throw BuildError("unknown option '" + a + "' for check (see check --help)");
       else if (data.empty()) data = a;
       else throw BuildError("unexpected argument '" + a + "' (one data file only)");
@@ -435,7 +439,48 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
         << (okl ? "" : ": the atoms squash under the weight (stiffer links --k, lighter masses)") << "\n";
     }
 
-    // 4. impact energy against the energy to break the cement
+    // 4. bumpers: pairs of masses of different atoms within the threshold and not cemented are
+    // pushed apart from the first step (a threshold longer than the gap across the joints)
+    if (bumper > 0.0) {
+      std::set<std::pair<int, int>> cemented;
+      for (const Bond &b : d.bonds)
+        if (b.type == c.cement_type) cemented.insert({std::min(b.i, b.j), std::max(b.i, b.j)});
+      long long pushed = 0;
+      double closest = 1e300;
+      // cells of size L: the pairs closer than L are in neighbouring cells
+      std::map<std::array<long long, 3>, std::vector<int>> cells;
+      auto cell = [&](const Vec3 &p) {
+        return std::array<long long, 3>{static_cast<long long>(std::floor(p[0] / bumper)),
+                                        static_cast<long long>(std::floor(p[1] / bumper)),
+                                        static_cast<long long>(std::floor(p[2] / bumper))};
+      };
+      for (int i = 0; i < n; ++i) cells[cell(d.x[i])].push_back(i);
+      for (int i = 0; i < n; ++i) {
+        const auto ci = cell(d.x[i]);
+        for (long long dx = -1; dx <= 1; ++dx)
+          for (long long dy = -1; dy <= 1; ++dy)
+            for (long long dz = -1; dz <= 1; ++dz) {
+              const auto it = cells.find({ci[0] + dx, ci[1] + dy, ci[2] + dz});
+              if (it == cells.end()) continue;
+              for (int j : it->second) {
+                if (j <= i || d.mol[i] == d.mol[j]) continue;
+                const double r = (d.x[i] - d.x[j]).norm();
+                if (r < bumper && !cemented.count({i, j})) ++pushed, closest = std::min(closest, r);
+              }
+            }
+      }
+      const bool ok = pushed == 0;
+      r.verdicts_failed += !ok;
+      s << "bumpers: threshold " << bumper << " m: " << pushed
+        << " pairs of masses of different atoms closer than it and not cemented";
+      if (!ok) s << " (the closest " << closest << " m apart)";
+      s << "\nVERDICT bumpers " << verdict(ok)
+        << (ok ? "" : ": they push the atoms apart from the first step; take the threshold below the gap across "
+                      "the joints, or cement those pairs")
+        << "\n";
+    }
+
+    // 5. impact energy against the energy to break the cement
     if (imass > 0.0 && speed > 0.0) {
       double ebreak = 0.0;
       for (size_t b = 0; b < d.bonds.size(); ++b)
