@@ -487,3 +487,27 @@ TEST(OwnScenes, WedgeFrame)
   EXPECT_LT(hi - lo, 20.0 * std::acos(-1.0) / 180.0);
   EXPECT_GT(hi - lo, 18.0 * std::acos(-1.0) / 180.0);
 }
+
+// a scene is at rest as written, its cement bonds included (P1: no force at the set): each example's
+// data file read into LAMMPS, no gravity, run 0: the largest force on any mass is the relaxation's
+// residue (< 1e-9 N: the cement bonds, r0 set, take their written lengths), and every bond written
+// (links + cement) is read
+TEST(OwnScenes, ScenesAreAtRestAsWritten)
+{
+  for (const std::string scene : {"arch", "tower", "bridge", "wall"}) {
+    const std::string dir = scratch_dir();
+    std::string out;
+    ASSERT_EQ(run("cd " CEMENT_SOURCE_DIR " && " CEMENT_BUILD_EXE " scene inputs/own/" + scene + ".scene -o " + dir +
+                  "/s.data --hybrid --quiet", out), 0) << out;
+    std::ofstream(dir + "/in.rest") << "units si\natom_style bond\natom_modify map array\nboundary m m m\n"
+        << "read_data s.data extra/special/per/atom 40\nbond_style hybrid viscoelastic cement\ninclude s.data.coeffs\n"
+        << "bond_coeff ${cb_cement_type} cement file " CEMENT_SOURCE_DIR "/inputs/own/own.cement mortar\n"
+        << "special_bonds lj/coul 0 1 1\npair_style zero 0.03\npair_coeff * *\ncomm_modify vel yes cutoff 0.06\n"
+        << "thermo_style custom step fmax ebond\nrun 0 post no\n"
+        << "print \"REST fmax $(fmax:%.6g) bonds $(bonds) cement ${cb_cement_bonds} links ${cb_links}\"\n";
+    ASSERT_EQ(run("cd " + dir + " && " LMP_EXECUTABLE " -nocite -log none -echo none -in in.rest", out), 0) << out;
+    EXPECT_LT(CementTest::tagged_value(out, "REST", "fmax"), 1e-9) << scene;
+    EXPECT_EQ(CementTest::tagged_value(out, "REST", "bonds"),
+              CementTest::tagged_value(out, "REST", "cement") + CementTest::tagged_value(out, "REST", "links")) << scene;
+  }
+}
