@@ -246,7 +246,7 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
 {
   Scene sc;
   AtomOptions defaults;
-  bool mass_set = false, any_atom = false;
+  bool any_atom = false;
   double cement_rmax = 0.0;
   int cement_line = 0;
   std::vector<Line> lines;
@@ -264,7 +264,6 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
     if (w[0] == "set") {
       if (w.size() < 3) throw BuildError(le.where(2, "OPTION") + ": 'set' needs an option and its value");
       read_options(w, 1, defaults, le, !any_atom);
-      if (defaults.given.count("--mass")) mass_set = true;
       continue;
     }
     if (w[0] == "cement") {
@@ -330,11 +329,10 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
     o.given.clear();
     read_options(w, k, o, le, false);
     L.gap = o.p.wedge_gap;
+    // the builder's default prestress for the kind (0 for the slat and the helix), 0.02 for the
+    // struts of a list atom, unless given
     if (!defaults.given.count("--prestress") && !o.given.count("--prestress"))
       o.p.prestress = (L.kind.rfind("list ", 0) == 0) ? 0.02 : default_prestress(L.kind);
-    if (L.kind == "slat" && o.p.prestress > 0.0 && !o.given.count("--prestress") &&
-        !defaults.given.count("--prestress"))
-      o.p.prestress = 0.0;
     std::ostringstream key;
     key.precision(17);
     key << L.kind << " " << o.p.spacing << " " << o.p.k << " " << o.p.gamma << " " << o.p.prestress << " "
@@ -472,7 +470,6 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
   } else
     rep << "no cement bond written (no 'cement' line or --cement: make them with create_bonds many)\n";
   sc.report = rep.str();
-  (void)mass_set;
   return sc;
 }
 
