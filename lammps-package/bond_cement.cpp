@@ -46,7 +46,8 @@ BondCement::BondCement(LAMMPS *_lmp) :
     fast_form(nullptr), prepared(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
     set_zones_type(nullptr),
     gamma_of(nullptr), any_damped(0), bond_state(nullptr), maxbond_state(0),
-    state_ncalls(-1), state_nbondlist(-1), id_fix_dummy_history(nullptr),
+    state_ncalls(-1), state_nbondlist(-1), set_bond(nullptr), maxset_bond(0), set_bonds_stale(1),
+    id_fix_dummy_history(nullptr),
     id_fix_bond_history(nullptr), fix_bond_history(nullptr), history_deleted(0),
     breaks(_lmp, "BOND_CEMENT_HISTORY")
 {
@@ -89,6 +90,7 @@ BondCement::~BondCement()
   delete[] id_fix_dummy_history;
   delete[] id_fix_bond_history;
   memory->destroy(bond_state);
+  memory->sfree(set_bond);
   if (allocated && !copymode) {
     memory->destroy(setflag);
     memory->destroy(r0_max_set);
@@ -155,6 +157,7 @@ void BondCement::compute(int eflag, int vflag)
   if (hybrid) fix_bond_history->compress_history();
   state_cache.full_list = !hybrid;
   refresh_bond_state();
+  if (set_bonds_stale) refresh_set_bonds();
 
   // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for,
   // and so is the damping when no type has any (any_damped, worked out at init)
@@ -200,6 +203,31 @@ void BondCement::refresh_bond_state()
   state_cache.state = bond_state;
   state_cache.ncalls = state_ncalls;
   state_cache.nbondlist = state_nbondlist;
+  refresh_set_bonds();
+}
+
+/* ----------------------------------------------------------------------
+   the per-bond rest lengths of the set 4-zone bonds in list order (see
+   SetBond), from the state cache and the bond store
+------------------------------------------------------------------------- */
+
+void BondCement::refresh_set_bonds()
+{
+  set_bonds_stale = 0;
+  const int nbondlist = neighbor->nbondlist;
+  if (nbondlist > maxset_bond || !set_bond) {
+    maxset_bond = nbondlist + nbondlist / 4 + 1;
+    memory->sfree(set_bond);
+    set_bond = static_cast<SetBond *>(
+        memory->smalloc(sizeof(SetBond) * maxset_bond, "bond:set_bond"));
+  }
+  int **bondlist = neighbor->bondlist;
+  double **bondstore = fix_bond_history->bondstore;
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type > 0 && bondstore) set_bond_entry(n, type, bondstore[n][0], bond_state[n]);
+    else set_bond_entry(n, 0, 0.0, 0);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -215,15 +243,9 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   const CementZonesPrepared *prep = prepared;
   const double *node_limit = nodes_dfast;
   const int *node_kend = nodes_kend;
-  const int *set_zones = set_zones_type;
   const CementLaw *laws = law;
   unsigned char *state_of = bond_state;
-  // the rows of FixBondHistory's bondstore are contiguous (memory->create): r0 of bond n is
-  // store[ndata n], without loading the row pointer
-  double **bondstore = fix_bond_history->bondstore;
-  const double *store = bondstore ? bondstore[0] : nullptr;
-  const int ndata = fix_bond_history->get_ndata();
-  CementZonesPrepared q_set;
+  const SetBond *set_of = set_bond;
   const double *gamma_type = gamma_of;
   double power = 0.0;    // of the dashpots, this processor's part
 
@@ -256,18 +278,29 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
       int zone;
       force_r = cement_force<EVFLAG>(prep[type], r, ebond, zone);
       if (near_rest) state_of[n] = static_cast<unsigned char>(zone);
+    } else if (r < set_of[n].r0 + set_of[n].z2) {
+      // instant set, rest length captured, zone 1 or 2 at the last look and now (z2 is -inf
+      // otherwise, see SetBond): as above with the bond's own rest length and cohesion width,
+      // the prepared law of zones_at() to the bit (r1 = r0 + z2 as cement_prepare() makes it);
+      // zones 1 <-> 2 need no record (see `watched`)
+      int zone;
+      CementZonesPrepared q;
+      if (EVFLAG) {
+        q = zones_at(laws[type], set_of[n].r0);
+      } else {    // only what zones 1-2 read, without the energies
+        q.r0 = set_of[n].r0;
+        q.z2 = set_of[n].z2;
+        q.r1 = q.r0 + q.z2;
+        q.k1 = prep[type].k1;
+        q.k2 = prep[type].k2;
+      }
+      force_r = cement_force<EVFLAG>(q, r, ebond, zone);
+      state_of[n] = static_cast<unsigned char>(zone);
     } else if (r - laws[type].r0 < node_limit[type]) {
       int segment;
       const double d = r - laws[type].r0;
       force_r = cement_nodes_force<EVFLAG>(laws[type].nodes, d, ebond, segment, node_kend[type]);
       if (near_rest) state_of[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
-    } else if (set_zones[type] && near_rest &&
-               (r < (q_set = zones_at(laws[type], store[ndata * n])).r1)) {
-      // instant set, rest length captured, zone 1 or 2 at the last look and now: as above with
-      // the bond's own rest length; zones 1 <-> 2 need no record (see `watched`)
-      int zone;
-      force_r = cement_force<EVFLAG>(q_set, r, ebond, zone);
-      state_of[n] = static_cast<unsigned char>(zone);
     } else {
       int zone;
       double e_general = 0.0;    // its own variable: only this rare branch takes an address
@@ -329,6 +362,7 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
 
   const int state = cement_next_state(previous, zone, stateless);
   bond_state[n] = static_cast<unsigned char>(state);
+  if (p.set) set_bond_entry(n, type, r0, state);    // its fast path from now on, or none
   // zones 1 <-> 2 are kept in the list only; a fast-law bond leaving them is watched
   const bool near_rest = cement_state_near_rest(state);
   const bool was_near_rest = cement_state_near_rest(previous);
@@ -694,6 +728,7 @@ void BondCement::init_style()
 
 void BondCement::prepare_fast_paths()
 {
+  set_bonds_stale = 1;    // their widths, from the laws (fix adapt may have changed them)
   any_damped = 0;
   for (int i = 1; i <= atom->nbondtypes; i++) {
     const CementLaw &p = law[i];
@@ -704,6 +739,10 @@ void BondCement::prepare_fast_paths()
     prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path
     nodes_dfast[i] = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
     set_zones_type[i] = setflag[i] && p.set && p.kind == CementLaw::ZONES;
+    if (set_zones_type[i]) {    // the slopes for its fast path (the rest length is per bond)
+      prepared[i].k1 = p.zones.k1;
+      prepared[i].k2 = p.zones.k2;
+    }
     if (!setflag[i] || p.set) continue;
     if (p.kind == CementLaw::NODES) {
       if (p.relative) continue;
@@ -918,5 +957,6 @@ void *BondCement::extract(const char *str, int &dim)
 
 double BondCement::memory_usage()
 {
-  return (double) (atom->nbondtypes + 1) * (sizeof(CementLaw) + sizeof(int));
+  return (double) (atom->nbondtypes + 1) * (sizeof(CementLaw) + sizeof(int)) +
+      (double) maxbond_state * sizeof(unsigned char) + (double) maxset_bond * sizeof(SetBond);
 }

@@ -19,6 +19,7 @@ BondStyle(cement,BondCement);
 #include "dissipation_ledger.h"
 #include "fix_cement_history.h"
 
+#include <cmath>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -115,6 +116,30 @@ class BondCement : public Bond {
   int maxbond_state;
   bigint state_ncalls;    // neighbor->ncalls when bond_state was built
   int state_nbondlist;
+
+  // Instant set, 4-zone law: the fast path of a set bond reads its rest length and the width of
+  // its cohesion zone (relative widths scaled by r0, as zones_at() makes them: the same bits)
+  // from one per-bond array in bond-list order, so that the loop loads 16 contiguous bytes and
+  // no bond store row, no state byte and no prepared law. z2 is -inf for a bond that must go
+  // through law_general() (not a set 4-zone bond, never computed, not in zone 1 or 2 at its last
+  // look, so that r < r0 + z2 never holds). Built with the state cache (refresh_set_bonds(), also
+  // after a change of coefficients: fix adapt), kept up to date by law_general(); there for every
+  // bond of the list, so that the loop needs no per-type test before it.
+  struct SetBond {
+    double r0, z2;
+  };
+  SetBond *set_bond;
+  int maxset_bond;
+  int set_bonds_stale;    // the coefficients changed since set_bond was built
+  void refresh_set_bonds();
+  void set_bond_entry(int n, int type, double r0, int state)
+  {
+    if (!set_bond) return;
+    const bool fast = set_zones_type[type] && static_cast<unsigned>(state - 1) <= 1u;
+    set_bond[n].r0 = fast ? r0 : 0.0;
+    set_bond[n].z2 = fast ? zones_at(law[type], r0).z2 : -HUGE_VAL;
+  }
+
   std::vector<int> watched;
   void check_watched();
   void refresh_bond_state();
