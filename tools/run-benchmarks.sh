@@ -5,8 +5,8 @@
 #   tools/run-benchmarks.sh --quick [DIR]    # smoke test (CI): tiny sizes, 1 repetition, writes
 #                                            # DIR/benchmarks.md (default build/bench-quick)
 # Options: --build DIR (plugin folder, default build), --reps N, --steps N,
-#   --only SECTIONS   rerun only these (comma-separated: costs, callgrind, wall, scenes, accuracy12,
-#                     accuracy15) and keep the others' last results, which every run stores in
+#   --only SECTIONS   rerun only these (comma-separated: costs, callgrind, wall, scenes, realtime,
+#                     accuracy12, accuracy15) and keep the others' last results, which every run stores in
 #                     OUT/bench-data/ (one file per table, plus the date and commit of its section);
 #                     --only none rewrites the page from the stored results (e.g. after editing
 #                     tools/bench/notes.md).
@@ -48,7 +48,7 @@ LV=$(lammps_version "$LMP")
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 B=$ROOT/tools/bench
-SECTIONS="costs versions callgrind wall scenes accuracy12 accuracy15"
+SECTIONS="costs versions callgrind wall scenes realtime accuracy12 accuracy15"
 DATA=$OUT/bench-data
 mkdir -p "$DATA"
 if [ -n "$ONLY" ]; then
@@ -252,6 +252,60 @@ else
   load scenes T_SCENES
 fi
 
+# ---- real time (issue 16): instant set on a network of mixed rest lengths, and the scenes ---------
+# (1) bond_style cement with r0 set against harmonic on the network with face diagonals (two rest
+# lengths per type for the built-ins, one per bond for the set law), newton_bond on and off, timed
+# (same run, round-robin) and in instructions (callgrind); (2) every scene on 1 core: its loop's
+# split, neighbour builds, simulated s per CPU s and per wall-clock s (tools/bench/realtime.sh)
+if [ $QUICK = 1 ]; then ND=8; else ND=36; fi
+NDB=$((9 * ND * ND * ND))
+if want realtime; then
+  for nbo in on off; do
+    run "diag_$nbo" bonds.in -var n "$ND" -var diag yes -var newton_bond "$nbo" -var steps "$STEPS" \
+        -var reps "$REPS" -var styles "harmonic cement_zones cement_set"
+  done
+  T_RT_BONDS="newton_bond on:
+
+$(python3 "$B/bench.py" "$WORK/diag_on.log" Bond harmonic $NDB - harmonic cement_zones cement_set)
+
+newton_bond off:
+
+$(python3 "$B/bench.py" "$WORK/diag_off.log" Bond harmonic $NDB - harmonic cement_zones cement_set)"
+  if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null; then
+    T_RT_CG="| newton_bond | style | instructions per evaluation | ratio to harmonic |
+|---|---|---|---|"
+    CGD=12; CGDB=$((9 * CGD * CGD * CGD))
+    for nbo in on off; do
+      for st in harmonic cement_zones cement_set; do
+        echo "== callgrind diag $nbo $st" >&2
+        (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.d$nbo.$st" "$LMP" -in "$B/bonds.in" \
+            -log "cgd_$nbo_$st.log" -screen none -var n $CGD -var diag yes -var newton_bond $nbo \
+            -var steps $CGS -var reps 1 -var styles "$st" > /dev/null 2>&1) ||
+          { echo "callgrind diag $nbo $st failed" >&2; exit 1; }
+        fn='BondCement::compute\(int, int\)'
+        [ $st = harmonic ] && fn='BondHarmonic::compute\(int, int\)'
+        v=$(callgrind_annotate --inclusive=yes --threshold=100 "$WORK/cg.d$nbo.$st" 2> /dev/null |
+            { grep -E "$fn" || echo 0; } | sed -n 1p | awk '{ gsub(",", "", $1); print $1 }')
+        [ $st = harmonic ] && href=$v
+        T_RT_CG+="
+| $nbo | $st | $(awk -v a="$v" -v n=$CGDB -v s=$((CGS + 1)) 'BEGIN { printf "%.1f", a / n / s }') | $(awk -v a="$v" -v b="$href" 'BEGIN { printf "%.2f", a / b }') |"
+      done
+    done
+    T_RT_CG+="
+
+    valgrind --tool=callgrind \$LMP -in tools/bench/bonds.in -var n $CGD -var diag yes -var newton_bond on|off -var steps $CGS -var reps 1 -var styles STYLE
+
+$CGDB bonds, $CGS steps (+1 set-up evaluation, which for \`cement_set\` captures every rest length)."
+  else
+    T_RT_CG="valgrind not found: no instruction counts"
+  fi
+  echo "== real time: tools/bench/realtime.sh" >&2
+  T_RT_SCENES=$(cd "$ROOT" && CEMENT_BUILD=$BUILD/cement-build "$B/realtime.sh" "${QUICK_ARG[@]}")
+  save realtime T_RT_BONDS T_RT_CG T_RT_SCENES
+else
+  load realtime T_RT_BONDS T_RT_CG T_RT_SCENES
+fi
+
 # ---- speed against accuracy: the Figure 12 column -------------------------------------------------
 if want accuracy12; then
   echo "== speed against accuracy: tools/bench/accuracy.sh" >&2
@@ -401,6 +455,37 @@ $T_SCENES
 These scenes have a few hundred to about 1,500 masses, so on 2 ranks the communication of every
 step weighs against the halved work: compare the steps/s of the two rows of each scene. The outcome
 columns show whether 1 and 2 ranks agree.
+
+## Real time: the instant-set cement on a network of mixed rest lengths
+
+A periodic simple-cubic lattice of ${ND}^3 masses with its edges and face diagonals as bonds
+($NDB bonds, rest lengths a and a sqrt(2): two bond types for \`harmonic\` and the fixed-r0
+\`cement_zones\`, one rest length per bond for \`cement_set\`), timed in one run as above:
+
+    \$LMP -in tools/bench/bonds.in -var n $ND -var diag yes -var newton_bond on|off -var steps $STEPS -var reps $REPS -var styles "harmonic cement_zones cement_set"
+
+$T_RT_BONDS
+
+Instruction counts of the same (callgrind, inclusive, per bond evaluation):
+
+$T_RT_CG
+
+Targets: \`cement_set\` <= 1.10x harmonic, \`cement_zones\` <= 1.05x.
+
+## Real time: the scenes on one core
+
+Each scene's strike (its last run) on 1 MPI rank, at its defaults and with the faster choices of
+the speed-accuracy tables below: LAMMPS's breakdown of the loop time (% of it), the neighbour-list
+builds, simulated seconds per CPU second (loop time x LAMMPS's CPU use: what the strike costs on
+a core of its own) and per wall-clock second (what one waited, on this shared machine), the
+outcome:
+
+    CASES="fig15_lego_wall:atoms=rigid,dt=1e-3 ..." tools/bench/realtime.sh     # runs: \$LMP -in inputs/fig15_lego_wall.in -var frames 0 -var atoms rigid -var dt 1e-3
+
+$T_RT_SCENES
+
+Targets: Pair + Bond >= 75 % of the loop in every scene; the walls >= 1 simulated s per s at their
+defaults and >= 5 with the fastest model that keeps the outcome; the columns >= 10.
 
 ## Speed against accuracy: the Figure 12 column
 
