@@ -46,7 +46,7 @@ BondCement::BondCement(LAMMPS *_lmp) :
     fast_form(nullptr), prepared(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
     set_zones_type(nullptr),
     gamma_of(nullptr), any_damped(0), bond_state(nullptr), maxbond_state(0),
-    state_ncalls(-1), state_nbondlist(-1), set_bond(nullptr), maxset_bond(0), set_bonds_stale(1),
+    state_ncalls(-1), state_nbondlist(-1), fast_bond(nullptr), maxfast_bond(0), fast_bonds_stale(1),
     id_fix_dummy_history(nullptr),
     id_fix_bond_history(nullptr), fix_bond_history(nullptr), history_deleted(0),
     breaks(_lmp, "BOND_CEMENT_HISTORY")
@@ -90,7 +90,7 @@ BondCement::~BondCement()
   delete[] id_fix_dummy_history;
   delete[] id_fix_bond_history;
   memory->destroy(bond_state);
-  memory->sfree(set_bond);
+  memory->sfree(fast_bond);
   if (allocated && !copymode) {
     memory->destroy(setflag);
     memory->destroy(r0_max_set);
@@ -157,7 +157,7 @@ void BondCement::compute(int eflag, int vflag)
   if (hybrid) fix_bond_history->compress_history();
   state_cache.full_list = !hybrid;
   refresh_bond_state();
-  if (set_bonds_stale) refresh_set_bonds();
+  if (fast_bonds_stale) refresh_fast_bonds();
 
   // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for,
   // and so is the damping when no type has any (any_damped, worked out at init)
@@ -195,7 +195,7 @@ void BondCement::refresh_bond_state()
     const int state = static_cast<int>(bondstore[n][1]);
     bond_state[n] = static_cast<unsigned char>(state);
     const int type = bondlist[n][2];
-    if (type > 0 && fast_form[type] && state != ZONE_STOP && state != ZONE_COHESION)
+    if (type > 0 && fast_form[type] == FAST_NODES && state != ZONE_STOP && state != ZONE_COHESION)
       watched.push_back(n);
   }
   state_ncalls = neighbor->ncalls;
@@ -203,30 +203,30 @@ void BondCement::refresh_bond_state()
   state_cache.state = bond_state;
   state_cache.ncalls = state_ncalls;
   state_cache.nbondlist = state_nbondlist;
-  refresh_set_bonds();
+  refresh_fast_bonds();
 }
 
 /* ----------------------------------------------------------------------
    the per-bond rest lengths of the set 4-zone bonds in list order (see
-   SetBond), from the state cache and the bond store
+   FastBond), from the state cache and the bond store
 ------------------------------------------------------------------------- */
 
-void BondCement::refresh_set_bonds()
+void BondCement::refresh_fast_bonds()
 {
-  set_bonds_stale = 0;
+  fast_bonds_stale = 0;
   const int nbondlist = neighbor->nbondlist;
-  if (nbondlist > maxset_bond || !set_bond) {
-    maxset_bond = nbondlist + nbondlist / 4 + 1;
-    memory->sfree(set_bond);
-    set_bond = static_cast<SetBond *>(
-        memory->smalloc(sizeof(SetBond) * maxset_bond, "bond:set_bond"));
+  if (nbondlist > maxfast_bond || !fast_bond) {
+    maxfast_bond = nbondlist + nbondlist / 4 + 1;
+    memory->sfree(fast_bond);
+    fast_bond = static_cast<FastBond *>(
+        memory->smalloc(sizeof(FastBond) * maxfast_bond, "bond:fast_bond"));
   }
   int **bondlist = neighbor->bondlist;
   double **bondstore = fix_bond_history->bondstore;
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
-    if (type > 0 && bondstore) set_bond_entry(n, type, bondstore[n][0], bond_state[n]);
-    else set_bond_entry(n, 0, 0.0, 0);
+    if (type > 0 && bondstore) fast_bond_entry(n, type, bondstore[n][0], bond_state[n]);
+    else fast_bond_entry(n, 0, 0.0, 0);
   }
 }
 
@@ -245,7 +245,7 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   const int *node_kend = nodes_kend;
   const CementLaw *laws = law;
   unsigned char *state_of = bond_state;
-  const SetBond *set_of = set_bond;
+  const FastBond *fast_of = fast_bond;
   const double *gamma_type = gamma_of;
   double power = 0.0;    // of the dashpots, this processor's part
 
@@ -265,31 +265,26 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double r = sqrt(rsq);
 
-    // the common case, kept to the cost of a harmonic bond: a law with a fixed rest length
-    // (4-zone, or nodes in absolute widths), in zone 1 or 2: the force depends on r alone, no
-    // state is read or written here (see `watched`). Everything else in law_general().
-    // In zones 1-2 the state is kept up to date for a bond whose state is 1 or 2 (the zone a
-    // break is counted under is the zone of the step before); any other state is `watched`.
+    // the common case, kept to the cost of a harmonic bond: a 4-zone law (FastBond) or a node
+    // law in absolute widths, in zone 1 or 2: the force depends on r alone, no state is read
+    // here. Everything else in law_general(). In zones 1-2 the state is kept up to date for a
+    // bond whose state is 1 or 2 (the zone a break is counted under is the zone of the step
+    // before); a node-law bond in any other state is `watched`.
     double ebond = 0.0;
     double force_r;
     bool damped = true;    // zones 1 to 3 (stateless: 4 is not broken, but free)
-    const bool near_rest = static_cast<unsigned>(state_of[n] - 1) <= 1u;
-    if (r < prep[type].r1) {
-      int zone;
-      force_r = cement_force<EVFLAG>(prep[type], r, ebond, zone);
-      if (near_rest) state_of[n] = static_cast<unsigned char>(zone);
-    } else if (r < set_of[n].r0 + set_of[n].z2) {
-      // instant set, rest length captured, zone 1 or 2 at the last look and now (z2 is -inf
-      // otherwise, see SetBond): as above with the bond's own rest length and cohesion width,
-      // the prepared law of zones_at() to the bit (r1 = r0 + z2 as cement_prepare() makes it);
-      // zones 1 <-> 2 need no record (see `watched`)
+    if (r < fast_of[n].r0 + fast_of[n].z2) {
+      // a 4-zone law (fixed rest length or instant set, captured), zone 1 or 2 at the last look
+      // and now (z2 is -inf otherwise, see FastBond), with the bond's rest length and cohesion
+      // width: the prepared law of zones_at() to the bit (r1 = r0 + z2 as cement_prepare() makes
+      // it); zones 1 <-> 2 need no record (see `watched`)
       int zone;
       CementZonesPrepared q;
       if (EVFLAG) {
-        q = zones_at(laws[type], set_of[n].r0);
+        q = zones_at(laws[type], fast_of[n].r0);
       } else {    // only what zones 1-2 read, without the energies
-        q.r0 = set_of[n].r0;
-        q.z2 = set_of[n].z2;
+        q.r0 = fast_of[n].r0;
+        q.z2 = fast_of[n].z2;
         q.r1 = q.r0 + q.z2;
         q.k1 = prep[type].k1;
         q.k2 = prep[type].k2;
@@ -300,7 +295,8 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
       int segment;
       const double d = r - laws[type].r0;
       force_r = cement_nodes_force<EVFLAG>(laws[type].nodes, d, ebond, segment, node_kend[type]);
-      if (near_rest) state_of[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
+      if (static_cast<unsigned>(state_of[n] - 1) <= 1u)    // near rest: see `watched`
+        state_of[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
     } else {
       int zone;
       double e_general = 0.0;    // its own variable: only this rare branch takes an address
@@ -362,7 +358,7 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
 
   const int state = cement_next_state(previous, zone, stateless);
   bond_state[n] = static_cast<unsigned char>(state);
-  if (p.set) set_bond_entry(n, type, r0, state);    // its fast path from now on, or none
+  fast_bond_entry(n, type, r0, state);    // its 4-zone fast path from now on, or none
   // zones 1 <-> 2 are kept in the list only; a fast-law bond leaving them is watched
   const bool near_rest = cement_state_near_rest(state);
   const bool was_near_rest = cement_state_near_rest(previous);
@@ -371,7 +367,7 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
     zone = -1;
     return 0.0;
   }
-  if (fast_form[type] && was_near_rest && !near_rest) watched.push_back(n);
+  if (fast_form[type] == FAST_NODES && was_near_rest && !near_rest) watched.push_back(n);
   return force_r;
 }
 
@@ -728,7 +724,7 @@ void BondCement::init_style()
 
 void BondCement::prepare_fast_paths()
 {
-  set_bonds_stale = 1;    // their widths, from the laws (fix adapt may have changed them)
+  fast_bonds_stale = 1;    // their widths, from the laws (fix adapt may have changed them)
   any_damped = 0;
   for (int i = 1; i <= atom->nbondtypes; i++) {
     const CementLaw &p = law[i];
@@ -958,5 +954,5 @@ void *BondCement::extract(const char *str, int &dim)
 double BondCement::memory_usage()
 {
   return (double) (atom->nbondtypes + 1) * (sizeof(CementLaw) + sizeof(int)) +
-      (double) maxbond_state * sizeof(unsigned char) + (double) maxset_bond * sizeof(SetBond);
+      (double) maxbond_state * sizeof(unsigned char) + (double) maxfast_bond * sizeof(FastBond);
 }

@@ -69,11 +69,12 @@ class BondCement : public Bond {
   int stateless;
   double *r0_max_set;    // per type: largest rest length of a set bond at the last init
 
-  // The inner loop's view of the laws, worked out at init. A law with a fixed rest length, 4-zone
-  // or nodes in absolute widths, has a fast path where the bond is in zone 1 or 2 and its force
-  // depends on r alone: r < r1 for the 4-zone law (`prepared` holds it whole), r - r0 < d_fast
-  // (the node law's bonded extension) for a node law. For any other law prepared[type].r1 is -1
-  // and nodes_dfast[type] -inf, so that no bond of that type takes either fast path.
+  // The inner loop's view of the laws, worked out at init. A 4-zone law (fixed rest length or
+  // instant set) and a node law in absolute widths have a fast path where the bond is in zone 1
+  // or 2 and its force depends on r alone: r < r0 + z2 for the 4-zone law (per bond: FastBond,
+  // with the slopes in `prepared`), r - r0 < d_fast (the node law's bonded extension) for a node
+  // law. For any other law nodes_dfast[type] is -inf and its bonds' z2 -inf, so that no bond of
+  // that type takes either fast path.
   enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_NODES = 2 };
   int *fast_form;
   CementKernel::CementZonesPrepared *prepared;
@@ -82,9 +83,8 @@ class BondCement : public Bond {
   int *set_zones_type;    // per type: a 4-zone law with instant set (fast path with its own r0)
   double *gamma_of;       // per type: law[type].gamma
   int any_damped;         // some type has gamma > 0
-  bool in_fast_path(int type, double r) const    // as eval() decides it, to the bit
+  bool in_fast_path(int type, double r) const    // the node law's, as eval() decides it
   {
-    if (r < prepared[type].r1) return true;
     return r - law[type].r0 < nodes_dfast[type];
   }
 
@@ -108,36 +108,40 @@ class BondCement : public Bond {
   // CEMENT_HISTORY copies from this cache before atoms migrate or files are written.
   //   The fast paths (zone 1 or 2) compute no state change: there the force depends on r alone.
   // They keep 1 <-> 2 up to date in the cache (so that a break is counted under the zone the
-  // bond was in the step before), and only for a bond whose state is 1 or 2. So that no other
-  // change of state is missed, every fast-law bond whose state is not 1 or 2 (never computed,
-  // in zone 3, separated) is on the `watched` list and looked at again after the loop
-  // (check_watched()).
+  // bond was in the step before), and only for a bond whose state is 1 or 2. A 4-zone bond
+  // whose state is not 1 or 2 takes no fast path (FastBond). So that no other change of state
+  // is missed on the node law's fast path, every fixed node-law bond whose state is not 1 or 2
+  // (never computed, in zone 3, separated) is on the `watched` list and looked at again after
+  // the loop (check_watched()).
   unsigned char *bond_state;
   int maxbond_state;
   bigint state_ncalls;    // neighbor->ncalls when bond_state was built
   int state_nbondlist;
 
-  // Instant set, 4-zone law: the fast path of a set bond reads its rest length and the width of
-  // its cohesion zone (relative widths scaled by r0, as zones_at() makes them: the same bits)
-  // from one per-bond array in bond-list order, so that the loop loads 16 contiguous bytes and
-  // no bond store row, no state byte and no prepared law. z2 is -inf for a bond that must go
-  // through law_general() (not a set 4-zone bond, never computed, not in zone 1 or 2 at its last
-  // look, so that r < r0 + z2 never holds). Built with the state cache (refresh_set_bonds(), also
-  // after a change of coefficients: fix adapt), kept up to date by law_general(); there for every
-  // bond of the list, so that the loop needs no per-type test before it.
-  struct SetBond {
+  // The 4-zone laws' fast path (fixed or instant-set rest length, zone 1 or 2 at the last look and
+  // now): the loop reads the bond's rest length and the width of its cohesion zone (relative
+  // widths scaled by r0, as zones_at() makes them: the same bits) from one per-bond array in
+  // bond-list order (16 contiguous bytes), and no bond store row, state byte or per-type test
+  // before it. z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
+  // computed, not in zone 1 or 2 at its last look), so that r < r0 + z2 never holds: such a bond
+  // goes through law_general(), which records what changes and puts it back on the fast path.
+  // Built with the state cache (refresh_fast_bonds(), also after a change of coefficients: fix
+  // adapt), kept up to date by law_general(); there for every bond of the list.
+  struct FastBond {
     double r0, z2;
   };
-  SetBond *set_bond;
-  int maxset_bond;
-  int set_bonds_stale;    // the coefficients changed since set_bond was built
-  void refresh_set_bonds();
-  void set_bond_entry(int n, int type, double r0, int state)
+  FastBond *fast_bond;
+  int maxfast_bond;
+  int fast_bonds_stale;    // the coefficients changed since fast_bond was built
+  void refresh_fast_bonds();
+  void fast_bond_entry(int n, int type, double r0, int state)
   {
-    if (!set_bond) return;
-    const bool fast = set_zones_type[type] && static_cast<unsigned>(state - 1) <= 1u;
-    set_bond[n].r0 = fast ? r0 : 0.0;
-    set_bond[n].z2 = fast ? zones_at(law[type], r0).z2 : -HUGE_VAL;
+    if (!fast_bond) return;
+    const bool zones = set_zones_type[type] || fast_form[type] == FAST_ZONES;
+    const bool fast = zones && static_cast<unsigned>(state - 1) <= 1u;
+    if (fast && !set_zones_type[type]) r0 = law[type].r0;    // fixed: the law's, as fix adapt left it
+    fast_bond[n].r0 = fast ? r0 : 0.0;
+    fast_bond[n].z2 = fast ? zones_at(law[type], r0).z2 : -HUGE_VAL;
   }
 
   std::vector<int> watched;
