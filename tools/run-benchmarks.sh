@@ -279,7 +279,7 @@ $(python3 "$B/bench.py" "$WORK/diag_off.log" Bond harmonic $NDB - harmonic cemen
       for st in harmonic cement_zones cement_set; do
         echo "== callgrind diag $nbo $st" >&2
         (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.d$nbo.$st" "$LMP" -in "$B/bonds.in" \
-            -log "cgd_$nbo_$st.log" -screen none -var n $CGD -var diag yes -var newton_bond $nbo \
+            -log "cgd_${nbo}_$st.log" -screen none -var n $CGD -var diag yes -var newton_bond $nbo \
             -var steps $CGS -var reps 1 -var styles "$st" > /dev/null 2>&1) ||
           { echo "callgrind diag $nbo $st failed" >&2; exit 1; }
         fn='BondCement::compute\(int, int\)'
