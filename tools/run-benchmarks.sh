@@ -274,7 +274,8 @@ $(python3 "$B/bench.py" "$WORK/diag_off.log" Bond harmonic $NDB - harmonic cemen
   if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null; then
     T_RT_CG="| newton_bond | style | instructions per evaluation | ratio to harmonic |
 |---|---|---|---|"
-    CGD=12; CGDB=$((9 * CGD * CGD * CGD))
+    CGD=12; [ $QUICK = 1 ] && CGD=6
+    CGDB=$((9 * CGD * CGD * CGD))
     for nbo in on off; do
       for st in harmonic cement_zones cement_set; do
         echo "== callgrind diag $nbo $st" >&2

@@ -16,8 +16,10 @@ BUILDER=${CEMENT_BUILD:-build/cement-build}
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 EXTRA=""
-[ -n "$QUICK" ] && EXTRA="-var t_strike 0.02"
-CASES=${CASES:-"fig11 fig12 fig13 fig14_hexa_wall fig15_lego_wall
+DEFAULTS="fig11 fig12 fig13 fig14_hexa_wall fig15_lego_wall"
+# quick (CI's smoke run): the scenes at their defaults, 0.02 s of strike each
+[ -n "$QUICK" ] && { EXTRA="-var t_strike 0.02"; CASES=${CASES:-$DEFAULTS}; }
+CASES=${CASES:-"$DEFAULTS
   fig12:dt=1e-4 fig12:atoms=rigid fig12:atoms=rigid,dt=5e-4
   fig14_hexa_wall:dt=2e-4 fig14_hexa_wall:dt=5e-4 fig14_hexa_wall:atoms=rigid fig14_hexa_wall:atoms=rigid,dt=1e-3
   fig15_lego_wall:dt=2e-4 fig15_lego_wall:dt=5e-4 fig15_lego_wall:atoms=rigid fig15_lego_wall:atoms=rigid,dt=1e-3"}
