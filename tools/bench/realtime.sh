@@ -49,7 +49,7 @@ loop, steps = float(loop), int(steps)
 cpu = float(re.search(r'^\s*(\S+)% CPU use', part, re.M).group(1))
 sec = {k: float(v) for k, v in re.findall(r'^(Pair|Bond|Neigh|Comm|Output|Modify|Other)\s*\|.*\|\s*(\S+)\s*$', part, re.M)}
 builds = re.search(r'Neighbor list builds = (\d+)', part).group(1)
-dt, sim = float(kv['dt']), float(kv['simulated_s'])
+dt, sim = float(kv.get('dt_s', kv.get('dt'))), float(kv['simulated_s'])    # dt_s since the units were added
 cpus = loop * cpu / 100
 row = [sys.argv[2], sys.argv[3], atoms, f'{dt:g}', str(steps)]
 row += [f"{sec.get(k, 0.0):.1f}" for k in ('Pair', 'Bond', 'Neigh', 'Comm', 'Output', 'Modify', 'Other')]
