@@ -46,7 +46,8 @@ BondCement::BondCement(LAMMPS *_lmp) :
     fast_form(nullptr), prepared(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
     set_zones_type(nullptr),
     gamma_of(nullptr), any_damped(0), bond_state(nullptr), maxbond_state(0),
-    state_ncalls(-1), state_nbondlist(-1), id_fix_dummy_history(nullptr),
+    state_ncalls(-1), state_nbondlist(-1), fast_bond(nullptr), maxfast_bond(0), fast_bonds_stale(1),
+    id_fix_dummy_history(nullptr),
     id_fix_bond_history(nullptr), fix_bond_history(nullptr), history_deleted(0),
     breaks(_lmp, "BOND_CEMENT_HISTORY")
 {
@@ -89,6 +90,7 @@ BondCement::~BondCement()
   delete[] id_fix_dummy_history;
   delete[] id_fix_bond_history;
   memory->destroy(bond_state);
+  memory->sfree(fast_bond);
   if (allocated && !copymode) {
     memory->destroy(setflag);
     memory->destroy(r0_max_set);
@@ -155,6 +157,7 @@ void BondCement::compute(int eflag, int vflag)
   if (hybrid) fix_bond_history->compress_history();
   state_cache.full_list = !hybrid;
   refresh_bond_state();
+  if (fast_bonds_stale) refresh_fast_bonds();
 
   // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for,
   // and so is the damping when no type has any (any_damped, worked out at init)
@@ -192,7 +195,7 @@ void BondCement::refresh_bond_state()
     const int state = static_cast<int>(bondstore[n][1]);
     bond_state[n] = static_cast<unsigned char>(state);
     const int type = bondlist[n][2];
-    if (type > 0 && fast_form[type] && state != ZONE_STOP && state != ZONE_COHESION)
+    if (type > 0 && fast_form[type] == FAST_NODES && state != ZONE_STOP && state != ZONE_COHESION)
       watched.push_back(n);
   }
   state_ncalls = neighbor->ncalls;
@@ -200,6 +203,31 @@ void BondCement::refresh_bond_state()
   state_cache.state = bond_state;
   state_cache.ncalls = state_ncalls;
   state_cache.nbondlist = state_nbondlist;
+  refresh_fast_bonds();
+}
+
+/* ----------------------------------------------------------------------
+   the per-bond rest lengths of the set 4-zone bonds in list order (see
+   FastBond), from the state cache and the bond store
+------------------------------------------------------------------------- */
+
+void BondCement::refresh_fast_bonds()
+{
+  fast_bonds_stale = 0;
+  const int nbondlist = neighbor->nbondlist;
+  if (nbondlist > maxfast_bond || !fast_bond) {
+    maxfast_bond = nbondlist + nbondlist / 4 + 1;
+    memory->sfree(fast_bond);
+    fast_bond = static_cast<FastBond *>(
+        memory->smalloc(sizeof(FastBond) * maxfast_bond, "bond:fast_bond"));
+  }
+  int **bondlist = neighbor->bondlist;
+  double **bondstore = fix_bond_history->bondstore;
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type > 0 && bondstore) fast_bond_entry(n, type, bondstore[n][0], bond_state[n]);
+    else fast_bond_entry(n, 0, 0.0, 0);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -215,15 +243,9 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   const CementZonesPrepared *prep = prepared;
   const double *node_limit = nodes_dfast;
   const int *node_kend = nodes_kend;
-  const int *set_zones = set_zones_type;
   const CementLaw *laws = law;
   unsigned char *state_of = bond_state;
-  // the rows of FixBondHistory's bondstore are contiguous (memory->create): r0 of bond n is
-  // store[ndata n], without loading the row pointer
-  double **bondstore = fix_bond_history->bondstore;
-  const double *store = bondstore ? bondstore[0] : nullptr;
-  const int ndata = fix_bond_history->get_ndata();
-  CementZonesPrepared q_set;
+  const FastBond *fast_of = fast_bond;
   const double *gamma_type = gamma_of;
   double power = 0.0;    // of the dashpots, this processor's part
 
@@ -243,31 +265,38 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double r = sqrt(rsq);
 
-    // the common case, kept to the cost of a harmonic bond: a law with a fixed rest length
-    // (4-zone, or nodes in absolute widths), in zone 1 or 2: the force depends on r alone, no
-    // state is read or written here (see `watched`). Everything else in law_general().
-    // In zones 1-2 the state is kept up to date for a bond whose state is 1 or 2 (the zone a
-    // break is counted under is the zone of the step before); any other state is `watched`.
+    // the common case, kept to the cost of a harmonic bond: a 4-zone law (FastBond) or a node
+    // law in absolute widths, in zone 1 or 2: the force depends on r alone, no state is read
+    // here. Everything else in law_general(). In zones 1-2 the state is kept up to date for a
+    // bond whose state is 1 or 2 (the zone a break is counted under is the zone of the step
+    // before); a node-law bond in any other state is `watched`.
     double ebond = 0.0;
     double force_r;
     bool damped = true;    // zones 1 to 3 (stateless: 4 is not broken, but free)
-    const bool near_rest = static_cast<unsigned>(state_of[n] - 1) <= 1u;
-    if (r < prep[type].r1) {
+    if (r < fast_of[n].r0 + fast_of[n].z2) {
+      // a 4-zone law (fixed rest length or instant set, captured), zone 1 or 2 at the last look
+      // and now (z2 is -inf otherwise, see FastBond), with the bond's rest length and cohesion
+      // width: the prepared law of zones_at() to the bit (r1 = r0 + z2 as cement_prepare() makes
+      // it); zones 1 <-> 2 need no record (see `watched`)
       int zone;
-      force_r = cement_force<EVFLAG>(prep[type], r, ebond, zone);
-      if (near_rest) state_of[n] = static_cast<unsigned char>(zone);
+      CementZonesPrepared q;
+      if (EVFLAG) {
+        q = zones_at(laws[type], fast_of[n].r0);
+      } else {    // only what zones 1-2 read, without the energies
+        q.r0 = fast_of[n].r0;
+        q.z2 = fast_of[n].z2;
+        q.r1 = q.r0 + q.z2;
+        q.k1 = prep[type].k1;
+        q.k2 = prep[type].k2;
+      }
+      force_r = cement_force<EVFLAG>(q, r, ebond, zone);
+      state_of[n] = static_cast<unsigned char>(zone);
     } else if (r - laws[type].r0 < node_limit[type]) {
       int segment;
       const double d = r - laws[type].r0;
       force_r = cement_nodes_force<EVFLAG>(laws[type].nodes, d, ebond, segment, node_kend[type]);
-      if (near_rest) state_of[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
-    } else if (set_zones[type] && near_rest &&
-               (r < (q_set = zones_at(laws[type], store[ndata * n])).r1)) {
-      // instant set, rest length captured, zone 1 or 2 at the last look and now: as above with
-      // the bond's own rest length; zones 1 <-> 2 need no record (see `watched`)
-      int zone;
-      force_r = cement_force<EVFLAG>(q_set, r, ebond, zone);
-      state_of[n] = static_cast<unsigned char>(zone);
+      if (static_cast<unsigned>(state_of[n] - 1) <= 1u)    // near rest: see `watched`
+        state_of[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
     } else {
       int zone;
       double e_general = 0.0;    // its own variable: only this rare branch takes an address
@@ -330,6 +359,7 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
 
   const int state = cement_next_state(previous, zone, stateless);
   bond_state[n] = static_cast<unsigned char>(state);
+  fast_bond_entry(n, type, r0, state);    // its 4-zone fast path from now on, or none
   // zones 1 <-> 2 are kept in the list only; a fast-law bond leaving them is watched
   const bool near_rest = cement_state_near_rest(state);
   const bool was_near_rest = cement_state_near_rest(previous);
@@ -338,7 +368,7 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
     zone = -1;
     return 0.0;
   }
-  if (fast_form[type] && was_near_rest && !near_rest) watched.push_back(n);
+  if (fast_form[type] == FAST_NODES && was_near_rest && !near_rest) watched.push_back(n);
   return force_r;
 }
 
@@ -696,6 +726,7 @@ void BondCement::init_style()
 
 void BondCement::prepare_fast_paths()
 {
+  fast_bonds_stale = 1;    // their widths, from the laws (fix adapt may have changed them)
   any_damped = 0;
   for (int i = 1; i <= atom->nbondtypes; i++) {
     const CementLaw &p = law[i];
@@ -706,6 +737,10 @@ void BondCement::prepare_fast_paths()
     prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path
     nodes_dfast[i] = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
     set_zones_type[i] = setflag[i] && p.set && p.kind == CementLaw::ZONES;
+    if (set_zones_type[i]) {    // the slopes for its fast path (the rest length is per bond)
+      prepared[i].k1 = p.zones.k1;
+      prepared[i].k2 = p.zones.k2;
+    }
     if (!setflag[i] || p.set) continue;
     if (p.kind == CementLaw::NODES) {
       if (p.relative) continue;
@@ -924,5 +959,6 @@ void *BondCement::extract(const char *str, int &dim)
 
 double BondCement::memory_usage()
 {
-  return (double) (atom->nbondtypes + 1) * (sizeof(CementLaw) + sizeof(int));
+  return (double) (atom->nbondtypes + 1) * (sizeof(CementLaw) + sizeof(int)) +
+      (double) maxbond_state * sizeof(unsigned char) + (double) maxfast_bond * sizeof(FastBond);
 }
