@@ -1,0 +1,149 @@
+// Walls built by physical assembly (issue 13, inputs/wall_assembly.in through
+// inputs/scene_wall.in -var construction assembled): a small Lego wall (2 rows x 3 atoms) is
+// built row by row, each row settling on bumpers and the ground before its cement is set; then
+// it stands 0.2 s under gravity without the projectile. Asserted: no cement bond breaks (1 and 2
+// ranks), the set check reports no pair that will not hold at any set, the set changes no force
+// and moves nothing (P1: the motion over 0.02 s after the last set is no larger than before it),
+// and the rest lengths are the settled distances (P2: from the data file's Cement Bonds section,
+// against the distances of the atoms written with them; the gap is the assembly's 1 cm, not the
+// written geometry's 2 mm).
+#include "cement_test.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace CementTest;
+
+namespace {
+
+std::string assembled_wall_input(const std::string &tag)
+{
+  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
+  return "variable out index " + out + "\nvariable builder index " + CEMENT_BINARY_DIR +
+         "/cement-build\nvariable frames index 0\nvariable construction index assembled\n"
+         "variable rows index 2\nvariable columns index 3\nvariable speed index 0\n"
+         "variable t_strike index 0.2\nshell cd " + source_path("") +
+         "\ninclude inputs/fig15_lego_wall.in\nwrite_data " + out + "/standing.data nocoeff\n";
+}
+
+// the number after `key ` in the SUMMARY line
+double summary_value(const std::string &output, const std::string &key)
+{
+  const auto pos = output.find("SUMMARY scene");
+  if (pos == std::string::npos) return NAN;
+  const std::string line = output.substr(pos, output.find('\n', pos) - pos);
+  const auto k = line.find(" " + key + " ");
+  if (k == std::string::npos) return NAN;
+  return std::stod(line.substr(k + key.size() + 2));
+}
+
+}    // namespace
+
+TEST(WallAssembly, SmallLegoWallStandsAfterTheSet)
+{
+  std::string output;
+  const std::string tag = "wall_assembly_small";
+  ASSERT_EQ(run_lmp(assembled_wall_input(tag), output,
+                    std::string("LAMMPS_PLUGIN_PATH=") + CEMENT_BINARY_DIR),
+            0)
+      << output;
+
+  // every set: the cement adds no force (r0 set) and no pushed pair will not hold
+  static const std::regex set_line(
+      "Bond style cement: set ([0-9]+) bonds at the set-up; largest cement force at the set "
+      "([-+0-9.eE]+) \\(force units\\); ([0-9]+) cement pairs inside the pair style's reach "
+      "\\(largest pair force ([-+0-9.eE]+)\\), ([0-9]+) of them will not hold");
+  int sets = 0;
+  for (std::sregex_iterator it(output.begin(), output.end(), set_line), end; it != end; ++it) {
+    ++sets;
+    EXPECT_GT(std::stod((*it)[1]), 0.0);
+    EXPECT_EQ(std::stod((*it)[2]), 0.0) << (*it)[0];
+    EXPECT_EQ(std::stoi((*it)[5]), 0) << (*it)[0];
+  }
+  EXPECT_EQ(sets, 2);    // one set per row
+
+  // P1: no force changes at a set; the wall moves no more after the last set than before it
+  static const std::regex asm_line(
+      "assembled: ([0-9]+) masses, ([0-9]+) cement bonds, largest force change at a set "
+      "([-+0-9.eE]+) N, largest move over [0-9.eE+-]+ s before the last set ([-+0-9.eE]+) m, "
+      "after it ([-+0-9.eE]+) m");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(output, m, asm_line)) << output;
+  const double df = std::stod(m[3]), before = std::stod(m[4]), after = std::stod(m[5]);
+  std::printf("assembled small wall: %s cement bonds, force change %g N, move before %g m, "
+              "after %g m\n",
+              std::string(m[2]).c_str(), df, before, after);
+  EXPECT_EQ(std::stoi(m[1]), 6 * 53);
+  EXPECT_LT(df, 1e-12);
+  EXPECT_LT(after, 1e-4);             // m, over 0.02 s: the wall is at rest
+  EXPECT_LE(after, before + 1e-6);    // the set added no motion to what the settle left
+
+  // standing 0.2 s after the set: nothing breaks, nothing slides or turns
+  EXPECT_EQ(summary_value(output, "broken_bonds"), 0.0);
+  EXPECT_EQ(summary_value(output, "fragments"), 1.0);
+  EXPECT_LT(std::fabs(summary_value(output, "slide_m")), 1e-3);
+  EXPECT_LT(std::fabs(summary_value(output, "yaw_deg")), 0.1);
+
+  // P2: the Cement Bonds section of the data file written after standing: rest lengths against
+  // the distances of the two atoms (the wall rested 0.2 s more: the weight of the upper row and
+  // the load shared with the bumpers move them by a little only)
+  std::ifstream in(std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag + "/standing.data");
+  ASSERT_TRUE(in.good());
+  std::map<long, std::vector<double>> x;
+  std::vector<std::vector<double>> cement;    // id1, id2, r0
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (std::isalpha(static_cast<unsigned char>(line[0]))) {
+      section = line.substr(0, line.find(" #"));
+      while (!section.empty() && section.back() == ' ') section.pop_back();
+      continue;
+    }
+    std::istringstream s(line);
+    if (section == "Atoms") {
+      long id, mol, type;
+      double a, b, c;
+      if (s >> id >> mol >> type >> a >> b >> c) x[id] = {a, b, c};
+    } else if (section.rfind("Cement Bonds", 0) == 0) {
+      long id, partner;
+      double r0, state;
+      s >> id;
+      while (s >> partner >> r0 >> state)
+        if (partner > 0) cement.push_back({double(id), double(partner), r0});
+    }
+  }
+  ASSERT_FALSE(cement.empty());
+  double worst = 0.0, shortest = 1e30;
+  for (const auto &c : cement) {
+    ASSERT_TRUE(x.count(long(c[0])) && x.count(long(c[1])));
+    const auto &a = x[long(c[0])], &b = x[long(c[1])];
+    const double r = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                               (a[2] - b[2]) * (a[2] - b[2]));
+    worst = std::max(worst, std::fabs(r - c[2]) / c[2]);
+    shortest = std::min(shortest, c[2]);
+  }
+  std::printf("%zu cement bonds: largest |r - r0| / r0 = %g, shortest r0 %g m\n", cement.size(),
+              worst, shortest);
+  EXPECT_LT(worst, 0.01);
+  // the settled gap of the assembly (bumper threshold 1 cm, compressed by the weight), not the
+  // written 2 mm
+  EXPECT_GT(shortest, 0.008);
+  EXPECT_LT(shortest, 0.0101);
+}
+
+TEST(WallAssembly, SmallLegoWallStandsOnTwoRanks)
+{
+  std::string output;
+  ASSERT_EQ(run_lmp(assembled_wall_input("wall_assembly_small_np2"), output,
+                    std::string("LAMMPS_PLUGIN_PATH=") + CEMENT_BINARY_DIR, 2),
+            0)
+      << output;
+  EXPECT_EQ(summary_value(output, "broken_bonds"), 0.0) << output;
+  EXPECT_EQ(summary_value(output, "fragments"), 1.0);
+}
