@@ -22,14 +22,15 @@ using namespace CementTest;
 
 namespace {
 
-std::string assembled_wall_input(const std::string &tag)
+std::string assembled_wall_input(const std::string &tag,
+                                 const std::string &script = "inputs/fig15_lego_wall.in")
 {
   const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
   return "variable out index " + out + "\nvariable builder index " + CEMENT_BINARY_DIR +
          "/cement-build\nvariable frames index 0\nvariable construction index assembled\n"
          "variable rows index 2\nvariable columns index 3\nvariable speed index 0\n"
          "variable t_strike index 0.2\nshell cd " + source_path("") +
-         "\ninclude inputs/fig15_lego_wall.in\nwrite_data " + out + "/standing.data nocoeff\n";
+         "\ninclude " + script + "\nwrite_data " + out + "/standing.data nocoeff\n";
 }
 
 // the number after `key ` in the SUMMARY line
@@ -43,13 +44,13 @@ double summary_value(const std::string &output, const std::string &key)
   return std::stod(line.substr(k + key.size() + 2));
 }
 
-}    // namespace
-
-TEST(WallAssembly, SmallLegoWallStandsAfterTheSet)
+// the small wall of `script` (2 rows x 3 atoms of `masses` masses) assembled and standing; the
+// shortest rest length (the settled gap) between gap_lo and gap_hi
+void check_small_wall(const std::string &script, const std::string &tag, int masses,
+                      double gap_lo, double gap_hi)
 {
   std::string output;
-  const std::string tag = "wall_assembly_small";
-  ASSERT_EQ(run_lmp(assembled_wall_input(tag), output,
+  ASSERT_EQ(run_lmp(assembled_wall_input(tag, script), output,
                     std::string("LAMMPS_PLUGIN_PATH=") + CEMENT_BINARY_DIR),
             0)
       << output;
@@ -79,7 +80,7 @@ TEST(WallAssembly, SmallLegoWallStandsAfterTheSet)
   std::printf("assembled small wall: %s cement bonds, force change %g N, move before %g m, "
               "after %g m\n",
               std::string(m[2]).c_str(), df, before, after);
-  EXPECT_EQ(std::stoi(m[1]), 6 * 53);
+  EXPECT_EQ(std::stoi(m[1]), 6 * masses);
   EXPECT_LT(df, 1e-12);
   EXPECT_LT(after, 1e-4);             // m, over 0.02 s: the wall is at rest
   EXPECT_LE(after, before + 1e-6);    // the set added no motion to what the settle left
@@ -131,10 +132,24 @@ TEST(WallAssembly, SmallLegoWallStandsAfterTheSet)
   std::printf("%zu cement bonds: largest |r - r0| / r0 = %g, shortest r0 %g m\n", cement.size(),
               worst, shortest);
   EXPECT_LT(worst, 0.01);
-  // the settled gap of the assembly (bumper threshold 1 cm, compressed by the weight), not the
+  // the settled gap of the assembly (the bumper threshold, compressed by the weight), not the
   // written 2 mm
-  EXPECT_GT(shortest, 0.008);
-  EXPECT_LT(shortest, 0.0101);
+  EXPECT_GT(shortest, gap_lo);
+  EXPECT_LT(shortest, gap_hi);
+}
+
+}    // namespace
+
+TEST(WallAssembly, SmallLegoWallStandsAfterTheSet)
+{
+  // bumper threshold and gap 1 cm
+  check_small_wall("inputs/fig15_lego_wall.in", "wall_assembly_lego", 53, 0.008, 0.0101);
+}
+
+TEST(WallAssembly, SmallHexaWallStandsAfterTheSet)
+{
+  // bumper threshold and side gap 22 mm; the rows rest on their nesting masses
+  check_small_wall("inputs/fig14_hexa_wall.in", "wall_assembly_hexa", 52, 0.018, 0.0221);
 }
 
 TEST(WallAssembly, SmallLegoWallStandsOnTwoRanks)
