@@ -162,3 +162,26 @@ TEST(WallAssembly, SmallLegoWallStandsOnTwoRanks)
   EXPECT_EQ(summary_value(output, "broken_bonds"), 0.0) << output;
   EXPECT_EQ(summary_value(output, "fragments"), 1.0);
 }
+
+// a bad choice is a LAMMPS error naming the variable and what it may be
+TEST(WallAssembly, BadChoicesAreErrors)
+{
+  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/wall_assembly_bad";
+  const auto run = [&](const std::string &vars) {
+    std::string output;
+    const int rc = run_lmp("variable out index " + out + "\nvariable builder index " +
+                               CEMENT_BINARY_DIR + "/cement-build\nvariable frames index 0\n" +
+                               "variable rows index 1\nvariable columns index 2\n" + vars +
+                               "shell cd " + source_path("") +
+                               "\ninclude inputs/fig15_lego_wall.in\n",
+                           output, std::string("LAMMPS_PLUGIN_PATH=") + CEMENT_BINARY_DIR);
+    EXPECT_NE(rc, 0) << output;
+    return output;
+  };
+  EXPECT_NE(run("variable construction index built\n")
+                .find("ERROR: the variable construction must be written or assembled"),
+            std::string::npos);
+  EXPECT_NE(run("variable construction index assembled\nvariable bumpers index all\n")
+                .find("ERROR: construction assembled needs bumpers atoms"),
+            std::string::npos);
+}
