@@ -184,4 +184,7 @@ TEST(WallAssembly, BadChoicesAreErrors)
   EXPECT_NE(run("variable construction index assembled\nvariable bumpers index all\n")
                 .find("ERROR: construction assembled needs bumpers atoms"),
             std::string::npos);
+  EXPECT_NE(run("variable construction index assembled\nvariable atoms index rigid\n")
+                .find("ERROR: construction assembled needs atoms deformable"),
+            std::string::npos);
 }
