@@ -188,3 +188,45 @@ TEST(WallAssembly, BadChoicesAreErrors)
                 .find("ERROR: construction assembled needs atoms deformable"),
             std::string::npos);
 }
+
+// the walls of Figures 14 and 15 assembled: they stand 0.2 s (nothing breaks, nothing moves),
+// and struck they come apart as the figures (the measured figures: doc/scenes.md)
+TEST(WallAssembly, FigureWallsStandThenAreStruck)
+{
+  const auto run = [&](const std::string &script, const std::string &tag,
+                       const std::string &vars) {
+    std::string output;
+    const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
+    EXPECT_EQ(run_lmp("variable out index " + out + "\nvariable builder index " +
+                          CEMENT_BINARY_DIR + "/cement-build\nvariable frames index 0\n" +
+                          "variable construction index assembled\n" + vars + "shell cd " +
+                          source_path("") + "\ninclude " + script + "\n",
+                      output, std::string("LAMMPS_PLUGIN_PATH=") + CEMENT_BINARY_DIR),
+              0)
+        << output;
+    // every set: no pair that will not hold; P1: no force changed at any set
+    static const std::regex bad_set("[1-9][0-9]* of them will not hold");
+    EXPECT_FALSE(std::regex_search(output, bad_set)) << script;
+    EXPECT_NE(output.find("Bond style cement: set "), std::string::npos) << script;
+    EXPECT_NE(output.find("largest force change at a set 0 N"), std::string::npos) << output;
+    return output;
+  };
+  const std::string standing = "variable speed index 0\nvariable t_strike index 0.2\n";
+  for (const char *script : {"inputs/fig14_hexa_wall.in", "inputs/fig15_lego_wall.in"}) {
+    const auto out = run(script, "wall_assembly_standing", standing);
+    EXPECT_EQ(summary_value(out, "broken_bonds"), 0.0) << script;
+    EXPECT_EQ(summary_value(out, "fragments"), 1.0) << script;
+    EXPECT_LT(std::fabs(summary_value(out, "slide_m")), 1e-3) << script;
+    EXPECT_LT(std::fabs(summary_value(out, "yaw_deg")), 0.1) << script;
+  }
+  // Figure 14: slides and turns on the frictionless ground
+  const auto hexa = run("inputs/fig14_hexa_wall.in", "wall_assembly_fig14", "");
+  EXPECT_GT(summary_value(hexa, "slide_m"), 0.05);
+  EXPECT_GT(std::fabs(summary_value(hexa, "yaw_deg")), 10.0);
+  EXPECT_GT(summary_value(hexa, "bottom_row_move_m"), 0.05);
+  // Figure 15: the bottom row holds, the upper rows come apart
+  const auto lego = run("inputs/fig15_lego_wall.in", "wall_assembly_fig15", "");
+  EXPECT_LT(summary_value(lego, "bottom_row_move_m"), 1e-3);
+  EXPECT_GE(summary_value(lego, "fragments"), 3.0);
+  EXPECT_GT(summary_value(lego, "broken_bonds"), 300.0);    // of ~3000 cement bonds
+}
