@@ -44,6 +44,31 @@ std::string slider_on_plate(double v0, const std::string &newton = "on")
       "fix 1 slider nve\ntimestep 1e-4\nvelocity slider set " + num(v0) + " 0 0 units box\n";
 }
 
+// The same slider on a plate of n x n resting masses (type 1, spacing 0.01 m, never
+// integrated) instead of one: n^2 contacts of threshold L = 1000 share its weight, each at
+// most 2e-5 rad off the vertical, so the plate is flat for it and g_eff = g (to 1e-4); the
+// friction is the sum of n^2 contacts' mu_d N_i = mu_d m g. The slider is atom n^2 + 1.
+std::string slider_on_mass_plate(double v0, int n)
+{
+  const double k = 1e5 / (n * n), L = 1000.0;
+  const double delta = G / (n * n * k);    // every contact carries m g / n^2
+  std::string s = "units si\natom_style atomic\natom_modify map array\nboundary f f f\n"
+                  "comm_modify vel yes\nregion box block -1500 1500 -1500 1500 -1500 1500\n"
+                  "create_box 2 box\n";
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      s += "create_atoms 1 single " + num(0.01 * (i - 0.5 * (n - 1))) + " " +
+          num(0.01 * (j - 0.5 * (n - 1))) + " 0 units box\n";
+  s += "create_atoms 2 single 0 0 " + num(L - delta) + " units box\nmass * 1.0\n"
+       "group slider type 2\npair_style bumper 1000.5\npair_coeff * * " + num(k) +
+      " 1000.0 " + num(300.0 / (n * n)) + " kt " + num(k) + " gamma_t " + num(300.0 / (n * n)) +
+      " mu_s " + num(MU_S) + " mu_d " + num(MU_D) +
+      "\nneigh_modify exclude type 1 1\nneigh_modify exclude type 2 2\n"
+      "fix g slider gravity " + num(G) + " vector 0 0 -1\nfix_modify g energy yes\n"
+      "fix 1 slider nve\ntimestep 1e-4\nvelocity slider set " + num(v0) + " 0 0 units box\n";
+  return s;
+}
+
 // A block of 2x2 atoms (type 2, unit masses, one rigid body) on a block of 2x2 atoms (type 1,
 // at rest, not integrated), spacing 0.01, threshold L = 1000 between every atom of one and
 // every atom of the other (16 contacts, all within 1e-5 rad of the normal of the blocks' faces,
@@ -131,6 +156,25 @@ TEST_F(PairBumperFriction, SliderStopsAfterTheDynamicDistance)
   const int n = fric->size_vector;
   ASSERT_GT(n, 2000);
   for (int m = 1; m < n; ++m) ASSERT_GE(fric->compute_vector(m), fric->compute_vector(m - 1));
+}
+
+TEST_F(PairBumperFriction, SliderOnAPlateOfMassesStopsAfterTheDynamicDistance)
+{
+  // 16 plate masses under the slider: the same v0^2 / (2 mu_d g) = 31.9 mm as on one
+  const double v0 = 0.5;
+  const int n = 4;
+  const std::string id = std::to_string(n * n + 1);
+  commands(slider_on_mass_plate(v0, n) + "compute d all cement/dissipated\nthermo 0\nrun 0 post no");
+  const double x0 = equal("x[" + id + "]");
+  EXPECT_EQ(equal("count(all)"), n * n + 1);
+  commands("run 2500 post no");
+  const double d = equal("x[" + id + "]") - x0;
+  const double expected = v0 * v0 / (2.0 * MU_D * G);
+  std::fprintf(stderr, "slider on %d plate masses: stopped after %.6f m, expected %.6f m\n",
+               n * n, d, expected);
+  EXPECT_NEAR(d, expected, 3e-3 * expected);
+  EXPECT_LT(std::fabs(equal("vx[" + id + "]")), 1e-3);
+  EXPECT_NEAR(equal("c_d[5]"), 0.5 * v0 * v0, 0.02 * 0.5 * v0 * v0);
 }
 
 TEST_F(PairBumperFriction, SliderSameWithNewtonOff)
