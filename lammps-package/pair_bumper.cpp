@@ -609,6 +609,12 @@ void PairBumper::validate_friction(const std::string &who, double kt_one, double
                shown(2, mu_s_one), shown(0, kt_one));
 }
 
+void PairBumper::validate_pair(const std::string &who, int i, int j)
+{
+  validate(who, k[i][j], L[i][j], gamma[i][j], cut[i][j]);
+  validate_friction(who, kt[i][j], gamma_t[i][j], mu_s[i][j], mu_d[i][j]);
+}
+
 int PairBumper::any_friction() const
 {
   if (!allocated) return 0;
@@ -637,15 +643,11 @@ double PairBumper::init_one(int i, int j)
     gamma_t[i][j] = CementKernel::bumper_mix_series(gamma_t[i][i], gamma_t[j][j]);
     mu_s[i][j] = CementKernel::bumper_mix_friction(mu_s[i][i], mu_s[j][j]);
     mu_d[i][j] = CementKernel::bumper_mix_friction(mu_d[i][i], mu_d[j][j]);
-    const std::string who = fmt::format("Pair bumper types {} {} (mixed from types {} {} and {} {})",
-                                        i, j, i, i, j, j);
-    validate(who, k[i][j], L[i][j], gamma[i][j], cut[i][j]);
-    validate_friction(who, kt[i][j], gamma_t[i][j], mu_s[i][j], mu_d[i][j]);
+    validate_pair(fmt::format("Pair bumper types {} {} (mixed from types {} {} and {} {})", i, j,
+                              i, i, j, j), i, j);
   } else {
-    const std::string who = fmt::format("Pair bumper types {} {} (as changed since pair_coeff: "
-                                        "by fix adapt or a new global cutoff)", i, j);
-    validate(who, k[i][j], L[i][j], gamma[i][j], cut[i][j]);
-    validate_friction(who, kt[i][j], gamma_t[i][j], mu_s[i][j], mu_d[i][j]);
+    validate_pair(fmt::format("Pair bumper types {} {} (as changed since pair_coeff: by fix "
+                              "adapt or a new global cutoff)", i, j), i, j);
   }
   // fix adapt may switch friction on for a run that began without (no history kept)
   if (mu_s[i][j] > 0.0 && !friction && update->whichflag != 0 && !fix_history)
@@ -658,14 +660,7 @@ double PairBumper::init_one(int i, int j)
                "Pair style bumper with gamma = {} > 0 (types {} {}) needs the velocities of ghost "
                "atoms: use 'comm_modify vel yes'", gamma[i][j], i, j);
 
-  k[j][i] = k[i][j];
-  L[j][i] = L[i][j];
-  gamma[j][i] = gamma[i][j];
-  cut[j][i] = cut[i][j];
-  kt[j][i] = kt[i][j];
-  gamma_t[j][i] = gamma_t[i][j];
-  mu_s[j][i] = mu_s[i][j];
-  mu_d[j][i] = mu_d[i][j];
+  for (double **c : coefficients()) c[j][i] = c[i][j];
   Lsq[i][j] = Lsq[j][i] = L[i][j] * L[i][j];
   return cut[i][j];
 }
@@ -682,18 +677,9 @@ void PairBumper::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       const int code = setflag[i][j] ? (mu_s[i][j] > 0.0 ? 2 : 1) : 0;
       fwrite(&code, sizeof(int), 1, fp);
-      if (code) {
-        fwrite(&k[i][j], sizeof(double), 1, fp);
-        fwrite(&L[i][j], sizeof(double), 1, fp);
-        fwrite(&gamma[i][j], sizeof(double), 1, fp);
-        fwrite(&cut[i][j], sizeof(double), 1, fp);
-      }
-      if (code == 2) {
-        fwrite(&kt[i][j], sizeof(double), 1, fp);
-        fwrite(&gamma_t[i][j], sizeof(double), 1, fp);
-        fwrite(&mu_s[i][j], sizeof(double), 1, fp);
-        fwrite(&mu_d[i][j], sizeof(double), 1, fp);
-      }
+      const int n = (code == 2) ? NCOEFF : (code == 1) ? NBUMPER : 0;
+      const auto c = coefficients();
+      for (int m = 0; m < n; m++) fwrite(&c[m][i][j], sizeof(double), 1, fp);
     }
 }
 
@@ -710,41 +696,30 @@ void PairBumper::read_restart(FILE *fp)
       int code = 0;
       if (me == 0) utils::sfread(FLERR, &code, sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&code, 1, MPI_INT, 0, world);
-      setflag[i][j] = (code == 1 || code == 2) ? 1 : 0;
-      kt[i][j] = gamma_t[i][j] = mu_s[i][j] = mu_d[i][j] = 0.0;
-      if (code == 1 || code == 2) {
-        if (me == 0) {
-          utils::sfread(FLERR, &k[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &L[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &gamma[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &cut[i][j], sizeof(double), 1, fp, nullptr, error);
-        }
-        MPI_Bcast(&k[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&L[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&gamma[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&cut[i][j], 1, MPI_DOUBLE, 0, world);
-        // as at pair_coeff: a damaged file must not run
-        validate(fmt::format("Pair bumper types {} {} in the restart file", i, j), k[i][j],
-                 L[i][j], gamma[i][j], cut[i][j]);
-      } else if (code != 0) {
+      if (code != 0 && code != 1 && code != 2)
         error->all(FLERR,
                    "Pair bumper types {} {} in the restart file: corrupt entry (set flag {}, "
                    "must be 0 or 1, or 2 with friction): the file is damaged or was not written "
                    "by pair_style bumper", i, j, code);
-      }
-      if (code == 2) {
-        double q[4];
-        if (me == 0) utils::sfread(FLERR, q, sizeof(double), 4, fp, nullptr, error);
-        MPI_Bcast(q, 4, MPI_DOUBLE, 0, world);
+      setflag[i][j] = (code != 0) ? 1 : 0;
+      // the values of write_restart(); a pair without friction has none of its own
+      double q[NCOEFF] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      const int n = (code == 2) ? NCOEFF : (code == 1) ? NBUMPER : 0;
+      if (n) {
+        if (me == 0) utils::sfread(FLERR, q, sizeof(double), n, fp, nullptr, error);
+        MPI_Bcast(q, n, MPI_DOUBLE, 0, world);
+        // as at pair_coeff: a damaged file must not run
         const std::string who = fmt::format("Pair bumper types {} {} in the restart file", i, j);
-        validate_friction(who, q[0], q[1], q[2], q[3]);
-        if (!(q[2] > 0.0))
-          error->all(FLERR, "{}: corrupt entry (a pair with friction but mu_s = {})", who, q[2]);
-        kt[i][j] = q[0];
-        gamma_t[i][j] = q[1];
-        mu_s[i][j] = q[2];
-        mu_d[i][j] = q[3];
+        validate(who, q[0], q[1], q[2], q[3]);
+        if (code == 2) {
+          validate_friction(who, q[4], q[5], q[6], q[7]);
+          if (!(q[6] > 0.0))
+            error->all(FLERR, "{}: corrupt entry (a pair with friction but mu_s = {})", who,
+                       q[6]);
+        }
       }
+      const auto c = coefficients();
+      for (int m = 0; m < NCOEFF; m++) c[m][i][j] = q[m];
     }
 }
 

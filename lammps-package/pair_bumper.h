@@ -14,6 +14,7 @@ PairStyle(bumper,PairBumper);
 #include "pair.h"
 #include "dissipation_ledger.h"
 
+#include <array>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -69,7 +70,16 @@ class PairBumper : public Pair {
   // the same for the friction of a type pair (kt, gamma_t, mu_s, mu_d as typed, or nullptr)
   void validate_friction(const std::string &who, double kt, double gamma_t, double mu_s,
                          double mu_d, char **text = nullptr);
+  // both checks on the coefficients of type pair (i, j) as they stand
+  void validate_pair(const std::string &who, int i, int j);
   int any_friction() const;
+  // the per-pair coefficients in the order of the restart file: the bumper's (k, L, gamma,
+  // cutoff), then the friction's (kt, gamma_t, mu_s, mu_d)
+  enum { NBUMPER = 4, NCOEFF = 8 };
+  std::array<double **, NCOEFF> coefficients() const
+  {
+    return {k, L, gamma, cut, kt, gamma_t, mu_s, mu_d};
+  }
   // the same for the global cutoff (pair_style and read_restart)
   void validate_cutoff(const std::string &who, double rc, const char *text = nullptr);
 };
