@@ -292,7 +292,7 @@ int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostrea
     return run_material(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   if (!args.empty() && args[0] == "check")
     return run_check(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
-  try {
+  return report_errors(err, [&]() -> int {
     Request q = parse(args);
     if (q.help) {
       out << usage();
@@ -344,17 +344,7 @@ int run_cli(const std::vector<std::string> &args, std::ostream &out, std::ostrea
           << "\n";
     }
     return 0;
-  } catch (const BuildError &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  } catch (const std::bad_alloc &) {
-    err << "cement-build: error: out of memory (the build is larger than this machine can hold; "
-           "see doc/builders.md, Limits)\n";
-    return 1;
-  } catch (const std::exception &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }    // namespace CementBuild

@@ -14,9 +14,48 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <new>
+#include <ostream>
+#include <set>
 #include <string>
+#include <vector>
 
 namespace CementBuild {
+
+// A subcommand's command line, read option by option: the value after the option args[i] (i
+// moves on to it), or "OPT needs a value".
+inline const std::string &option_value(const std::vector<std::string> &args, size_t &i)
+{
+  if (i + 1 >= args.size()) throw BuildError(args[i] + " needs a value");
+  return args[++i];
+}
+
+// Each option ('-x', '--xyz'; not -h or --help) is given once: `opt` as the subcommand knows it
+// (-o as --output), `typed` as written, for the message.
+inline void mark_given(std::set<std::string> &given, const std::string &opt,
+                       const std::string &typed)
+{
+  if (opt.size() > 1 && opt[0] == '-' && opt != "-h" && opt != "--help" && !given.insert(opt).second)
+    throw BuildError(typed + " is given twice (give each option once)");
+}
+
+// A subcommand's exit status: what `body` returns, or 1 with "cement-build: error: ..." on err
+// for bad input (BuildError), a build too large for memory, or any other failure.
+template <class Body> int report_errors(std::ostream &err, Body &&body)
+{
+  try {
+    return body();
+  } catch (const BuildError &e) {
+    err << "cement-build: error: " << e.what() << "\n";
+  } catch (const std::bad_alloc &) {
+    err << "cement-build: error: out of memory (the build is larger than this machine can hold; "
+           "see doc/builders.md, Limits)\n";
+  } catch (const std::exception &e) {
+    err << "cement-build: error: " << e.what() << "\n";
+  }
+  return 1;
+}
 
 inline std::string number_text(double v)
 {

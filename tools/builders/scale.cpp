@@ -203,18 +203,14 @@ const char *verdict(bool sound) { return sound ? "sound" : "NOT SOUND"; }
 
 int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
 {
-  try {
+  return report_errors(err, [&]() -> int {
     std::string data, coeffs, law_file, entry;
     double g = 9.81, speed = 0.0, imass = 0.0, dt = 0.0, bumper = 0.0;
     std::set<std::string> given;
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string a = args[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= args.size()) throw BuildError(a + " needs a value");
-        return args[++i];
-      };
-      if (a.size() > 1 && a[0] == '-' && a != "-h" && a != "--help" && !given.insert(a).second)
-        throw BuildError(a + " is given twice (give each option once)");
+      auto value = [&]() -> std::string { return option_value(args, i); };
+      mark_given(given, a, a);
       if (a == "-h" || a == "--help") {
         out << "usage: cement-build check DATA --cement-file FILE --cement ENTRY [--coeffs FILE]\n"
                "       [--gravity G] [--impact-speed V] [--impactor-mass M] [--dt DT] [--bumper L]\n\n"
@@ -503,13 +499,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       << r.max_link_strain << " held " << (r.held ? 1 : 0) << " not_sound " << r.verdicts_failed << "\n";
     out << s.str();
     return 0;
-  } catch (const BuildError &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 Material material_parameters(Material m)
@@ -574,18 +564,14 @@ std::string material_cement_entry(const Material &m, const std::string &name)
 
 int run_material(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
 {
-  try {
+  return report_errors(err, [&]() -> int {
     Material m;
     std::string output, name = "material";
     std::set<std::string> given;
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string a = args[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= args.size()) throw BuildError(a + " needs a value");
-        return args[++i];
-      };
-      if (a.size() > 1 && a[0] == '-' && a != "-h" && a != "--help" && !given.insert(a).second)
-        throw BuildError(a + " is given twice (give each option once)");
+      auto value = [&]() -> std::string { return option_value(args, i); };
+      mark_given(given, a, a);
       if (a == "-h" || a == "--help") {
         out << "usage: cement-build material --E E --tensile-strength S --fracture-energy G --spacing A\n"
                "       [--gap G] [--density RHO] [--joint-compliance F] [-o FILE.cement] [--name NAME]\n\n"
@@ -630,10 +616,7 @@ int run_material(const std::vector<std::string> &args, std::ostream &out, std::o
         << " peak " << r.peak << " d_peak " << r.d_peak << " d_break " << r.d_break << "\n"
         << entry;
     return 0;
-  } catch (const BuildError &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }    // namespace CementBuild

@@ -475,7 +475,7 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
 
 int run_scene(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
 {
-  try {
+  return report_errors(err, [&]() -> int {
     std::string file, output, coeffs;
     double cement = -1.0;
     WriteOptions w;
@@ -483,13 +483,9 @@ int run_scene(const std::vector<std::string> &args, std::ostream &out, std::ostr
     std::set<std::string> given;
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string a = args[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= args.size()) throw BuildError(a + " needs a value");
-        return args[++i];
-      };
+      auto value = [&]() -> std::string { return option_value(args, i); };
       const std::string opt = a == "-o" ? "--output" : a;
-      if (opt != "--help" && opt != "-h" && opt.size() > 1 && opt[0] == '-' && !given.insert(opt).second)
-        throw BuildError(a + " is given twice (give each option once)");
+      mark_given(given, opt, a);
       if (a == "-h" || a == "--help") {
         out << "usage: cement-build scene FILE -o DATA [--coeffs FILE] [--cement RMAX] [--hybrid]\n"
                "       [--extra-bonds N] [--extra-specials N] [--margin M] [--quiet]\n\n"
@@ -525,13 +521,7 @@ int run_scene(const std::vector<std::string> &args, std::ostream &out, std::ostr
       out << sc.report << "wrote " << output << " (data) and " << coeffs << "; cement bond type "
           << cement_bond_type(sc.all) << "\n";
     return 0;
-  } catch (const BuildError &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }    // namespace CementBuild
