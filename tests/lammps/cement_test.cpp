@@ -142,6 +142,25 @@ std::string source_path(const std::string &rel)
   return std::string(CEMENT_SOURCE_DIR) + "/" + rel;
 }
 
+std::string two_type_block(const std::string &newton)
+{
+  return "units si\n"
+         "atom_style atomic\n"
+         "atom_modify map array\n"
+         "comm_modify vel yes\n"
+         "newton " + newton + "\n"
+         "boundary p p p\n"
+         "lattice sc 1.0\n"
+         "region box block 0 6 0 6 0 6\n"
+         "create_box 2 box\n"
+         "region blk block 0 6 0 6 0 6\n"
+         "create_atoms 1 region blk\n"
+         "set type 1 type/fraction 2 0.4 1234\n"
+         "displace_atoms all random 0.1 0.1 0.1 4321 units box\n"
+         "mass 1 1.0\n"
+         "mass 2 2.0\n";
+}
+
 int run_lmp(const std::string &input, std::string &output, const std::string &extra_env, int nprocs)
 {
   char tmpl[] = "/tmp/cement_test_XXXXXX";

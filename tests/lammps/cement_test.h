@@ -54,6 +54,12 @@ SceneResult run_scene(MPI_Comm comm, const std::string &block,
 void run_serial_then_parallel(const std::string &block, const std::vector<std::string> &formulas,
                               SceneResult &serial, SceneResult &parallel);
 
+// The block of the pair styles' MPI tests: a jiggled 6x6x6 simple-cubic block of masses of two
+// types (2 of 5 type 2; masses 1 and 2), periodic so that pairs also cross the boundaries, with
+// ghost velocities and the given newton setting ("on" or "off"); the caller adds the pair
+// style, the velocities and the run.
+std::string two_type_block(const std::string &newton);
+
 // Largest |a_i - b_i| (infinite if the sizes differ).
 double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b);
 

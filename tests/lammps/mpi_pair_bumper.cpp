@@ -11,24 +11,9 @@ using namespace CementTest;
 
 namespace {
 
-// a jiggled 6x6x6 block of masses of two types, every neighbour pair overlapping, shaken,
-// damped bumpers; periodic, so that pairs also cross the boundaries
+// the jiggled, periodic block of two types (two_type_block(), cement_test.h), every neighbour
+// pair overlapping, shaken, damped bumpers
 const char *SCENE = R"(
-units si
-atom_style atomic
-atom_modify map array
-comm_modify vel yes
-newton ${newton}
-boundary p p p
-lattice sc 1.0
-region box block 0 6 0 6 0 6
-create_box 2 box
-region blk block 0 6 0 6 0 6
-create_atoms 1 region blk
-set type 1 type/fraction 2 0.4 1234
-displace_atoms all random 0.1 0.1 0.1 4321 units box
-mass 1 1.0
-mass 2 2.0
 pair_style bumper 1.4
 pair_coeff 1 1 800.0 1.1 2.0
 pair_coeff 2 2 500.0 1.2 4.0 1.3
@@ -48,8 +33,7 @@ TEST(PairBumperMPI, SameTrajectoryOnOneAndTwoRanks)
   ASSERT_EQ(np, 2) << "run this test with mpirun -np 2";
   for (const char *newton : {"on", "off"}) {
     SceneResult serial, parallel;
-    run_serial_then_parallel(std::string("variable newton string ") + newton + "\n" + SCENE, {"pe"},
-                             serial, parallel);
+    run_serial_then_parallel(two_type_block(newton) + SCENE, {"pe"}, serial, parallel);
     if (me == 0) {
       EXPECT_EQ(serial.nprocs, 1);
       EXPECT_EQ(parallel.nprocs, 2);
