@@ -161,6 +161,24 @@ std::string two_type_block(const std::string &newton)
          "mass 2 2.0\n";
 }
 
+std::string scene_out(const std::string &tag)
+{
+  return std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
+}
+
+LAMMPS_NS::LAMMPS *run_input_scene(const std::string &script, const std::string &tag,
+                                   const std::string &presets)
+{
+  auto *lmp = make_lammps();
+  command(lmp, "variable frames index 0");
+  command(lmp, "variable out index " + scene_out(tag));
+  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
+  commands(lmp, presets);
+  command(lmp, "variable inputs index " + source_path("inputs"));
+  command(lmp, "include " + source_path(script));
+  return lmp;
+}
+
 int run_lmp(const std::string &input, std::string &output, const std::string &extra_env, int nprocs)
 {
   char tmpl[] = "/tmp/cement_test_XXXXXX";

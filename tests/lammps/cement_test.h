@@ -76,6 +76,16 @@ std::string num(double x);
 // Path of a file in the source tree, e.g. source_path("potentials/cement.fig11").
 std::string source_path(const std::string &rel);
 
+// The folder a scene run by the tests writes into: <build>/tests/scenes_out/TAG.
+std::string scene_out(const std::string &tag);
+
+// A LAMMPS instance that has run the scene `script` of the source tree (e.g. "inputs/column.in")
+// as the tests run the scenes: no frames, its files in scene_out(tag), this build's cement-build,
+// ${inputs} the source tree's inputs/, and `presets` (commands, e.g. 'variable dt index 1e-4')
+// before the script. The caller reads the outcomes and deletes the instance.
+LAMMPS_NS::LAMMPS *run_input_scene(const std::string &script, const std::string &tag,
+                                   const std::string &presets = "");
+
 class LammpsTest : public ::testing::Test {
  protected:
   LAMMPS_NS::LAMMPS *lmp = nullptr;

@@ -43,15 +43,9 @@ inline double broken_at(const std::string &history, double t)
 
 inline Outcome run_column(const std::string &cement, const std::string &dt, const std::string &tag)
 {
-  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag + "_" + cement;
-  auto *lmp = make_lammps();
-  command(lmp, "variable cement index " + cement);
-  command(lmp, "variable dt index " + dt);
-  command(lmp, "variable frames index 0");
-  command(lmp, "variable out index " + out);
-  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
-  command(lmp, "variable inputs index " + source_path("inputs"));
-  command(lmp, "include " + source_path("inputs/column.in"));
+  const std::string run = tag + "_" + cement;
+  auto *lmp = run_input_scene("inputs/column.in", run,
+                              "variable cement index " + cement + "\nvariable dt index " + dt);
   Outcome o;
   o.fragments = equal(lmp, "v_nfrag");
   o.broken = equal(lmp, "c_nb");
@@ -59,7 +53,7 @@ inline Outcome run_column(const std::string &cement, const std::string &dt, cons
   o.blocks = equal(lmp, "v_blocks");
   o.p1_df = equal(lmp, "v_p1_df");
   delete lmp;
-  o.broken_before_impact = broken_at(out + "/history.txt", 0.2);
+  o.broken_before_impact = broken_at(scene_out(run) + "/history.txt", 0.2);
   return o;
 }
 

@@ -19,14 +19,7 @@ struct DryWall {
 
 DryWall run_dry_wall(const std::string &tag, const std::string &extra)
 {
-  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
-  auto *lmp = make_lammps();
-  command(lmp, "variable frames index 0");
-  command(lmp, "variable out index " + out);
-  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
-  commands(lmp, extra);
-  command(lmp, "variable inputs index " + source_path("inputs"));
-  command(lmp, "include " + source_path("inputs/dry_stone_wall.in"));
+  auto *lmp = run_input_scene("inputs/dry_stone_wall.in", tag, extra);
   DryWall w;
   w.settle_max = equal(lmp, "v_settle_max");
   w.settle_drop = equal(lmp, "v_settle_drop");

@@ -86,19 +86,13 @@ namespace {
 // deletes the instance
 LAMMPS_NS::LAMMPS *column_with(const std::string &tag, const std::string &vars)
 {
-  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
-  auto *lmp = make_lammps();
-  command(lmp, "variable out index " + out);
-  command(lmp, "variable frames index 0");
-  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
-  command(lmp, "variable inputs index " + source_path("inputs"));
   std::istringstream lines(vars);
-  std::string line;
+  std::string line, presets;
   while (std::getline(lines, line))
-    if (!line.empty()) command(lmp, "variable " + line.substr(0, line.find(' ')) + " index" +
-                                        line.substr(line.find(' ')));
-  command(lmp, "include " + source_path("inputs/column.in"));
-  return lmp;
+    if (!line.empty())
+      presets += "variable " + line.substr(0, line.find(' ')) + " index" +
+          line.substr(line.find(' ')) + "\n";
+  return run_input_scene("inputs/column.in", tag, presets);
 }
 
 // the strike's records of inputs/ledger_end.in: finite, in order, inside the strike

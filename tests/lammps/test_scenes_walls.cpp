@@ -27,14 +27,8 @@ struct Wall {
 
 Wall run_wall(const std::string &script, const std::string &tag, const std::string &extra = "")
 {
-  const std::string out = std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
-  auto *lmp = make_lammps();
-  command(lmp, "variable frames index 0");
-  command(lmp, "variable out index " + out);
-  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
-  commands(lmp, extra);
-  command(lmp, "variable inputs index " + source_path("inputs"));
-  command(lmp, "include " + source_path(script));
+  const std::string out = scene_out(tag);
+  auto *lmp = run_input_scene(script, tag, extra);
   Wall w;
   w.slide = equal(lmp, "v_slide");
   w.yaw = equal(lmp, "v_yaw");
