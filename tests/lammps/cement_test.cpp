@@ -161,6 +161,30 @@ std::string two_type_block(const std::string &newton)
          "mass 2 2.0\n";
 }
 
+std::vector<BlockRuns> block_on_one_and_two_ranks(const std::string &scene,
+                                                  const std::vector<std::string> &formulas)
+{
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  EXPECT_EQ(np, 2) << "run this test with mpirun -np 2";
+  if (np != 2) return {};
+  std::vector<BlockRuns> runs;
+  for (const char *newton : {"on", "off"}) {
+    BlockRuns r;
+    r.newton = newton;
+    run_serial_then_parallel(two_type_block(newton) + scene, formulas, r.serial, r.parallel);
+    if (me == 0) {
+      EXPECT_EQ(r.serial.nprocs, 1);
+      EXPECT_EQ(r.parallel.nprocs, 2);
+      EXPECT_EQ(r.serial.x.size(), 216u * 3) << "newton " << newton;
+      EXPECT_LT(max_abs_diff(r.serial.x, r.parallel.x), 1e-10) << "newton " << newton;
+    }
+    runs.push_back(r);
+  }
+  return runs;
+}
+
 std::string scene_out(const std::string &tag)
 {
   return std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;

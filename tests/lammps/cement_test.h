@@ -60,6 +60,17 @@ void run_serial_then_parallel(const std::string &block, const std::vector<std::s
 // style, the velocities and the run.
 std::string two_type_block(const std::string &newton);
 
+// The 1-vs-2-ranks check of that block, for newton on and off: two_type_block(newton) + `scene`
+// run on rank 0 alone, then on both ranks (run_serial_then_parallel). On rank 0 it expects 1
+// and 2 processors and the same positions of the 216 atoms to 1e-10; the caller checks the
+// values of `formulas`. Call on both ranks of a 2-rank world; the runs are filled on rank 0.
+struct BlockRuns {
+  std::string newton;
+  SceneResult serial, parallel;
+};
+std::vector<BlockRuns> block_on_one_and_two_ranks(const std::string &scene,
+                                                  const std::vector<std::string> &formulas);
+
 // Largest |a_i - b_i| (infinite if the sizes differ).
 double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b);
 

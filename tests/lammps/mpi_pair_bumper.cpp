@@ -27,21 +27,12 @@ run 500 post no
 
 TEST(PairBumperMPI, SameTrajectoryOnOneAndTwoRanks)
 {
-  int me, np;
+  int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
-  ASSERT_EQ(np, 2) << "run this test with mpirun -np 2";
-  for (const char *newton : {"on", "off"}) {
-    SceneResult serial, parallel;
-    run_serial_then_parallel(two_type_block(newton) + SCENE, {"pe"}, serial, parallel);
+  for (const auto &r : block_on_one_and_two_ranks(SCENE, {"pe"}))
     if (me == 0) {
-      EXPECT_EQ(serial.nprocs, 1);
-      EXPECT_EQ(parallel.nprocs, 2);
-      ASSERT_EQ(serial.x.size(), 216u * 3);
-      EXPECT_LT(max_abs_diff(serial.x, parallel.x), 1e-10) << "newton " << newton;
-      const double pe_serial = serial.values[0], pe_parallel = parallel.values[0];
+      const double pe_serial = r.serial.values[0], pe_parallel = r.parallel.values[0];
       EXPECT_GT(pe_serial, 1.0);    // the bumpers are at work
-      EXPECT_NEAR(pe_parallel, pe_serial, 1e-9 * pe_serial);
+      EXPECT_NEAR(pe_parallel, pe_serial, 1e-9 * pe_serial) << "newton " << r.newton;
     }
-  }
 }

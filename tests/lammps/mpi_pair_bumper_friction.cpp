@@ -30,24 +30,15 @@ run 500 post no
 
 TEST(PairBumperFrictionMPI, SameTrajectoryAndLedgerOnOneAndTwoRanks)
 {
-  int me, np;
+  int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
-  ASSERT_EQ(np, 2) << "run this test with mpirun -np 2";
-  for (const char *newton : {"on", "off"}) {
-    SceneResult serial, parallel;
-    run_serial_then_parallel(two_type_block(newton) + SCENE, {"pe", "c_d", "c_d[5]"}, serial,
-                             parallel);
+  for (const auto &r : block_on_one_and_two_ranks(SCENE, {"pe", "c_d", "c_d[5]"}))
     if (me == 0) {
-      EXPECT_EQ(serial.nprocs, 1);
-      EXPECT_EQ(parallel.nprocs, 2);
-      ASSERT_EQ(serial.x.size(), 216u * 3);
-      EXPECT_LT(max_abs_diff(serial.x, parallel.x), 1e-10) << "newton " << newton;
+      const auto &serial = r.serial.values, &parallel = r.parallel.values;
       for (int m = 0; m < 3; ++m)
-        EXPECT_NEAR(parallel.values[m], serial.values[m], 1e-9 * std::fabs(serial.values[m]))
-            << "value " << m << ", newton " << newton;
-      EXPECT_GT(serial.values[0], 1.0);                      // the bumpers are at work
-      EXPECT_GT(serial.values[2], 0.05 * serial.values[1]);    // and slide
+        EXPECT_NEAR(parallel[m], serial[m], 1e-9 * std::fabs(serial[m]))
+            << "value " << m << ", newton " << r.newton;
+      EXPECT_GT(serial[0], 1.0);                   // the bumpers are at work
+      EXPECT_GT(serial[2], 0.05 * serial[1]);      // and slide
     }
-  }
 }
