@@ -69,6 +69,19 @@ std::vector<std::string> split(const std::string &line)
   return w;
 }
 
+// The next line of `in` that has words (comments and blank lines skipped): its words in w, its
+// number in n (counted from the caller's n); false at the end.
+bool next_words(std::istream &in, int &n, std::vector<std::string> &w)
+{
+  std::string line;
+  while (std::getline(in, line)) {
+    ++n;
+    w = split(line);
+    if (!w.empty()) return true;
+  }
+  return false;
+}
+
 std::string folder_of(const std::string &path)
 {
   const auto slash = path.find_last_of('/');
@@ -133,12 +146,9 @@ Atom read_list_atom(const std::string &path, const std::string &shown, const Ato
     bool strut;
   };
   std::vector<Pair> pairs;
-  std::string line;
+  std::vector<std::string> w;
   int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    const auto w = split(line);
-    if (w.empty()) continue;
+  while (next_words(in, n, w)) {
     const LineError le{path, n};
     if (w[0] == "mass") {
       if (w.size() != 4) throw BuildError(le.where(1, "mass") + ": needs 3 numbers X Y Z (m)");
@@ -254,12 +264,9 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
   std::map<std::string, AtomReport> reports;
   std::vector<std::string> order;
   std::istringstream in(text);
-  std::string raw;
+  std::vector<std::string> w;
   int n = 0;
-  while (std::getline(in, raw)) {
-    ++n;
-    const auto w = split(raw);
-    if (w.empty()) continue;
+  while (next_words(in, n, w)) {
     const LineError le{name, n};
     if (w[0] == "set") {
       if (w.size() < 3) throw BuildError(le.where(2, "OPTION") + ": 'set' needs an option and its value");
