@@ -8,6 +8,7 @@
 
 #include "bond_viscoelastic.h"
 
+#include "cement_checks.h"
 #include "viscoelastic_link.h"
 
 #include "atom.h"
@@ -165,14 +166,9 @@ void BondViscoelastic::validate(const std::string &who, double k_one, double r0_
   auto shown = [&](int m, double value) {
     return text ? std::string(text[m]) : fmt::format("{}", value);
   };
-  if (!std::isfinite(k_one) || k_one < 0.0)
-    error->all(FLERR, "{}: k = {} is out of range (must be finite and >= 0)", who, shown(0, k_one));
-  if (!std::isfinite(r0_one) || r0_one < 0.0)
-    error->all(FLERR, "{}: r0 = {} is out of range (must be finite and >= 0)", who,
-               shown(1, r0_one));
-  if (!std::isfinite(gamma_one) || gamma_one < 0.0)
-    error->all(FLERR, "{}: gamma = {} is out of range (must be finite and >= 0)", who,
-               shown(2, gamma_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "k", k_one, shown(0, k_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "r0", r0_one, shown(1, r0_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "gamma", gamma_one, shown(2, gamma_one));
 }
 
 /* ----------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include "pair_bumper.h"
 
 #include "bumper.h"
+#include "cement_checks.h"
 #include "cement_compat.h"
 #include "hybrid_substyles.h"
 
@@ -546,16 +547,10 @@ void PairBumper::validate(const std::string &who, double k_one, double L_one, do
   auto shown = [&](int m, double value) {
     return text ? std::string(text[m]) : fmt::format("{}", value);
   };
-  if (!std::isfinite(k_one) || k_one < 0.0)
-    error->all(FLERR, "{}: k = {} is out of range (must be finite and >= 0)", who, shown(0, k_one));
-  if (!std::isfinite(L_one) || L_one <= 0.0)
-    error->all(FLERR, "{}: L = {} is out of range (must be finite and > 0)", who, shown(1, L_one));
-  if (!std::isfinite(gamma_one) || gamma_one < 0.0)
-    error->all(FLERR, "{}: gamma = {} is out of range (must be finite and >= 0)", who,
-               shown(2, gamma_one));
-  if (!std::isfinite(cut_one) || cut_one <= 0.0)
-    error->all(FLERR, "{}: cutoff = {} is out of range (must be finite and > 0)", who,
-               shown(3, cut_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "k", k_one, shown(0, k_one));
+  CementCheck::finite_positive(error, FLERR, who, "L", L_one, shown(1, L_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "gamma", gamma_one, shown(2, gamma_one));
+  CementCheck::finite_positive(error, FLERR, who, "cutoff", cut_one, shown(3, cut_one));
   if (cut_one < L_one)
     error->all(FLERR,
                "{}: the cutoff {} is smaller than the threshold L = {}: the bumper would be cut "
@@ -576,8 +571,7 @@ void PairBumper::validate(const std::string &who, double k_one, double L_one, do
 void PairBumper::validate_cutoff(const std::string &who, double rc, const char *text)
 {
   const std::string shown = text ? std::string(text) : fmt::format("{}", rc);
-  if (!std::isfinite(rc) || rc <= 0.0)
-    error->all(FLERR, "{}: cutoff Rc = {} is out of range (must be finite and > 0)", who, shown);
+  CementCheck::finite_positive(error, FLERR, who, "cutoff Rc", rc, shown);
   if (rc > LENGTH_MAX)
     error->all(FLERR, "{}: cutoff Rc = {} is out of range (must be <= {:g}: its square overflows)",
                who, shown, LENGTH_MAX);
@@ -589,18 +583,10 @@ void PairBumper::validate_friction(const std::string &who, double kt_one, double
   auto shown = [&](int m, double value) {
     return (text && text[m]) ? std::string(text[m]) : fmt::format("{}", value);
   };
-  if (!std::isfinite(kt_one) || kt_one < 0.0)
-    error->all(FLERR, "{}: kt = {} is out of range (must be finite and >= 0)", who,
-               shown(0, kt_one));
-  if (!std::isfinite(gamma_t_one) || gamma_t_one < 0.0)
-    error->all(FLERR, "{}: gamma_t = {} is out of range (must be finite and >= 0)", who,
-               shown(1, gamma_t_one));
-  if (!std::isfinite(mu_s_one) || mu_s_one < 0.0)
-    error->all(FLERR, "{}: mu_s = {} is out of range (must be finite and >= 0)", who,
-               shown(2, mu_s_one));
-  if (!std::isfinite(mu_d_one) || mu_d_one < 0.0)
-    error->all(FLERR, "{}: mu_d = {} is out of range (must be finite and >= 0)", who,
-               shown(3, mu_d_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "kt", kt_one, shown(0, kt_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "gamma_t", gamma_t_one, shown(1, gamma_t_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "mu_s", mu_s_one, shown(2, mu_s_one));
+  CementCheck::finite_nonnegative(error, FLERR, who, "mu_d", mu_d_one, shown(3, mu_d_one));
   if (mu_d_one > mu_s_one)
     error->all(FLERR, "{}: mu_d = {} exceeds mu_s = {}: dynamic friction must not exceed static",
                who, shown(3, mu_d_one), shown(2, mu_s_one));
