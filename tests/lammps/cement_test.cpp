@@ -142,6 +142,67 @@ std::string source_path(const std::string &rel)
   return std::string(CEMENT_SOURCE_DIR) + "/" + rel;
 }
 
+std::string two_type_block(const std::string &newton)
+{
+  return "units si\n"
+         "atom_style atomic\n"
+         "atom_modify map array\n"
+         "comm_modify vel yes\n"
+         "newton " + newton + "\n"
+         "boundary p p p\n"
+         "lattice sc 1.0\n"
+         "region box block 0 6 0 6 0 6\n"
+         "create_box 2 box\n"
+         "region blk block 0 6 0 6 0 6\n"
+         "create_atoms 1 region blk\n"
+         "set type 1 type/fraction 2 0.4 1234\n"
+         "displace_atoms all random 0.1 0.1 0.1 4321 units box\n"
+         "mass 1 1.0\n"
+         "mass 2 2.0\n";
+}
+
+std::vector<BlockRuns> block_on_one_and_two_ranks(const std::string &scene,
+                                                  const std::vector<std::string> &formulas)
+{
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  EXPECT_EQ(np, 2) << "run this test with mpirun -np 2";
+  if (np != 2) return {};
+  std::vector<BlockRuns> runs;
+  for (const char *newton : {"on", "off"}) {
+    BlockRuns r;
+    r.newton = newton;
+    run_serial_then_parallel(two_type_block(newton) + scene, formulas, r.serial, r.parallel);
+    if (me == 0) {
+      EXPECT_EQ(r.serial.nprocs, 1);
+      EXPECT_EQ(r.parallel.nprocs, 2);
+      EXPECT_EQ(r.serial.x.size(), 216u * 3) << "newton " << newton;
+      EXPECT_LT(max_abs_diff(r.serial.x, r.parallel.x), 1e-10) << "newton " << newton;
+    }
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+std::string scene_out(const std::string &tag)
+{
+  return std::string(CEMENT_BINARY_DIR) + "/tests/scenes_out/" + tag;
+}
+
+LAMMPS_NS::LAMMPS *run_input_scene(const std::string &script, const std::string &tag,
+                                   const std::string &presets)
+{
+  auto *lmp = make_lammps();
+  command(lmp, "variable frames index 0");
+  command(lmp, "variable out index " + scene_out(tag));
+  command(lmp, std::string("variable builder index ") + CEMENT_BINARY_DIR + "/cement-build");
+  commands(lmp, presets);
+  command(lmp, "variable inputs index " + source_path("inputs"));
+  command(lmp, "include " + source_path(script));
+  return lmp;
+}
+
 int run_lmp(const std::string &input, std::string &output, const std::string &extra_env, int nprocs)
 {
   char tmpl[] = "/tmp/cement_test_XXXXXX";

@@ -54,6 +54,23 @@ SceneResult run_scene(MPI_Comm comm, const std::string &block,
 void run_serial_then_parallel(const std::string &block, const std::vector<std::string> &formulas,
                               SceneResult &serial, SceneResult &parallel);
 
+// The block of the pair styles' MPI tests: a jiggled 6x6x6 simple-cubic block of masses of two
+// types (2 of 5 type 2; masses 1 and 2), periodic so that pairs also cross the boundaries, with
+// ghost velocities and the given newton setting ("on" or "off"); the caller adds the pair
+// style, the velocities and the run.
+std::string two_type_block(const std::string &newton);
+
+// The 1-vs-2-ranks check of that block, for newton on and off: two_type_block(newton) + `scene`
+// run on rank 0 alone, then on both ranks (run_serial_then_parallel). On rank 0 it expects 1
+// and 2 processors and the same positions of the 216 atoms to 1e-10; the caller checks the
+// values of `formulas`. Call on both ranks of a 2-rank world; the runs are filled on rank 0.
+struct BlockRuns {
+  std::string newton;
+  SceneResult serial, parallel;
+};
+std::vector<BlockRuns> block_on_one_and_two_ranks(const std::string &scene,
+                                                  const std::vector<std::string> &formulas);
+
 // Largest |a_i - b_i| (infinite if the sizes differ).
 double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b);
 
@@ -69,6 +86,16 @@ std::string num(double x);
 
 // Path of a file in the source tree, e.g. source_path("potentials/cement.fig11").
 std::string source_path(const std::string &rel);
+
+// The folder a scene run by the tests writes into: <build>/tests/scenes_out/TAG.
+std::string scene_out(const std::string &tag);
+
+// A LAMMPS instance that has run the scene `script` of the source tree (e.g. "inputs/column.in")
+// as the tests run the scenes: no frames, its files in scene_out(tag), this build's cement-build,
+// ${inputs} the source tree's inputs/, and `presets` (commands, e.g. 'variable dt index 1e-4')
+// before the script. The caller reads the outcomes and deletes the instance.
+LAMMPS_NS::LAMMPS *run_input_scene(const std::string &script, const std::string &tag,
+                                   const std::string &presets = "");
 
 class LammpsTest : public ::testing::Test {
  protected:

@@ -69,6 +69,19 @@ std::vector<std::string> split(const std::string &line)
   return w;
 }
 
+// The next line of `in` that has words (comments and blank lines skipped): its words in w, its
+// number in n (counted from the caller's n); false at the end.
+bool next_words(std::istream &in, int &n, std::vector<std::string> &w)
+{
+  std::string line;
+  while (std::getline(in, line)) {
+    ++n;
+    w = split(line);
+    if (!w.empty()) return true;
+  }
+  return false;
+}
+
 std::string folder_of(const std::string &path)
 {
   const auto slash = path.find_last_of('/');
@@ -133,12 +146,9 @@ Atom read_list_atom(const std::string &path, const std::string &shown, const Ato
     bool strut;
   };
   std::vector<Pair> pairs;
-  std::string line;
+  std::vector<std::string> w;
   int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    const auto w = split(line);
-    if (w.empty()) continue;
+  while (next_words(in, n, w)) {
     const LineError le{path, n};
     if (w[0] == "mass") {
       if (w.size() != 4) throw BuildError(le.where(1, "mass") + ": needs 3 numbers X Y Z (m)");
@@ -254,12 +264,9 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
   std::map<std::string, AtomReport> reports;
   std::vector<std::string> order;
   std::istringstream in(text);
-  std::string raw;
+  std::vector<std::string> w;
   int n = 0;
-  while (std::getline(in, raw)) {
-    ++n;
-    const auto w = split(raw);
-    if (w.empty()) continue;
+  while (next_words(in, n, w)) {
     const LineError le{name, n};
     if (w[0] == "set") {
       if (w.size() < 3) throw BuildError(le.where(2, "OPTION") + ": 'set' needs an option and its value");
@@ -475,7 +482,7 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
 
 int run_scene(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
 {
-  try {
+  return report_errors(err, [&]() -> int {
     std::string file, output, coeffs;
     double cement = -1.0;
     WriteOptions w;
@@ -483,13 +490,9 @@ int run_scene(const std::vector<std::string> &args, std::ostream &out, std::ostr
     std::set<std::string> given;
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string a = args[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= args.size()) throw BuildError(a + " needs a value");
-        return args[++i];
-      };
+      auto value = [&]() -> std::string { return option_value(args, i); };
       const std::string opt = a == "-o" ? "--output" : a;
-      if (opt != "--help" && opt != "-h" && opt.size() > 1 && opt[0] == '-' && !given.insert(opt).second)
-        throw BuildError(a + " is given twice (give each option once)");
+      mark_given(given, opt, a);
       if (a == "-h" || a == "--help") {
         out << "usage: cement-build scene FILE -o DATA [--coeffs FILE] [--cement RMAX] [--hybrid]\n"
                "       [--extra-bonds N] [--extra-specials N] [--margin M] [--quiet]\n\n"
@@ -525,13 +528,7 @@ int run_scene(const std::vector<std::string> &args, std::ostream &out, std::ostr
       out << sc.report << "wrote " << output << " (data) and " << coeffs << "; cement bond type "
           << cement_bond_type(sc.all) << "\n";
     return 0;
-  } catch (const BuildError &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception &e) {
-    err << "cement-build: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }    // namespace CementBuild
