@@ -24,49 +24,30 @@ namespace {
 const double G = 9.81;
 const double MU_S = 0.5, MU_D = 0.4;
 
-// A slider (type 2, unit mass, in group `slider`) resting on a "plate" mass (type 1, at the
-// origin, never integrated) through a bumper of threshold L = 1000: the contact normal stays
-// within d / L of the vertical over a slide of d (3e-5 rad here), the slider moves on a sphere
-// of radius L, so that the plate is flat for it to 1e-4 and the centripetal correction to the
+// A slider (type 2, unit mass, in group `slider`, atom n^2 + 1) resting on a plate of n x n
+// masses (type 1, spacing 0.01 m, centred under it, never integrated; n = 1: one plate mass at
+// the origin) through bumpers of threshold L = 1000 sharing its weight m g / n^2 each: every
+// contact normal stays within (d + 0.01 n) / L of the vertical over a slide of d (5e-5 rad
+// here), the slider moves on a sphere of radius L, so that the plate is flat for it to 1e-4, the
+// friction is the sum of mu_d N_i = mu_d m g (g_eff = g), and the centripetal correction to the
 // normal load, v^2 / L, is below 3e-5 g.
-std::string slider_on_plate(double v0, const std::string &newton = "on")
+std::string slider_on_plate(double v0, const std::string &newton = "on", int n = 1)
 {
-  const double k = 1e5, L = 1000.0;
-  const double delta = G / k;    // the overlap at rest under m g
-  return "units si\natom_style atomic\natom_modify map array\nnewton " + newton +
+  const double k = 1e5 / (n * n), gamma = 300.0 / (n * n), L = 1000.0;
+  const double delta = G / (n * n * k);    // the overlap at rest under m g / n^2
+  std::string s = "units si\natom_style atomic\natom_modify map array\nnewton " + newton +
       "\nboundary f f f\ncomm_modify vel yes\nregion box block -1500 1500 -1500 1500 -1500 1500\n"
-      "create_box 2 box\ncreate_atoms 1 single 0 0 0 units box\n"
-      "create_atoms 2 single 0 0 " + num(L - delta) + " units box\nmass * 1.0\n"
-      "group slider type 2\npair_style bumper 1000.5\n"
-      "pair_coeff * * 1e5 1000.0 300.0 kt 1e5 gamma_t 300.0 mu_s " + num(MU_S) + " mu_d " +
-      num(MU_D) + "\nneigh_modify exclude type 1 1\nneigh_modify exclude type 2 2\n"
-      "fix g slider gravity " + num(G) + " vector 0 0 -1\nfix_modify g energy yes\n"
-      "fix 1 slider nve\ntimestep 1e-4\nvelocity slider set " + num(v0) + " 0 0 units box\n";
-}
-
-// The same slider on a plate of n x n resting masses (type 1, spacing 0.01 m, never
-// integrated) instead of one: n^2 contacts of threshold L = 1000 share its weight, each at
-// most 2e-5 rad off the vertical, so the plate is flat for it and g_eff = g (to 1e-4); the
-// friction is the sum of n^2 contacts' mu_d N_i = mu_d m g. The slider is atom n^2 + 1.
-std::string slider_on_mass_plate(double v0, int n)
-{
-  const double k = 1e5 / (n * n), L = 1000.0;
-  const double delta = G / (n * n * k);    // every contact carries m g / n^2
-  std::string s = "units si\natom_style atomic\natom_modify map array\nboundary f f f\n"
-                  "comm_modify vel yes\nregion box block -1500 1500 -1500 1500 -1500 1500\n"
-                  "create_box 2 box\n";
+      "create_box 2 box\n";
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       s += "create_atoms 1 single " + num(0.01 * (i - 0.5 * (n - 1))) + " " +
           num(0.01 * (j - 0.5 * (n - 1))) + " 0 units box\n";
-  s += "create_atoms 2 single 0 0 " + num(L - delta) + " units box\nmass * 1.0\n"
-       "group slider type 2\npair_style bumper 1000.5\npair_coeff * * " + num(k) +
-      " 1000.0 " + num(300.0 / (n * n)) + " kt " + num(k) + " gamma_t " + num(300.0 / (n * n)) +
-      " mu_s " + num(MU_S) + " mu_d " + num(MU_D) +
-      "\nneigh_modify exclude type 1 1\nneigh_modify exclude type 2 2\n"
+  return s + "create_atoms 2 single 0 0 " + num(L - delta) + " units box\nmass * 1.0\n"
+      "group slider type 2\npair_style bumper 1000.5\npair_coeff * * " + num(k) + " 1000.0 " +
+      num(gamma) + " kt " + num(k) + " gamma_t " + num(gamma) + " mu_s " + num(MU_S) +
+      " mu_d " + num(MU_D) + "\nneigh_modify exclude type 1 1\nneigh_modify exclude type 2 2\n"
       "fix g slider gravity " + num(G) + " vector 0 0 -1\nfix_modify g energy yes\n"
       "fix 1 slider nve\ntimestep 1e-4\nvelocity slider set " + num(v0) + " 0 0 units box\n";
-  return s;
 }
 
 // A block of 2x2 atoms (type 2, unit masses, one rigid body) on a block of 2x2 atoms (type 1,
@@ -164,7 +145,7 @@ TEST_F(PairBumperFriction, SliderOnAPlateOfMassesStopsAfterTheDynamicDistance)
   const double v0 = 0.5;
   const int n = 4;
   const std::string id = std::to_string(n * n + 1);
-  commands(slider_on_mass_plate(v0, n) + "compute d all cement/dissipated\nthermo 0\nrun 0 post no");
+  commands(slider_on_plate(v0, "on", n) + "compute d all cement/dissipated\nthermo 0\nrun 0 post no");
   const double x0 = equal("x[" + id + "]");
   EXPECT_EQ(equal("count(all)"), n * n + 1);
   commands("run 2500 post no");
