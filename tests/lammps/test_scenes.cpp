@@ -189,6 +189,33 @@ TEST(Scenes, ColumnLedgerClosesOverTheStrike)
   EXPECT_GT(air[0], 10 * error[0]);       // and so is the air
 }
 
+TEST(Scenes, RecordsSurviveWriteData)
+{
+  // the strike's records live in fix vector (inputs/ledger_begin.in); write_data after the
+  // scene inits LAMMPS outside a run, which made fix vector recompute its rows from step 0
+  // (the run command resets update->endstep): 4Feb2025 stopped with "Failed to reallocate",
+  // 4Jul2026 shrank them to one row and every record read back row 1's value
+  // (tools/lammps-patches/*/...fix-vector-keeps-its-rows-at-an-init-outside-a-run.patch)
+  const std::string tag = "records_write_data";
+  auto *lmp = column_with(tag, "cement fig12\nt_strike 0.35\nframes 0\n");
+  const double rows = equal(lmp, "v_lg_rows");
+  ASSERT_GT(rows, 100.0);
+  const std::string mid = "f_lg_e[" + std::to_string(static_cast<int>(rows / 2)) + "][1]";
+  const std::string last = "f_lg_brk[" + std::to_string(static_cast<int>(rows)) + "]";
+  const double e_mid = equal(lmp, mid), brk_last = equal(lmp, last),
+               first = equal(lmp, "f_lg_e[1][1]"), t1 = equal(lmp, "v_t_first_s");
+  ASSERT_NE(e_mid, first);    // the records are not all alike: the test can fail
+  command(lmp, "write_data " + scene_out(tag) + "/after.data nocoeff");
+  EXPECT_EQ(equal(lmp, mid), e_mid);
+  EXPECT_EQ(equal(lmp, last), brk_last);
+  EXPECT_EQ(equal(lmp, "v_t_first_s"), t1);
+  // and a run after it appends to them
+  command(lmp, "run 100 post no");
+  EXPECT_EQ(equal(lmp, mid), e_mid);
+  EXPECT_EQ(equal(lmp, last), brk_last);
+  delete lmp;
+}
+
 TEST(Scenes, ColumnBadChoicesAreErrors)
 {
   for (const char *bad : {"atoms soft", "bumpers some"}) {
