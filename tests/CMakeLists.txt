@@ -190,3 +190,10 @@ if(CEMENT_LAMMPS_VERSION EQUAL 20250204 OR CEMENT_LAMMPS_VERSION EQUAL 20260704)
      ${PROJECT_SOURCE_DIR}/tools/setup.sh --fetch-only; rc=$?; rm -rf $cache; exit $rc")
   set_tests_properties(setup.fetch_fresh PROPERTIES TIMEOUT 600 ENVIRONMENT "LAMMPS_SOURCE_DIR=")
 endif()
+
+# ---- the figures' outcomes as the paper tells them (issue 13) ----------------------------------
+# tools/scene_outcome.py: each figure's scene over an ensemble of 5 perturbed strikes; at least 4
+# of them must show the paper's outcome (doc/scenes.md, "The figures' outcomes"), at the scene's
+# timestep, at half of it, and on 2 MPI ranks. The classifier itself: tests/python/test_scene_outcome.py.
+add_test(NAME python.test_scene_outcome
+  COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_scene_outcome.py)

@@ -25,6 +25,7 @@ import subprocess
 import sys
 import tempfile
 
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCRIPTS = {12: "inputs/fig12.in", 13: "inputs/fig13.in", 14: "inputs/fig14_hexa_wall.in",
            15: "inputs/fig15_lego_wall.in"}
 # thresholds of the classes (doc/scenes.md, "The figures' outcomes")
@@ -75,6 +76,8 @@ class Snapshot:
 
 
 def read_track(path):
+    if not os.path.exists(path):
+        raise SystemExit(f"scene_outcome: {path} not found (run the scene with -var track 0.01)")
     snaps = []
     with open(path) as f:
         lines = f.read().split("\n")
@@ -105,6 +108,8 @@ def read_track(path):
 
 
 def read_meta(logpath):
+    if not os.path.exists(logpath):
+        raise SystemExit(f"scene_outcome: {logpath} not found (the scene's out folder, run with -var track 0.01)")
     meta = None
     with open(logpath) as f:
         for line in f:
@@ -351,14 +356,17 @@ def main():
     npaper = 0
     for m in members:
         out = os.path.join(base, f"member{m}")
-        cmd = [lmp, "-in", SCRIPTS[a.figure], "-var", "frames", "0", "-var", "track", str(a.track),
+        cmd = [lmp, "-in", os.path.join(REPO, SCRIPTS[a.figure]), "-var", "inputs",
+               os.path.join(REPO, "inputs"), "-var", "frames", "0", "-var", "track", str(a.track),
                "-var", "member", str(m), "-var", "out", out, "-screen", "none", "-log", "none"]
         if a.dt_factor != 1.0:
             cmd += ["-var", "dt_factor", str(a.dt_factor)]
         cmd += extra
         if a.np > 1:
             cmd = ["mpirun", "-np", str(a.np)] + (["--oversubscribe"] if a.np > 2 else []) + cmd
-        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        # from the repository root: the scripts' defaults (builder build/cement-build, the
+        # plotter) are relative to it
+        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, cwd=REPO)
         if r.returncode != 0:
             err = [l for l in open(os.path.join(out, "log.lammps")).read().splitlines()
                    if l.startswith("ERROR")] if os.path.exists(os.path.join(out, "log.lammps")) else []
