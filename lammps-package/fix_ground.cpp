@@ -427,6 +427,13 @@ void FixGround::ground_forces(bool setup)
     double n[3];
     const double delta = (geometry == PLANE) ? ground_plane(x[i], dim, coord, side_lo, n)
                                              : ground_sphere(x[i], center, radius, n);
+    // a mass above the ground that was above it at the last step too, with no foundation: no
+    // force, no energy, no work, nothing to store (the kernel would return GROUND_FREE and zeros
+    // with xi already zero, the ledger would add 0): skipped. Most masses of a scene are there at
+    // most steps (issue 16: the ground was 8-10 % of a scene's instructions, doc/benchmarks.md)
+    if (!(delta > 0.0) && h[STATE] == GROUND_FREE && h[FOUND] != FOUND_HOLD && h[EPREV] == 0.0 &&
+        h[FC0] == 0.0 && h[FC1] == 0.0 && h[FC2] == 0.0)
+      continue;
     int state = static_cast<int>(h[STATE]);
     GroundForce gf;
     ground_contact(law, delta, n, v[i], dt, !setup, &h[XI0], state, gf, &h[FT0]);
