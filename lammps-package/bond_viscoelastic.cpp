@@ -57,56 +57,86 @@ void BondViscoelastic::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
+  // undamped links read no velocity (link_spring); looked at every call: fix adapt may change
+  // gamma at any step, and the loop over the bond types is nothing beside the bonds'
+  bool damped = false;
+  // (only the types set here: under bond_style hybrid the others are another style's)
+  for (int t = 1; t <= atom->nbondtypes; ++t) damped = damped || (setflag[t] && gamma[t] != 0.0);
+
+  // the loop specialised as LAMMPS's OPT styles do (bond_harmonic_omp): one instantiation per
+  // (tallies, energy, newton_bond, any damped type), so the per-bond work has no flag tests
+  double power;    // of the dashpots, this processor's part
+  const int nb = force->newton_bond;
+  if (evflag) {
+    if (eflag) {
+      if (nb) power = damped ? eval<1, 1, 1, 1>() : eval<1, 1, 1, 0>();
+      else power = damped ? eval<1, 1, 0, 1>() : eval<1, 1, 0, 0>();
+    } else {
+      if (nb) power = damped ? eval<1, 0, 1, 1>() : eval<1, 0, 1, 0>();
+      else power = damped ? eval<1, 0, 0, 1>() : eval<1, 0, 0, 0>();
+    }
+  } else {
+    if (nb) power = damped ? eval<0, 0, 1, 1>() : eval<0, 0, 1, 0>();
+    else power = damped ? eval<0, 0, 0, 1>() : eval<0, 0, 0, 0>();
+  }
+
+  // the dissipation ledger, once per step of the dynamics (not in a minimization)
+  if (update->whichflag == 1) ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
+}
+
+/* ----------------------------------------------------------------------
+   the bonds of this processor; returns the power of their dashpots
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int EFLAG, int NEWTON_BOND, int DAMPED>
+double BondViscoelastic::eval()
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
 
-  const double zero[3] = {0.0, 0.0, 0.0};
   double dx[3], dv[3], fi[3];
-  double power = 0.0;    // of the dashpots, this processor's part
+  double power = 0.0;
 
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0];
     const int i2 = bondlist[n][1];
     const int type = bondlist[n][2];
 
-    const ViscoelasticLink law{k[type], r0[type], gamma[type]};
+    const CementKernel::ViscoelasticLink law{k[type], r0[type], gamma[type]};
     for (int d = 0; d < 3; d++) dx[d] = x[i1][d] - x[i2][d];
-    double ebond;
-    if (law.gamma != 0.0) {
+    double ebond = 0.0;
+    if (DAMPED && law.gamma != 0.0) {
       for (int d = 0; d < 3; d++) dv[d] = v[i1][d] - v[i2][d];
       double pdamp;
       ebond = CementKernel::link_compute(law, dx, dv, fi, &pdamp);
       // counted once over all processors, as ev_tally() counts the energy
-      if (newton_bond) power += pdamp;
+      if (NEWTON_BOND) power += pdamp;
       else power += 0.5 * pdamp * ((i1 < nlocal) + (i2 < nlocal));
     } else {
-      ebond = CementKernel::link_compute(law, dx, zero, fi);
+      CementKernel::link_spring(law, dx, fi, EFLAG ? &ebond : nullptr);
     }
 
-    if (newton_bond || i1 < nlocal) {
+    if (NEWTON_BOND || i1 < nlocal) {
       f[i1][0] += fi[0];
       f[i1][1] += fi[1];
       f[i1][2] += fi[2];
     }
-    if (newton_bond || i2 < nlocal) {
+    if (NEWTON_BOND || i2 < nlocal) {
       f[i2][0] -= fi[0];
       f[i2][1] -= fi[1];
       f[i2][2] -= fi[2];
     }
 
     // the isotropic damping of a zero-length link is not central: tally the force vector
-    if (evflag)
-      ev_tally_xyz(i1, i2, nlocal, newton_bond, eflag ? ebond : 0.0, fi[0], fi[1], fi[2], dx[0],
+    if (EVFLAG)
+      ev_tally_xyz(i1, i2, nlocal, NEWTON_BOND, EFLAG ? ebond : 0.0, fi[0], fi[1], fi[2], dx[0],
                    dx[1], dx[2]);
   }
-
-  // the dissipation ledger, once per step of the dynamics (not in a minimization)
-  if (update->whichflag == 1) ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
+  return power;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -120,7 +150,10 @@ void BondViscoelastic::allocate()
   memory->create(r0, np1, "bond:r0");
   memory->create(gamma, np1, "bond:gamma");
   memory->create(setflag, np1, "bond:setflag");
-  for (int i = 1; i < np1; i++) setflag[i] = 0;
+  for (int i = 1; i < np1; i++) {
+    setflag[i] = 0;
+    k[i] = r0[i] = gamma[i] = 0.0;
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -41,6 +41,8 @@ class BondViscoelastic : public Bond {
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
 
   void allocate();
+  // the bond loop, one instantiation per flag combination; returns the dashpots' power
+  template <int EVFLAG, int EFLAG, int NEWTON_BOND, int DAMPED> double eval();
   // The one check of a bond type's coefficients, wherever they come from: bond_coeff,
   // read_restart, and init_style() (fix adapt changes them and calls it through reinit()).
   // `who` names the type and the source; `text` are the arguments as typed (k, r0, gamma), or

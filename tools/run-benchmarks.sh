@@ -93,7 +93,7 @@ if want costs; then
   run ground ground.in -var n "$NG" -var steps "$STEPS" -var reps "$REPS"
 
   T_BONDS=$(python3 "$B/bench.py" "$WORK/bonds.log" Bond harmonic $NBONDS - \
-            harmonic cement_zones cement_nodes cement_stateless cement_set table quartic)
+            harmonic cement_zones cement_nodes cement_stateless cement_set viscoelastic viscoelastic_damped table quartic)
   T_BPM=$(python3 "$B/bench.py" "$WORK/bonds_bpm.log" Bond harmonic $NBONDS - \
           harmonic cement_zones bpm_spring)
   T_PAIRS=$(python3 "$B/bench.py" "$WORK/pairs.log" Pair harmonic_cut $NPAIRS - \
@@ -171,6 +171,8 @@ else
   cg bonds_b bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "cement_nodes"
   cg bonds_c bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "cement_stateless"
   cg bonds_d bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "cement_set"
+  cg bonds_e bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "viscoelastic"
+  cg bonds_f bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "viscoelastic_damped"
   cg pairs pairs.in -var n 10 -var steps $CGS -var reps 1
   cg ground ground.in -var n 40 -var steps $CGS -var reps 1
   per() { awk -v a="$1" -v n="$2" -v s=$((CGS + 1)) 'BEGIN { printf "%.1f", a / n / s }'; }
@@ -182,6 +184,8 @@ else
   CT=$(ir bonds_d 'BondCement::compute\(int, int\)')
   TB=$(ir bonds_a 'BondTable::compute\(int, int\)')
   QU=$(ir bonds_a 'BondQuartic::compute\(int, int\)')
+  VE=$(ir bonds_e 'BondViscoelastic::compute\(int, int\)')
+  VD=$(ir bonds_f 'BondViscoelastic::compute\(int, int\)')
   ST=$(ir bonds_a 'BondCement::store_state')
   LF=$(ir bonds_a 'BondCement::law_general')
   PH=$(ir pairs 'PairHarmonicCut::compute\(int, int\)')
@@ -198,6 +202,8 @@ else
 | BondCement::compute, zones (instant set) | $(per "$CT" "$CGNB") | $(rat "$CT" "$H") |
 | of which BondCement::law_general (zones: zone 3 and beyond) | $(per "$LF" "$CGNB") | $(rat "$LF" "$H") |
 | of which BondCement::store_state (zones: the first evaluation of each bond) | $(per "$ST" "$CGNB") | $(rat "$ST" "$H") |
+| BondViscoelastic::compute, undamped (the atoms' links; the column) | $(per "$VE" "$CGNB") | $(rat "$VE" "$H") |
+| BondViscoelastic::compute, damped (the walls' links) | $(per "$VD" "$CGNB") | $(rat "$VD" "$H") |
 | BondTable::compute | $(per "$TB" "$CGNB") | $(rat "$TB" "$H") |
 | BondQuartic::compute | $(per "$QU" "$CGNB") | $(rat "$QU" "$H") |
 | PairHarmonicCut::compute | $(per "$PH" "3000") | 1 |

@@ -68,6 +68,31 @@ inline double link_compute(const ViscoelasticLink &p, const double dx[3], const 
 
 // Largest stable velocity-Verlet timestep of one undamped link between masses m1 and m2:
 // dt < 2 / omega, omega = sqrt(k / m_eff), m_eff = m1 m2 / (m1 + m2).
+// The undamped link (gamma = 0, velocities not read): the force on i and, when energy is not
+// null, the energy. The hot path of bond_style viscoelastic, whose links are most of a scene's
+// bonds (the column: 1023 links, 135 cement bonds). Bit for bit the force and energy of
+// link_compute() with gamma = 0 (the same operations in the same order: (-k (r - r0)) / r as a
+// product with 1 / r), so that a scene gives the same trajectory on either path (tested).
+inline void link_spring(const ViscoelasticLink &p, const double dx[3], double fi[3],
+                        double *energy = nullptr)
+{
+  const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+  if (p.r0 == 0.0) {
+    for (int d = 0; d < 3; ++d) fi[d] = -p.k * dx[d];
+    if (energy) *energy = 0.5 * p.k * rsq;
+    return;
+  }
+  const double r = std::sqrt(rsq);
+  const double dr = r - p.r0;
+  if (r == 0.0) {
+    fi[0] = fi[1] = fi[2] = 0.0;
+  } else {
+    const double fbond = (-p.k * dr) * (1.0 / r);
+    for (int d = 0; d < 3; ++d) fi[d] = fbond * dx[d];
+  }
+  if (energy) *energy = 0.5 * p.k * dr * dr;
+}
+
 inline double link_dt_limit(double k, double m1, double m2)
 {
   const double meff = m1 * m2 / (m1 + m2);

@@ -138,3 +138,39 @@ TEST(ViscoelasticLink, StableTimestepLimit)
   // two unit masses on a k = 100 spring: m_eff = 0.5, omega = sqrt(200), dt_max = 2/omega
   EXPECT_NEAR(link_dt_limit(100.0, 1.0, 1.0), 2.0 / std::sqrt(200.0), 1e-15);
 }
+
+// link_spring() is bond_style viscoelastic's path for undamped links: the force and energy of
+// link_compute() with gamma = 0, bit for bit, so a scene's trajectory does not depend on the path
+TEST(ViscoelasticLink, SpringIsLinkComputeUndampedBitForBit)
+{
+  const double zero[3] = {0, 0, 0};
+  unsigned s = 12345u;
+  auto uni = [&s]() {
+    s = 1664525u * s + 1013904223u;
+    return (s >> 8) * (1.0 / 16777216.0) - 0.5;
+  };
+  for (double r0 : {0.0, 0.0213, 1.7}) {
+    for (double kk : {1.0, 500.0, 3.3e4}) {
+      const ViscoelasticLink p{kk, r0, 0.0};
+      for (int n = 0; n < 2000; ++n) {
+        const double sc = (n % 3 == 0) ? 1e-3 : (n % 3 == 1) ? 0.05 : 4.0;
+        const double dx[3] = {sc * uni(), sc * uni(), sc * uni()};
+        double f1[3], f2[3], e2 = -1.0;
+        const double e1 = link_compute(p, dx, zero, f1);
+        link_spring(p, dx, f2, &e2);
+        for (int d = 0; d < 3; ++d) EXPECT_EQ(f1[d], f2[d]) << "r0=" << r0 << " k=" << kk << " n=" << n;
+        EXPECT_EQ(e1, e2);
+        double f3[3];
+        link_spring(p, dx, f3);    // no energy asked: the same force
+        for (int d = 0; d < 3; ++d) EXPECT_EQ(f1[d], f3[d]);
+      }
+    }
+  }
+  // a link of zero length: no force, the energy of its compression
+  const ViscoelasticLink p{500.0, 0.5, 0.0};
+  const double dx[3] = {0, 0, 0};
+  double f[3], e;
+  link_spring(p, dx, f, &e);
+  EXPECT_EQ(f[0], 0.0);
+  EXPECT_DOUBLE_EQ(e, 0.5 * 500.0 * 0.25);
+}
