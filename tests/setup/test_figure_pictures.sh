@@ -26,9 +26,9 @@ check() { # fig t_strike n_panels
   [ -s "$tmp/out/fig$fig.gif" ] || fail "no fig$fig.gif"
   frames=$(identify "$tmp/out/fig$fig.gif" | wc -l)
   [ "$frames" -gt 1 ] || fail "fig$fig.gif has $frames frame(s)"
-  local panels=${line#* panels }; panels=${panels%% gif_frames*}; panels=$(wc -w <<<"$panels")
+  local panels=${line#* panels }; panels=${panels%% zoom *}; panels=$(wc -w <<<"$panels")
   [ "$panels" -eq "$n" ] || fail "figure $fig: $panels panels, expected $n: $line"
-  ls "$tmp"/out/*.tmp* >/dev/null 2>&1 && fail "a temporary file is left in the output folder"
+  if compgen -G "$tmp/out/.*partial*" >/dev/null; then fail "a partial file is left in the output folder"; fi
   echo "figure $fig: $frames GIF frames, $panels panel(s): $line"
 }
 # Figure 12, 0.5 s: the bob touches ~0.3 s after its release (image 70), image 95 is 1 s later
@@ -36,6 +36,13 @@ check 12 0.5 1
 grep -q "warning: image 95 .* left out" "$tmp/err12" || fail "no warning for the panels after the end"
 # Figure 15, 0.2 s: the projectile touches at once (image +0), image +3 is 0.12 s later
 check 15 0.2 2
+# a view too close (zoom 8: the column fills 4 times the picture): named, with the zoom that fits
+tools/figure_pictures.sh --t-strike 0.35 12 "$tmp/close" -- -var frames_zoom 8 >/dev/null 2>"$tmp/errz" \
+  || { cat "$tmp/errz" >&2; fail "figure 12 at zoom 8 did not make its pictures"; }
+z=$(sed -n 's/.*leaves the frames. view (it fits at -var frames_zoom \([0-9.]*\)).*/\1/p' "$tmp/errz")
+[ -n "$z" ] || fail "no warning of a scene leaving the view at zoom 8: $(cat "$tmp/errz")"
+awk -v z="$z" 'BEGIN { exit !(z > 0.5 && z < 6) }' || fail "zoom 8: the fit $z is not between 0.5 and 6"
+echo "zoom 8: the scene fits at zoom $z"
 
 # bad input: named errors, non-zero exit, nothing written
 expect_error() { # message args...
