@@ -197,3 +197,7 @@ endif()
 # timestep, at half of it, and on 2 MPI ranks. The classifier itself: tests/python/test_scene_outcome.py.
 add_test(NAME python.test_scene_outcome
   COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_scene_outcome.py)
+# the figures' pictures (tools/figure_pictures.sh): panels and GIF of short strikes, its errors
+add_test(NAME setup.figure_pictures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_figure_pictures.sh)
+set_tests_properties(setup.figure_pictures PROPERTIES TIMEOUT 300
+  ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
