@@ -4,6 +4,8 @@
 // foundations, frictionless ground) slides and rotates about the vertical on impact, and stands
 // still without the impact; Figure 15 (Lego wall, foundations, dry friction) keeps its bottom
 // row in place while blocks of the upper rows are knocked off, and the fallen blocks slow down.
+// Both scripts build their walls by assembly by default (doc/scenes.md, "The walls"); the
+// paper's outcomes over an ensemble of strikes are tools/scene_outcome.py's.
 #include "cement_test.h"
 
 #include <algorithm>
@@ -37,7 +39,12 @@ Wall run_wall(const std::string &script, const std::string &tag, const std::stri
   w.fragments = equal(lmp, "v_nfrag");
   w.broken = equal(lmp, "c_nb");
   w.cement_bonds = equal(lmp, "v_cement_bonds");
-  w.p1_df = equal(lmp, "v_p1_df");
+  // P1, the largest change of a force when the cement sets: every row's set of the assembled
+  // wall (v_asm_p1_df, inputs/wall_assembly.in), the written wall's one set (v_p1_df; in an
+  // assembled wall that one compares the forces of its last settling step, taken at the half-step
+  // velocities, with the same positions at the full-step ones: the damping's share, ~5e-7 N)
+  w.p1_df = equal(lmp, "is_defined(variable,asm_p1_df)") > 0 ? equal(lmp, "v_asm_p1_df")
+                                                             : equal(lmp, "v_p1_df");
   delete lmp;
   // the largest centre-of-mass speed of an upper atom over the run (history column 8)
   std::ifstream in(out + "/history.txt");
@@ -74,9 +81,9 @@ TEST(ScenesWalls, Figure14HexaWallSlidesAndRotates)
   EXPECT_LT(std::fabs(still.yaw), 0.1);
   // struck: it slides (no friction holds it) and turns about the vertical
   const auto hit = run_wall("inputs/fig14_hexa_wall.in", "fig14");
-  EXPECT_GT(hit.cement_bonds, 1000.0);
-  EXPECT_GT(hit.slide, 0.05);                  // m, along the projectile's flight
-  EXPECT_GT(std::fabs(hit.yaw), 20.0);         // degrees
+  EXPECT_GT(hit.cement_bonds, 1000.0);         // 1328 (assembled)
+  EXPECT_GT(hit.slide, 0.05);                  // m, along the projectile's flight (0.14)
+  EXPECT_GT(std::fabs(hit.yaw), 20.0);         // degrees (27)
   EXPECT_GT(hit.bottom_move, 0.05);            // the bottom row is not held
 }
 
@@ -86,11 +93,11 @@ TEST(ScenesWalls, Figure15LegoWallBottomRowHolds)
   EXPECT_GT(w.cement_bonds, 1000.0);
   EXPECT_LT(w.p1_df, 1e-12);
   EXPECT_LT(w.bottom_move, 1e-3);              // the foundations hold the bottom row
-  EXPECT_GE(w.fragments, 3.0);                 // blocks of the upper rows are knocked off
-  EXPECT_GT(w.broken, 0.1 * w.cement_bonds);
+  EXPECT_GE(w.fragments, 8.0);                 // the upper rows come apart into blocks (12)
+  EXPECT_GT(w.broken, 0.5 * w.cement_bonds);   // 2502 of 2964
   // the fallen blocks stop soon after touching the ground (dry friction, damped links)
-  EXPECT_GT(w.vmax_peak, 1.0);
-  EXPECT_LT(w.vmax_end, 0.01);                 // m/s, at the end (1.5 s)
+  EXPECT_GT(w.vmax_peak, 1.0);                 // m/s (1.77)
+  EXPECT_LT(w.vmax_end, 0.01);                 // m/s, at the end (1.5 s; 0.004)
   ASSERT_GT(w.t_stop, 0.0);
-  EXPECT_LT(w.t_stop - w.t_last_piece, 0.5);   // s, from the last fall to rest
+  EXPECT_LT(w.t_stop - w.t_last_piece, 0.5);   // s, from the last fall to rest (0.38)
 }
