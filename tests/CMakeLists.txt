@@ -197,6 +197,24 @@ endif()
 # timestep, at half of it, and on 2 MPI ranks. The classifier itself: tests/python/test_scene_outcome.py.
 add_test(NAME python.test_scene_outcome
   COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_scene_outcome.py)
+foreach(fig 12 13 14 15)
+  foreach(mode dt dt_half np2)
+    set(args "")
+    if(mode STREQUAL "dt_half")
+      set(args --dt-factor 0.5)
+    elseif(mode STREQUAL "np2")
+      set(args --np 2)
+    endif()
+    add_test(NAME scenes.outcome_fig${fig}_${mode}
+      COMMAND ${CEMENT_PYTHON} ${PROJECT_SOURCE_DIR}/tools/scene_outcome.py ensemble ${fig} --need 4
+              ${args} -- -var builder ${PROJECT_BINARY_DIR}/cement-build)
+    set_tests_properties(scenes.outcome_fig${fig}_${mode} PROPERTIES LABELS scenes TIMEOUT 900
+      ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
+    if(mode STREQUAL "np2")
+      set_tests_properties(scenes.outcome_fig${fig}_${mode} PROPERTIES PROCESSORS 2)
+    endif()
+  endforeach()
+endforeach()
 # the figures' pictures (tools/figure_pictures.sh): panels and GIF of short strikes, its errors
 add_test(NAME setup.figure_pictures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_figure_pictures.sh)
 set_tests_properties(setup.figure_pictures PROPERTIES TIMEOUT 300
