@@ -101,7 +101,7 @@ void expect_break_times(LAMMPS_NS::LAMMPS *lmp, double t_strike)
   const double t1 = equal(lmp, "v_t_first_s"), t50 = equal(lmp, "v_t50_s"),
                t90 = equal(lmp, "v_t90_s");
   EXPECT_TRUE(std::isfinite(t1) && std::isfinite(t50) && std::isfinite(t90));
-  EXPECT_GT(t1, 0.2);    // the pendulum takes ~0.29 s to swing down to the column
+  EXPECT_GT(t1, 0.2);    // the pendulum takes ~0.33 s to swing down to the column
   EXPECT_LE(t1, t50);
   EXPECT_LE(t50, t90);
   EXPECT_LE(t90, t_strike);
@@ -218,7 +218,7 @@ TEST(Scenes, RecordsSurviveWriteData)
 
 TEST(Scenes, ColumnBadChoicesAreErrors)
 {
-  for (const char *bad : {"atoms soft", "bumpers some"}) {
+  for (const char *bad : {"atoms soft", "bumpers some", "contact 95"}) {
     auto *lmp = make_lammps();
     commands(lmp, std::string("variable frames index 0\nvariable out index ") + CEMENT_BINARY_DIR +
                       "/tests/scenes_out/bad_choice\nvariable builder index " + CEMENT_BINARY_DIR +
