@@ -190,3 +190,14 @@ if(CEMENT_LAMMPS_VERSION EQUAL 20250204 OR CEMENT_LAMMPS_VERSION EQUAL 20260704)
      ${PROJECT_SOURCE_DIR}/tools/setup.sh --fetch-only; rc=$?; rm -rf $cache; exit $rc")
   set_tests_properties(setup.fetch_fresh PROPERTIES TIMEOUT 600 ENVIRONMENT "LAMMPS_SOURCE_DIR=")
 endif()
+
+# ---- the figures' outcomes as the paper tells them (issue 13) ----------------------------------
+# tools/scene_outcome.py: each figure's scene over an ensemble of 5 perturbed strikes; at least 4
+# of them must show the paper's outcome (doc/scenes.md, "The figures' outcomes"), at the scene's
+# timestep, at half of it, and on 2 MPI ranks. The classifier itself: tests/python/test_scene_outcome.py.
+add_test(NAME python.test_scene_outcome
+  COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_scene_outcome.py)
+# the figures' pictures (tools/figure_pictures.sh): panels and GIF of short strikes, its errors
+add_test(NAME setup.figure_pictures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_figure_pictures.sh)
+set_tests_properties(setup.figure_pictures PROPERTIES TIMEOUT 300
+  ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
