@@ -79,7 +79,7 @@ case "$fig" in
       view=(-var frames_zoom 0.75) ;;  # its pieces slide off the scene's view: a wider one
   13) script=inputs/fig13.in;           first=75; panels="75 83 102 199";      strike=6.0
       view=(-var frames_zoom 0.85) ;;  # (its pieces slide 0.7 m both ways)
-  14) script=inputs/fig14_hexa_wall.in; first=0;  panels="0 5 10 15 20 25";    strike=1.2   # 5/25 s apart
+  14) script=inputs/fig14_hexa_wall.in; first=0;  panels="0 5 10 15";          strike=1.2   # 5/25 s apart; the class is judged over 0.6 s (the GIF shows the fall at ~1 s)
       view=(-var frames_theta 40 -var frames_phi -75) ;;
   15) script=inputs/fig15_lego_wall.in; first=0;  panels="0 3 6 9 12 15 18 21"; strike=1.5 ;; # 3/25 s apart
   *) die "unknown figure '$fig' (allowed: 11, 12, 13, 14, 15)" ;;

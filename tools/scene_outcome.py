@@ -183,13 +183,17 @@ def classify_column(fig, snaps, meta):
     out = {"t_impact_s": None if timp is None else round(timp - t0, 4)}
     if timp is None:
         return False, out, "the bob never reached the column"
-    s_imp = at(snaps, timp + AFTER_IMPACT_S)
     tland = None
     for s in snaps:
         if s.time > timp and s.zmin() < meta["ground_z"] + TOUCH_M:
             tland = s.time
             break
     before = [s for s in snaps if tland is None or s.time < tland][-1]
+    # the parts the impact made: AFTER_IMPACT_S after it, or just before the landing if the
+    # column lands sooner (a landing's splits are not the impact's)
+    s_imp = at(snaps, timp + AFTER_IMPACT_S)
+    if tland is not None and s_imp.time >= tland:
+        s_imp = before
     end = snaps[-1]
     out["t_landing_s"] = None if tland is None else round(tland - t0, 4)
     out["pieces_after_impact"] = sizes(s_imp.pieces())

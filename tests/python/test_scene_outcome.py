@@ -87,6 +87,12 @@ def main():
     column_case(f"{base}/c12c", lambda t: ([1, 2, 3, 3, 5] if t >= 1.5 else [1, 1, 3, 3, 5]) if t >= 1.35
                 else [1] * 5)
     check("fig12 a part splits later", classify(f"{base}/c12c", 12), "other", "split_later")
+    # Figure 12: the column lands 0.05 s after the impact, sooner than the 0.1 s: the parts of the
+    # impact are those just before the landing (3), and the landing's split is a later split
+    column_case(f"{base}/c12d", lambda t: ([1, 2, 3, 3, 5] if t >= 1.35 else [1, 1, 3, 3, 5]) if t >= 1.32
+                else [1] * 5, land_t=1.35)
+    check("fig12 early landing splits a part", classify(f"{base}/c12d", 12), "other",
+          "pieces_after_impact 3:2+2+1")
     # Figure 13: one atom detached, 3 parts; at the landing a part splits, others stay -> paper
     column_case(f"{base}/c13a", lambda t: ([1, 1, 3, 4, 5] if t >= 1.5 else [1, 1, 3, 3, 5]) if t >= 1.35
                 else [1] * 5)
