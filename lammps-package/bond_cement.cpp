@@ -948,6 +948,12 @@ void *BondCement::extract(const char *str, int &dim)
   dim = 0;
   if (strcmp(str, "stateless") == 0) return (void *) &stateless;
   if (strcmp(str, "dissipated") == 0) return (void *) &ledger.total;
+  // per bond type: the damping along the bond while bonded (the law's gamma; set at init), for
+  // fix dt/advisor
+  if (strcmp(str, "gamma") == 0) {
+    dim = 1;
+    return (void *) gamma_of;
+  }
   if (strcmp(str, "set_check") == 0) {    // the last set report's figures (cement_set_check.h)
     dim = 1;
     return (void *) set_check.last;

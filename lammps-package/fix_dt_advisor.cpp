@@ -2,12 +2,17 @@
    CEMENT package for LAMMPS (lammps-cement)
 
    fix dt/advisor: largest stable velocity-Verlet timestep from the scene's
-   stiffnesses and masses (block-Gershgorin bound, kernels/stability.h),
-   warning above it, and a guard against non-finite values.
+   stiffnesses, dampings and masses (block-Gershgorin bounds on both, the
+   damped limit of kernels/stability.h), warning above it, and a guard
+   against non-finite values.
 ------------------------------------------------------------------------- */
 
 #include "fix_dt_advisor.h"
 
+#include "bond_cement.h"
+#include "bond_viscoelastic.h"
+#include "hybrid_substyles.h"
+#include "pair_bumper.h"
 #include "stability.h"
 
 #include "atom.h"
@@ -38,16 +43,18 @@ static constexpr double RELSTEP = 1.0e-5;    // finite-difference step, relative
 
 FixDtAdvisor::FixDtAdvisor(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nfixes(0), fix_ids(nullptr), list(nullptr), nmax(0), diag(nullptr),
-    off(nullptr), dt_limit(std::numeric_limits<double>::infinity()), omega_max(0.0),
-    limiting_tag(0), last_eval(-1), warned_nothing(0)
+    off(nullptr), cdiag(nullptr), coff(nullptr), zvec(nullptr), yvec(nullptr), comm_mode(0),
+    dt_limit(std::numeric_limits<double>::infinity()), omega_max(0.0), c_max(0.0), zeta(0.0),
+    c_gersh(0.0), c_iterations(0), limiting_tag(0), last_eval(-1), warned_nothing(0)
 {
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 6;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
-  comm_reverse = 2;
+  comm_reverse = 4;
+  comm_forward = 3;
 
   warn_fraction = 1.0;
   check_every = 1000;
@@ -85,6 +92,10 @@ FixDtAdvisor::~FixDtAdvisor()
   memory->sfree(fix_ids);
   memory->destroy(diag);
   memory->destroy(off);
+  memory->destroy(cdiag);
+  memory->destroy(coff);
+  memory->destroy(zvec);
+  memory->destroy(yvec);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -126,7 +137,7 @@ void FixDtAdvisor::setup(int)
 {
   evaluate();
   // nothing to advise on: say so once (a scene in free flight may meet its stiffness later)
-  if (!(omega_max > 0.0) && !warned_nothing) {
+  if (!std::isfinite(dt_limit) && !warned_nothing) {
     warned_nothing = 1;
     const bigint natoms = group->count(igroup);
     if (comm->me == 0) {
@@ -137,7 +148,8 @@ void FixDtAdvisor::setup(int)
       else
         error->warning(FLERR,
                        "Fix dt/advisor {}: nothing to advise on: no bond, no pair within its "
-                       "cutoff and no fix named with the 'fix' keyword puts a stiffness on the {} "
+                       "cutoff and no fix named with the 'fix' keyword puts a stiffness or a "
+                       "damping on the {} "
                        "atoms of group {}, so the stable timestep is unbounded (f_{} is reported "
                        "as inf) until one does; if a fix holds them (e.g. fix ground), name it "
                        "with the keyword 'fix'", id, natoms, group->names[igroup], id);
@@ -146,8 +158,9 @@ void FixDtAdvisor::setup(int)
   if (comm->me == 0 && update->dt > warn_fraction * dt_limit)
     error->warning(FLERR,
                    "Timestep {:.6g} is above the stable limit {:.6g} of this scene (stiffest at atom "
-                   "{}, omega {:.6g}): velocity-Verlet will blow up; use timestep <= {:.6g}",
-                   update->dt, dt_limit, limiting_tag, omega_max, 0.5 * dt_limit);
+                   "{}, omega {:.6g}; damping rate {:.6g} 1/s, damping ratio {:.3g}): "
+                   "velocity-Verlet will blow up; use timestep <= {:.6g}",
+                   update->dt, dt_limit, limiting_tag, omega_max, c_max, zeta, 0.5 * dt_limit);
   if (check_every) guard();
 }
 
@@ -169,43 +182,261 @@ void FixDtAdvisor::evaluate()
     nmax = atom->nmax;
     memory->destroy(diag);
     memory->destroy(off);
+    memory->destroy(cdiag);
+    memory->destroy(coff);
+    memory->destroy(zvec);
+    memory->destroy(yvec);
+    memory->create(zvec, nmax, 3, "dt/advisor:zvec");
+    memory->create(yvec, nmax, 3, "dt/advisor:yvec");
     memory->create(diag, nmax, "dt/advisor:diag");
     memory->create(off, nmax, "dt/advisor:off");
+    memory->create(cdiag, nmax, "dt/advisor:cdiag");
+    memory->create(coff, nmax, "dt/advisor:coff");
   }
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) diag[i] = off[i] = 0.0;
+  for (int i = 0; i < nall; i++) diag[i] = off[i] = cdiag[i] = coff[i] = 0.0;
 
   nonfinite = NonFinite();
+  collect_damping();
   add_bonds();
+  comm_mode = 0;
   if (force->newton_bond) comm->reverse_comm(this);
   add_pairs();    // full list: each local atom sees all its neighbours, no reverse comm
   add_fixes();
 
+  // the stiffest atom (the block-Gershgorin bound on omega^2, as without damping) and the
+  // largest damping rate: the Gershgorin bound of each row shows whether there is any damping
+  // (and is the cap), the power iteration gives the rate itself (the bound is ~4 x too large in
+  // a lattice of links in many directions: a timestep the scene runs at would be warned)
   struct {
     double value;
     int rank;
   } mine{0.0, comm->me}, best{0.0, 0};
   tagint tag_mine = 0;
+  double cg_mine = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double w2 = CementKernel::stability_omega2(diag[i], off[i]);
+    const double c = CementKernel::stability_omega2(cdiag[i], coff[i]);
     if (!std::isfinite(w2)) record_nonfinite(4, atom->tag[i], 0, 0, 0, w2, mass_of(i));
+    else if (!std::isfinite(c)) record_nonfinite(5, atom->tag[i], 0, 0, 0, c, mass_of(i));
     if (w2 > mine.value) {
       mine.value = w2;
       tag_mine = atom->tag[i];
     }
+    cg_mine = std::max(cg_mine, c);
   }
   report_nonfinite();
   MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   limiting_tag = tag_mine;
   MPI_Bcast(&limiting_tag, 1, MPI_LMP_TAGINT, best.rank, world);
+  MPI_Allreduce(&cg_mine, &c_gersh, 1, MPI_DOUBLE, MPI_MAX, world);
   omega_max = std::sqrt(best.value);
-  dt_limit = CementKernel::verlet_dt_limit(best.value);
+  c_max = 0.0;
+  c_iterations = 0;
+  if (c_gersh > 0.0) c_max = std::min(c_gersh, damping_rate());
+  zeta = CementKernel::damping_ratio(best.value, c_max);
+  dt_limit = CementKernel::damped_verlet_dt_limit(best.value, c_max);
   last_eval = update->ntimestep;
 }
 
 /* ----------------------------------------------------------------------
-   bonds: stiffness from born_matrix() or from single() by finite differences
+   the dashpots counted (doc/fix_dt_advisor.rst): the gamma of bond_style
+   viscoelastic and of bond_style cement per bond type (on their own or under
+   bond_style hybrid), and the normal gamma of pair_style bumper per type pair
+   (the larger of gamma and the friction's gamma_t where the pair has
+   friction; on its own or as the sub-style pair_coeff assigned to that type
+   pair under a pair_style hybrid). Other styles' "gamma" (DPD's, ...) mean
+   other things and are not read. Read at every evaluation: fix adapt may
+   change them.
+------------------------------------------------------------------------- */
+
+void FixDtAdvisor::collect_damping()
+{
+  bond_gamma.assign(atom->nbondtypes + 1, 0.0);
+  bond_isotropic.assign(atom->nbondtypes + 1, 0);
+  if (force->bond && atom->molecular) {
+    for (Bond *style : CementHybrid::bond_styles(force->bond)) {
+      if (!style || !style->setflag) continue;
+      if (!dynamic_cast<BondViscoelastic *>(style) && !dynamic_cast<BondCement *>(style)) continue;
+      int dim = -1;
+      const auto *g = static_cast<double *>(style->extract("gamma", dim));
+      if (!g || dim != 1) continue;
+      const double *r0 = nullptr;
+      if (dynamic_cast<BondViscoelastic *>(style)) r0 = static_cast<double *>(style->extract("r0", dim));
+      for (int t = 1; t <= atom->nbondtypes; t++)
+        if (style->setflag[t]) {
+          bond_gamma[t] = std::max(bond_gamma[t], g[t]);
+          if (r0 && r0[t] == 0.0) bond_isotropic[t] = 1;
+        }
+    }
+  }
+  const int ntypes = atom->ntypes, np1 = ntypes + 1;
+  pair_gamma.assign(static_cast<size_t>(np1) * np1, 0.0);
+  if (!force->pair) return;
+  for (int it = 1; it <= ntypes; it++)
+    for (int jt = 1; jt <= ntypes; jt++)
+      for (Pair *style : CementHybrid::pair_styles_of_types(force->pair, it, jt)) {
+        if (!dynamic_cast<PairBumper *>(style)) continue;
+        int dim = -1;
+        auto **g = static_cast<double **>(style->extract("gamma", dim));
+        if (!g || dim != 2) continue;
+        double gij = g[it][jt];
+        auto **mu_s = static_cast<double **>(style->extract("mu_s", dim));
+        auto **g_t = static_cast<double **>(style->extract("gamma_t", dim));
+        if (mu_s && g_t && mu_s[it][jt] > 0.0) gij = std::max(gij, g_t[it][jt]);
+        double &slot = pair_gamma[static_cast<size_t>(it) * np1 + jt];
+        slot = std::max(slot, gij);
+      }
+}
+
+/* ----------------------------------------------------------------------
+   the largest damping rate: the largest eigenvalue of M^-1/2 C M^-1/2 over
+   the group's atoms (C: the dashpots counted, each gamma u u^T along its
+   line, the ground's max(gamma_n, gamma_t) on its atoms), by power iteration
+   (C is positive semi-definite: the iteration goes to the largest). The
+   Rayleigh quotient comes from below; the result is raised by 2 % for
+   what the iteration may miss, and never exceeds the Gershgorin bound.
+------------------------------------------------------------------------- */
+
+static constexpr int POWER_MAXITER = 300;
+static constexpr double POWER_TOL = 1.0e-7;
+static constexpr double POWER_MARGIN = 1.02;
+
+double FixDtAdvisor::damping_rate()
+{
+  const int nlocal = atom->nlocal;
+  double *rm = new double[nlocal > 0 ? nlocal : 1];    // m^-1/2 of the group's atoms, 0 elsewhere
+  // start: a vector every rank makes the same from the atom IDs (the same on any number of ranks)
+  double local = 0.0, norm2 = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    rm[i] = (atom->mask[i] & groupbit) ? 1.0 / std::sqrt(mass_of(i)) : 0.0;
+    const double t = static_cast<double>(atom->tag[i]);
+    for (int d = 0; d < 3; d++) {
+      const double xd = (rm[i] > 0.0) ? 1.0 + 0.5 * std::sin(1.7 * t + 2.3 * d + 0.1 * t * t) : 0.0;
+      yvec[i][d] = xd;    // (the current vector x, kept in yvec between products)
+      local += xd * xd;
+    }
+  }
+  MPI_Allreduce(&local, &norm2, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (!(norm2 > 0.0)) {
+    delete[] rm;
+    return 0.0;
+  }
+  double scale = 1.0 / std::sqrt(norm2), theta = 0.0, previous = -1.0;
+  int it = 0;
+  for (it = 1; it <= POWER_MAXITER; it++) {
+    // z = M^-1/2 x on the local atoms, then on the ghosts; y = C z; (M^-1/2 y) . x
+    for (int i = 0; i < nlocal; i++)
+      for (int d = 0; d < 3; d++) zvec[i][d] = rm[i] * scale * yvec[i][d];
+    comm->forward_comm(this);
+    damping_product();
+    double sums[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
+    for (int i = 0; i < nlocal; i++)
+      for (int d = 0; d < 3; d++) {
+        const double y = rm[i] * yvec[i][d];
+        sums[0] += y * zvec[i][d] / (rm[i] > 0.0 ? rm[i] : 1.0);    // y . x
+        sums[1] += y * y;
+        yvec[i][d] = y;
+      }
+    MPI_Allreduce(sums, all, 2, MPI_DOUBLE, MPI_SUM, world);
+    theta = all[0];
+    if (!(all[1] > 0.0)) break;    // no damping on the group's atoms
+    scale = 1.0 / std::sqrt(all[1]);
+    if (it >= 10 && std::fabs(theta - previous) <= POWER_TOL * theta) break;
+    previous = theta;
+  }
+  c_iterations = std::min(it, POWER_MAXITER);
+  delete[] rm;
+  return (theta > 0.0) ? POWER_MARGIN * theta : 0.0;
+}
+
+void FixDtAdvisor::damping_product()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) yvec[i][0] = yvec[i][1] = yvec[i][2] = 0.0;
+  double **x = atom->x;
+  auto isotropic = [&](int i, int j, double gamma, bool to_i, bool to_j) {
+    for (int d = 0; d < 3; d++) {
+      const double s = gamma * (zvec[i][d] - zvec[j][d]);
+      if (to_i) yvec[i][d] += s;
+      if (to_j) yvec[j][d] -= s;
+    }
+  };
+  auto dashpot = [&](int i, int j, double gamma, bool to_i, bool to_j) {
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    if (!(rsq > 0.0)) return;
+    const double dot = dx * (zvec[i][0] - zvec[j][0]) + dy * (zvec[i][1] - zvec[j][1]) +
+        dz * (zvec[i][2] - zvec[j][2]);
+    const double s = gamma * dot / rsq;
+    if (to_i) {
+      yvec[i][0] += s * dx;
+      yvec[i][1] += s * dy;
+      yvec[i][2] += s * dz;
+    }
+    if (to_j) {
+      yvec[j][0] -= s * dx;
+      yvec[j][1] -= s * dy;
+      yvec[j][2] -= s * dz;
+    }
+  };
+  // bonds: once each (newton_bond: on either side, then summed to the owners)
+  if (force->bond && atom->molecular) {
+    int **bondlist = neighbor->bondlist;
+    const int newton_bond = force->newton_bond;
+    for (int n = 0; n < neighbor->nbondlist; n++) {
+      const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
+      if (type <= 0 || !(bond_gamma[type] > 0.0)) continue;
+      if (bond_isotropic[type])
+        isotropic(i1, i2, bond_gamma[type], newton_bond || i1 < nlocal, newton_bond || i2 < nlocal);
+      else
+        dashpot(i1, i2, bond_gamma[type], newton_bond || i1 < nlocal, newton_bond || i2 < nlocal);
+    }
+    comm_mode = 1;
+    if (newton_bond) comm->reverse_comm(this);
+  }
+  // pairs: the full list, each local atom its own side
+  if (force->pair && list) {
+    const int np1 = atom->ntypes + 1;
+    int *type = atom->type;
+    double *special_lj = force->special_lj;
+    double **cutsq = force->pair->cutsq;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        int j = jlist[jj];
+        const double factor_lj = special_lj[(j >> SBBITS) & 3];
+        j &= NEIGHMASK;
+        const int itype = type[i], jtype = type[j];
+        const double gamma = factor_lj * pair_gamma[static_cast<size_t>(itype) * np1 + jtype];
+        if (!(gamma > 0.0)) continue;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        if (dx * dx + dy * dy + dz * dz >= cutsq[itype][jtype]) continue;
+        dashpot(i, j, gamma, true, false);
+      }
+    }
+  }
+  // the grounds: their larger dashpot on each of their atoms, in every direction
+  for (int f = 0; f < nfixes; f++) {
+    auto *ifix = modify->get_fix_by_id(fix_ids[f]);
+    int dim;
+    double gamma = 0.0;
+    const auto *gn = static_cast<double *>(ifix->extract("gamma_n", dim));
+    if (gn && dim == 0) gamma = *gn;
+    const auto *gt = static_cast<double *>(ifix->extract("gamma_t", dim));
+    if (gt && dim == 0) gamma = std::max(gamma, *gt);
+    if (!(gamma > 0.0)) continue;
+    for (int i = 0; i < nlocal; i++)
+      if (atom->mask[i] & ifix->groupbit)
+        for (int d = 0; d < 3; d++) yvec[i][d] += gamma * zvec[i][d];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bonds: stiffness from born_matrix() or from single() by finite differences;
+   damping from the bond type's dashpot (collect_damping())
 ------------------------------------------------------------------------- */
 
 void FixDtAdvisor::add_bonds()
@@ -254,17 +485,25 @@ void FixDtAdvisor::add_bonds()
       k = CementKernel::slope_from_samples(f[0], f[1], f[2], h);
     }
     if (!std::isfinite(k)) record_nonfinite(1, atom->tag[i1], atom->tag[i2], type, 0, k);
-    if (!(k > 0.0)) continue;
+    const double gamma = bond_gamma[type];
+    if (!(k > 0.0) && !(gamma > 0.0)) continue;
     const double m1 = mass_of(i1), m2 = mass_of(i2);
-    if (newton_bond || i1 < nlocal) CementKernel::stability_add(diag[i1], off[i1], k, m1, m2);
-    if (newton_bond || i2 < nlocal) CementKernel::stability_add(diag[i2], off[i2], k, m2, m1);
+    if (k > 0.0) {
+      if (newton_bond || i1 < nlocal) CementKernel::stability_add(diag[i1], off[i1], k, m1, m2);
+      if (newton_bond || i2 < nlocal) CementKernel::stability_add(diag[i2], off[i2], k, m2, m1);
+    }
+    if (gamma > 0.0) {
+      if (newton_bond || i1 < nlocal) CementKernel::stability_add(cdiag[i1], coff[i1], gamma, m1, m2);
+      if (newton_bond || i2 < nlocal) CementKernel::stability_add(cdiag[i2], coff[i2], gamma, m2, m1);
+    }
   }
 }
 
 /* ----------------------------------------------------------------------
    pairs within the cutoff count as springs that may be in contact: the
    stiffness is the largest slope at the current distance and at 0.5, 0.75
-   and 0.95 of the cutoff, so a bumper not yet touching counts too
+   and 0.95 of the cutoff, so a bumper not yet touching counts too; its
+   dashpot (collect_damping()) counts the same way, times the special factor
 ------------------------------------------------------------------------- */
 
 void FixDtAdvisor::add_pairs()
@@ -276,6 +515,7 @@ void FixDtAdvisor::add_pairs()
   int *type = atom->type;
   double *special_lj = force->special_lj, *special_coul = force->special_coul;
   double **cutsq = pair->cutsq;
+  const int np1 = atom->ntypes + 1;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -312,12 +552,16 @@ void FixDtAdvisor::add_pairs()
       }
       if (!std::isfinite(k)) record_nonfinite(2, atom->tag[i], atom->tag[j], itype, jtype, k);
       if (k > 0.0) CementKernel::stability_add(diag[i], off[i], k, mass_of(i), mass_of(j));
+      const double gamma = factor_lj * pair_gamma[static_cast<size_t>(itype) * np1 + jtype];
+      if (gamma > 0.0)
+        CementKernel::stability_add(cdiag[i], coff[i], gamma, mass_of(i), mass_of(j));
     }
   }
 }
 
 /* ----------------------------------------------------------------------
    fixes that tie atoms to a fixed body (a ground) expose their stiffness "kn"
+   (and "kt"), and may expose their damping "gamma_n" (and "gamma_t")
 ------------------------------------------------------------------------- */
 
 void FixDtAdvisor::add_fixes()
@@ -330,8 +574,17 @@ void FixDtAdvisor::add_fixes()
     const auto *kt = static_cast<double *>(ifix->extract("kt", dim));
     if (kt && dim == 0) k = std::max(k, *kt);
     if (!std::isfinite(k) && atom->nlocal > 0) record_nonfinite(3, 0, 0, f, 0, k);
+    // the dashpots to the same anchor: the normal one, the tangential one in the other directions
+    double gamma = 0.0;
+    const auto *gn = static_cast<double *>(ifix->extract("gamma_n", dim));
+    if (gn && dim == 0) gamma = *gn;
+    const auto *gt = static_cast<double *>(ifix->extract("gamma_t", dim));
+    if (gt && dim == 0) gamma = std::max(gamma, *gt);
     for (int i = 0; i < atom->nlocal; i++)
-      if (atom->mask[i] & ifix->groupbit) CementKernel::stability_add_anchor(diag[i], k, mass_of(i));
+      if (atom->mask[i] & ifix->groupbit) {
+        CementKernel::stability_add_anchor(diag[i], k, mass_of(i));
+        if (gamma > 0.0) CementKernel::stability_add_anchor(cdiag[i], gamma, mass_of(i));
+      }
   }
 }
 
@@ -378,6 +631,11 @@ void FixDtAdvisor::report_nonfinite()
       error->all(FLERR,
                  "Fix dt/advisor {}: the stiffness kn/kt of fix {} is {}, not a finite number",
                  id, fix_ids[t1], buf[5]);
+    case 5:
+      error->all(FLERR,
+                 "Fix dt/advisor {}: at atom {} the sum of damping over mass (the damping rate c) "
+                 "is {}, not a finite number: the dampings (gamma) on it are too large for its "
+                 "mass {} (use smaller dampings or larger masses)", id, a, buf[5], buf[6]);
     default:
       error->all(FLERR,
                  "Fix dt/advisor {}: at atom {} the sum of stiffness over mass (omega^2) is {}, "
@@ -444,19 +702,55 @@ double FixDtAdvisor::compute_vector(int n)
       return omega_max;
     case 2:
       return static_cast<double>(limiting_tag);
-    default:
+    case 3:
       return update->dt / dt_limit;
+    case 4:
+      return zeta;
+    default:
+      return c_max;
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
-int FixDtAdvisor::pack_reverse_comm(int n, int first, double *buf)
+int FixDtAdvisor::pack_forward_comm(int n, int *list_, double *buf, int, int *)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    const int j = list_[i];
+    buf[m++] = zvec[j][0];
+    buf[m++] = zvec[j][1];
+    buf[m++] = zvec[j][2];
+  }
+  return m;
+}
+
+void FixDtAdvisor::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
+    zvec[i][0] = buf[m++];
+    zvec[i][1] = buf[m++];
+    zvec[i][2] = buf[m++];
+  }
+}
+
+int FixDtAdvisor::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  if (comm_mode == 1) {
+    for (int i = first; i < first + n; i++) {
+      buf[m++] = yvec[i][0];
+      buf[m++] = yvec[i][1];
+      buf[m++] = yvec[i][2];
+    }
+    return m;
+  }
+  for (int i = first; i < first + n; i++) {
     buf[m++] = diag[i];
     buf[m++] = off[i];
+    buf[m++] = cdiag[i];
+    buf[m++] = coff[i];
   }
   return m;
 }
@@ -464,13 +758,23 @@ int FixDtAdvisor::pack_reverse_comm(int n, int first, double *buf)
 void FixDtAdvisor::unpack_reverse_comm(int n, int *list_, double *buf)
 {
   int m = 0;
+  if (comm_mode == 1) {
+    for (int i = 0; i < n; i++) {
+      yvec[list_[i]][0] += buf[m++];
+      yvec[list_[i]][1] += buf[m++];
+      yvec[list_[i]][2] += buf[m++];
+    }
+    return;
+  }
   for (int i = 0; i < n; i++) {
     diag[list_[i]] += buf[m++];
     off[list_[i]] += buf[m++];
+    cdiag[list_[i]] += buf[m++];
+    coff[list_[i]] += buf[m++];
   }
 }
 
 double FixDtAdvisor::memory_usage()
 {
-  return 2.0 * nmax * sizeof(double);
+  return 10.0 * nmax * sizeof(double) + (bond_gamma.size() + pair_gamma.size()) * sizeof(double);
 }

@@ -13,10 +13,12 @@ FixStyle(dt/advisor,FixDtAdvisor);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
-// The largest stable timestep of a scene from its stiffnesses and masses (bonds, pairs, and
-// fixes that expose a per-atom stiffness "kn"), a warning when the run's timestep is above it,
+// The largest stable timestep of a scene from its stiffnesses, dampings and masses (bonds, pairs,
+// and fixes that expose a per-atom stiffness "kn" and damping "gamma_n"/"gamma_t"), a warning when the run's timestep is above it,
 // and a guard that stops a run with a clear error naming the atom when a position, velocity or
 // force stops being finite. See doc/fix_dt_advisor.rst and kernels/stability.h.
 class FixDtAdvisor : public Fix {
@@ -30,6 +32,8 @@ class FixDtAdvisor : public Fix {
   void end_of_step() override;
   double compute_scalar() override;
   double compute_vector(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
@@ -41,15 +45,23 @@ class FixDtAdvisor : public Fix {
   char **fix_ids;              // fixes asked for a per-atom stiffness "kn"
   class NeighList *list;
   int nmax;
-  double *diag, *off;          // Gershgorin rows (per atom, local + ghost)
-  double dt_limit, omega_max;  // last evaluation
+  double *diag, *off;          // Gershgorin rows of the stiffness (per atom, local + ghost)
+  double *cdiag, *coff;        // and of the damping
+  double **zvec, **yvec;       // the power iteration's vector (scaled by m^-1/2) and product
+  int comm_mode;               // what the reverse communication carries: 0 the rows, 1 yvec
+  double dt_limit;             // last evaluation
+  double omega_max, c_max;     // the largest omega (Gershgorin) and the largest damping rate
+  double zeta;                 // c_max / (2 omega_max)
+  double c_gersh;              // the damping rate's Gershgorin bound (the largest c_i)
+  int c_iterations;            // power iterations the damping rate took
   tagint limiting_tag;
   bigint last_eval;
   int warned_nothing;          // the warning that nothing puts a stiffness on the group was given
 
   // the first stiffness or frequency found not finite on this processor (reported by evaluate())
   struct NonFinite {
-    int kind = 0;             // 0 none, 1 bond, 2 pair, 3 fix, 4 the sum at an atom
+    int kind = 0;             // 0 none, 1 bond, 2 pair, 3 fix, 4 the sum at an atom,
+                              // 5 the damping sum at an atom
     double tag1 = 0.0, tag2 = 0.0;    // atom IDs
     double type1 = 0.0, type2 = 0.0;  // bond type, pair types, or the fix's index in fix_ids
     double value = 0.0;
@@ -64,6 +76,14 @@ class FixDtAdvisor : public Fix {
   void add_pairs();
   void add_fixes();
   double mass_of(int) const;
+  // dashpot coefficient per bond type (index 0 unused) and per type pair ((ntypes+1)^2, times
+  // 1 for the special factor), from the styles whose damping is counted; 0 elsewhere
+  std::vector<double> bond_gamma, pair_gamma;
+  std::vector<int> bond_isotropic;    // per bond type: a zero-length viscoelastic link (its dashpot
+                                      // acts on the whole relative velocity, not along the line)
+  void collect_damping();
+  double damping_rate();       // largest eigenvalue of M^-1/2 C M^-1/2 (power iteration)
+  void damping_product();      // yvec = C zvec (zvec on local and ghost atoms)
   void guard();
 };
 

@@ -24,6 +24,8 @@ namespace CementHybrid {
   struct PairHybridAccess : public PairHybrid {
     static constexpr int PairHybrid::*nstyles_of = &PairHybridAccess::nstyles;
     static constexpr Pair **PairHybrid::*styles_of = &PairHybridAccess::styles;
+    static constexpr int **PairHybrid::*nmap_of = &PairHybridAccess::nmap;
+    static constexpr int ***PairHybrid::*map_of = &PairHybridAccess::map;
   };
 
   // index m is the sub-style number run_style respa's 'hybrid' keyword refers to
@@ -32,6 +34,23 @@ namespace CementHybrid {
     if (auto *hybrid = dynamic_cast<PairHybrid *>(pair)) {
       Pair **styles = hybrid->*PairHybridAccess::styles_of;
       return {styles, styles + hybrid->*PairHybridAccess::nstyles_of};
+    }
+    if (pair) return {pair};
+    return {};
+  }
+
+  // the sub-styles that pair_coeff assigned to the type pair (itype, jtype), or the style itself
+  // when it is not a hybrid
+  inline std::vector<Pair *> pair_styles_of_types(Pair *pair, int itype, int jtype)
+  {
+    if (auto *hybrid = dynamic_cast<PairHybrid *>(pair)) {
+      Pair **styles = hybrid->*PairHybridAccess::styles_of;
+      int **nmap = hybrid->*PairHybridAccess::nmap_of;
+      int ***map = hybrid->*PairHybridAccess::map_of;
+      std::vector<Pair *> out;
+      if (nmap && map)
+        for (int k = 0; k < nmap[itype][jtype]; k++) out.push_back(styles[map[itype][jtype][k]]);
+      return out;
     }
     if (pair) return {pair};
     return {};

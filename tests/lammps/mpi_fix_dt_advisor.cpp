@@ -3,6 +3,7 @@
 
 
 #include <cmath>
+#include <string>
 
 using namespace CementTest;
 
@@ -32,6 +33,15 @@ thermo_style custom step f_adv f_adv[3]
 run 0 post no
 )";
 
+// the same block with dashpots on the links (gamma 5) and ghost velocities
+std::string damped_scene()
+{
+  std::string s = SCENE;
+  const std::string from = "bond_coeff 1 500.0 1.0\n";
+  s.replace(s.find(from), from.size(), "bond_coeff 1 500.0 1.0 5.0\ncomm_modify vel yes\n");
+  return s;
+}
+
 }    // namespace
 
 TEST(FixDtAdvisorMPI, SameLimitOnOneAndTwoRanks)
@@ -45,5 +55,27 @@ TEST(FixDtAdvisorMPI, SameLimitOnOneAndTwoRanks)
     EXPECT_DOUBLE_EQ(serial.values[0], parallel.values[0]);
     // the light interior atom limits (whatever its ID on either run): 6 links of k = 500 to unit masses, m = 0.01
     EXPECT_NEAR(serial.values[0], 2.0 / std::sqrt(6 * 500 / 0.01 + 6 * 500 / std::sqrt(0.01)), 1e-12);
+  }
+}
+
+TEST(FixDtAdvisorMPI, DampedLimitTheSameOnOneAndTwoRanks)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  SceneResult serial, parallel;
+  run_serial_then_parallel(damped_scene(), {"f_adv", "f_adv[6]", "f_adv[2]"}, serial, parallel);
+  if (me == 0) {
+    EXPECT_EQ(parallel.nprocs, 2);
+    // the damping rate by power iteration, started from a vector made from the atom IDs, which
+    // create_atoms gives in another order on 2 ranks: the same to the iteration's accuracy
+    EXPECT_NEAR(serial.values[0], parallel.values[0], 1e-4 * serial.values[0]);
+    EXPECT_NEAR(serial.values[1], parallel.values[1], 1e-4 * serial.values[1]);
+    EXPECT_DOUBLE_EQ(serial.values[2], parallel.values[2]);
+    // damped: below the undamped limit; the rate at most the Gershgorin bound of the light atom
+    const double w2 = 6 * 500 / 0.01 + 6 * 500 / std::sqrt(0.01);
+    const double c_bound = 6 * 5 / 0.01 + 6 * 5 / std::sqrt(0.01);
+    EXPECT_LT(serial.values[0], 2.0 / std::sqrt(w2));
+    EXPECT_GT(serial.values[1], 0.0);
+    EXPECT_LE(serial.values[1], c_bound);
   }
 }

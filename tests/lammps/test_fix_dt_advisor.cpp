@@ -4,6 +4,7 @@
 #include "gmock/gmock.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 using namespace CementTest;
@@ -156,7 +157,7 @@ TEST(FixDtAdvisorRuns, NothingToAdviseOnWarnsOnce)
   ASSERT_EQ(run_lmp(input, out), 0) << out;
   const std::string warning = "Fix dt/advisor adv: nothing to advise on: no bond, no pair within "
                               "its cutoff and no fix named with the 'fix' keyword puts a stiffness "
-                              "on the 2 atoms of group all";
+                              "or a damping on the 2 atoms of group all";
   EXPECT_THAT(out, HasSubstr(warning));
   EXPECT_EQ(out.find(warning), out.rfind(warning));    // once
   EXPECT_THAT(out, HasSubstr("LIMIT inf RATIO 0"));
@@ -168,4 +169,136 @@ TEST_F(FixDtAdvisor, NonFiniteStiffnessOverMassNamesTheAtom)
   EXPECT_THAT(error_of("run 0 post no"),
               ::testing::ContainsRegex("Fix dt/advisor a: at atom [12] the sum of stiffness over "
                                        "mass \\(omega\\^2\\) is inf, not a finite number"));
+}
+
+// ---- damping counted (the dashpots of bonds, pairs and grounds) ---------------------------------
+
+namespace {
+// two unit masses on a viscoelastic link k = 400 with its dashpot gamma, stretched by 0.1 (r0 1),
+// or, r0 = 0, the zero-length link: the linear oscillator m_eff s'' = -k s - gamma s' exactly
+// (with r0 > 0 the run's growth above the limit stops when the masses cross: r >= 0 bounds it)
+std::string damped_pair(double gamma, double r0 = 1.0)
+{
+  char g[32];
+  std::snprintf(g, sizeof(g), "%.17g", gamma);
+  return "units si\natom_style bond\natom_modify map array\nboundary m m m\n"
+         "comm_modify vel yes cutoff 2.0\nregion box block -5 5 -5 5 -5 5\n"
+         "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"
+         "create_atoms 1 single 0 0 0\ncreate_atoms 1 single " + std::to_string(r0 + 0.1) +
+         " 0 0\nbond_style viscoelastic\nbond_coeff 1 400.0 " + std::to_string(r0) + " " +
+         std::string(g) + "\n"
+         "create_bonds single/bond 1 1 2\n";
+}
+}    // namespace
+
+TEST_F(FixDtAdvisor, DampedPairLimit)
+{
+  // relative motion: m_eff = 0.5, omega^2 = k/m_eff = 800, damping rate c = gamma/m_eff;
+  // the limit of LAMMPS's velocity-Verlet is 2 (sqrt(1 + zeta^2) - zeta) / omega
+  const double w = std::sqrt(800.0);
+  for (double zeta : {0.5, 2.0, 5.0}) {
+    restart_instance();
+    const double gamma = 2.0 * zeta * w * 0.5;
+    commands(damped_pair(gamma) + "fix adv all dt/advisor\nrun 0 post no");
+    const double exact = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;
+    EXPECT_NEAR(equal("f_adv"), exact, 1e-9 * exact) << "zeta " << zeta;
+    EXPECT_NEAR(equal("f_adv[2]"), w, 1e-9 * w);
+    EXPECT_NEAR(equal("f_adv[5]"), zeta, 1e-9 * zeta);
+    EXPECT_NEAR(equal("f_adv[6]"), gamma / 0.5, 1e-9 * gamma);
+  }
+}
+
+TEST_F(FixDtAdvisor, DampingOfPairsAndGroundsCounts)
+{
+  // pair_style bumper k = 500, gamma = 3 between two unit masses in contact: w^2 = 1000, c = 6
+  commands("units si\natom_style atomic\natom_modify map array\ncomm_modify vel yes\n"
+           "region box block -5 5 -5 5 -5 5\ncreate_box 1 box\nmass 1 1.0\n"
+           "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0.9 0 0\n"
+           "pair_style bumper 1.0\npair_coeff 1 1 500 1.0 3.0\n"
+           "fix adv all dt/advisor\nrun 0 post no");
+  EXPECT_NEAR(equal("f_adv"), 4.0 / (6.0 + std::sqrt(36.0 + 4000.0)), 1e-9);
+  // fix ground kn 800 gamma_n 40 under one mass of 2: w^2 = 400, c = 20 (named with 'fix')
+  restart_instance();
+  commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+           "region box block -5 5 -5 5 0 5\ncreate_box 1 box\nmass 1 2.0\n"
+           "create_atoms 1 single 0 0 0.5\n"
+           "fix floor all ground plane z 0.0 kn 800 gamma_n 40 kt 200 gamma_t 10 mu_s 0.5 mu_d 0.4\n"
+           "fix adv all dt/advisor fix floor\nrun 0 post no");
+  EXPECT_NEAR(equal("f_adv"), 4.0 / (20.0 + std::sqrt(400.0 + 1600.0)), 1e-9);
+}
+
+TEST_F(FixDtAdvisor, UndampedLimitUnchangedByZeroGamma)
+{
+  // gamma = 0 is no damping: the limit is exactly that of the spring alone
+  commands(damped_pair(0.0) + "fix adv all dt/advisor\nrun 0 post no");
+  EXPECT_EQ(equal("f_adv"), 2.0 / std::sqrt(400.0 / 0.5));
+  EXPECT_EQ(equal("f_adv[5]"), 0.0);
+}
+
+TEST(FixDtAdvisorRuns, DampedPairBoundedBelowTheLimitAndBlowsUpAbove)
+{
+  // zeta = 2 (twice critical, as Figure 15's links): the undamped limit is 4.2 x too large
+  const double w = std::sqrt(800.0), zeta = 2.0, gamma = 2.0 * zeta * w * 0.5;
+  const double limit = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;
+  auto scene = [&](double factor) {
+    return "plugin load " + std::string(CEMENT_PLUGIN) + "\n" + damped_pair(gamma, 0.0) +
+        "timestep " + std::to_string(factor * limit) +
+        "\nfix 1 all nve\nfix adv all dt/advisor check 1\n"
+        "variable d equal abs(x[2]-x[1])\nthermo_style custom step v_d\nthermo 1000\nrun 0\n"
+        "variable d0 equal $d\nrun 5000\nprint \"STRETCH_RATIO $(v_d/v_d0)\"\n";
+  };
+  std::string out;
+  // 0.95 x: no warning, the stretch has decayed
+  int rc = run_lmp(scene(0.95), out, "env -u LAMMPS_PLUGIN_PATH");
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_THAT(out, Not(HasSubstr("above the stable limit")));
+  const auto pos = out.find("STRETCH_RATIO ");
+  ASSERT_NE(pos, std::string::npos) << out;
+  EXPECT_LT(std::stod(out.substr(pos + 14)), 1e-3);
+  // 1.05 x: the warning, then the stretch grows (alternating sign) until the guard stops it
+  rc = run_lmp(scene(1.05), out, "env -u LAMMPS_PLUGIN_PATH");
+  EXPECT_THAT(out, HasSubstr("is above the stable limit"));
+  EXPECT_THAT(out, HasSubstr("damping ratio 2)"));
+  const auto grown = out.find("STRETCH_RATIO ");
+  if (rc == 0) {
+    ASSERT_NE(grown, std::string::npos) << out;
+    EXPECT_GT(std::stod(out.substr(grown + 14)), 1e6) << out;
+  } else {
+    EXPECT_THAT(out, ::testing::ContainsRegex("ERROR: Atom [12] has a"));
+  }
+}
+
+TEST(FixDtAdvisorRuns, Figure15WallWarnedAt2e4NotAtItsTimestep)
+{
+  // inputs/fig15_lego_wall.in (links twice critical, gamma 2 N s/m on 1 g masses): it blows up
+  // at dt = 2e-4 s (LAMMPS's "Too many neighbor bins" in the first row's settling); the
+  // advisor warns there, and not at the scene's 5e-5. Short settling and strike: only the
+  // set-ups' warnings are looked at.
+  auto scene = [&](const std::string &dt, const std::string &tag) {
+    return "variable dt index " + dt + "\nvariable frames index 0\nvariable t_strike index 0.002\n"
+           "variable asm_t_row index 0.002\nvariable asm_t_check index 0.002\n"
+           "variable out index " + scene_out(tag) + "\nvariable builder index " +
+           std::string(CEMENT_BINARY_DIR) + "/cement-build\nvariable inputs index " +
+           source_path("inputs") + "\ninclude " + source_path("inputs/fig15_lego_wall.in") +
+           "\nprint \"ADVISOR_LIMIT $(f_adv:%.8g)\"\n";
+  };
+  std::string out;
+  run_lmp(scene("2e-4", "fig15_advisor_2e-4"), out);
+  EXPECT_THAT(out, ::testing::ContainsRegex("WARNING: Timestep 0.0002 is above the stable limit "
+                                            "0.000[0-9]+ of this scene"));
+  ASSERT_EQ(run_lmp(scene("5e-5", "fig15_advisor_5e-5"), out), 0) << out;
+  EXPECT_THAT(out, Not(HasSubstr("above the stable limit")));
+  const auto pos = out.find("ADVISOR_LIMIT ");
+  ASSERT_NE(pos, std::string::npos) << out;
+  const double limit = std::stod(out.substr(pos + 14));
+  EXPECT_GT(limit, 5e-5);
+  EXPECT_LT(limit, 2e-4);
+}
+
+TEST_F(FixDtAdvisor, NonFiniteDampingOverMassNamesTheAtom)
+{
+  commands(damped_pair(1e300) + "mass 1 1e-20\nfix a all dt/advisor\n");
+  EXPECT_THAT(error_of("run 0 post no"),
+              ::testing::ContainsRegex("Fix dt/advisor a: at atom [12] the sum of damping over "
+                                       "mass \\(the damping rate c\\) is inf, not a finite number"));
 }
