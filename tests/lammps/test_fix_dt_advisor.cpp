@@ -26,6 +26,24 @@ std::string pair_of_masses(double k, const std::string &bond = "viscoelastic")
   return s;
 }
 
+// a run of 5000 steps of `atoms` at timestep dt with fix dt/advisor's guard every step, printing
+// "RATIO <expr at the end / expr at the start>" (thermo has etotal: expr may use it); the input
+// of a separate lmp process
+std::string ratio_run(const std::string &atoms, double dt, const std::string &expr)
+{
+  return "plugin load " + std::string(CEMENT_PLUGIN) + "\n" + atoms + "timestep " +
+      std::to_string(dt) + "\nfix 1 all nve\nfix adv all dt/advisor check 1\n" +
+      "variable q equal " + expr + "\nthermo_style custom step etotal v_q\nthermo 1000\nrun 0\n" +
+      "variable q0 equal $q\nrun 5000\nprint \"RATIO $(v_q/v_q0)\"\n";
+}
+
+// the RATIO printed by a ratio_run, or NaN if it printed none (stopped before)
+double printed_ratio(const std::string &out)
+{
+  const auto pos = out.find("\nRATIO ");    // the print's line, not a message that says ratio
+  return (pos == std::string::npos) ? std::nan("") : std::stod(out.substr(pos + 7));
+}
+
 }    // namespace
 
 class FixDtAdvisor : public LammpsTest {};
@@ -102,21 +120,14 @@ TEST_F(FixDtAdvisor, GroundContactCounts)
 TEST(FixDtAdvisorRuns, StableBelowLimitWarnedAndStoppedAbove)
 {
   const double k = 400.0, limit = 2.0 / std::sqrt(k / 0.5);
-  auto scene = [&](double factor) {
-    return "plugin load " + std::string(CEMENT_PLUGIN) + "\n" + pair_of_masses(k) +
-        "timestep " + std::to_string(factor * limit) +
-        "\nfix 1 all nve\nfix adv all dt/advisor check 1\n"
-        "variable e equal etotal\nthermo_style custom step etotal\nthermo 1000\nrun 0\n"
-        "variable e0 equal $e\nrun 5000\nprint \"ENERGY_RATIO $(v_e/v_e0)\"\n";
-  };
+  auto scene = [&](double factor) { return ratio_run(pair_of_masses(k), factor * limit, "etotal"); };
   std::string out;
   // 0.9 x the limit: no warning, energy bounded (velocity-Verlet's shadow-energy oscillation only)
   int rc = run_lmp(scene(0.9), out, "env -u LAMMPS_PLUGIN_PATH");
   EXPECT_EQ(rc, 0) << out;
   EXPECT_THAT(out, Not(HasSubstr("above the stable limit")));
-  const auto pos = out.find("ENERGY_RATIO ");
-  ASSERT_NE(pos, std::string::npos) << out;
-  const double ratio = std::stod(out.substr(pos + 13));
+  const double ratio = printed_ratio(out);
+  ASSERT_FALSE(std::isnan(ratio)) << out;
   EXPECT_GT(ratio, 0.2);
   EXPECT_LT(ratio, 5.0);
   // 1.1 x the limit: the warning at set-up, then a clear error naming the atom, not a NaN run
@@ -241,28 +252,22 @@ TEST(FixDtAdvisorRuns, DampedPairBoundedBelowTheLimitAndBlowsUpAbove)
   const double w = std::sqrt(800.0), zeta = 2.0, gamma = 2.0 * zeta * w * 0.5;
   const double limit = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;
   auto scene = [&](double factor) {
-    return "plugin load " + std::string(CEMENT_PLUGIN) + "\n" + damped_pair(gamma, 0.0) +
-        "timestep " + std::to_string(factor * limit) +
-        "\nfix 1 all nve\nfix adv all dt/advisor check 1\n"
-        "variable d equal abs(x[2]-x[1])\nthermo_style custom step v_d\nthermo 1000\nrun 0\n"
-        "variable d0 equal $d\nrun 5000\nprint \"STRETCH_RATIO $(v_d/v_d0)\"\n";
+    return ratio_run(damped_pair(gamma, 0.0), factor * limit, "abs(x[2]-x[1])");
   };
   std::string out;
   // 0.95 x: no warning, the stretch has decayed
   int rc = run_lmp(scene(0.95), out, "env -u LAMMPS_PLUGIN_PATH");
   EXPECT_EQ(rc, 0) << out;
   EXPECT_THAT(out, Not(HasSubstr("above the stable limit")));
-  const auto pos = out.find("STRETCH_RATIO ");
-  ASSERT_NE(pos, std::string::npos) << out;
-  EXPECT_LT(std::stod(out.substr(pos + 14)), 1e-3);
+  ASSERT_FALSE(std::isnan(printed_ratio(out))) << out;
+  EXPECT_LT(printed_ratio(out), 1e-3);
   // 1.05 x: the warning, then the stretch grows (alternating sign) until the guard stops it
   rc = run_lmp(scene(1.05), out, "env -u LAMMPS_PLUGIN_PATH");
   EXPECT_THAT(out, HasSubstr("is above the stable limit"));
   EXPECT_THAT(out, HasSubstr("damping ratio 2)"));
-  const auto grown = out.find("STRETCH_RATIO ");
   if (rc == 0) {
-    ASSERT_NE(grown, std::string::npos) << out;
-    EXPECT_GT(std::stod(out.substr(grown + 14)), 1e6) << out;
+    ASSERT_FALSE(std::isnan(printed_ratio(out))) << out;
+    EXPECT_GT(printed_ratio(out), 1e6) << out;
   } else {
     EXPECT_THAT(out, ::testing::ContainsRegex("ERROR: Atom [12] has a"));
   }
