@@ -355,7 +355,12 @@ def main():
     lmp = os.environ.get("LMP")
     if not lmp:
         ap.error("LMP is not set: source build/lammps.env first")
-    members = [int(m) for m in a.members.split(",")]
+    try:
+        members = [int(m) for m in a.members.split(",")]
+    except ValueError:
+        ap.error(f"--members must be integers >= 0 separated by commas, not {a.members!r}")
+    if min(members) < 0 or a.np < 1 or not a.dt_factor > 0 or not a.track > 0:
+        ap.error("--members must be >= 0, --np >= 1, --dt-factor > 0 and --track > 0")
     base = a.keep or tempfile.mkdtemp(prefix=f"fig{a.figure}_ensemble_")
     npaper = 0
     for m in members:

@@ -218,7 +218,7 @@ TEST(Scenes, RecordsSurviveWriteData)
 
 TEST(Scenes, ColumnBadChoicesAreErrors)
 {
-  for (const char *bad : {"atoms soft", "bumpers some", "contact 95"}) {
+  for (const char *bad : {"atoms soft", "bumpers some", "contact 95", "dt_factor 0", "member -1", "track -0.01"}) {
     auto *lmp = make_lammps();
     commands(lmp, std::string("variable frames index 0\nvariable out index ") + CEMENT_BINARY_DIR +
                       "/tests/scenes_out/bad_choice\nvariable builder index " + CEMENT_BINARY_DIR +

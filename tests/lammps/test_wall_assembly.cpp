@@ -187,6 +187,14 @@ TEST(WallAssembly, BadChoicesAreErrors)
   EXPECT_NE(run("variable construction index assembled\nvariable atoms index rigid\n")
                 .find("ERROR: construction assembled needs atoms deformable"),
             std::string::npos);
+  // the outcome tool's variables (tools/scene_outcome.py)
+  for (const char *bad : {"dt_factor -0.5", "member -2", "track -1"}) {
+    const std::string b(bad), name = b.substr(0, b.find(' '));
+    EXPECT_NE(run("variable " + name + " index" + b.substr(b.find(' ')) + "\n")
+                  .find("ERROR: the variable " + name + " must be"),
+              std::string::npos)
+        << bad;
+  }
 }
 
 // the walls of Figures 14 and 15 assembled: they stand 0.2 s (nothing breaks, nothing moves),
