@@ -268,21 +268,16 @@ def classify_wall(fig, snaps, meta):
                 break
         if tt is None:
             continue
-        # the centre-of-mass speed of the atom from snapshot to snapshot, stopped when it stays
-        # below STOP_M_S to the end
+        # the centre-of-mass speed of the atom from snapshot to snapshot (speed[j]: from j-1 to
+        # j); it has stopped at the snapshot after its last speed >= STOP_M_S (from its touch on)
         idx = snaps.index(tt)
-        tstop = None
-        for k in range(max(1, idx), len(snaps)):
-            ok = True
-            for j in range(k, len(snaps)):
-                a, b = snaps[j - 1].com([m]), snaps[j].com([m])
-                v = math.dist(a, b) / (snaps[j].time - snaps[j - 1].time)
-                if v >= STOP_M_S:
-                    ok = False
-                    break
-            if ok:
-                tstop = snaps[k]
-                break
+        coms = [s.com([m]) for s in snaps]
+        speed = [0.0] + [math.dist(coms[j - 1], coms[j]) / (snaps[j].time - snaps[j - 1].time)
+                         for j in range(1, len(snaps))]
+        k0 = max(1, idx)
+        fast = [j for j in range(k0, len(snaps)) if speed[j] >= STOP_M_S]
+        k = fast[-1] + 1 if fast else k0
+        tstop = snaps[k] if k < len(snaps) else None
         if tstop is None:
             late += 1
             continue
