@@ -536,15 +536,16 @@ defaults and >= 5 with the fastest model that keeps the outcome; the columns >= 
 ## Speed against accuracy: the Figure 12 column
 
 \`inputs/fig12.in\` (the column of \`inputs/column.in\` with cement fig12, struck by the pendulum),
-each choice over an ensemble of five strikes released at 49.9, 49.95, 50, 50.05 and 50.1 degrees
-(the fracture is chaotic: one run's count is a sample), everything else at the scene's defaults
-(dt = 5e-5 s, deformable atoms, irreversible cement, bumpers between atoms, air = 1e-4 N s/m,
-bumper_k = 500 N/m, bumper_gamma = 0.01 N s/m, bob_gamma = 0.1, ground_gamma = 0.05, links
+each choice over an ensemble of five strikes (\`-var member 1..5\`: the release angle + 0.05 (k - 3)
+degrees; the fracture is chaotic: one run's count is a sample), everything else at the scene's
+defaults (dt = 5e-5 s, deformable atoms, irreversible cement, bumpers between atoms, a 0.05 kg bob
+released at 90 degrees hitting at 0.55 of the height, air = 1e-4 N s/m, bumper_k = 500 N/m,
+bumper_gamma = 0.01 N s/m, bob_gamma = 0.1, ground_gamma = 0.05, links
 undamped). Outcome and cost from the scene's SUMMARY line (0.9 simulated s of strike$([ $QUICK = 1 ] && echo "; quick mode: 0.05 s only, one run each")):
 broken cement bonds and fragments (ensemble mean and range), the time after the release of the
 first break and of 50 % and 90 % of the final count (to one timestep), the energy error (largest
 |E(t) - E(release)| over the strike of the ledger kinetic + potential + compute cement/dissipated
-+ air, divided by the bob's energy at the bottom of its swing, 0.105 J), all three as medians,
++ air, divided by the bob's energy at the bottom of its swing, 0.147 J), all three as medians,
 and the median CPU time of the strike (its loop time times LAMMPS's CPU use: the machine may be
 shared) with its ratio to the default's first row; the last row repeats the default. "damping
 off" = \`bumper_gamma=0,bob_gamma=0,ground_gamma=0,air=0\`; \`atoms=rigid\` = each atom one
@@ -561,10 +562,12 @@ $T_ACC
 ## Speed against accuracy: the Lego wall of Figure 15
 
 \`inputs/fig15_lego_wall.in\` (\`inputs/scene_wall.in\`: 24 Lego atoms, 1272 masses, bottom row on
-breakable foundations, dry friction, a 0.5 kg projectile at 3 m/s, 1.5 simulated s), everything
-else at the scene's defaults (dt = 5e-5 s, link_gamma = 0.02 N s/m, bumper_gamma = 0.2,
-proj_gamma = 0.1, ground_gamma = 1), each choice over three strikes at 2.99, 3 and 3.01 m/s;
-columns as above, the energy error relative to the projectile's kinetic energy (2.25 J); "damping
+breakable foundations, dry friction, built by assembly, cement wall15, a 5 kg projectile at 1 m/s,
+1.5 simulated s), everything else at the scene's defaults (dt = 5e-5 s, link_gamma = 2 N s/m,
+bumper_gamma = 0.2, proj_gamma = 0.1, ground_gamma = 4.5), each choice over three strikes
+(\`-var member 2, 3, 4\`: the projectile's speed x 0.9985, 1, 1.0015; \`atoms=rigid\` keeps the
+written wall: rigid/small takes no atoms created later; \`bumpers=all\` cannot be assembled);
+columns as above, the energy error relative to the projectile's kinetic energy (2.5 J); "damping
 off" = \`bumper_gamma=0,link_gamma=0,proj_gamma=0,ground_gamma=0\`:
 
     SCENE=fig15_lego_wall tools/bench/accuracy.sh OUTDIR   # runs: \$LMP -in inputs/fig15_lego_wall.in -var frames 0 -var dt 1e-4 ...

@@ -19,9 +19,10 @@ mkdir -p "$OUT/img"
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 # a case: comma-separated variable=value pairs ("default" = the scene as it is). Every case runs
-# once per member of an ensemble of tiny perturbations of the strike (MEMBERS: the release angle
-# by 0.05 degree, the projectile's speed by 0.3 %): the fracture is chaotic, so one run's count is
-# a sample; a choice changes the answer when it moves the ensemble, not one run.
+# once per member of an ensemble of tiny perturbations of the strike (MEMBERS, the scenes' own
+# -var member k, relative to whatever the defaults are: the release angle + 0.05 (k - 3) degree,
+# the projectile's speed x (1 + 0.0015 (k - 3)); "default" = k = 3): the fracture is chaotic, so
+# one run's count is a sample; a choice changes the answer when it moves the ensemble, not one run.
 OFF=no-such-case
 if [ -n "$QUICK" ]; then
   CASES="default dt=1e-4 atoms=rigid cement_mode=stateless bumpers=all"
@@ -35,7 +36,7 @@ elif [ "$SCENE" != fig12 ]; then
          bumpers=all cement_mode=stateless link_gamma=0 bumper_gamma=0 bumper_gamma=1.0
          ground_gamma=0.1 $OFF $OFF,dt=2.5e-5 $OFF,atoms=rigid default"
   EXTRA=""
-  MEMBERS=${MEMBERS:-"speed=2.99 default speed=3.01"}
+  MEMBERS=${MEMBERS:-"member=2 default member=4"}
 else
   # damping off = the bumpers between masses, the bob's bumper, the floor's dashpots and the air
   # (the column's links are undamped by default: link_gamma=0.02 turns their damping on)
@@ -48,7 +49,7 @@ else
          link_gamma=0.02 bumper_gamma=0 bob_gamma=0 ground_gamma=0 $OFF $OFF,dt=2.5e-5
          $OFF,atoms=rigid default"
   EXTRA=""
-  MEMBERS=${MEMBERS:-"angle=49.9 angle=49.95 default angle=50.05 angle=50.1"}
+  MEMBERS=${MEMBERS:-"member=1 member=2 default member=4 member=5"}
 fi
 CASES=${ONLY:-$CASES}    # ONLY="case ...": run only those (pieces of a measurement)
 nmem=$(echo "$MEMBERS" | wc -w)
