@@ -16,22 +16,22 @@ using namespace CementTest;
 
 TEST(Scenes, ColumnsFigures11To13)
 {
-  const auto f11 = run_column("fig11", "5e-5", "dt1");
-  const auto f12 = run_column("fig12", "5e-5", "dt1");
-  const auto f13 = run_column("fig13", "5e-5", "dt1");
+  const auto f11 = run_column("fig11", "1e-4", "dt1");
+  const auto f12 = run_column("fig12", "1e-4", "dt1");
+  const auto f13 = run_column("fig13", "1e-4", "dt1");
   std::printf("fragments %g %g %g, broken %g %g %g of %g\n", f11.fragments, f12.fragments,
               f13.fragments, f11.broken, f12.broken, f13.broken, f11.cement_bonds);
-  expect_paper_outcomes(f11, f12, f13, "dt 5e-5");
+  expect_paper_outcomes(f11, f12, f13, "dt 1e-4");
 }
 
 TEST(Scenes, ColumnsFigures11To13HalfTimestep)
 {
-  const auto f11 = run_column("fig11", "2.5e-5", "dt2");
-  const auto f12 = run_column("fig12", "2.5e-5", "dt2");
-  const auto f13 = run_column("fig13", "2.5e-5", "dt2");
+  const auto f11 = run_column("fig11", "5e-5", "dt2");
+  const auto f12 = run_column("fig12", "5e-5", "dt2");
+  const auto f13 = run_column("fig13", "5e-5", "dt2");
   std::printf("fragments %g %g %g, broken %g %g %g of %g\n", f11.fragments, f12.fragments,
               f13.fragments, f11.broken, f12.broken, f13.broken, f11.cement_bonds);
-  expect_paper_outcomes(f11, f12, f13, "dt 2.5e-5");
+  expect_paper_outcomes(f11, f12, f13, "dt 5e-5");
 }
 
 TEST(Scenes, ColumnSummaryLineAndPictures)
