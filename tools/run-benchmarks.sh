@@ -538,7 +538,7 @@ defaults and >= 5 with the fastest model that keeps the outcome; the columns >= 
 \`inputs/fig12.in\` (the column of \`inputs/column.in\` with cement fig12, struck by the pendulum),
 each choice over an ensemble of five strikes (\`-var member 1..5\`: the release angle + 0.05 (k - 3)
 degrees; the fracture is chaotic: one run's count is a sample), everything else at the scene's
-defaults (dt = 5e-5 s, deformable atoms, irreversible cement, bumpers between atoms, a 0.05 kg bob
+defaults (dt = 1e-4 s, 5e-5 s before 22 Dec 2026; deformable atoms, irreversible cement, bumpers between atoms, a 0.05 kg bob
 released at 90 degrees hitting at 0.55 of the height, air = 1e-4 N s/m, bumper_k = 500 N/m,
 bumper_gamma = 0.01 N s/m, bob_gamma = 0.1, ground_gamma = 0.05, links
 undamped). Outcome and cost from the scene's SUMMARY line (0.9 simulated s of strike$([ $QUICK = 1 ] && echo "; quick mode: 0.05 s only, one run each")):

@@ -41,9 +41,9 @@ else
   # damping off = the bumpers between masses, the bob's bumper, the floor's dashpots and the air
   # (the column's links are undamped by default: link_gamma=0.02 turns their damping on)
   OFF="bumper_gamma=0,bob_gamma=0,ground_gamma=0,air=0"
-  CASES="default dt=1e-3 dt=5e-4 dt=4e-4 dt=3e-4 dt=2e-4 dt=1e-4 dt=2.5e-5 dt=1.25e-5 dt=6.25e-6
+  CASES="default dt=1e-3 dt=5e-4 dt=4e-4 dt=3e-4 dt=2e-4 dt=5e-5 dt=2.5e-5 dt=1.25e-5 dt=6.25e-6
          dt=3.125e-6
-         atoms=rigid atoms=rigid,dt=2.5e-5 atoms=rigid,dt=1e-4 atoms=rigid,dt=2e-4 atoms=rigid,dt=5e-4
+         atoms=rigid atoms=rigid,dt=2.5e-5 atoms=rigid,dt=5e-5 atoms=rigid,dt=2e-4 atoms=rigid,dt=5e-4
          atoms=rigid,dt=7.5e-4 atoms=rigid,dt=1e-3 atoms=rigid,dt=2e-3
          bumpers=all cement_mode=stateless air=0 air=1e-3 bumper_k=250 bumper_k=2000
          link_gamma=0.02 bumper_gamma=0 bob_gamma=0 ground_gamma=0 $OFF $OFF,dt=2.5e-5
