@@ -11,6 +11,9 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
 #include "modify.h"
 #include "update.h"
 
@@ -26,20 +29,25 @@ static constexpr int NCOLS = 3;    // fragment ID, atoms, mass
 /* ---------------------------------------------------------------------- */
 
 ComputeCementFragments::ComputeCementFragments(LAMMPS *_lmp, int narg, char **arg) :
-    Compute(_lmp, narg, arg), ids(nullptr), nlargest(10), computed(-1)
+    Compute(_lmp, narg, arg), ids(nullptr), nlargest(10), computed(-1), from_bonds(false), nmax(0),
+    fragment_id(nullptr)
 {
   if (narg != 4 && narg != 6)
     error->all(FLERR,
                "Illegal compute cement/fragments command: expected 'compute ID group "
                "cement/fragments c_ID [largest N]', got {} args",
                narg);
-  ArgInfo argi(arg[3], ArgInfo::COMPUTE);
-  if (argi.get_type() != ArgInfo::COMPUTE || argi.get_dim() != 0)
-    error->all(FLERR,
-               "Compute cement/fragments: {} must be c_ID of a per-atom vector compute of "
-               "fragment IDs (e.g. compute aggregate/atom)",
-               arg[3]);
-  id_ids = argi.get_name();
+  if (strcmp(arg[3], "bonds") == 0) {
+    from_bonds = true;
+  } else {
+    ArgInfo argi(arg[3], ArgInfo::COMPUTE);
+    if (argi.get_type() != ArgInfo::COMPUTE || argi.get_dim() != 0)
+      error->all(FLERR,
+                 "Compute cement/fragments: {} must be c_ID of a per-atom vector compute of "
+                 "fragment IDs (e.g. compute aggregate/atom) or 'bonds'",
+                 arg[3]);
+    id_ids = argi.get_name();
+  }
   if (narg == 6) {
     if (strcmp(arg[4], "largest") != 0)
       error->all(FLERR, "Compute cement/fragments: unknown keyword {} (allowed: largest)", arg[4]);
@@ -55,6 +63,11 @@ ComputeCementFragments::ComputeCementFragments(LAMMPS *_lmp, int narg, char **ar
   size_local_cols = NCOLS;
   vector = new double[size_vector];
   for (int i = 0; i < size_vector; i++) vector[i] = 0.0;
+  if (from_bonds) {
+    peratom_flag = 1;
+    size_peratom_cols = 0;
+    comm_forward = comm_reverse = 1;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -62,12 +75,23 @@ ComputeCementFragments::ComputeCementFragments(LAMMPS *_lmp, int narg, char **ar
 ComputeCementFragments::~ComputeCementFragments()
 {
   delete[] vector;
+  memory->destroy(fragment_id);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void ComputeCementFragments::init()
 {
+  computed = -1;
+  if (from_bonds) {
+    if (atom->tag_enable == 0 || !atom->molecular)
+      error->all(FLERR, "Compute cement/fragments bonds needs atom IDs and bonds (a molecular "
+                 "atom style)");
+    if (group->dynamic[igroup])
+      error->all(FLERR, "Compute cement/fragments bonds does not take a dynamic group");
+    ids = this;
+    return;
+  }
   ids = modify->get_compute_by_id(id_ids);
   if (!ids)
     error->all(FLERR, "Compute cement/fragments: compute {} does not exist", id_ids);
@@ -77,6 +101,89 @@ void ComputeCementFragments::init()
                "of fragment IDs (use compute aggregate/atom, cluster/atom or fragment/atom)",
                id_ids, ids->style);
   computed = -1;
+}
+
+/* ----------------------------------------------------------------------
+   "bonds": the fragment ID of every atom of the group, the lowest atom ID of
+   the atoms joined to it by chains of bonds of non-zero type (a broken cement
+   bond has type 0); 0 outside the group. The iteration of LAMMPS's compute
+   aggregate/atom, whose IDs these are when its cutoff joins no unbonded pair
+   (aggregate/atom 1e-6 in the scenes), without the full neighbour list it
+   builds at each call for that cutoff (issue 16: that list was 4 % of the
+   column's instructions, the fragment count of its history every 0.01 s)
+------------------------------------------------------------------------- */
+
+static constexpr int MAXLOOP = 100;    // as compute aggregate/atom
+
+void ComputeCementFragments::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    memory->destroy(fragment_id);
+    nmax = atom->nmax;
+    memory->create(fragment_id, nmax, "cement/fragments:fragment_id");
+    vector_atom = fragment_id;
+  }
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const tagint *tag = atom->tag;
+  const int *mask = atom->mask;
+  const int *num_bond = atom->num_bond;
+  int **bond_type = atom->bond_type;
+  tagint **bond_atom = atom->bond_atom;
+  for (int i = 0; i < nall; i++) fragment_id[i] = (mask[i] & groupbit) ? tag[i] : 0.0;
+
+  int counter = 0;
+  while (counter < MAXLOOP) {
+    comm->forward_comm(this);
+    ++counter;
+    // bonds stored on one side only: the ghosts' lower IDs back to their owners
+    if (force->newton_bond) comm->reverse_comm(this);
+    int change = 0;
+    while (true) {
+      int done = 1;
+      for (int i = 0; i < nlocal; i++) {
+        if (!(mask[i] & groupbit)) continue;
+        for (int b = 0; b < num_bond[i]; b++) {
+          if (bond_type[i][b] == 0) continue;
+          const int k = atom->map(bond_atom[i][b]);
+          if (k < 0 || !(mask[k] & groupbit) || fragment_id[i] == fragment_id[k]) continue;
+          fragment_id[i] = fragment_id[k] = std::min(fragment_id[i], fragment_id[k]);
+          done = 0;
+        }
+      }
+      if (!done) change = 1;
+      if (done) break;
+    }
+    int anychange = 0;
+    MPI_Allreduce(&change, &anychange, 1, MPI_INT, MPI_MAX, world);
+    if (!anychange) break;
+  }
+  if (comm->me == 0 && counter >= MAXLOOP)
+    error->warning(FLERR, "Compute cement/fragments bonds did not converge after {} iterations",
+                   MAXLOOP);
+}
+
+int ComputeCementFragments::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  for (int i = 0; i < n; i++) buf[i] = fragment_id[list[i]];
+  return n;
+}
+
+void ComputeCementFragments::unpack_forward_comm(int n, int first, double *buf)
+{
+  // a ghost takes its owner's ID only when it is lower
+  for (int i = 0; i < n; i++) fragment_id[first + i] = std::min(buf[i], fragment_id[first + i]);
+}
+
+int ComputeCementFragments::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int i = 0; i < n; i++) buf[i] = fragment_id[first + i];
+  return n;
+}
+
+void ComputeCementFragments::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int i = 0; i < n; i++) fragment_id[list[i]] = std::min(buf[i], fragment_id[list[i]]);
 }
 
 /* ----------------------------------------------------------------------
@@ -180,5 +287,6 @@ void ComputeCementFragments::compute_local()
 
 double ComputeCementFragments::memory_usage()
 {
-  return (double) rows.capacity() * sizeof(double) + (double) row_ptr.capacity() * sizeof(double *);
+  return (double) rows.capacity() * sizeof(double) + (double) row_ptr.capacity() * sizeof(double *) +
+      (double) nmax * sizeof(double);
 }

@@ -325,6 +325,7 @@ double FixDtAdvisor::damping_rate()
   }
   double scale = 1.0 / std::sqrt(norm2), theta = 0.0, previous = -1.0;
   int it = 0;
+  damping_terms();
   for (it = 1; it <= POWER_MAXITER; it++) {
     // z = M^-1/2 x on the local atoms, then on the ghosts; y = C z; (M^-1/2 y) . x
     for (int i = 0; i < nlocal; i++)
@@ -351,52 +352,49 @@ double FixDtAdvisor::damping_rate()
   return (theta > 0.0) ? POWER_MARGIN * theta : 0.0;
 }
 
-void FixDtAdvisor::damping_product()
+/* ----------------------------------------------------------------------
+   the dashpots of C, collected once per evaluation for the power iteration's
+   products (issue 16: reading the bond and pair lists again at each of up to
+   300 products took 12 % of the Lego wall's instructions, at each run's
+   set-up): the bonds once each (newton_bond: on either side, then summed to
+   the owners), then the pairs of the full list (each local atom its own
+   side); a dashpot along its line keeps its separation and squared length
+------------------------------------------------------------------------- */
+
+void FixDtAdvisor::damping_terms()
 {
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) yvec[i][0] = yvec[i][1] = yvec[i][2] = 0.0;
+  terms.clear();
+  nbond_terms = 0;
+  const int nlocal = atom->nlocal;
   double **x = atom->x;
-  auto isotropic = [&](int i, int j, double gamma, bool to_i, bool to_j) {
-    for (int d = 0; d < 3; d++) {
-      const double s = gamma * (zvec[i][d] - zvec[j][d]);
-      if (to_i) yvec[i][d] += s;
-      if (to_j) yvec[j][d] -= s;
+  auto add = [&](int i, int j, double gamma, bool isotropic, bool to_i, bool to_j) {
+    DampingTerm t{};
+    t.i = i;
+    t.j = j;
+    t.gamma = gamma;
+    t.isotropic = isotropic;
+    t.to_i = to_i;
+    t.to_j = to_j;
+    if (!isotropic) {
+      t.del[0] = x[i][0] - x[j][0];
+      t.del[1] = x[i][1] - x[j][1];
+      t.del[2] = x[i][2] - x[j][2];
+      t.rsq = t.del[0] * t.del[0] + t.del[1] * t.del[1] + t.del[2] * t.del[2];
+      if (!(t.rsq > 0.0)) return;    // no line: no force
     }
+    terms.push_back(t);
   };
-  auto dashpot = [&](int i, int j, double gamma, bool to_i, bool to_j) {
-    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-    const double rsq = dx * dx + dy * dy + dz * dz;
-    if (!(rsq > 0.0)) return;
-    const double dot = dx * (zvec[i][0] - zvec[j][0]) + dy * (zvec[i][1] - zvec[j][1]) +
-        dz * (zvec[i][2] - zvec[j][2]);
-    const double s = gamma * dot / rsq;
-    if (to_i) {
-      yvec[i][0] += s * dx;
-      yvec[i][1] += s * dy;
-      yvec[i][2] += s * dz;
-    }
-    if (to_j) {
-      yvec[j][0] -= s * dx;
-      yvec[j][1] -= s * dy;
-      yvec[j][2] -= s * dz;
-    }
-  };
-  // bonds: once each (newton_bond: on either side, then summed to the owners)
   if (force->bond && atom->molecular) {
     int **bondlist = neighbor->bondlist;
     const int newton_bond = force->newton_bond;
     for (int n = 0; n < neighbor->nbondlist; n++) {
       const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
       if (type <= 0 || !(bond_gamma[type] > 0.0)) continue;
-      if (bond_isotropic[type])
-        isotropic(i1, i2, bond_gamma[type], newton_bond || i1 < nlocal, newton_bond || i2 < nlocal);
-      else
-        dashpot(i1, i2, bond_gamma[type], newton_bond || i1 < nlocal, newton_bond || i2 < nlocal);
+      add(i1, i2, bond_gamma[type], bond_isotropic[type] != 0, newton_bond || i1 < nlocal,
+          newton_bond || i2 < nlocal);
     }
-    comm_mode = 1;
-    if (newton_bond) comm->reverse_comm(this);
   }
-  // pairs: the full list, each local atom its own side
+  nbond_terms = terms.size();
   if (force->pair && list) {
     const int np1 = atom->ntypes + 1;
     int *type = atom->type;
@@ -414,10 +412,49 @@ void FixDtAdvisor::damping_product()
         if (!(gamma > 0.0)) continue;
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
         if (dx * dx + dy * dy + dz * dz >= cutsq[itype][jtype]) continue;
-        dashpot(i, j, gamma, true, false);
+        add(i, j, gamma, false, true, false);
       }
     }
   }
+}
+
+void FixDtAdvisor::damping_product()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) yvec[i][0] = yvec[i][1] = yvec[i][2] = 0.0;
+  // the dashpots of the bonds, then of the pairs, as collected by damping_terms() (the same
+  // operations in the same order as reading the lists at each product: the same result)
+  auto apply = [&](const DampingTerm &t) {
+    const int i = t.i, j = t.j;
+    if (t.isotropic) {
+      for (int d = 0; d < 3; d++) {
+        const double s = t.gamma * (zvec[i][d] - zvec[j][d]);
+        if (t.to_i) yvec[i][d] += s;
+        if (t.to_j) yvec[j][d] -= s;
+      }
+      return;
+    }
+    const double dx = t.del[0], dy = t.del[1], dz = t.del[2];
+    const double dot = dx * (zvec[i][0] - zvec[j][0]) + dy * (zvec[i][1] - zvec[j][1]) +
+        dz * (zvec[i][2] - zvec[j][2]);
+    const double s = t.gamma * dot / t.rsq;
+    if (t.to_i) {
+      yvec[i][0] += s * dx;
+      yvec[i][1] += s * dy;
+      yvec[i][2] += s * dz;
+    }
+    if (t.to_j) {
+      yvec[j][0] -= s * dx;
+      yvec[j][1] -= s * dy;
+      yvec[j][2] -= s * dz;
+    }
+  };
+  for (size_t n = 0; n < nbond_terms; n++) apply(terms[n]);
+  if (force->bond && atom->molecular) {
+    comm_mode = 1;
+    if (force->newton_bond) comm->reverse_comm(this);
+  }
+  for (size_t n = nbond_terms; n < terms.size(); n++) apply(terms[n]);
   // the grounds: their larger dashpot on each of their atoms, in every direction
   for (int f = 0; f < nfixes; f++) {
     auto *ifix = modify->get_fix_by_id(fix_ids[f]);
@@ -776,5 +813,6 @@ void FixDtAdvisor::unpack_reverse_comm(int n, int *list_, double *buf)
 
 double FixDtAdvisor::memory_usage()
 {
-  return 10.0 * nmax * sizeof(double) + (bond_gamma.size() + pair_gamma.size()) * sizeof(double);
+  return 10.0 * nmax * sizeof(double) + (bond_gamma.size() + pair_gamma.size()) * sizeof(double) +
+      terms.capacity() * sizeof(DampingTerm);
 }

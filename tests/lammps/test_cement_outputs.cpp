@@ -362,6 +362,42 @@ TEST_F(CementOutputs, FragmentsCountAndMassesOfKnownPieces)
   EXPECT_THAT(output, HasSubstr("FRAGMENTS 3 6 5 1 0"));
 }
 
+// "bonds": the IDs made from the bonds alone (no neighbour list) are aggregate/atom's with a
+// cutoff that joins no unbonded pair, on the whole box and on a group that cuts a piece in two,
+// with newton_bond on and off, on 1 and 2 ranks (the pieces on both sides of x = 0)
+namespace {
+std::string fragments_from_bonds(const std::string &newton)
+{
+  return "newton on " + newton + "\n" + fragments_scene("") +
+      "group most id 1 3 4 5 6\n"    // without atom 2: piece 1-3 falls in two
+      "compute aggm most aggregate/atom 1e-6\n"
+      "compute fb all cement/fragments bonds largest 4\ncompute fbm most cement/fragments bonds\n"
+      "variable d atom abs(c_fb-c_agg)+abs(c_fbm-c_aggm)\ncompute dmax all reduce max v_d\n"
+      "compute ids all reduce sum c_fb c_fbm\n"
+      "thermo_style custom step c_fb c_fbm c_dmax c_ids[1] c_ids[2]\nrun 0 post no\n"
+      "print \"BONDS $(c_fb) $(c_fb[1]) $(c_fb[2]) $(c_fbm) $(c_dmax) $(c_ids[1]) $(c_ids[2])\"\n";
+}
+}    // namespace
+
+TEST_F(CementOutputs, FragmentsFromTheBondsAreAggregateAtomIDs)
+{
+  for (const std::string newton : {"on", "off"}) {
+    commands(fragments_from_bonds(newton));
+    EXPECT_EQ(equal("c_fb"), 3.0) << newton;
+    EXPECT_EQ(equal("c_fb[1]"), 6.0) << newton;
+    EXPECT_EQ(equal("c_fb[2]"), 5.0) << newton;
+    EXPECT_EQ(equal("c_fbm"), 4.0) << newton;    // {1}, {3}, {4, 5}, {6}
+    EXPECT_EQ(equal("c_dmax"), 0.0) << newton;
+    // the IDs themselves: 1 1 1 4 4 6 (sum 17); in the group 1 0 3 4 4 6 (18)
+    EXPECT_EQ(equal("c_ids[1]"), 17.0) << newton;
+    EXPECT_EQ(equal("c_ids[2]"), 18.0) << newton;
+    std::string output;
+    ASSERT_EQ(run_lmp(fragments_from_bonds(newton), output, "", 2), 0) << output;
+    EXPECT_THAT(output, HasSubstr("BONDS 3 6 5 4 0 17 18")) << newton;
+    restart_instance();
+  }
+}
+
 TEST_F(CementOutputs, FragmentsClearErrors)
 {
   commands("units si\natom_style bond\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\nmass 1 1.0\n"
