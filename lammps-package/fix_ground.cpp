@@ -423,6 +423,15 @@ void FixGround::ground_forces(bool setup)
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     double *h = hist[i];
+    // the same skip as below, tested first and cheaply on a plane: the stored state, contact
+    // force and energy (adjacent columns) all zero bits, no foundation, the penetration without
+    // its normal (issue 16: the skip took about 50 instructions a mass, 5 % of a column's
+    // instructions and 10 % of the Lego wall's strike; a stored -0.0 goes through the kernel,
+    // which gives the same zeros, and is +0.0 after it)
+    if (geometry == PLANE && h[FOUND] != FOUND_HOLD && zero_bits(&h[STATE])) {
+      const double d = side_lo ? coord - x[i][dim] : x[i][dim] - coord;    // ground_plane()'s
+      if (!(d > 0.0)) continue;
+    }
 
     double n[3];
     const double delta = (geometry == PLANE) ? ground_plane(x[i], dim, coord, side_lo, n)

@@ -13,6 +13,9 @@ FixStyle(ground,FixGround);
 
 #include "fix.h"
 
+#include <cstdint>
+#include <cstring>
+
 #include "cement_law.h"
 #include "ground_contact.h"
 
@@ -54,6 +57,19 @@ class FixGround : public Fix {
   // per-atom history columns (restart files of before FT0-FT2 hold the first NHIST_V1)
   enum { XI0, XI1, XI2, STATE, FC0, FC1, FC2, EPREV, AN0, AN1, AN2, FOUND, FT0, FT1, FT2, NHIST };
   static constexpr int NHIST_V1 = 12;
+  static_assert(FC0 == STATE + 1 && FC1 == STATE + 2 && FC2 == STATE + 3 && EPREV == STATE + 4,
+                "zero_bits() reads STATE..EPREV as one run of columns");
+  // the five columns STATE, FC0, FC1, FC2, EPREV from h all +0.0 (zero bit patterns)
+  static bool zero_bits(const double *h)
+  {
+    uint64_t acc = 0;
+    for (int k = 0; k < 5; ++k) {
+      uint64_t b;
+      std::memcpy(&b, &h[k], sizeof(b));
+      acc |= b;
+    }
+    return acc == 0;
+  }
   enum { FOUND_NONE = 0, FOUND_HOLD = 1, FOUND_BROKEN = 2 };
 
   int geometry;
