@@ -694,8 +694,15 @@ void FixDtAdvisor::guard()
   double **x = atom->x, **v = atom->v, **f = atom->f;
   tagint bad = 0;
   int what = 0;
+  // a mass whose nine values sum to a finite number and whose dt^2 v^2 is clearly below reach^2
+  // passes without the tests one by one (issue 16: the guard took 70 instructions a mass);
+  // the others are tested one by one as before (a finite sum of finite values, or an overflow)
+  const double clear2 = 0.81 * reach * reach;
   for (int i = 0; i < atom->nlocal && !bad; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    const double sum = x[i][0] + x[i][1] + x[i][2] + v2 + f[i][0] + f[i][1] + f[i][2];
+    if (std::isfinite(sum) && (reach <= 0.0 || dt * dt * v2 < clear2)) continue;
     for (int d = 0; d < 3 && !what; d++) {
       if (!std::isfinite(x[i][d])) what = 1;
       else if (!std::isfinite(v[i][d])) what = 2;
