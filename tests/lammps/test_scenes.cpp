@@ -1,7 +1,7 @@
 // The paper's column scenes (Luciani & Godard 1997, Figures 11, 12, 13; issue 6): the full
 // scripts inputs/column.in (via the fig1x.in cements) run in the LAMMPS library, and the
 // outcomes are asserted from the counted fragments (bond-connected pieces, compute
-// aggregate/atom + compute chunk/atom compress yes): Figure 11 stays in one piece, Figure 12
+// cement/fragments bonds: aggregate/atom's IDs): Figure 11 stays in one piece, Figure 12
 // breaks into about 3 pieces, Figure 13 into (nearly) single atoms, with the same column and
 // the same pendulum; at the scene's timestep and at half of it. The 2-rank case is
 // tests/lammps/mpi_scenes.cpp.
