@@ -549,7 +549,7 @@ first break and of 50 % and 90 % of the final count (to one timestep), the energ
 and the median CPU time of the strike (its loop time times LAMMPS's CPU use: the machine may be
 shared) with its ratio to the default's first row; the last row repeats the default. "damping
 off" = \`bumper_gamma=0,bob_gamma=0,ground_gamma=0,air=0\`; \`atoms=rigid\` = each atom one
-\`fix rigid/small\` body, its links off (doc/scenes.md).
+\`fix rigid\` body, its links off (doc/scenes.md).
 
     tools/bench/accuracy.sh OUTDIR      # runs: \$LMP -in inputs/fig12.in -var frames 0 -var dt 1e-4 ...
 
@@ -566,7 +566,7 @@ breakable foundations, dry friction, built by assembly, cement wall15, a 5 kg pr
 1.5 simulated s), everything else at the scene's defaults (dt = 5e-5 s, link_gamma = 2 N s/m,
 bumper_gamma = 0.2, proj_gamma = 0.1, ground_gamma = 4.5), each choice over three strikes
 (\`-var member 2, 3, 4\`: the projectile's speed x 0.9985, 1, 1.0015; \`atoms=rigid\` keeps the
-written wall: rigid/small takes no atoms created later; \`bumpers=all\` cannot be assembled);
+written wall: fix rigid takes no atoms created later; \`bumpers=all\` cannot be assembled);
 columns as above, the energy error relative to the projectile's kinetic energy (2.5 J); "damping
 off" = \`bumper_gamma=0,link_gamma=0,proj_gamma=0,ground_gamma=0\`:
 
