@@ -24,7 +24,7 @@ TEST(ScenesMPI, ColumnsFigures11To13TwoRanks)
 
 TEST(ScenesMPI, RigidAtomsColumnSameOnOneAndTwoRanks)
 {
-  // rigid atoms (fix rigid/small, bodies spread over the ranks) and the strike's records
+  // rigid atoms (fix rigid: the bodies on every rank, their masses spread) and the strike's records
   const std::string block =
       std::string("variable out index ") + CEMENT_BINARY_DIR + "/tests/scenes_out/rigid_ranks\n" +
       "variable frames index 0\nvariable builder index " + CEMENT_BINARY_DIR + "/cement-build\n" +

@@ -111,7 +111,7 @@ void expect_break_times(LAMMPS_NS::LAMMPS *lmp, double t_strike)
 
 TEST(Scenes, ColumnRigidAtomsStayRigidAndBreakCement)
 {
-  // rigid atoms: each atom one body of fix rigid/small, its links off, the cement unchanged
+  // rigid atoms: each atom one body of fix rigid, its links off, the cement unchanged
   const std::string tag = "rigid_fig12";
   auto *lmp = column_with(tag, "cement fig12\natoms rigid\ndt 1e-4\nt_strike 0.45\n");
   const double blocks = equal(lmp, "v_blocks");
