@@ -27,8 +27,10 @@ m = re.search(r'^SUMMARY (.*)$', txt, re.M)
 kv = dict(re.findall(r'(\w+) (\S+)', m.group(1)))
 dt, wall, sim = float(kv['dt_s']), float(kv['wall_s']), float(kv['simulated_s'])
 atoms = re.findall(r'Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms', txt)[-1]
+# wall_s has 2 decimals: a short strike (quick mode, large dt) can print 0.00
 sps = sim / dt / wall if wall > 0 else float('nan')
-print(f"| {sys.argv[2]} | {sys.argv[3]} | {atoms} | {dt:g} | {sps:.3g} | {sim / wall:.3g} | {sps / 1000:.3g} "
+rt = sim / wall if wall > 0 else float('nan')
+print(f"| {sys.argv[2]} | {sys.argv[3]} | {atoms} | {dt:g} | {sps:.3g} | {rt:.3g} | {sps / 1000:.3g} "
       f"| {kv.get('broken_bonds', '-')} | {kv.get('fragments', '-')} |")
 PY
     else
