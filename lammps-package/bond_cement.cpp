@@ -43,7 +43,7 @@ using namespace CementKernel;
 
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), set_check(_lmp, this), dt_level(1.0), law(nullptr), stateless(0), r0_max_set(nullptr),
-    fast_form(nullptr), prepared(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
+    fast_form(nullptr), fast_slopes(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
     set_zones_type(nullptr),
     gamma_of(nullptr), any_damped(0), bond_state(nullptr), maxbond_state(0),
     state_ncalls(-1), state_nbondlist(-1), fast_bond(nullptr), maxfast_bond(0), fast_bonds_stale(1),
@@ -100,7 +100,7 @@ BondCement::~BondCement()
     memory->destroy(set_zones_type);
     memory->destroy(gamma_of);
     delete[] law;
-    delete[] prepared;
+    delete[] fast_slopes;
   }
 }
 
@@ -240,9 +240,6 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
-  const CementZonesPrepared *prep = prepared;
-  const double *node_limit = nodes_dfast;
-  const int *node_kend = nodes_kend;
   const CementLaw *laws = law;
   unsigned char *state_of = bond_state;
   const FastBond *fast_of = fast_bond;
@@ -250,8 +247,6 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   double power = 0.0;    // of the dashpots, this processor's part
 
   for (int n = 0; n < nbondlist; n++) {
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;    // broken
     const int i1 = bondlist[n][0];
     const int i2 = bondlist[n][1];
 
@@ -265,58 +260,37 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double r = sqrt(rsq);
 
-    // the common case, kept to the cost of a harmonic bond: a 4-zone law (FastBond) or a node
-    // law in absolute widths, in zone 1 or 2: the force depends on r alone, no state is read
-    // here. Everything else in law_general(). In zones 1-2 the state is kept up to date for a
-    // bond whose state is 1 or 2 (the zone a break is counted under is the zone of the step
-    // before); a node-law bond in any other state is `watched`.
-    double ebond = 0.0;
-    double force_r;
-    bool damped = true;    // zones 1 to 3 (stateless: 4 is not broken, but free)
-    if (r < fast_of[n].r0 + fast_of[n].z2) {
-      // a 4-zone law (fixed rest length or instant set, captured), zone 1 or 2 at the last look
-      // and now (z2 is -inf otherwise, see FastBond), with the bond's rest length and cohesion
-      // width: the prepared law of zones_at() to the bit (r1 = r0 + z2 as cement_prepare() makes
-      // it); zones 1 <-> 2 need no record (see `watched`)
-      int zone;
-      CementZonesPrepared q;
-      if (EVFLAG) {
-        q = zones_at(laws[type], fast_of[n].r0);
-      } else {    // only what zones 1-2 read, without the energies
-        q.r0 = fast_of[n].r0;
-        q.z2 = fast_of[n].z2;
-        q.r1 = q.r0 + q.z2;
-        q.k1 = prep[type].k1;
-        q.k2 = prep[type].k2;
-      }
-      force_r = cement_force<EVFLAG>(q, r, ebond, zone);
-      state_of[n] = static_cast<unsigned char>(zone);
-    } else if (r - laws[type].r0 < node_limit[type]) {
-      int segment;
-      const double d = r - laws[type].r0;
-      force_r = cement_nodes_force<EVFLAG>(laws[type].nodes, d, ebond, segment, node_kend[type]);
-      if (static_cast<unsigned>(state_of[n] - 1) <= 1u)    // near rest: see `watched`
-        state_of[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
-    } else {
-      int zone;
-      double e_general = 0.0;    // its own variable: only this rare branch takes an address
-      force_r = law_general<EVFLAG>(n, i1, i2, type, r, e_general, zone);
-      if (zone < 0) continue;    // broken now
-      damped = (zone != ZONE_FREE);
-      ebond = e_general;
+    // the common case, kept to the cost of a harmonic bond: a 4-zone law (fixed rest length or
+    // instant set, captured) in zone 1 or 2 at the last look and now, with the bond's rest
+    // length and cohesion width: the prepared law of zones_at() to the bit (r1 = r0 + z2 as
+    // cement_prepare() makes it). The force depends on r alone, no state is read, zones 1 <-> 2
+    // need no record (see `watched`). z2 is -inf for any other bond (see FastBond), a broken
+    // one too (type 0): the broken-bond test is off this path.
+    const double r0 = fast_of[n].r0;
+    const double z2 = fast_of[n].z2;
+    if (!(r < r0 + z2)) {
+      power += off_fast_path<EVFLAG, NEWTON_BOND, DAMPED>(n, delx, dely, delz, rsq, r);
+      continue;
     }
+    int zone;
+    double ebond = 0.0;
+    CementZonesPrepared q;
+    if (EVFLAG) {
+      q = zones_at(laws[bondlist[n][2]], r0);
+    } else {    // only what zones 1-2 read, without the energies
+      q.r0 = r0;
+      q.z2 = z2;
+      q.r1 = r0 + z2;
+      q.k1 = fast_of[n].k1;
+      q.k2 = fast_of[n].k2;
+    }
+    const double force_r = cement_force<EVFLAG>(q, r, ebond, zone);
+    state_of[n] = static_cast<unsigned char>(zone);
 
     double fbond = (r > 0.0) ? force_r / r : 0.0;
-    const double gamma = DAMPED ? gamma_type[type] : 0.0;
-    if (DAMPED && gamma > 0.0 && damped && r > 0.0) {
-      const double dot = delx * (v[i1][0] - v[i2][0]) + dely * (v[i1][1] - v[i2][1]) +
-          delz * (v[i1][2] - v[i2][2]);
-      fbond -= gamma * dot / rsq;
-      // power of the dashpot, counted once over all processors as the energy is
-      const double pdamp = gamma * dot * dot / rsq;
-      power += (NEWTON_BOND || (i1 < nlocal && i2 < nlocal)) ? pdamp : 0.5 * pdamp;
-    }
-
+    if (DAMPED)
+      power += dashpot<NEWTON_BOND>(gamma_type[bondlist[n][2]], v, i1, i2, nlocal, delx, dely, delz, rsq,
+                                    r, fbond);
     if (NEWTON_BOND || i1 < nlocal) {
       f[i1][0] += delx * fbond;
       f[i1][1] += dely * fbond;
@@ -327,13 +301,67 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
       f[i2][1] -= dely * fbond;
       f[i2][2] -= delz * fbond;
     }
-
     if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
   }
   // the dissipation ledger, once per step of the dynamics (not in a minimization)
   if (DAMPED && update->whichflag == 1)
     ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
   if (!watched.empty()) check_watched();
+}
+
+/* ----------------------------------------------------------------------
+   bond n of the list (distance r) off the 4-zone fast path,
+   the whole of it (force, dashpot, tallies): broken (nothing), a fixed node
+   law near rest (its own fast path: the force from r alone), else
+   law_general(). Returns the dashpot's power.
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_BOND, int DAMPED>
+double BondCement::off_fast_path(int n, double delx, double dely, double delz, double rsq,
+                                 double r)
+{
+  const int type = neighbor->bondlist[n][2];
+  if (type <= 0) return 0.0;    // broken
+  // (not passed: the copies of i1 and i2 into the argument registers cost the fast path two
+  // instructions per bond)
+  const int i1 = neighbor->bondlist[n][0];
+  const int i2 = neighbor->bondlist[n][1];
+  double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const CementLaw &p = law[type];
+  double ebond = 0.0;
+  double force_r;
+  bool damped = true;    // zones 1 to 3 (stateless: 4 is not broken, but free)
+  const double d = r - p.r0;
+  if (d < nodes_dfast[type]) {
+    int segment;
+    force_r = cement_nodes_force<EVFLAG>(p.nodes, d, ebond, segment, nodes_kend[type]);
+    if (static_cast<unsigned>(bond_state[n] - 1) <= 1u)    // near rest: see `watched`
+      bond_state[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
+  } else {
+    int zone;
+    force_r = law_general<EVFLAG>(n, i1, i2, type, r, ebond, zone);
+    if (zone < 0) return 0.0;    // broken now
+    damped = (zone != ZONE_FREE);
+  }
+
+  double fbond = (r > 0.0) ? force_r / r : 0.0;
+  double power = 0.0;
+  if (DAMPED && damped)
+    power = dashpot<NEWTON_BOND>(gamma_of[type], atom->v, i1, i2, nlocal, delx, dely, delz, rsq,
+                                 r, fbond);
+  if (NEWTON_BOND || i1 < nlocal) {
+    f[i1][0] += delx * fbond;
+    f[i1][1] += dely * fbond;
+    f[i1][2] += delz * fbond;
+  }
+  if (NEWTON_BOND || i2 < nlocal) {
+    f[i2][0] -= delx * fbond;
+    f[i2][1] -= dely * fbond;
+    f[i2][2] -= delz * fbond;
+  }
+  if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
+  return power;
 }
 
 /* ----------------------------------------------------------------------
@@ -476,7 +504,7 @@ void BondCement::allocate()
   allocated = 1;
   const int np1 = atom->nbondtypes + 1;
   law = new CementLaw[np1];
-  prepared = new CementZonesPrepared[np1];
+  fast_slopes = new FastSlopes[np1]();
   memory->create(fast_form, np1, "bond:fast_form");
   memory->create(nodes_dfast, np1, "bond:nodes_dfast");
   memory->create(nodes_kend, np1, "bond:nodes_kend");
@@ -733,14 +761,11 @@ void BondCement::prepare_fast_paths()
     gamma_of[i] = setflag[i] ? p.gamma : 0.0;
     if (gamma_of[i] > 0.0) any_damped = 1;
     fast_form[i] = FAST_NONE;
-    prepared[i] = CementZonesPrepared();
-    prepared[i].r1 = -1.0;    // r < r1 never holds: no fast path
+    fast_slopes[i] = FastSlopes{0.0, 0.0};
     nodes_dfast[i] = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
     set_zones_type[i] = setflag[i] && p.set && p.kind == CementLaw::ZONES;
-    if (set_zones_type[i]) {    // the slopes for its fast path (the rest length is per bond)
-      prepared[i].k1 = p.zones.k1;
-      prepared[i].k2 = p.zones.k2;
-    }
+    // the slopes of a 4-zone law's fast path (the rest length and z2 are per bond: FastBond)
+    if (setflag[i] && p.kind == CementLaw::ZONES) fast_slopes[i] = FastSlopes{p.zones.k1, p.zones.k2};
     if (!setflag[i] || p.set) continue;
     if (p.kind == CementLaw::NODES) {
       if (p.relative) continue;
@@ -752,7 +777,6 @@ void BondCement::prepare_fast_paths()
       continue;
     }
     fast_form[i] = FAST_ZONES;
-    prepared[i] = zones_at(p, p.r0);    // as law_eval() makes it: the same bits
   }
 }
 

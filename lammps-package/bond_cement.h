@@ -75,12 +75,17 @@ class BondCement : public Bond {
   // The inner loop's view of the laws, worked out at init. A 4-zone law (fixed rest length or
   // instant set) and a node law in absolute widths have a fast path where the bond is in zone 1
   // or 2 and its force depends on r alone: r < r0 + z2 for the 4-zone law (per bond: FastBond,
-  // with the slopes in `prepared`), r - r0 < d_fast (the node law's bonded extension) for a node
+  // with the slopes in `fast_slopes`), r - r0 < d_fast (the node law's bonded extension) for a node
   // law. For any other law nodes_dfast[type] is -inf and its bonds' z2 -inf, so that no bond of
   // that type takes either fast path.
   enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_NODES = 2 };
   int *fast_form;
-  CementKernel::CementZonesPrepared *prepared;
+  // per type: the slopes of zones 1-2 of a 4-zone law, all its fast path reads per type (16 bytes
+  // a row: one shift of the type to index it)
+  struct FastSlopes {
+    double k1, k2;
+  };
+  FastSlopes *fast_slopes;
   double *nodes_dfast;
   int *nodes_kend;        // per fixed node law: the first node at or beyond its d_fast
   int *set_zones_type;    // per type: a 4-zone law with instant set (fast path with its own r0)
@@ -131,7 +136,7 @@ class BondCement : public Bond {
   // Built with the state cache (refresh_fast_bonds(), also after a change of coefficients: fix
   // adapt), kept up to date by law_general(); there for every bond of the list.
   struct FastBond {
-    double r0, z2;
+    double r0, z2, k1, k2;
   };
   FastBond *fast_bond;
   int maxfast_bond;
@@ -145,6 +150,8 @@ class BondCement : public Bond {
     if (fast && !set_zones_type[type]) r0 = law[type].r0;    // fixed: the law's, as fix adapt left it
     fast_bond[n].r0 = fast ? r0 : 0.0;
     fast_bond[n].z2 = fast ? zones_at(law[type], r0).z2 : -HUGE_VAL;
+    fast_bond[n].k1 = fast ? law[type].zones.k1 : 0.0;
+    fast_bond[n].k2 = fast ? law[type].zones.k2 : 0.0;
   }
 
   std::vector<int> watched;
@@ -166,6 +173,22 @@ class BondCement : public Bond {
   int change_state(int n, int i1, int i2, int type, double r0, int previous, int state);
   template <bool ENERGY>
   double law_general(int n, int i1, int i2, int type, double r, double &energy, int &zone);
+  template <int EVFLAG, int NEWTON_BOND, int DAMPED>
+  double off_fast_path(int n, double delx, double dely, double delz, double rsq, double r);
+  // the dashpot (gamma > 0) along bond i1-i2: its force over r added to fbond; returns its power,
+  // the part of this processor's copy
+  template <int NEWTON_BOND>
+  static double dashpot(double gamma, double **v, int i1, int i2, int nlocal, double delx,
+                        double dely, double delz, double rsq, double r, double &fbond)
+  {
+    if (!(gamma > 0.0 && r > 0.0)) return 0.0;
+    const double dot = delx * (v[i1][0] - v[i2][0]) + dely * (v[i1][1] - v[i2][1]) +
+        delz * (v[i1][2] - v[i2][2]);
+    fbond -= gamma * dot / rsq;
+    // power of the dashpot, counted once over all processors as the energy is
+    const double pdamp = gamma * dot * dot / rsq;
+    return (NEWTON_BOND || (i1 < nlocal && i2 < nlocal)) ? pdamp : 0.5 * pdamp;
+  }
   enum { NOT_A_BOND = 0, BONDED = 1, BROKEN = 2 };
   int rest_length_of(int i, int j, int type, double &r0);
   double ghost_cutoff();
