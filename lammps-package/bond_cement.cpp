@@ -43,7 +43,7 @@ using namespace CementKernel;
 
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), set_check(_lmp, this), dt_level(1.0), law(nullptr), stateless(0), r0_max_set(nullptr),
-    fast_form(nullptr), fast_slopes(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
+    fast_form(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
     set_zones_type(nullptr),
     gamma_of(nullptr), any_damped(0), bond_state(nullptr), maxbond_state(0),
     state_ncalls(-1), state_nbondlist(-1), fast_bond(nullptr), maxfast_bond(0), fast_bonds_stale(1),
@@ -100,7 +100,6 @@ BondCement::~BondCement()
     memory->destroy(set_zones_type);
     memory->destroy(gamma_of);
     delete[] law;
-    delete[] fast_slopes;
   }
 }
 
@@ -504,7 +503,6 @@ void BondCement::allocate()
   allocated = 1;
   const int np1 = atom->nbondtypes + 1;
   law = new CementLaw[np1];
-  fast_slopes = new FastSlopes[np1]();
   memory->create(fast_form, np1, "bond:fast_form");
   memory->create(nodes_dfast, np1, "bond:nodes_dfast");
   memory->create(nodes_kend, np1, "bond:nodes_kend");
@@ -761,11 +759,8 @@ void BondCement::prepare_fast_paths()
     gamma_of[i] = setflag[i] ? p.gamma : 0.0;
     if (gamma_of[i] > 0.0) any_damped = 1;
     fast_form[i] = FAST_NONE;
-    fast_slopes[i] = FastSlopes{0.0, 0.0};
     nodes_dfast[i] = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
     set_zones_type[i] = setflag[i] && p.set && p.kind == CementLaw::ZONES;
-    // the slopes of a 4-zone law's fast path (the rest length and z2 are per bond: FastBond)
-    if (setflag[i] && p.kind == CementLaw::ZONES) fast_slopes[i] = FastSlopes{p.zones.k1, p.zones.k2};
     if (!setflag[i] || p.set) continue;
     if (p.kind == CementLaw::NODES) {
       if (p.relative) continue;

@@ -75,17 +75,11 @@ class BondCement : public Bond {
   // The inner loop's view of the laws, worked out at init. A 4-zone law (fixed rest length or
   // instant set) and a node law in absolute widths have a fast path where the bond is in zone 1
   // or 2 and its force depends on r alone: r < r0 + z2 for the 4-zone law (per bond: FastBond,
-  // with the slopes in `fast_slopes`), r - r0 < d_fast (the node law's bonded extension) for a node
+  // with its slopes), r - r0 < d_fast (the node law's bonded extension) for a node
   // law. For any other law nodes_dfast[type] is -inf and its bonds' z2 -inf, so that no bond of
   // that type takes either fast path.
   enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_NODES = 2 };
   int *fast_form;
-  // per type: the slopes of zones 1-2 of a 4-zone law, all its fast path reads per type (16 bytes
-  // a row: one shift of the type to index it)
-  struct FastSlopes {
-    double k1, k2;
-  };
-  FastSlopes *fast_slopes;
   double *nodes_dfast;
   int *nodes_kend;        // per fixed node law: the first node at or beyond its d_fast
   int *set_zones_type;    // per type: a 4-zone law with instant set (fast path with its own r0)
@@ -127,10 +121,12 @@ class BondCement : public Bond {
   int state_nbondlist;
 
   // The 4-zone laws' fast path (fixed or instant-set rest length, zone 1 or 2 at the last look and
-  // now): the loop reads the bond's rest length and the width of its cohesion zone (relative
-  // widths scaled by r0, as zones_at() makes them: the same bits) from one per-bond array in
-  // bond-list order (16 contiguous bytes), and no bond store row, state byte or per-type test
-  // before it. z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
+  // now): the loop reads the bond's rest length, the width of its cohesion zone (relative
+  // widths scaled by r0, as zones_at() makes them: the same bits) and the slopes of zones 1-2
+  // from one per-bond array in bond-list order (32 contiguous bytes), and no bond store row,
+  // state byte, type or per-type array (the slopes per type cost a load of the type, its scaling
+  // and one more base pointer, which the compiler kept on the stack: 7 instructions per bond of
+  // 82). z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
   // computed, not in zone 1 or 2 at its last look), so that r < r0 + z2 never holds: such a bond
   // goes through law_general(), which records what changes and puts it back on the fast path.
   // Built with the state cache (refresh_fast_bonds(), also after a change of coefficients: fix
