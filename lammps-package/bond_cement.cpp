@@ -288,14 +288,16 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
 
     double fbond = (r > 0.0) ? force_r / r : 0.0;
     if (DAMPED)
-      power += dashpot<NEWTON_BOND>(gamma_type[bondlist[n][2]], v, i1, i2, nlocal, delx, dely, delz, rsq,
-                                    r, fbond);
-    if (NEWTON_BOND || i1 < nlocal) {
+      power += dashpot<NEWTON_BOND>(gamma_type[bondlist[n][2]], v, i1, i2, nlocal, delx, dely,
+                                    delz, rsq, r, fbond);
+    // (the list's own i1 and i2 compared: with i1 < nlocal the compiler copied both indices
+    // into other registers before the fast-path test, for the call off it)
+    if (NEWTON_BOND || bondlist[n][0] < nlocal) {
       f[i1][0] += delx * fbond;
       f[i1][1] += dely * fbond;
       f[i1][2] += delz * fbond;
     }
-    if (NEWTON_BOND || i2 < nlocal) {
+    if (NEWTON_BOND || bondlist[n][1] < nlocal) {
       f[i2][0] -= delx * fbond;
       f[i2][1] -= dely * fbond;
       f[i2][2] -= delz * fbond;
