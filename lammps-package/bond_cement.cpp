@@ -284,7 +284,7 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
       q.k2 = fast_of[n].k2;
     }
     const double force_r = cement_force<EVFLAG>(q, r, ebond, zone);
-    state_of[n] = static_cast<unsigned char>(zone);
+    state_of[n] = static_cast<unsigned char>(zone);    // a break counts under the zone before
 
     double fbond = (r > 0.0) ? force_r / r : 0.0;
     if (DAMPED)
