@@ -75,12 +75,11 @@ class BondCement : public Bond {
   // The inner loop's view of the laws, worked out at init. A 4-zone law (fixed rest length or
   // instant set) and a node law in absolute widths have a fast path where the bond is in zone 1
   // or 2 and its force depends on r alone: r < r0 + z2 for the 4-zone law (per bond: FastBond,
-  // with the slopes in `prepared`), r - r0 < d_fast (the node law's bonded extension) for a node
+  // with its slopes), r - r0 < d_fast (the node law's bonded extension) for a node
   // law. For any other law nodes_dfast[type] is -inf and its bonds' z2 -inf, so that no bond of
   // that type takes either fast path.
   enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_NODES = 2 };
   int *fast_form;
-  CementKernel::CementZonesPrepared *prepared;
   double *nodes_dfast;
   int *nodes_kend;        // per fixed node law: the first node at or beyond its d_fast
   int *set_zones_type;    // per type: a 4-zone law with instant set (fast path with its own r0)
@@ -122,16 +121,18 @@ class BondCement : public Bond {
   int state_nbondlist;
 
   // The 4-zone laws' fast path (fixed or instant-set rest length, zone 1 or 2 at the last look and
-  // now): the loop reads the bond's rest length and the width of its cohesion zone (relative
-  // widths scaled by r0, as zones_at() makes them: the same bits) from one per-bond array in
-  // bond-list order (16 contiguous bytes), and no bond store row, state byte or per-type test
-  // before it. z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
+  // now): the loop reads the bond's rest length, the width of its cohesion zone (relative
+  // widths scaled by r0, as zones_at() makes them: the same bits) and the slopes of zones 1-2
+  // from one per-bond array in bond-list order (32 contiguous bytes), and no bond store row,
+  // state byte, type or per-type array (the slopes per type cost a load of the type, its scaling
+  // and one more base pointer, which the compiler kept on the stack: 7 instructions per bond of
+  // 82). z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
   // computed, not in zone 1 or 2 at its last look), so that r < r0 + z2 never holds: such a bond
   // goes through law_general(), which records what changes and puts it back on the fast path.
   // Built with the state cache (refresh_fast_bonds(), also after a change of coefficients: fix
   // adapt), kept up to date by law_general(); there for every bond of the list.
   struct FastBond {
-    double r0, z2;
+    double r0, z2, k1, k2;
   };
   FastBond *fast_bond;
   int maxfast_bond;
@@ -145,6 +146,8 @@ class BondCement : public Bond {
     if (fast && !set_zones_type[type]) r0 = law[type].r0;    // fixed: the law's, as fix adapt left it
     fast_bond[n].r0 = fast ? r0 : 0.0;
     fast_bond[n].z2 = fast ? zones_at(law[type], r0).z2 : -HUGE_VAL;
+    fast_bond[n].k1 = fast ? law[type].zones.k1 : 0.0;
+    fast_bond[n].k2 = fast ? law[type].zones.k2 : 0.0;
   }
 
   std::vector<int> watched;
@@ -166,6 +169,22 @@ class BondCement : public Bond {
   int change_state(int n, int i1, int i2, int type, double r0, int previous, int state);
   template <bool ENERGY>
   double law_general(int n, int i1, int i2, int type, double r, double &energy, int &zone);
+  template <int EVFLAG, int NEWTON_BOND, int DAMPED>
+  double off_fast_path(int n, double delx, double dely, double delz, double rsq, double r);
+  // the dashpot (gamma > 0) along bond i1-i2: its force over r added to fbond; returns its power,
+  // the part of this processor's copy
+  template <int NEWTON_BOND>
+  static double dashpot(double gamma, double **v, int i1, int i2, int nlocal, double delx,
+                        double dely, double delz, double rsq, double r, double &fbond)
+  {
+    if (!(gamma > 0.0 && r > 0.0)) return 0.0;
+    const double dot = delx * (v[i1][0] - v[i2][0]) + dely * (v[i1][1] - v[i2][1]) +
+        delz * (v[i1][2] - v[i2][2]);
+    fbond -= gamma * dot / rsq;
+    // power of the dashpot, counted once over all processors as the energy is
+    const double pdamp = gamma * dot * dot / rsq;
+    return (NEWTON_BOND || (i1 < nlocal && i2 < nlocal)) ? pdamp : 0.5 * pdamp;
+  }
   enum { NOT_A_BOND = 0, BONDED = 1, BROKEN = 2 };
   int rest_length_of(int i, int j, int type, double &r0);
   double ghost_cutoff();
