@@ -153,6 +153,32 @@ TEST_F(BondCement, InstantSetTakesTheBondsOwnLength)
   EXPECT_NEAR(equal("c_r0"), 0.95, 1e-14);
 }
 
+TEST_F(BondCement, NewCoefficientsBetweenRunsReachTheFastPath)
+{
+  // the loop reads each bond's rest length, cohesion width and slopes from a per-bond cache
+  // (FastBond, rebuilt with the bond list and after new coefficients): a bond_coeff between runs
+  // must reach the force, for a fixed and for a set rest length, in the stop zone (k1) and in the
+  // cohesion zone (k2)
+  for (const char *rest : {"1.0", "set"}) {
+    SCOPED_TRACE(rest);
+    TearDown();
+    SetUp();
+    commands(pair_of_masses(1.0, "cement", std::string("zones 500 300 500 ") + rest + " 0.2 0.02"));
+    commands("run 0 post no");
+    const CementZones before{1.0, 0.2, 0.02, 500, 300, 500};
+    const CementZones after{1.0, 0.2, 0.02, 1000, 600, 500};
+    for (const double r : {0.95, 1.05}) {    // zone 1, zone 2
+      commands("set atom 2 x " + std::to_string(0.5 * r) + "\nset atom 1 x " +
+               std::to_string(-0.5 * r) + "\nbond_coeff 1 zones 500 300 500 " + rest +
+               " 0.2 0.02\nrun 0 post no");
+      EXPECT_NEAR(fx2(), law(before, r), 1e-9 * K) << "r " << r;
+      commands(std::string("bond_coeff 1 zones 1000 600 500 ") + rest + " 0.2 0.02\nrun 0 post no");
+      EXPECT_NEAR(fx2(), law(after, r), 1e-9 * K) << "r " << r;
+      EXPECT_NE(law(after, r), law(before, r));
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // a jiggled periodic block: every zone present, some bonds broken on the first evaluation
 
