@@ -53,7 +53,9 @@ dt, sim = float(kv.get('dt_s', kv.get('dt'))), float(kv['simulated_s'])    # dt_
 cpus = loop * cpu / 100
 row = [sys.argv[2], sys.argv[3], atoms, f'{dt:g}', str(steps)]
 row += [f"{sec.get(k, 0.0):.1f}" for k in ('Pair', 'Bond', 'Neigh', 'Comm', 'Output', 'Modify', 'Other')]
-row += [f"{sec.get('Pair', 0.0) + sec.get('Bond', 0.0):.1f}", builds, f'{sim / cpus:.3g}', f'{sim / loop:.3g}', f'{cpu:.0f}',
+# a short strike (quick mode, a loaded machine) can print a CPU use of 0.0 %: nan, never a ZeroDivisionError
+per = lambda t: sim / t if t > 0 else float('nan')
+row += [f"{sec.get('Pair', 0.0) + sec.get('Bond', 0.0):.1f}", builds, f'{per(cpus):.3g}', f'{per(loop):.3g}', f'{cpu:.0f}',
         kv.get('broken_bonds', '-'), kv.get('fragments', '-')]
 print('| ' + ' | '.join(row) + ' |')
 PY
