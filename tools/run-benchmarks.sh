@@ -294,31 +294,39 @@ newton_bond off:
 
 $(python3 "$B/bench.py" "$WORK/diag_off.log" Bond harmonic $NDB - harmonic cement_zones cement_set)"
   if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null; then
-    T_RT_CG="| newton_bond | style | instructions per evaluation | ratio to harmonic |
-|---|---|---|---|"
+    # Each style twice, for CGS and 2 x CGS steps: the first gives the cost per evaluation over
+    # CGS + 1 evaluations (the set-up one included: for cement_set it captures every rest length,
+    # once in a bond's life), the difference the steady cost of one more evaluation (no set-up,
+    # no first evaluation): what a long run pays per bond and step.
+    T_RT_CG="| newton_bond | style | instructions per evaluation ($((CGS + 1)) evaluations) | ratio to harmonic | steady: per evaluation of the next $CGS steps | ratio to harmonic |
+|---|---|---|---|---|---|"
     CGD=12; [ $QUICK = 1 ] && CGD=6
     CGDB=$((9 * CGD * CGD * CGD))
+    cgd_ir() {    # cgd_ir NEWTON STYLE STEPS: inclusive Ir of the style's compute()
+      local nbo=$1 st=$2 steps=$3 fn='BondCement::compute\(int, int\)'
+      [ "$st" = harmonic ] && fn='BondHarmonic::compute\(int, int\)'
+      echo "== callgrind diag $nbo $st $steps steps" >&2
+      (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.d$nbo.$st.$steps" "$LMP" -in "$B/bonds.in" \
+          -log "cgd_${nbo}_${st}_$steps.log" -screen none -var n $CGD -var diag yes -var newton_bond "$nbo" \
+          -var steps "$steps" -var reps 1 -var styles "$st" > /dev/null 2>&1) ||
+        { echo "callgrind diag $nbo $st $steps failed" >&2; exit 1; }
+      callgrind_annotate --inclusive=yes --threshold=100 "$WORK/cg.d$nbo.$st.$steps" 2> /dev/null |
+        { grep -E "$fn" || echo 0; } | sed -n 1p | awk '{ gsub(",", "", $1); print $1 }'
+    }
     for nbo in on off; do
       for st in harmonic cement_zones cement_set; do
-        echo "== callgrind diag $nbo $st" >&2
-        (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.d$nbo.$st" "$LMP" -in "$B/bonds.in" \
-            -log "cgd_${nbo}_$st.log" -screen none -var n $CGD -var diag yes -var newton_bond $nbo \
-            -var steps $CGS -var reps 1 -var styles "$st" > /dev/null 2>&1) ||
-          { echo "callgrind diag $nbo $st failed" >&2; exit 1; }
-        fn='BondCement::compute\(int, int\)'
-        [ $st = harmonic ] && fn='BondHarmonic::compute\(int, int\)'
-        v=$(callgrind_annotate --inclusive=yes --threshold=100 "$WORK/cg.d$nbo.$st" 2> /dev/null |
-            { grep -E "$fn" || echo 0; } | sed -n 1p | awk '{ gsub(",", "", $1); print $1 }')
-        [ $st = harmonic ] && href=$v
+        v=$(cgd_ir $nbo $st $CGS)
+        v2=$(cgd_ir $nbo $st $((2 * CGS)))
+        if [ $st = harmonic ]; then href=$v; href2=$v2; fi
         T_RT_CG+="
-| $nbo | $st | $(awk -v a="$v" -v n=$CGDB -v s=$((CGS + 1)) 'BEGIN { printf "%.1f", a / n / s }') | $(awk -v a="$v" -v b="$href" 'BEGIN { printf "%.2f", a / b }') |"
+| $nbo | $st | $(awk -v a="$v" -v n=$CGDB -v s=$((CGS + 1)) 'BEGIN { printf "%.1f", a / n / s }') | $(awk -v a="$v" -v b="$href" 'BEGIN { printf "%.2f", a / b }') | $(awk -v a="$v" -v c="$v2" -v n=$CGDB -v s=$CGS 'BEGIN { printf "%.1f", (c - a) / n / s }') | $(awk -v a="$v" -v c="$v2" -v b="$href" -v d="$href2" 'BEGIN { printf "%.2f", (d > b) ? (c - a) / (d - b) : 0 }') |"
       done
     done
     T_RT_CG+="
 
-    valgrind --tool=callgrind \$LMP -in tools/bench/bonds.in -var n $CGD -var diag yes -var newton_bond on|off -var steps $CGS -var reps 1 -var styles STYLE
+    valgrind --tool=callgrind \$LMP -in tools/bench/bonds.in -var n $CGD -var diag yes -var newton_bond on|off -var steps $CGS|$((2 * CGS)) -var reps 1 -var styles STYLE
 
-$CGDB bonds, $CGS steps (+1 set-up evaluation, which for \`cement_set\` captures every rest length)."
+$CGDB bonds; the first figure over $CGS steps + 1 set-up evaluation (which for \`cement_set\` captures every rest length), the steady one the difference between $((2 * CGS)) and $CGS steps, per bond and step."
   else
     T_RT_CG="valgrind not found: no instruction counts"
   fi
