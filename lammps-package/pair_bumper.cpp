@@ -108,6 +108,38 @@ void PairBumper::compute(int eflag, int vflag)
 
 /* ---------------------------------------------------------------------- */
 
+template <int EVFLAG, int NEWTON_PAIR>
+void PairBumper::bump(int i, int j, const double *ki, const double *Li, const double *gammai,
+                      int jtype, double factor_lj, double delx, double dely, double delz,
+                      double rsq, double **v, double **f, int nlocal, double fi[3], double &power)
+{
+  const double kij = ki[jtype], Lij = Li[jtype], gij = gammai[jtype];
+  double fpair, ebump;
+  if (gij != 0.0) {
+    const double dxdv =
+        delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) + delz * (v[i][2] - v[j][2]);
+    double pdamp;
+    ebump = factor_lj * CementKernel::bumper_pair(Bumper{kij, Lij, gij}, rsq, dxdv, fpair, &pdamp);
+    // counted once over all processors, as ev_tally() counts the energy
+    power += (NEWTON_PAIR || j < nlocal) ? factor_lj * pdamp : 0.5 * factor_lj * pdamp;
+  } else {
+    ebump = factor_lj * CementKernel::bumper_pair_elastic(kij, Lij, rsq, fpair);
+  }
+  fpair *= factor_lj;
+
+  fi[0] += delx * fpair;
+  fi[1] += dely * fpair;
+  fi[2] += delz * fpair;
+  if (NEWTON_PAIR || j < nlocal) {
+    f[j][0] -= delx * fpair;
+    f[j][1] -= dely * fpair;
+    f[j][2] -= delz * fpair;
+  }
+  if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, ebump, 0.0, fpair, delx, dely, delz);
+}
+
+/* ---------------------------------------------------------------------- */
+
 template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
 {
   double **x = atom->x;
@@ -132,7 +164,7 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    double fxtmp = 0.0, fytmp = 0.0, fztmp = 0.0;
+    double fi[3] = {0.0, 0.0, 0.0};
 
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
@@ -147,34 +179,12 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
       const int jtype = type[j];
       if (rsq >= Lsqi[jtype] || factor_lj == 0.0) continue;
 
-      double fpair, ebump;
-      if (gammai[jtype] != 0.0) {
-        const Bumper law{ki[jtype], Li[jtype], gammai[jtype]};
-        const double dxdv =
-            delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) + delz * (v[i][2] - v[j][2]);
-        double pdamp;
-        ebump = factor_lj * CementKernel::bumper_pair(law, rsq, dxdv, fpair, &pdamp);
-        // counted once over all processors, as ev_tally() counts the energy
-        power += (NEWTON_PAIR || j < nlocal) ? factor_lj * pdamp : 0.5 * factor_lj * pdamp;
-      } else {
-        ebump = factor_lj * CementKernel::bumper_pair_elastic(ki[jtype], Li[jtype], rsq, fpair);
-      }
-      fpair *= factor_lj;
-
-      fxtmp += delx * fpair;
-      fytmp += dely * fpair;
-      fztmp += delz * fpair;
-      if (NEWTON_PAIR || j < nlocal) {
-        f[j][0] -= delx * fpair;
-        f[j][1] -= dely * fpair;
-        f[j][2] -= delz * fpair;
-      }
-
-      if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, ebump, 0.0, fpair, delx, dely, delz);
+      bump<EVFLAG, NEWTON_PAIR>(i, j, ki, Li, gammai, jtype, factor_lj, delx, dely, delz, rsq, v, f,
+                                nlocal, fi, power);
     }
-    f[i][0] += fxtmp;
-    f[i][1] += fytmp;
-    f[i][2] += fztmp;
+    f[i][0] += fi[0];
+    f[i][1] += fi[1];
+    f[i][2] += fi[2];
   }
 
   // the dissipation ledger, once per step of the dynamics (not in a minimization)
@@ -230,7 +240,7 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    double fxtmp = 0.0, fytmp = 0.0, fztmp = 0.0;
+    double fi[3] = {0.0, 0.0, 0.0};
 
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
@@ -249,27 +259,8 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
       if (mui[jtype] == 0.0) {
         // no friction for this type pair: the law of eval()
         if (rsq >= Lsqi[jtype]) continue;
-        double fpair, ebump;
-        if (gammai[jtype] != 0.0) {
-          const Bumper law{ki[jtype], Li[jtype], gammai[jtype]};
-          const double dxdv = delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) +
-              delz * (v[i][2] - v[j][2]);
-          double pdamp;
-          ebump = factor_lj * CementKernel::bumper_pair(law, rsq, dxdv, fpair, &pdamp);
-          power += share * factor_lj * pdamp;
-        } else {
-          ebump = factor_lj * CementKernel::bumper_pair_elastic(ki[jtype], Li[jtype], rsq, fpair);
-        }
-        fpair *= factor_lj;
-        fxtmp += delx * fpair;
-        fytmp += dely * fpair;
-        fztmp += delz * fpair;
-        if (NEWTON_PAIR || j < nlocal) {
-          f[j][0] -= delx * fpair;
-          f[j][1] -= dely * fpair;
-          f[j][2] -= delz * fpair;
-        }
-        if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, ebump, 0.0, fpair, delx, dely, delz);
+        bump<EVFLAG, NEWTON_PAIR>(i, j, ki, Li, gammai, jtype, factor_lj, delx, dely, delz, rsq,
+                                  v, f, nlocal, fi, power);
         continue;
       }
 
@@ -318,9 +309,9 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
         h[H_EPREV] = gf.energy;
       }
 
-      fxtmp += fc[0];
-      fytmp += fc[1];
-      fztmp += fc[2];
+      fi[0] += fc[0];
+      fi[1] += fc[1];
+      fi[2] += fc[2];
       if (NEWTON_PAIR || j < nlocal) {
         f[j][0] -= fc[0];
         f[j][1] -= fc[1];
@@ -330,9 +321,9 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
         ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, gf.energy, 0.0, fc[0], fc[1], fc[2], delx, dely,
                      delz);
     }
-    f[i][0] += fxtmp;
-    f[i][1] += fytmp;
-    f[i][2] += fztmp;
+    f[i][0] += fi[0];
+    f[i][1] += fi[1];
+    f[i][2] += fi[2];
   }
 
   if (dynamics) {

@@ -50,6 +50,14 @@ class PairBumper : public Pair {
   template <int EVFLAG, int NEWTON_PAIR> void eval();
   // the same loop when some type pair has friction (mu_s > 0): the other pairs as in eval()
   template <int EVFLAG, int NEWTON_PAIR> void eval_friction();
+  // one pair i-j in contact (rsq < L^2) of a type pair without friction, the body of both
+  // loops (ki, Li, gammai: the rows of i's type): its force added to fi (i's sums) and to j
+  // (when this processor holds j's part), its energy tallied, its dashpot's power, counted once
+  // over all processors, added to power
+  template <int EVFLAG, int NEWTON_PAIR>
+  inline void bump(int i, int j, const double *ki, const double *Li, const double *gammai,
+                   int jtype, double factor_lj, double delx, double dely, double delz, double rsq,
+                   double **v, double **f, int nlocal, double fi[3], double &power);
   double cut_global;
   double **k, **L, **gamma, **cut;
   double **kt, **gamma_t, **mu_s, **mu_d;    // friction (issue 14); mu_s = 0: none
