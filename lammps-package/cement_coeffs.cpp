@@ -8,6 +8,7 @@
 
 #include "cement_coeffs.h"
 
+#include "cement_checks.h"
 #include "comm.h"
 #include "error.h"
 #include "potential_file_reader.h"
@@ -162,10 +163,8 @@ int CementCoeffs::parse_keywords(CementLaw &p, int narg, char **arg, int iarg, b
                    arg[0], val);
     } else if (key == "gamma") {
       p.gamma = utils::numeric(FLERR, val, false, lmp);
-      if (!std::isfinite(p.gamma) || p.gamma < 0.0)
-        error->all(FLERR,
-                   "Bond_coeff cement {}: gamma = {} is out of range (must be finite and >= 0)",
-                   arg[0], val);
+      CementCheck::finite_nonnegative(error, FLERR, fmt::format("Bond_coeff cement {}", arg[0]),
+                                      "gamma", p.gamma, val);
     } else {
       error->all(FLERR,
                  "Bond_coeff cement {}: keyword {} is unknown or not allowed here (allowed: {}{}"
@@ -185,21 +184,12 @@ void CementCoeffs::check(const CementLaw &p, const std::string &type)
     error->all(FLERR, "{}: law kind {} is unknown (must be zones or nodes)", type, p.kind);
   if (p.kind == CementLaw::ZONES) {
     const CementZones &z = p.zones;
-    if (!std::isfinite(z.k1) || z.k1 < 0.0)
-      error->all(FLERR, "{}: k1 = {} is out of range (must be finite and >= 0)",
-                 type, z.k1);
-    if (!std::isfinite(z.k2) || z.k2 < 0.0)
-      error->all(FLERR, "{}: k2 = {} is out of range (must be finite and >= 0)",
-                 type, z.k2);
-    if (!std::isfinite(z.k3) || z.k3 < 0.0)
-      error->all(FLERR, "{}: k3 = {} is out of range (must be finite and >= 0)",
-                 type, z.k3);
-    if (!std::isfinite(z.z2) || z.z2 <= 0.0)
-      error->all(FLERR, "{}: z2 = {} is out of range (must be finite and > 0)",
-                 type, z.z2);
-    if (!std::isfinite(z.z3) || z.z3 < 0.0)
-      error->all(FLERR, "{}: z3 = {} is out of range (must be finite and >= 0)",
-                 type, z.z3);
+    const auto shown = [](double value) { return fmt::format("{}", value); };
+    CementCheck::finite_nonnegative(error, FLERR, type, "k1", z.k1, shown(z.k1));
+    CementCheck::finite_nonnegative(error, FLERR, type, "k2", z.k2, shown(z.k2));
+    CementCheck::finite_nonnegative(error, FLERR, type, "k3", z.k3, shown(z.k3));
+    CementCheck::finite_positive(error, FLERR, type, "z2", z.z2, shown(z.z2));
+    CementCheck::finite_nonnegative(error, FLERR, type, "z3", z.z3, shown(z.z3));
   } else {
     if (p.nodes.n < 2 || p.nodes.n > CEMENT_MAX_NODES)
       error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", type, p.nodes.n,
@@ -220,8 +210,7 @@ void CementCoeffs::check(const CementLaw &p, const std::string &type)
     error->all(FLERR, "{}: set flag {} is out of range (must be 0 or 1)", type, p.set);
   if (!std::isfinite(p.r0) || p.r0 < 0.0)
     error->all(FLERR, "{}: r0 = {} is out of range (must be >= 0 or 'set')", type, p.r0);
-  if (!std::isfinite(p.gamma) || p.gamma < 0.0)
-    error->all(FLERR, "{}: gamma = {} is out of range (must be finite and >= 0)", type, p.gamma);
+  CementCheck::finite_nonnegative(error, FLERR, type, "gamma", p.gamma, fmt::format("{}", p.gamma));
   // a law with fixed rest length 0 and relative widths has no cohesion zone at all: the bond
   // is born broken
   if (!p.set && p.relative && p.r0 == 0.0)
