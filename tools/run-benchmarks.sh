@@ -573,8 +573,8 @@ $T_ACC
 breakable foundations, dry friction, built by assembly, cement wall15, a 5 kg projectile at 1 m/s,
 1.5 simulated s), everything else at the scene's defaults (dt = 5e-5 s, link_gamma = 2 N s/m,
 bumper_gamma = 0.2, proj_gamma = 0.1, ground_gamma = 4.5), each choice over three strikes
-(\`-var member 2, 3, 4\`: the projectile's speed x 0.9985, 1, 1.0015; \`atoms=rigid\` keeps the
-written wall: fix rigid takes no atoms created later; \`bumpers=all\` cannot be assembled);
+(\`-var member 2, 3, 4\`: the projectile's speed x 0.9985, 1, 1.0015; with \`atoms=rigid\` the wall is
+assembled of deformable atoms at build_dt 5e-5 s, then each atom made one rigid body; \`bumpers=all\` cannot be assembled);
 columns as above, the energy error relative to the projectile's kinetic energy (2.5 J); "damping
 off" = \`bumper_gamma=0,link_gamma=0,proj_gamma=0,ground_gamma=0\`:
 

@@ -163,6 +163,40 @@ TEST(WallAssembly, SmallLegoWallStandsOnTwoRanks)
   EXPECT_EQ(summary_value(output, "fragments"), 1.0);
 }
 
+// rigid atoms of an assembled wall (-var atoms rigid): the wall is built of deformable atoms at
+// build_dt (fix rigid takes no atoms created later), then each atom becomes one rigid body, its
+// links off, and the strike runs at dt (here 1 ms, 5 times Figure 14's build_dt): the small hexa
+// wall stands as the deformable one does, with the same cement (the same sets, the same bonds)
+TEST(WallAssembly, RigidAtomsOfAnAssembledWallStand)
+{
+  const auto run = [&](const std::string &tag, const std::string &vars) {
+    std::string output;
+    EXPECT_EQ(run_lmp(vars + assembled_wall_input(tag, "inputs/fig14_hexa_wall.in"), output,
+                      std::string("LAMMPS_PLUGIN_PATH=") + CEMENT_BINARY_DIR),
+              0)
+        << output;
+    return output;
+  };
+  const std::string rigid = run("wall_assembly_rigid", "variable atoms index rigid\nvariable dt index 1e-3\n");
+  const std::string deformable = run("wall_assembly_deformable", "");
+  // the construction is the deformable one: the same cement at its sets
+  static const std::regex asm_line("assembled: ([0-9]+) masses, ([0-9]+) cement bonds");
+  std::smatch mr, md;
+  ASSERT_TRUE(std::regex_search(rigid, mr, asm_line)) << rigid;
+  ASSERT_TRUE(std::regex_search(deformable, md, asm_line)) << deformable;
+  EXPECT_EQ(mr[2], md[2]);
+  // then the strike's model: 6 rigid bodies (fix rigid's count), at 1 ms
+  const auto made = rigid.find("6 rigid bodies with");
+  EXPECT_NE(made, std::string::npos) << rigid;
+  EXPECT_GT(made, rigid.find("assembled: ")) << "fix rigid is made after the assembly";
+  EXPECT_NE(rigid.find("atom_model rigid"), std::string::npos);
+  EXPECT_NE(rigid.find(" dt_s 1e-3 "), std::string::npos);
+  EXPECT_EQ(summary_value(rigid, "broken_bonds"), 0.0) << rigid;
+  EXPECT_EQ(summary_value(rigid, "fragments"), 1.0);
+  EXPECT_LT(std::fabs(summary_value(rigid, "slide_m")), 1e-3);
+  EXPECT_LT(std::fabs(summary_value(rigid, "yaw_deg")), 0.1);
+}
+
 // a bad choice is a LAMMPS error naming the variable and what it may be
 TEST(WallAssembly, BadChoicesAreErrors)
 {
@@ -183,9 +217,6 @@ TEST(WallAssembly, BadChoicesAreErrors)
             std::string::npos);
   EXPECT_NE(run("variable construction index assembled\nvariable bumpers index all\n")
                 .find("ERROR: construction assembled needs bumpers atoms"),
-            std::string::npos);
-  EXPECT_NE(run("variable construction index assembled\nvariable atoms index rigid\n")
-                .find("ERROR: construction assembled needs atoms deformable"),
             std::string::npos);
   // the outcome tool's variables (tools/scene_outcome.py)
   for (const char *bad : {"dt_factor -0.5", "member -2", "track -1"}) {
