@@ -219,7 +219,7 @@ TEST(WallAssembly, BadChoicesAreErrors)
                 .find("ERROR: construction assembled needs bumpers atoms"),
             std::string::npos);
   // the outcome tool's variables (tools/scene_outcome.py)
-  for (const char *bad : {"dt_factor -0.5", "member -2", "track -1"}) {
+  for (const char *bad : {"dt_factor -0.5", "member -2", "track -1", "build_dt 0", "build_dt -1e-4"}) {
     const std::string b(bad), name = b.substr(0, b.find(' '));
     EXPECT_NE(run("variable " + name + " index" + b.substr(b.find(' ')) + "\n")
                   .find("ERROR: the variable " + name + " must be"),
