@@ -291,16 +291,18 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
       power += dashpot<NEWTON_BOND>(gamma_type[bondlist[n][2]], v, i1, i2, nlocal, delx, dely,
                                     delz, rsq, r, fbond);
     // (the list's own i1 and i2 compared: with i1 < nlocal the compiler copied both indices
-    // into other registers before the fast-path test, for the call off it)
+    // into other registers before the fast-path test, for the call off it; the force's
+    // components made once, before both tests: else newton_bond off made them in each branch)
+    const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
     if (NEWTON_BOND || bondlist[n][0] < nlocal) {
-      f[i1][0] += delx * fbond;
-      f[i1][1] += dely * fbond;
-      f[i1][2] += delz * fbond;
+      f[i1][0] += fx;
+      f[i1][1] += fy;
+      f[i1][2] += fz;
     }
     if (NEWTON_BOND || bondlist[n][1] < nlocal) {
-      f[i2][0] -= delx * fbond;
-      f[i2][1] -= dely * fbond;
-      f[i2][2] -= delz * fbond;
+      f[i2][0] -= fx;
+      f[i2][1] -= fy;
+      f[i2][2] -= fz;
     }
     if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
   }
