@@ -177,7 +177,8 @@ TEST(WallAssembly, RigidAtomsOfAnAssembledWallStand)
         << output;
     return output;
   };
-  const std::string rigid = run("wall_assembly_rigid", "variable atoms index rigid\nvariable dt index 1e-3\n");
+  const std::string rigid =
+      run("wall_assembly_rigid", "variable atoms index rigid\nvariable dt index 1e-3\n");
   const std::string deformable = run("wall_assembly_deformable", "");
   // the construction is the deformable one: the same cement at its sets
   static const std::regex asm_line("assembled: ([0-9]+) masses, ([0-9]+) cement bonds");
@@ -219,7 +220,8 @@ TEST(WallAssembly, BadChoicesAreErrors)
                 .find("ERROR: construction assembled needs bumpers atoms"),
             std::string::npos);
   // the outcome tool's variables (tools/scene_outcome.py)
-  for (const char *bad : {"dt_factor -0.5", "member -2", "track -1", "build_dt 0", "build_dt -1e-4"}) {
+  for (const char *bad :
+       {"dt_factor -0.5", "member -2", "track -1", "build_dt 0", "build_dt -1e-4"}) {
     const std::string b(bad), name = b.substr(0, b.find(' '));
     EXPECT_NE(run("variable " + name + " index" + b.substr(b.find(' ')) + "\n")
                   .find("ERROR: the variable " + name + " must be"),
