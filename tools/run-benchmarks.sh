@@ -150,23 +150,25 @@ fi
 # ---- instruction counts (callgrind: immune to the machine's load) -----------------------------
 # inclusive instructions of each style's compute function, per evaluation (steps + 1 set-up call)
 # 100 steps, so that the first evaluation (which records every bond's state once) weighs 1%
+# cg NAME INPUT ARGS...: $LMP -in tools/bench/INPUT ARGS under callgrind, annotated (inclusive)
+cg() {
+  local name=$1 input=$2; shift 2
+  echo "== callgrind $name" >&2
+  (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.$name" \
+      "$LMP" -in "$B/$input" -log "cg_$name.log" -screen none "$@" > /dev/null 2>&1) ||
+    { echo "callgrind run $name failed" >&2; exit 1; }
+  callgrind_annotate --inclusive=yes --threshold=100 "$WORK/cg.$name" 2> /dev/null > "$WORK/cg.$name.txt"
+}
+# ir NAME FUNCTION-REGEX: inclusive Ir of the first matching function of cg NAME
+ir() {
+  { grep -E "$2" "$WORK/cg.$1.txt" || echo 0; } | sed -n 1p | awk '{ gsub(",", "", $1); print $1 }'
+}
 CGN=12; CGS=100; CGNB=$((3 * CGN * CGN * CGN)); CGNG=$((40 * 40))
 if ! want callgrind; then
   load callgrind T_CG
 elif ! command -v valgrind > /dev/null || ! command -v callgrind_annotate > /dev/null; then
   T_CG="valgrind not found: no instruction counts"
 else
-  cg() {    # cg NAME INPUT ARGS...
-    local name=$1 input=$2; shift 2
-    echo "== callgrind $name" >&2
-    (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.$name" \
-        "$LMP" -in "$B/$input" -log "cg_$name.log" -screen none "$@" > /dev/null 2>&1) ||
-      { echo "callgrind run $name failed" >&2; exit 1; }
-    callgrind_annotate --inclusive=yes --threshold=100 "$WORK/cg.$name" 2> /dev/null > "$WORK/cg.$name.txt"
-  }
-  ir() {    # ir NAME FUNCTION-REGEX: inclusive Ir of the first matching function
-    { grep -E "$2" "$WORK/cg.$1.txt" || echo 0; } | sed -n 1p | awk '{ gsub(",", "", $1); print $1 }'
-  }
   cg bonds_a bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "harmonic cement_zones table quartic"
   cg bonds_b bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "cement_nodes"
   cg bonds_c bonds.in -var n $CGN -var steps $CGS -var reps 1 -var styles "cement_stateless"
@@ -302,21 +304,16 @@ $(python3 "$B/bench.py" "$WORK/diag_off.log" Bond harmonic $NDB - harmonic cemen
 |---|---|---|---|---|---|"
     CGD=12; [ $QUICK = 1 ] && CGD=6
     CGDB=$((9 * CGD * CGD * CGD))
-    cgd_ir() {    # cgd_ir NEWTON STYLE STEPS: inclusive Ir of the style's compute()
-      local nbo=$1 st=$2 steps=$3 fn='BondCement::compute\(int, int\)'
-      [ "$st" = harmonic ] && fn='BondHarmonic::compute\(int, int\)'
-      echo "== callgrind diag $nbo $st $steps steps" >&2
-      (cd "$WORK" && valgrind --tool=callgrind --callgrind-out-file="cg.d$nbo.$st.$steps" "$LMP" -in "$B/bonds.in" \
-          -log "cgd_${nbo}_${st}_$steps.log" -screen none -var n $CGD -var diag yes -var newton_bond "$nbo" \
-          -var steps "$steps" -var reps 1 -var styles "$st" > /dev/null 2>&1) ||
-        { echo "callgrind diag $nbo $st $steps failed" >&2; exit 1; }
-      callgrind_annotate --inclusive=yes --threshold=100 "$WORK/cg.d$nbo.$st.$steps" 2> /dev/null |
-        { grep -E "$fn" || echo 0; } | sed -n 1p | awk '{ gsub(",", "", $1); print $1 }'
-    }
     for nbo in on off; do
       for st in harmonic cement_zones cement_set; do
-        v=$(cgd_ir $nbo $st $CGS)
-        v2=$(cgd_ir $nbo $st $((2 * CGS)))
+        fn='BondCement::compute\(int, int\)'
+        [ $st = harmonic ] && fn='BondHarmonic::compute\(int, int\)'
+        for steps in $CGS $((2 * CGS)); do
+          cg "d$nbo.$st.$steps" bonds.in -var n $CGD -var diag yes -var newton_bond $nbo \
+              -var steps $steps -var reps 1 -var styles $st
+        done
+        v=$(ir "d$nbo.$st.$CGS" "$fn")
+        v2=$(ir "d$nbo.$st.$((2 * CGS))" "$fn")
         if [ $st = harmonic ]; then href=$v; href2=$v2; fi
         T_RT_CG+="
 | $nbo | $st | $(awk -v a="$v" -v n=$CGDB -v s=$((CGS + 1)) 'BEGIN { printf "%.1f", a / n / s }') | $(awk -v a="$v" -v b="$href" 'BEGIN { printf "%.2f", a / b }') | $(awk -v a="$v" -v c="$v2" -v n=$CGDB -v s=$CGS 'BEGIN { printf "%.1f", (c - a) / n / s }') | $(awk -v a="$v" -v c="$v2" -v b="$href" -v d="$href2" 'BEGIN { printf "%.2f", (d > b) ? (c - a) / (d - b) : 0 }') |"
