@@ -129,12 +129,17 @@ if want versions; then
   for vb in ${VERSION_BUILDS:-$ROOT/build $ROOT/build-20250204}; do
     [ -f "$vb/lammps.env" ] || { echo "== versions: no $vb/lammps.env, skipped" >&2; continue; }
     vlmp=$(sed -n 's/^export LMP="\(.*\)"$/\1/p' "$vb/lammps.env")
+    # its own liblammps.so.0: the lammps.env sourced above put the default build's first on
+    # LD_LIBRARY_PATH, and the other version's lmp then loaded it (and none of its plugin's styles)
+    vlib=$(sed -n 's/^export LAMMPS_BUILD_DIR="\(.*\)"$/\1/p' "$vb/lammps.env")
     vname="bonds_$(basename "$vb")"
     echo "== $vname: $vlmp -in tools/bench/bonds.in" >&2
-    (cd "$WORK" && LAMMPS_PLUGIN_PATH=$vb "$vlmp" -in "$B/bonds.in" -log "$vname.log" -screen none \
+    vld="$vlib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+    (cd "$WORK" && LD_LIBRARY_PATH="$vld" LAMMPS_PLUGIN_PATH=$vb \
+       "$vlmp" -in "$B/bonds.in" -log "$vname.log" -screen none \
        -var n "$NB" -var steps "$STEPS" -var reps "$REPS") ||
       { echo "LAMMPS failed in $vname" >&2; tail -20 "$WORK/$vname.log" >&2; exit 1; }
-    T_VERSIONS+="**LAMMPS $(lammps_version "$vlmp")** (plugin build \`$(basename "$vb")\`):
+    T_VERSIONS+="**LAMMPS $(LD_LIBRARY_PATH="$vld" lammps_version "$vlmp")** (plugin build \`$(basename "$vb")\`):
 
 $(python3 "$B/bench.py" "$WORK/$vname.log" Bond harmonic $NBONDS - \
   harmonic cement_zones cement_nodes cement_stateless cement_set table quartic)
