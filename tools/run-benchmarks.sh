@@ -314,8 +314,8 @@ $(python3 "$B/bench.py" "$WORK/diag_off.log" Bond harmonic $NDB - harmonic cemen
         fn='BondCement::compute\(int, int\)'
         [ $st = harmonic ] && fn='BondHarmonic::compute\(int, int\)'
         for steps in $CGS $((2 * CGS)); do
-          cg "d$nbo.$st.$steps" bonds.in -var n $CGD -var diag yes -var newton_bond $nbo \
-              -var steps $steps -var reps 1 -var styles $st
+          cg "d$nbo.$st.$steps" bonds.in -var n "$CGD" -var diag yes -var newton_bond "$nbo" \
+              -var steps "$steps" -var reps 1 -var styles "$st"
         done
         v=$(ir "d$nbo.$st.$CGS" "$fn")
         v2=$(ir "d$nbo.$st.$((2 * CGS))" "$fn")
