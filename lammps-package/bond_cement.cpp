@@ -266,24 +266,18 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     // need no record (see `watched`). z2 is -inf for any other bond (see FastBond), a broken
     // one too (type 0): the broken-bond test is off this path.
     const double r0 = fast_of[n].r0;
-    const double z2 = fast_of[n].z2;
+    const double z2 = fast_of[n].w[0];
     if (!(r < r0 + z2)) {
       power += off_fast_path<EVFLAG, NEWTON_BOND, DAMPED>(n, delx, dely, delz, rsq, r);
       continue;
     }
     int zone;
     double ebond = 0.0;
-    CementZonesPrepared q;
-    if (EVFLAG) {
-      q = zones_at(laws[bondlist[n][2]], r0);
-    } else {    // only what zones 1-2 read, without the energies
-      q.r0 = r0;
-      q.z2 = z2;
-      q.r1 = r0 + z2;
-      q.k1 = fast_of[n].k1;
-      q.k2 = fast_of[n].k2;
-    }
-    const double force_r = cement_force<EVFLAG>(q, r, ebond, zone);
+    double force_r;
+    if (EVFLAG)
+      force_r = cement_force<EVFLAG>(zones_at(laws[bondlist[n][2]], r0), r, ebond, zone);
+    else    // only what zones 1-2 read, without the energies
+      force_r = cement_force_near_rest(r0, fast_of[n].w, r, zone);
     state_of[n] = static_cast<unsigned char>(zone);    // a break counts under the zone before
 
     double fbond = (r > 0.0) ? force_r / r : 0.0;

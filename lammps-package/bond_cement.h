@@ -132,7 +132,8 @@ class BondCement : public Bond {
   // Built with the state cache (refresh_fast_bonds(), also after a change of coefficients: fix
   // adapt), kept up to date by law_general(); there for every bond of the list.
   struct FastBond {
-    double r0, z2, k1, k2;
+    double r0;
+    double w[3];    // z2, -k1, -k2: cement_force_near_rest()'s
   };
   FastBond *fast_bond;
   int maxfast_bond;
@@ -145,9 +146,9 @@ class BondCement : public Bond {
     const bool fast = zones && static_cast<unsigned>(state - 1) <= 1u;
     if (fast && !set_zones_type[type]) r0 = law[type].r0;    // fixed: the law's, as fix adapt left it
     fast_bond[n].r0 = fast ? r0 : 0.0;
-    fast_bond[n].z2 = fast ? zones_at(law[type], r0).z2 : -HUGE_VAL;
-    fast_bond[n].k1 = fast ? law[type].zones.k1 : 0.0;
-    fast_bond[n].k2 = fast ? law[type].zones.k2 : 0.0;
+    fast_bond[n].w[0] = fast ? zones_at(law[type], r0).z2 : -HUGE_VAL;
+    fast_bond[n].w[CementKernel::ZONE_STOP] = fast ? -law[type].zones.k1 : 0.0;
+    fast_bond[n].w[CementKernel::ZONE_COHESION] = fast ? -law[type].zones.k2 : 0.0;
   }
 
   std::vector<int> watched;

@@ -111,30 +111,43 @@ inline CementZonesPrepared cement_prepare(const CementZones &p)
   return q;
 }
 
+// Zones 1 and 2 (a cemented bond vibrating about its rest length, the common case), from the
+// bond's rest length r0 and w = {z2, -k1, -k2}: its cohesion width and its two slopes negated,
+// indexed by the zone (ZONE_STOP = 1, ZONE_COHESION = 2); zone receives the zone of r. Valid for
+// r < r0 + z2 (the prepared r1).
+// Without a branch: a bond at rest crosses r0 twice per vibration, so a branch on the sign of
+// s = r - r0 is mispredicted about every other bond, which costs more than the whole harmonic
+// bond. With t = z2 - s (> s here), F = -k min(s, t), k = k1 for s < 0 (there min(s, t) = s)
+// and k2 for s >= 0: the slope is a load indexed by the zone, which the sign test makes (not a
+// branch, not a select), and min() is one minsd. F is -k1 s, -k2 s or -k2 t, exactly as the
+// two-branch form (but for the sign of a zero force).
+inline double cement_force_near_rest(double r0, const double w[3], double r, int &zone)
+{
+  const double s = r - r0;
+  const double t = w[0] - s;
+  // (written so, GCC makes one setae for both the zone and the index; from `zone` itself or with
+  // a long index it made a branch, or two compares)
+  const int cohesion = (s >= 0.0);
+  zone = ZONE_STOP + cohesion;
+  return w[ZONE_STOP + cohesion] * ((t < s) ? t : s);
+}
+
 // Force (positive = repulsive) and, if ENERGY, energy at distance r; zone receives the zone of r.
-// Zones 1 and 2 (a cemented bond vibrating about its rest length, the common case) are evaluated
-// without a branch: a bond at rest crosses r0 twice per vibration, so a branch on the sign of
-// r - r0 is mispredicted about every other bond, which costs more than the whole harmonic bond.
-// With s = r - r0 and t = z2 - s (> 0 here), F = -k1 min(s, 0) - k2 min(max(s, 0), t): min/max
-// compile to minsd/maxsd, and each term is exactly 0 in the other zone, so the result is the
-// two-branch form's to the bit (but for the sign of a zero force).
+// Zones 1 and 2 as cement_force_near_rest() (the inner loop of bond_style cement calls it with
+// the bond's own copy of r0, z2 and the slopes: the same bits).
 template <bool ENERGY>
 inline double cement_force(const CementZonesPrepared &q, double r, double &energy, int &zone)
 {
   if (r < q.r1) {
-    const double s = r - q.r0;
-    const double t = q.z2 - s;
-    // max(s, 0) as (s + |s|)/2, exact in floating point; left to itself the compiler makes a
-    // branch of a max() whose result feeds a min()
-    const double s_pos = 0.5 * (s + std::fabs(s));
-    const double s_compressed = s_pos - s;    // -min(s, 0)
-    const double s_coh = (s_pos < t) ? s_pos : t;
-    zone = ZONE_STOP + (s >= 0.0);
+    const double w[3] = {q.z2, -q.k1, -q.k2};
+    const double force = cement_force_near_rest(q.r0, w, r, zone);
     if (ENERGY) {
+      const double s = r - q.r0;
+      const double t = q.z2 - s;
       const double e_coh = (s <= t) ? 0.5 * q.k2 * s * s : -q.e2 - 0.5 * q.k2 * t * t;
       energy = q.e3 + q.e2 + ((s < 0.0) ? 0.5 * q.k1 * s * s : e_coh);
     }
-    return q.k1 * s_compressed - q.k2 * s_coh;
+    return force;
   }
   if (r < q.r2) {
     const double s3 = r - q.r1;
