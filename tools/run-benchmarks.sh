@@ -573,14 +573,15 @@ $T_ACC
 
 \`inputs/fig15_lego_wall.in\` (\`inputs/scene_wall.in\`: 24 Lego atoms, 1272 masses, bottom row on
 breakable foundations, dry friction, built by assembly, cement wall15, a 5 kg projectile at 1 m/s,
-1.5 simulated s), everything else at the scene's defaults (dt = 5e-5 s, link_gamma = 2 N s/m,
-bumper_gamma = 0.2, proj_gamma = 0.1, ground_gamma = 4.5), each choice over three strikes
+1.5 simulated s), everything else at the scene's defaults (dt = 1e-4 s, link_gamma = 1.8 N s/m,
+bumper_gamma = 0.2, proj_gamma = 0.1, ground_gamma = 5; before issue 16's session 8: 5e-5 s, 2
+and 4.5), each choice over three strikes
 (\`-var member 2, 3, 4\`: the projectile's speed x 0.9985, 1, 1.0015; with \`atoms=rigid\` the wall is
-assembled of deformable atoms at build_dt 5e-5 s, then each atom made one rigid body; \`bumpers=all\` cannot be assembled);
+assembled of deformable atoms at build_dt 1e-4 s, then each atom made one rigid body; \`bumpers=all\` cannot be assembled);
 columns as above, the energy error relative to the projectile's kinetic energy (2.5 J); "damping
 off" = \`bumper_gamma=0,link_gamma=0,proj_gamma=0,ground_gamma=0\`:
 
-    SCENE=fig15_lego_wall tools/bench/accuracy.sh OUTDIR   # runs: \$LMP -in inputs/fig15_lego_wall.in -var frames 0 -var dt 1e-4 ...
+    SCENE=fig15_lego_wall tools/bench/accuracy.sh OUTDIR   # runs: \$LMP -in inputs/fig15_lego_wall.in -var frames 0 -var dt 5e-5 ...
 
 $T_ACC15
 

@@ -277,8 +277,8 @@ TEST(FixDtAdvisorRuns, Figure15WallWarnedAt2e4NotAtItsTimestep)
 {
   // inputs/fig15_lego_wall.in (links twice critical, gamma 2 N s/m on 1 g masses): it blows up
   // at dt = 2e-4 s (LAMMPS's "Too many neighbor bins" in the first row's settling); the
-  // advisor warns there, and not at the scene's 5e-5. Short settling and strike: only the
-  // set-ups' warnings are looked at.
+  // advisor warns there, and not at the scene's 1e-4 (5e-5 before issue 16). Short settling and
+  // strike: only the set-ups' warnings are looked at.
   auto scene = [&](const std::string &dt, const std::string &tag) {
     return "variable dt index " + dt + "\nvariable frames index 0\nvariable t_strike index 0.002\n"
            "variable asm_t_row index 0.002\nvariable asm_t_check index 0.002\n"
@@ -291,12 +291,12 @@ TEST(FixDtAdvisorRuns, Figure15WallWarnedAt2e4NotAtItsTimestep)
   run_lmp(scene("2e-4", "fig15_advisor_2e-4"), out);
   EXPECT_THAT(out, ::testing::ContainsRegex("WARNING: Timestep 0.0002 is above the stable limit "
                                             "0.000[0-9]+ of this scene"));
-  ASSERT_EQ(run_lmp(scene("5e-5", "fig15_advisor_5e-5"), out), 0) << out;
+  ASSERT_EQ(run_lmp(scene("1e-4", "fig15_advisor_1e-4"), out), 0) << out;
   EXPECT_THAT(out, Not(HasSubstr("above the stable limit")));
   const auto pos = out.find("ADVISOR_LIMIT ");
   ASSERT_NE(pos, std::string::npos) << out;
   const double limit = std::stod(out.substr(pos + 14));
-  EXPECT_GT(limit, 5e-5);
+  EXPECT_GT(limit, 1e-4);
   EXPECT_LT(limit, 2e-4);
 }
 

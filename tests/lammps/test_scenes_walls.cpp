@@ -93,11 +93,11 @@ TEST(ScenesWalls, Figure15LegoWallBottomRowHolds)
   EXPECT_GT(w.cement_bonds, 1000.0);
   EXPECT_LT(w.p1_df, 1e-12);
   EXPECT_LT(w.bottom_move, 1e-3);              // the foundations hold the bottom row
-  EXPECT_GE(w.fragments, 8.0);                 // the upper rows come apart into blocks (12)
-  EXPECT_GT(w.broken, 0.5 * w.cement_bonds);   // 2502 of 2964
+  EXPECT_GE(w.fragments, 8.0);                 // the upper rows come apart into blocks (15)
+  EXPECT_GT(w.broken, 0.5 * w.cement_bonds);   // 2776 of 2964
   // the fallen blocks stop soon after touching the ground (dry friction, damped links)
-  EXPECT_GT(w.vmax_peak, 1.0);                 // m/s (1.77)
-  EXPECT_LT(w.vmax_end, 0.01);                 // m/s, at the end (1.5 s; 0.004)
+  EXPECT_GT(w.vmax_peak, 1.0);                 // m/s (1.96)
+  EXPECT_LT(w.vmax_end, 0.01);                 // m/s, at the end (1.5 s; 1.2e-4)
   ASSERT_GT(w.t_stop, 0.0);
-  EXPECT_LT(w.t_stop - w.t_last_piece, 0.5);   // s, from the last fall to rest (0.38)
+  EXPECT_LT(w.t_stop - w.t_last_piece, 0.5);   // s, from the last fall to rest (0.36)
 }

@@ -31,8 +31,8 @@ if [ -n "$QUICK" ]; then
 elif [ "$SCENE" != fig12 ]; then
   # the walls (inputs/scene_wall.in); damping off = links, bumpers, projectile bumper and ground
   OFF="bumper_gamma=0,link_gamma=0,proj_gamma=0,ground_gamma=0"
-  CASES="default dt=1e-3 dt=5e-4 dt=2e-4 dt=1e-4 dt=2.5e-5 dt=1.25e-5
-         atoms=rigid atoms=rigid,dt=1e-4 atoms=rigid,dt=2e-4 atoms=rigid,dt=5e-4 atoms=rigid,dt=1e-3
+  CASES="default dt=1e-3 dt=5e-4 dt=2e-4 dt=5e-5 dt=2.5e-5 dt=1.25e-5
+         atoms=rigid atoms=rigid,dt=5e-5 atoms=rigid,dt=2e-4 atoms=rigid,dt=5e-4 atoms=rigid,dt=1e-3
          bumpers=all cement_mode=stateless link_gamma=0 bumper_gamma=0 bumper_gamma=1.0
          ground_gamma=0.1 $OFF $OFF,dt=2.5e-5 $OFF,atoms=rigid default"
   EXTRA=""

@@ -22,7 +22,7 @@ DEFAULTS="fig11 fig12 fig13 fig14_hexa_wall fig15_lego_wall"
 CASES=${CASES:-"$DEFAULTS
   fig12:dt=5e-5 fig12:atoms=rigid fig12:atoms=rigid,dt=5e-4
   fig14_hexa_wall:dt=5e-5 fig14_hexa_wall:dt=5e-4 fig14_hexa_wall:atoms=rigid fig14_hexa_wall:atoms=rigid,dt=1e-3 fig14_hexa_wall:atoms=rigid,dt=1.5e-3
-  fig15_lego_wall:dt=1e-4 fig15_lego_wall:dt=2e-4 fig15_lego_wall:atoms=rigid fig15_lego_wall:atoms=rigid,dt=1e-3"}
+  fig15_lego_wall:dt=5e-5 fig15_lego_wall:dt=2e-4 fig15_lego_wall:atoms=rigid fig15_lego_wall:atoms=rigid,dt=1e-3"}
 echo "| scene | choices | masses | dt (s) | steps | Pair % | Bond % | Neigh % | Comm % | Output % | Modify % | Other % | Pair+Bond % | neighbour builds | simulated s per CPU s | simulated s per wall-clock s | CPU use % | broken bonds | fragments |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for c in $CASES; do
