@@ -4,6 +4,7 @@
 #include "gtest/gtest.h"
 
 #include <cmath>
+#include <vector>
 #include <cstring>
 
 using namespace CementKernel;
@@ -265,8 +266,15 @@ TEST(CementLaw, PreparedFormIsTheTwoBranchLawToTheBit)
     const double r1 = p.r0 + p.z2;
     EXPECT_EQ(q.r1, r1);
     EXPECT_EQ(q.r2, cement_break_distance(p));
-    for (int i = 0; i <= 20000; ++i) {
-      const double r = 1.2 * q.r2 * i / 20000.0;
+    // the grid, and the borders of zones 1-2 themselves (r0, the middle of the tent, r1) and
+    // their neighbouring doubles
+    std::vector<double> rs;
+    for (int i = 0; i <= 20000; ++i) rs.push_back(1.2 * q.r2 * i / 20000.0);
+    for (double b : {p.r0, p.r0 + 0.5 * p.z2, r1})
+      for (double r : {std::nextafter(b, 0.0), b, std::nextafter(b, HUGE_VAL)}) rs.push_back(r);
+    // bond_style cement's loop calls cement_force_near_rest() with its per-bond copy of these
+    const double w[3] = {q.z2, -q.k1, -q.k2};
+    for (const double r : rs) {
       double e_ref = 0.0, f_ref = 0.0;
       if (r < r1) {
         const double s = r - p.r0, t = p.z2 - s;
@@ -295,6 +303,11 @@ TEST(CementLaw, PreparedFormIsTheTwoBranchLawToTheBit)
       EXPECT_EQ(z_noenergy, z);
       EXPECT_EQ(e_unused, -1.0);    // not touched without ENERGY
       EXPECT_EQ(z, cement_zone(p, r)) << "r=" << r;
+      if (r < q.r1) {
+        int z_near = 0;
+        EXPECT_EQ(cement_force_near_rest(q.r0, w, r, z_near), f) << "r=" << r;
+        EXPECT_EQ(z_near, z);
+      }
     }
   }
 }
