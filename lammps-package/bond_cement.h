@@ -126,7 +126,11 @@ class BondCement : public Bond {
   // from one per-bond array in bond-list order (32 contiguous bytes), and no bond store row,
   // state byte, type or per-type array (the slopes per type cost a load of the type, its scaling
   // and one more base pointer, which the compiler kept on the stack: 7 instructions per bond of
-  // 82). z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
+  // 82; session 8 measured a 16-byte entry {r0, z2} with the slopes per type again: 70 instead of
+  // 65 instructions, and no clear gain in time). The slopes are stored negated, after z2, so that
+  // cement_force_near_rest() loads the zone's own by the zone's index: one setae makes both the
+  // zone and the index (72 -> 65 instructions per bond with newton_bond on; harmonic 65.3).
+  // z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
   // computed, not in zone 1 or 2 at its last look), so that r < r0 + z2 never holds: such a bond
   // goes through law_general(), which records what changes and puts it back on the fast path.
   // Built with the state cache (refresh_fast_bonds(), also after a change of coefficients: fix
