@@ -226,6 +226,8 @@ void BondCement::refresh_fast_bonds()
     const int type = bondlist[n][2];
     if (type > 0 && bondstore) fast_bond_entry(n, type, bondstore[n][0], bond_state[n]);
     else fast_bond_entry(n, 0, 0.0, 0);
+    fast_bond[n].i1 = bondlist[n][0];
+    fast_bond[n].i2 = bondlist[n][1];
   }
 }
 
@@ -246,8 +248,10 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   double power = 0.0;    // of the dashpots, this processor's part
 
   for (int n = 0; n < nbondlist; n++) {
-    const int i1 = bondlist[n][0];
-    const int i2 = bondlist[n][1];
+    // the atoms from the bond's entry, not from bondlist[n]: one load less and no pointer to
+    // follow (the entry is rebuilt with the list: see FastBond)
+    const int i1 = fast_of[n].i1;
+    const int i2 = fast_of[n].i2;
 
     // (x1 - x2)^2 and (x2 - x1)^2 are the same to the bit, so two processors holding a copy of
     // this bond (newton_bond off) compute the same r and decide a break identically, whichever
@@ -284,16 +288,17 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     if (DAMPED)
       power += dashpot<NEWTON_BOND>(gamma_type[bondlist[n][2]], v, i1, i2, nlocal, delx, dely,
                                     delz, rsq, r, fbond);
-    // (the list's own i1 and i2 compared: with i1 < nlocal the compiler copied both indices
-    // into other registers before the fast-path test, for the call off it; the force's
-    // components made once, before both tests: else newton_bond off made them in each branch)
+    // (the entry's own i1 and i2 compared, from memory: with i1 < nlocal the compiler copied
+    // both indices into other registers before the fast-path test, for the call off it; the
+    // force's components made once, before both tests: else newton_bond off made them in each
+    // branch)
     const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
-    if (NEWTON_BOND || bondlist[n][0] < nlocal) {
+    if (NEWTON_BOND || fast_of[n].i1 < nlocal) {
       f[i1][0] += fx;
       f[i1][1] += fy;
       f[i1][2] += fz;
     }
-    if (NEWTON_BOND || bondlist[n][1] < nlocal) {
+    if (NEWTON_BOND || fast_of[n].i2 < nlocal) {
       f[i2][0] -= fx;
       f[i2][1] -= fy;
       f[i2][2] -= fz;

@@ -130,6 +130,11 @@ class BondCement : public Bond {
   // 65 instructions, and no clear gain in time). The slopes are stored negated, after z2, so that
   // cement_force_near_rest() loads the zone's own by the zone's index: one setae makes both the
   // zone and the index (72 -> 65 instructions per bond with newton_bond on; harmonic 65.3).
+  // The bond's two atoms are copied here as well (40 bytes in all): the loop then follows no
+  // pointer to a bondlist row (65 -> 63 instructions, 77.5 -> 74.1 with newton_bond off; in
+  // time 1.15x -> 1.08x harmonic). They are those of the list when the entry was made, which is
+  // when the list was (refresh_bond_state(): neighbor->ncalls, as LAMMPS rebuilds every bond
+  // list, bond_style hybrid's sub-lists too, at a neighbor build and only then).
   // z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
   // computed, not in zone 1 or 2 at its last look), so that r < r0 + z2 never holds: such a bond
   // goes through law_general(), which records what changes and puts it back on the fast path.
@@ -138,6 +143,7 @@ class BondCement : public Bond {
   struct FastBond {
     double r0;
     double w[3];    // z2, -k1, -k2: cement_force_near_rest()'s
+    int i1, i2;     // bondlist[n][0], [1]: the loop reads no bondlist row on its fast path
   };
   FastBond *fast_bond;
   int maxfast_bond;

@@ -125,10 +125,10 @@ inline double cement_force_near_rest(double r0, const double w[3], double r, int
 {
   const double s = r - r0;
   const double t = w[0] - s;
-  // (written so, GCC makes one setae for both the zone and the index; from `zone` itself or with
-  // a long index it made a branch, or two compares)
-  const int cohesion = (s >= 0.0);
-  zone = ZONE_STOP + cohesion;
+  // (written so, GCC makes one setae for both the zone and the index, and an unsigned index needs
+  // no sign extension; from `zone` itself or with a long index it made a branch, or two compares)
+  const unsigned cohesion = (s >= 0.0);
+  zone = static_cast<int>(ZONE_STOP + cohesion);
   return w[ZONE_STOP + cohesion] * ((t < s) ? t : s);
 }
 
