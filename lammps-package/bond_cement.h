@@ -133,8 +133,8 @@ class BondCement : public Bond {
   // The bond's two atoms are copied here as well (40 bytes in all): the loop then follows no
   // pointer to a bondlist row (65 -> 63 instructions, 77.5 -> 74.1 with newton_bond off; in
   // time 1.15x -> 1.08x harmonic). They are those of the list when the entry was made, which is
-  // when the list was (refresh_bond_state(): neighbor->ncalls, as LAMMPS rebuilds every bond
-  // list, bond_style hybrid's sub-lists too, at a neighbor build and only then).
+  // whenever the list is rebuilt, by the state cache's own rule (refresh_bond_state(): a new
+  // neighbor->ncalls or list length; bond_style hybrid rebuilds its sub-lists at the same steps).
   // z2 is -inf for a bond that must go through law_general() (not a 4-zone law, never
   // computed, not in zone 1 or 2 at its last look), so that r < r0 + z2 never holds: such a bond
   // goes through law_general(), which records what changes and puts it back on the fast path.
