@@ -219,6 +219,37 @@ TEST_F(BondCement, NewtonBondOnOffAgree)
   EXPECT_EQ(nb[1], ct[1]);
 }
 
+// The fast path reads each bond's atoms from its own entry, copied from the bond list when the
+// list is built (FastBond in bond_cement.h): atoms sorted in memory (atom_modify sort, at
+// neighbor builds) must not leave a stale copy. A vibrating, partly broken block, 60 steps with
+// a list rebuilt at every step and the atoms sorted every 5, against the same without sorting.
+TEST_F(BondCement, AtomSortingKeepsTheForcesOnTheirAtoms)
+{
+  std::vector<double> x[2], f[2];
+  double nb[2];
+  for (int sorted = 0; sorted < 2; ++sorted) {
+    restart_instance();
+    command("newton on off");
+    commands(block(4, 3, 3, "p p p", BLOCK_COEFFS));
+    commands(JIGGLE);
+    command(sorted ? "atom_modify sort 5 0.5" : "atom_modify sort 0 0");
+    commands("velocity all create 0.5 8761 loop geom\nneigh_modify every 1 delay 0 check no\n"
+             "fix nve all nve\ntimestep 0.001\nrun 60 post no\n");
+    x[sorted] = gather(lmp, "x");
+    f[sorted] = gather(lmp, "f");
+    nb[sorted] = equal("c_nb");
+  }
+  ASSERT_EQ(x[0].size(), 36u * 3);
+  double fmax = 0.0;
+  for (size_t i = 0; i < x[0].size(); ++i) {
+    EXPECT_NEAR(x[0][i], x[1][i], 1e-9);    // the same motion but for the order of the sums
+    EXPECT_NEAR(f[0][i], f[1][i], 1e-6);
+    fmax = std::max(fmax, std::fabs(f[0][i]));
+  }
+  EXPECT_GT(fmax, 1.0);
+  EXPECT_EQ(nb[0], nb[1]);
+}
+
 TEST_F(BondCement, SingleMatchesComputeAndReportsZones)
 {
   commands(block(4, 3, 3, "p p p", BLOCK_COEFFS));
