@@ -123,7 +123,7 @@ class BondCement : public Bond {
   // The 4-zone laws' fast path (fixed or instant-set rest length, zone 1 or 2 at the last look and
   // now): the loop reads the bond's rest length, the width of its cohesion zone (relative
   // widths scaled by r0, as zones_at() makes them: the same bits) and the slopes of zones 1-2
-  // from one per-bond array in bond-list order (32 contiguous bytes), and no bond store row,
+  // from one per-bond array in bond-list order (40 contiguous bytes), and no bond store row,
   // state byte, type or per-type array (the slopes per type cost a load of the type, its scaling
   // and one more base pointer, which the compiler kept on the stack: 7 instructions per bond of
   // 82; session 8 measured a 16-byte entry {r0, z2} with the slopes per type again: 70 instead of

@@ -117,7 +117,7 @@ inline CementZonesPrepared cement_prepare(const CementZones &p)
 // r < r0 + z2 (the prepared r1).
 // Without a branch: a bond at rest crosses r0 twice per vibration, so a branch on the sign of
 // s = r - r0 is mispredicted about every other bond, which costs more than the whole harmonic
-// bond. With t = z2 - s (> s here), F = -k min(s, t), k = k1 for s < 0 (there min(s, t) = s)
+// bond. With t = z2 - s (> 0 here), F = -k min(s, t), k = k1 for s < 0 (there min(s, t) = s)
 // and k2 for s >= 0: the slope is a load indexed by the zone, which the sign test makes (not a
 // branch, not a select), and min() is one minsd. F is -k1 s, -k2 s or -k2 t, exactly as the
 // two-branch form (but for the sign of a zero force).
