@@ -275,7 +275,7 @@ TEST(FixDtAdvisorRuns, DampedPairBoundedBelowTheLimitAndBlowsUpAbove)
 
 TEST(FixDtAdvisorRuns, Figure15WallWarnedAt2e4NotAtItsTimestep)
 {
-  // inputs/fig15_lego_wall.in (links twice critical, gamma 2 N s/m on 1 g masses): it blows up
+  // inputs/fig15_lego_wall.in (links 1.8 times critical, gamma 1.8 N s/m on 1 g masses): it blows up
   // at dt = 2e-4 s (LAMMPS's "Too many neighbor bins" in the first row's settling); the
   // advisor warns there, and not at the scene's 1e-4 (5e-5 before issue 16). Short settling and
   // strike: only the set-ups' warnings are looked at.
