@@ -62,7 +62,11 @@ want() { [ -z "$ONLY" ] || [[ $ONLY == *",$1,"* ]]; }
 save() {
   local sec=$1; shift
   for v in "$@"; do printf '%s\n' "${!v}" > "$DATA/$v.md"; done
-  echo "$sec: $(date -u '+%F %H:%M UTC'), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown), LAMMPS $LV, load $(cut -d' ' -f1-3 /proc/loadavg), $REPS repetition(s) of $STEPS steps" > "$DATA/$sec.stamp"
+  # the CPUs the run was allowed (`taskset -c N tools/run-benchmarks.sh ...`): on a shared host one
+  # of them can run 30 % slower than the other for a while (doc/benchmarks.md, session 8)
+  local cpus
+  cpus=$(taskset -pc $$ 2> /dev/null | sed 's/.*: //') || cpus=unknown
+  echo "$sec: $(date -u '+%F %H:%M UTC'), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown), LAMMPS $LV, load $(cut -d' ' -f1-3 /proc/loadavg), CPUs ${cpus:-unknown}, $REPS repetition(s) of $STEPS steps" > "$DATA/$sec.stamp"
 }
 # load SECTION VAR...: the stored tables of a section that did not run this time
 load() {
