@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # lammps-cement: the CEMENT package for LAMMPS, built as a plugin (cementplugin.so),
 # with its builders (tools/) and tests (tests/).
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # The CEMENT package as a LAMMPS plugin, after LAMMPS's examples/plugins.
 # Every style is one header/source pair named the LAMMPS way (bond_cement.h/.cpp, class BondCement)
 # carrying the usual BondStyle()/PairStyle()/FixStyle()/ComputeStyle() macro. The plugin entry

@@ -1,6 +1,13 @@
 /* ----------------------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    bond_style cement: the breakable, instant-set cement of Luciani & Godard
    (AFIG 1997, section 5, Figure 10). A 4-zone piecewise-linear law (stop,
    cohesion, anti-reassembly, free) or a general node law, force along the
@@ -20,6 +27,7 @@
 #include "fix_cement_break_records.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -38,6 +46,19 @@
 using namespace LAMMPS_NS;
 using namespace CementKernel;
 
+static const char cite_cement[] =
+    "CEMENT package, bond style cement: https://hal.science/hal-00491654\n\n"
+    "@InProceedings{LucianiGodard1997,\n"
+    " author =    {Luciani, Annie and Godard, Arnaud},\n"
+    " title =     {Construction d'objets physiques obtenus par assemblage physique:\n"
+    "              mod\\`eles et animation},\n"
+    " booktitle = {AFIG 97, 5e Journ\\'ees de l'Association Fran\\c{c}aise\n"
+    "              d'Informatique Graphique},\n"
+    " address =   {Rennes, France},\n"
+    " year =      {1997},\n"
+    " note =      {HAL Id: hal-00491654}\n"
+    "}\n\n";
+
 
 /* ---------------------------------------------------------------------- */
 
@@ -51,6 +72,7 @@ BondCement::BondCement(LAMMPS *_lmp) :
     id_fix_bond_history(nullptr), fix_bond_history(nullptr), history_deleted(0),
     breaks(_lmp, "BOND_CEMENT_HISTORY")
 {
+  if (lmp->citeme) lmp->citeme->add(cite_cement);
   writedata = 1;
   // a broken bond stays in the topology as type 0 (as bond_style quartic): partial_flag makes
   // LAMMPS's neighbor lists skip type-0 bonds before they look for the partner atom, so that

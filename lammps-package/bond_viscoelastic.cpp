@@ -1,6 +1,13 @@
 /* ----------------------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    bond_style viscoelastic: F = -k (r - r0) - gamma (v_ij . u_ij) along the
    bond, E = k (r - r0)^2 / 2; r0 = 0 is the isotropic zero-length spring
    F_i = -k (x_i - x_j) - gamma (v_i - v_j). See doc/bond_viscoelastic.rst.

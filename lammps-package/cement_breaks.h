@@ -1,6 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    What a break of bond_style cement does besides stopping the force: the
    bond turns type 0 (as bond_style quartic does), the pair leaves the
    special lists (special/update yes), it is counted by the zone it came

@@ -1,6 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    The range check of one coefficient where it is read (pair_coeff,
    bond_coeff, read_restart, fix adapt through init_one()/init_style()),
    with the message every style of the package gives: the coefficient as

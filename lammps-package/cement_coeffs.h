@@ -1,6 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    The coefficients of bond_style cement: one CementLaw per bond type, read
    from a bond_coeff line (zones, nodes or a named entry of a cement file),
    checked, and written back to data files. The one check serves bond_coeff,

@@ -1,6 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    What differs between the LAMMPS versions the plugin is built against
    (LAMMPS 4Feb2025 and 4Jul2026, tools/setup.sh), in one place. Not a
    style. CEMENT_LAMMPS_VERSION (yyyymmdd) comes from version.h through

@@ -1,6 +1,13 @@
 /* ----------------------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    The "Cement Bonds" data-file sections read back into the bond history of
    bond_style cement. See cement_data_section.h and doc/bond_cement.rst.
 ------------------------------------------------------------------------- */

@@ -1,6 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    The "Cement Bonds" sections of a data file, read back into the bond
    history of bond_style cement, and the check of what a history holds
    (from a restart file, a data file or an earlier run). Not a style.

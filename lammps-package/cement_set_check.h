@@ -1,5 +1,10 @@
 /* -*- c++ -*- ----------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_CEMENT_SET_CHECK_H

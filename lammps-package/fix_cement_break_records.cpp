@@ -1,6 +1,13 @@
 /* ----------------------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    fix CEMENT/BREAK/RECORDS: the break records of bond_style cement for
    dump local, none lost (see the header). See doc/bond_cement.rst.
 ------------------------------------------------------------------------- */

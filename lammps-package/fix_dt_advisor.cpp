@@ -1,6 +1,13 @@
 /* ----------------------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    fix dt/advisor: largest stable velocity-Verlet timestep from the scene's
    stiffnesses, dampings and masses (block-Gershgorin bounds on both, the
    damped limit of kernels/stability.h), warning above it, and a guard

@@ -1,6 +1,13 @@
 /* ----------------------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    fix ground: the ground of Luciani & Godard (1997) for point masses. A
    plane (the limit of the paper's huge sphere) or the paper's hollow sphere;
    visco-elastic normal contact that never pulls; dry friction with static

@@ -1,6 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    The sub-styles of bond_style hybrid and pair_style hybrid (hybrid/overlay,
    hybrid/scaled), in their order, or the style itself when it is not a
    hybrid. Not a style: no source next to it (lammps-package/CMakeLists.txt).

@@ -1,6 +1,13 @@
 /* ----------------------------------------------------------------------
    CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
 
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    pair_style bumper: the visco-elastic bumpers between masses (paper 5.2,
    SPEC 1.3). For r < L: F = max(0, k (L - r) - gamma v_n) along the line of
    centres, E = k (L - r)^2 / 2; nothing beyond L. See doc/pair_bumper.rst.

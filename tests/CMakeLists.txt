@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # lammps-cement tests. Every test is found by its file name, so adding a test needs no edit here:
 #   unit/test_*.cpp          kernel tests (GoogleTest, no LAMMPS)
 #   lammps/test_*.cpp        LAMMPS-driven tests through the library interface (GoogleTest)
@@ -184,6 +185,7 @@ set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 600
 # Debian source package, its SHA256, its patches) into an empty cache, through the same code path
 # as tools/setup.sh on a fresh machine, without the build
 add_test(NAME setup.scripts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_scripts.sh)
+add_test(NAME setup.licence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_licence.sh)
 if(CEMENT_LAMMPS_VERSION EQUAL 20250204 OR CEMENT_LAMMPS_VERSION EQUAL 20260704)
   add_test(NAME setup.fetch_fresh COMMAND sh -c
     "cache=$(mktemp -d) && LAMMPS_CEMENT_CACHE=$cache LAMMPS_CEMENT_LAMMPS=${CEMENT_LAMMPS_VERSION} \

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # lammps-cement tools: the atom builders (cement-build), C++17 with Eigen, no LAMMPS needed.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

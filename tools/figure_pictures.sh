@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # The pictures of one of the paper's figures (Luciani & Godard 1997, Figures 11 to 15): the
 # panels side by side and an animation, from the scene script's own `dump image` frames.
 #

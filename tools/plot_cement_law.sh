@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # Draws doc/img/cement_law.png: force and energy of bond_style cement against the distance, for
 # the paper's three cements (potentials/luciani_godard_1997.cement, r0 = 1 m) and one node law,
 # evaluated by LAMMPS itself through the plugin (a pair of masses moved step by step).

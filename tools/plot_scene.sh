@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # Plots a scene's history: broken cement bonds and fragments (bond-connected pieces) against
 # time, from the history.txt the scene scripts of inputs/ write (fix print: time, broken
 # bonds, fragments; more columns are ignored). Writes DIR/history.png.

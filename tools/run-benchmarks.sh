@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # Reruns the benchmarks of lammps-cement and regenerates doc/benchmarks.md (tables, plot, machine).
 #
 #   tools/run-benchmarks.sh                  # full: >= 300k bonds, 5 repetitions; writes doc/

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # The main job: set everything up on a fresh machine, then run the main scene end to end.
 #   tools/run-main.sh [input.in] [extra lmp args...]     (default: the scene named below)
 # Pictures and logs go to inputs/out/<scene>/.

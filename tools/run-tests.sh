@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # Run every test of lammps-cement (kernels, LAMMPS-driven, MPI, LAMMPS's force-style harness,
 # builders, input-script smoke runs). Sets everything up first on a fresh machine.
 #   tools/run-tests.sh [ctest args]           against the default LAMMPS (4Jul2026), in build/

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 """The outcome of a paper scene, as the paper tells it (Luciani & Godard 1997, section 6).
 
 Classifies one run of a column (Figures 12, 13) or a wall (Figures 14, 15) from the record the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # lammps-cement set-up: the one path both README commands go through.
 #
 #   tools/setup.sh               install what is missing, provide a LAMMPS, build the plugin and tests
@@ -55,7 +56,7 @@ LAMMPS_CMAKE_FLAGS=(
   -D CMAKE_BUILD_TYPE=Release
   -D BUILD_SHARED_LIBS=on
   -D BUILD_MPI=on
-  -D BUILD_OMP=off
+  -D BUILD_OMP=on -D PKG_OPENMP=on   # threads: the /omp styles (doc/accelerated.md)
   -D LAMMPS_EXCEPTIONS=on
   -D WITH_PNG=on -D WITH_JPEG=on -D WITH_GZIP=on -D WITH_FFMPEG=off
   -D DOWNLOAD_POTENTIALS=off

@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    CEMENT package: the visco-elastic bumper ("butee visco-elastique",
    paper 5.2, SPEC 1.3) between two masses closer than a threshold L.
    Header-only, no LAMMPS: used by pair_style bumper and the kernel tests.

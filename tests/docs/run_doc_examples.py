@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 """The docs as tests: every code example of README.md, doc/*.md and doc/*.rst runs as written.
 
 Usage: run_doc_examples.py REPO BUILD [--list] [--only FILE ...]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 """The docs-as-tests extractor catches what it must (ctest docs.extractor): a page with a failing
 LAMMPS example, a plugin that does not load, a shell example that fails, a block without a
 language, an indented code block and a skip without a reason must fail the run and be named

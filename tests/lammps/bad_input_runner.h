@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    lammps-cement bad-input suite (issue 11): the case files and the runner
    shared by test_bad_input.cpp (1 rank, builder cases) and mpi_bad_input.cpp
    (2 ranks). The format of tests/bad_input/*.cases (also in

@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    The set cement network whose history (captured rest lengths, states,
    break counts) must survive data files and restarts (issue 3), shared by
    the serial test (test_bond_cement.cpp) and the 2-rank one

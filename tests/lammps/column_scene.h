@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    The column scene of the paper's Figures 11-13 (inputs/column.in) as the
    tests run it and the outcomes they assert, shared by the serial test
    (test_scenes.cpp) and the 2-rank one (mpi_scenes.cpp).

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // The bad-input suite (issue 11), 2-rank part: the cases of tests/bad_input/*.cases with
 // `ranks: 2`, each in a LAMMPS instance on both ranks of MPI_COMM_WORLD (the serial ones are in
 // test_bad_input.cpp). Format and assertions: bad_input_runner.h, tests/bad_input/README.md.

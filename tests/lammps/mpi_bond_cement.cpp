@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // bond_style cement on 1 and 2 MPI ranks (issue 3): a bar in tension breaks the same bonds at
 // the same steps, with newton_bond on and off, and also when the bar (and its weak plane)
 // straddles the periodic boundary. Run as `mpirun -np 2`: rank 0 first runs each scene alone

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // Stability at the extremes on 2 MPI ranks (issue 7): 2500 cement bonds breaking in the same
 // step are counted exactly once each, at the same step, on 1 rank and on 2 ranks, with
 // newton_bond on and off. The processor boundary is put between the two cemented layers, so

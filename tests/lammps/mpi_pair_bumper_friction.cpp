@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // pair_style bumper with friction on 1 and 2 MPI ranks: the same trajectory and the same ledger
 // (issue 14). The friction history of a pair lives in fix NEIGH_HISTORY and must follow its
 // atoms across processors and neighbour-list rebuilds. Run as `mpirun -np 2`: rank 0 first runs

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // The paper's column scenes (Figures 11, 12, 13) on 2 MPI ranks: the same script
 // inputs/column.in and the same assertions as tests/lammps/test_scenes.cpp, the LAMMPS instance
 // spread over both ranks (run as `mpirun -np 2`).

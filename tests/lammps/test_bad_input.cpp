@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // The bad-input suite (issue 11), serial part: every case of tests/bad_input/*.cases without
 // `ranks: 2` (those run in mpi_bad_input.cpp), LAMMPS cases and builder cases (`command:`).
 // Each LAMMPS case runs in a fresh instance in a fresh temporary folder (its working directory),

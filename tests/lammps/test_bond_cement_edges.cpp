@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // bond_style cement off the shipped demos (issue 11): valid input that crashed, files that lost
 // data, nonsense that was accepted, counts under the wrong zone. Each case of the issue is a
 // test here; the error texts are asserted so that a message cannot silently lose its cause.

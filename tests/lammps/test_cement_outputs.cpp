@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // The outputs people expect from a cement scene (issue 12): the set check of bond_style cement
 // (property P1, cement_set_check.h), compute cement/damage/atom, compute cement/fragments, the
 // named columns of the break records, and the scenes' output folders.

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // LAMMPS-driven tests of compute cement/dissipated and the dissipation ledgers of bond_style
 // viscoelastic and pair_style bumper (issue 7, the "energy error" of a scene):
 // E_kin + E_pot + dissipated is constant up to the integration error, which shrinks with dt.

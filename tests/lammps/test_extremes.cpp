@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // Stability at the extremes (issue 7): behaviour asserted, never timing.
 //   - stiffnesses 1e-3 .. 1e9 N/m and masses 1e-6 .. 1 kg in one scene, at the advisor's timestep
 //   - zero-length links, coincident masses

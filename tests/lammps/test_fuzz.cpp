@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // The bad-input fuzzer (issue 11): random coefficient and argument lines of every style and fix
 // of the package (bond_coeff cement/viscoelastic and under hybrid, bond_style cement, pair_style
 // and pair_coeff bumper, fix ground, fix dt/advisor, the two computes: valid-looking and garbage

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // The dry-stone wall (issue 14): inputs/dry_stone_wall.in, the Lego wall of Figure 15 without
 // cement, held by its weight and the dry friction of pair_style bumper between the masses of its
 // blocks. It stands under gravity; the same wall on ice (no friction between the blocks)

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // LAMMPS-driven tests of pair_style bumper's dry friction (issue 14): the ground's contact law
 // (kernels/ground_contact.h) between two masses, with its history in fix NEIGH_HISTORY.
 // Analytic checks (a slider stopping after v0^2 / (2 mu_d g), a block on an incline that sticks

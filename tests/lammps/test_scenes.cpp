@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // The paper's column scenes (Luciani & Godard 1997, Figures 11, 12, 13; issue 6): the full
 // scripts inputs/column.in (via the fig1x.in cements) run in the LAMMPS library, and the
 // outcomes are asserted from the counted fragments (bond-connected pieces, compute

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // The paper's walls (Luciani & Godard 1997, Figures 14 and 15; issue 6): the full scripts
 // inputs/fig14_hexa_wall.in and inputs/fig15_lego_wall.in (both through inputs/scene_wall.in)
 // run in the LAMMPS library; the outcomes are measured and asserted: Figure 14 (hexa wall, no

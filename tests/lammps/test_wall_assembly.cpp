@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // Walls built by physical assembly (issue 13, inputs/wall_assembly.in through
 // inputs/scene_wall.in -var construction assembled): a small Lego wall (2 rows x 3 atoms) is
 // built row by row, each row settling on bumpers and the ground before its cement is set; then

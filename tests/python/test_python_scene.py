@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 """A cement scene driven from Python (README.md, "Python"): LAMMPS's own Python module with the
 CEMENT plugin loaded from LAMMPS_PLUGIN_PATH, the break counts, the per-atom damage and the
 fragments read back as numpy arrays over time, and a plot of them written to a file.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 """tools/scene_outcome.py on made-up records whose outcome is known by construction.
 
 Each case writes a track.dump and a log.lammps with a TRACK line as the scene scripts do: atoms of

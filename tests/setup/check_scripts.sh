@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # Every shell script of the project parses (bash -n) and passes shellcheck (issue 11).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."

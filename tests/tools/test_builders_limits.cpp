@@ -1,4 +1,13 @@
 /* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    lammps-cement: the builders' limits (issue 11). Large atoms are relaxed
    and checked with sparse matrices (and agree with the dense path where
    both run); what cannot fit is refused at once with the memory it would

@@ -1,4 +1,13 @@
 /* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    lammps-cement: inputs/large_wall.in at a small size (10,600 masses), on
    1 and 2 MPI ranks: the wall is built in LAMMPS from the molecule
    template (create_atoms mol on a lattice, create_bonds many for the

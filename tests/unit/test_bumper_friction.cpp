@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
 // Kernel tests of the bumper's dry friction (issue 14): bumper_friction_pair() is the ground's
 // contact law on the relative motion of two masses, the same normal force as the bumper, the
 // history equal and opposite seen from the other mass, and the mixing rules.

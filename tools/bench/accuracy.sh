@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # Speed against accuracy on a scene of the paper: the Figure 12 column (SCENE=fig12, default:
 # inputs/fig12.in -> inputs/column.in) or the Lego wall of Figure 15 (SCENE=fig15_lego_wall,
 # inputs/scene_wall.in): the same scene for each choice a user can make through the scene's

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 """Read LAMMPS logs of tools/bench/*.in and write the cost tables of doc/benchmarks.md.
 
 Each run in a log is preceded by a line "BENCH <name>"; the Section lines of LAMMPS's timing

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # Whole scenes of the paper (inputs/fig11.in .. fig15_lego_wall.in) on 1 and 2 MPI ranks: steps per
 # second and simulated seconds per wall-clock second at the scene's own timestep and at the paper's
 # 1 kHz, from each scene's SUMMARY line (strike phase) and LAMMPS's Loop time; a Markdown table.

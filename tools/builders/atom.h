@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    lammps-cement builders: the data every stage of the pipeline
    (geometry -> links -> check -> write) passes on. No globals: each
    stage takes what it needs and returns a value.

@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    lammps-cement builders: cement-build scene, any structure of the builder's
    atoms (and of atoms given as lists of masses and links) placed at
    positions and orientations read from a small text file, written to one

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # Corrupts a file that a bad-input case wrote (tests/bad_input/README.md); from a LAMMPS script:
 #   shell sh ${CASES}/setups/corrupt.sh OPERATION FILE ARGS...
 #

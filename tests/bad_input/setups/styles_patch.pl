@@ -1,4 +1,5 @@
 #!/usr/bin/perl
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 # styles_patch.pl FILE OLD NEW [last]: overwrite the first (or, with 'last', the last) 8-byte
 # double equal to OLD in FILE (a restart file) with NEW (a number, nan, inf or -inf), to make the
 # corrupt restart files of styles.cases from a script (shell perl ...).
