@@ -17,22 +17,30 @@
      normal      Fn = max(kn delta - gamma_n vn, 0)          never pulls
      tangential  xi += vt dt   (spring anchored where contact began)
                  Ft' = -kt xi - gamma_t vt                   trial force
-                 sticking: stays stuck while |Ft'| <= mu_s Fn
+                 sticking: stays stuck while the spring holds no more than
+                           the static limit, kt |xi| <= mu_s Fn (touching
+                           down, the whole |Ft'|); the force is Ft', its
+                           dashpot's share cut where |Ft'| > 2 mu_s Fn
                  sliding:  Ft = mu_d Fn Ft'/|Ft'|; the anchor slides along
                            the motion, -Ft'/|Ft'|, just far enough that the
                            spring holds no more than mu_d Fn:
                            lambda = max(0, xi . (-u) - mu_d Fn / kt), u = Ft'/|Ft'|;
                            the dashpot carries the rest of Ft (the spring is
-                           never loaded with the dashpot's force); keeps
-                           sliding while |Ft'| > mu_d Fn, sticks again below
+                           never loaded with the dashpot's force)
+                 a slide ends when the slip velocity falls to or through
+                 zero (vt . xi <= 0: the mass no longer moves ahead of its
+                 anchor), or when |Ft'| <= mu_d Fn: the contact is then held
+                 again up to mu_s Fn, whichever way the slip went, so that a
+                 mass launched up a slope with atan(mu_d) < theta < atan(mu_s)
+                 stops and stays
      energy      kn delta^2/2 + kt |xi|^2/2
    A slip never raises the spring's energy. The slider alone dissipates by
    friction: lambda times its force, by the trapezoidal rule from the
    tangential force of the step before to mu_d Fn (what velocity-Verlet's
    trapezoidal work ledger books for it; in a steady slide mu_d Fn v dt), >= 0.
-   (Before, xi = -(Ft + gamma_t vt)/kt put the dashpot's force into the spring:
-   touching down sliding, the spring took gamma_t v and gave it back as
-   energy, and sliding masses were stuck again while they still moved.)
+   The spring holds only what the slider passes on: were it loaded with the
+   dashpot's force, a mass touching down while sliding would store gamma_t v
+   in it and get it back as energy.
    At the set-up of a run (update = false) the state is the stored one: the
    force is made from the stored history, capped at mu_d Fn if it exceeds the
    state's limit, and nothing is decided or advanced.
@@ -75,6 +83,29 @@ struct GroundForce {
 inline double dot3(const double a[3], const double b[3])
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// The force of a held contact, spring -kt s plus dashpot -gamma_t vt, in ft: the dashpot's share
+// is cut (by the factor returned, in [0, 1], that scales its power too) where the total would
+// pass twice the static limit, 2 mu_s Fn. A contact ringing under a load within the limit never
+// reaches that (its total overshoots the load by 13 % critically damped, 100 % undamped); only a
+// mass set moving while held does, until its spring passes the limit a step or two later, and
+// the cut keeps it from being braked much harder than a slip would brake it.
+inline double held_dashpot(const GroundContact &p, double fn, const double s[3],
+                           const double vt[3], double ft[3])
+{
+  const double lim = 2.0 * p.mu_s * fn;
+  if (dot3(ft, ft) <= lim * lim) return 1.0;
+  // |fs + a fd| = lim with fs = -kt s (|fs| <= mu_s Fn < lim), fd = -gamma_t vt: the root a in (0, 1)
+  double fs[3], fd[3];
+  for (int d = 0; d < 3; ++d) {
+    fs[d] = -p.kt * s[d];
+    fd[d] = -p.gamma_t * vt[d];
+  }
+  const double a2 = dot3(fd, fd), b = dot3(fs, fd), c = dot3(fs, fs) - lim * lim;
+  const double a = (-b + std::sqrt(std::max(0.0, b * b - a2 * c))) / a2;
+  for (int d = 0; d < 3; ++d) ft[d] = fs[d] + a * fd[d];
+  return a;
 }
 
 // The contact of one mass. delta: penetration; n: unit normal out of the ground; v: velocity
@@ -133,32 +164,58 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
       for (int d = 0; d < 3; ++d) s[d] *= len0 / len1;
   }
   if (p.kt == 0.0) s[0] = s[1] = s[2] = 0.0;
+  const double s_before[3] = {s[0], s[1], s[2]};
   if (update && p.kt > 0.0)
     for (int d = 0; d < 3; ++d) s[d] += vt[d] * dt;
 
   double ft[3];
   for (int d = 0; d < 3; ++d) ft[d] = -p.kt * s[d] - p.gamma_t * vt[d];
   const double ftrial = std::sqrt(dot3(ft, ft));
-  const double mu = (state == GROUND_SLIDE) ? p.mu_d : p.mu_s;
+  // a slide ends when the slip velocity falls to or through zero: the mass no longer moves
+  // along its slip (the spring's stretch, the mass ahead of its anchor; without a spring the
+  // opposite of the friction of the step before). The contact is then held again up to mu_s.
+  bool sliding = (state == GROUND_SLIDE);
+  if (sliding && update) {
+    const double *along_slip = (p.kt > 0.0) ? s_before : nullptr;
+    double minus_ft_prev[3];
+    if (!along_slip && ft_prev) {
+      for (int d = 0; d < 3; ++d) minus_ft_prev[d] = -ft_prev[d];
+      along_slip = minus_ft_prev;
+    }
+    if (along_slip && dot3(vt, along_slip) <= 0.0) sliding = false;
+  }
+  // While the anchor holds, the static limit bounds the spring, the elastic part of the force;
+  // the dashpot damps the mass on it in parallel. Testing spring + dashpot instead would let a
+  // held mass slip on its own ringing: loaded suddenly (as when a slide ends), a critically
+  // damped spring-dashpot's total overshoots its static load by 13 %, its spring never does.
+  // Touching down (free before), sliding, or without a spring, the whole trial force is tested.
+  const bool held = (state == GROUND_STICK) || (state == GROUND_SLIDE && !sliding);
+  const double fspring = p.kt * std::sqrt(dot3(s, s));
+  const double ftest = (held && p.kt > 0.0) ? fspring : ftrial;
+  const double mu = sliding ? p.mu_d : p.mu_s;
   const double cap = p.mu_d * fn;
   int newstate;
   if (!update && state != GROUND_FREE) {
     // set-up: the stored state, the stored spring; a force beyond the state's limit (the
     // velocities were changed between runs) is what a slip would give
     newstate = state;
-    if (ftrial > mu * fn) {
+    if (ftest > mu * fn) {
       const double scale = (ftrial > 0.0) ? cap / ftrial : 0.0;
       for (double &c : ft) c *= scale;
     } else if (state == GROUND_STICK) {
-      out.pdamp += p.gamma_t * dot3(vt, vt);
+      out.pdamp += held_dashpot(p, fn, s, vt, ft) * p.gamma_t * dot3(vt, vt);
     }
-  } else if (ftrial > mu * fn) {
+  } else if (ftest > mu * fn) {
     newstate = GROUND_SLIDE;
     // the force is cap u, u = Ft'/|Ft'|; the anchor slides along the motion, -u, by lambda, just
     // enough that the spring's part along it holds no more than cap (s = mass - anchor, so the
     // spring shortens: s += lambda u); the dashpot carries the rest of the force
+    // (a spring past the limit with the dashpot cancelling it: the spring's direction)
     double u[3];
-    for (int d = 0; d < 3; ++d) u[d] = ft[d] / ftrial;
+    if (ftrial > 0.0)
+      for (int d = 0; d < 3; ++d) u[d] = ft[d] / ftrial;
+    else
+      for (int d = 0; d < 3; ++d) u[d] = -p.kt * s[d] / fspring;
     if (update && p.kt > 0.0) {
       const double along = -dot3(s, u);
       const double lambda = std::max(0.0, along - cap / p.kt);
@@ -176,7 +233,7 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
     out.pdamp += std::max(0.0, -dot3(fd, vt));
   } else {
     newstate = GROUND_STICK;
-    out.pdamp += p.gamma_t * dot3(vt, vt);
+    out.pdamp += held_dashpot(p, fn, s, vt, ft) * p.gamma_t * dot3(vt, vt);
   }
 
   for (int d = 0; d < 3; ++d) out.f[d] = fn * n[d] + ft[d];
