@@ -43,37 +43,50 @@ const char *name_of(Contact c)
 // A unit mass (group `mover`, its position and velocity along x in v_x and v_v) resting on a flat
 // contact at z = 0 of stiffness k (normal and tangential, critically damped: gamma = 2 sqrt(k)),
 // moving along x, under gravity tilted by atan(tan_theta) (downhill = +x); the contact's energy is
-// in pe, its dissipation in v_lost, the friction's part of it in v_fric. The ground sphere is a hollow sphere of radius L about (0, 0, L): as flat
-// for the mover as the bumper's partner, a mass L below it that is never integrated.
-std::string scene(Contact c, double k, double tan_theta, double mu_s, double mu_d)
+// in pe, its dissipation in v_lost, the friction's part of it in v_fric. The ground sphere is a
+// hollow sphere of radius L about (0, 0, L): as flat for the mover as the bumper's partner, a
+// mass L below it that is never integrated. models() is what a restart file does not hold.
+std::string models(Contact c, double k, double tan_theta, double mu_s, double mu_d,
+                   bool restarted = false)
 {
-  const double KC = k, GAMMA = 2.0 * std::sqrt(k);
   const double cs = 1.0 / std::sqrt(1.0 + tan_theta * tan_theta), sn = tan_theta * cs;
-  const std::string law = "kt " + num(KC) + " gamma_t " + num(GAMMA) + " mu_s " + num(mu_s) +
-      " mu_d " + num(mu_d);
-  std::string s = "units si\natom_style atomic\natom_modify map array\nboundary f f f\n"
-                  "comm_modify vel yes\nregion box block -1500 1500 -1500 1500 -1500 1500\n"
-                  "create_box 2 box\nmass * 1.0\n";
-  const double delta = G * cs / KC;    // the penetration at rest
+  const std::string law = "kt " + num(k) + " gamma_t " + num(2.0 * std::sqrt(k)) + " mu_s " +
+      num(mu_s) + " mu_d " + num(mu_d);
+  std::string s = "group mover type 2\ncomm_modify vel yes\n";
   if (c == BUMPER) {
-    s += "create_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single 0 0 " + num(L - delta) +
-        " units box\ngroup mover type 2\npair_style bumper " +
-        num(L + 0.5) + "\npair_coeff * * " + num(KC) + " " + num(L) + " " + num(GAMMA) + " " +
-        law + "\ncompute lost all cement/dissipated\nvariable lost equal c_lost\n"
-        "variable fric equal c_lost[5]\n";
+    if (!restarted)
+      s += "pair_style bumper " + num(L + 0.5) + "\npair_coeff * * " + num(k) + " " + num(L) + " " +
+          num(2.0 * std::sqrt(k)) + " " + law + "\n";
+    s += "compute lost all cement/dissipated\nvariable lost equal c_lost\n"
+         "variable fric equal c_lost[5]\n";
   } else {
-    s += "create_atoms 2 single 0 0 " + num(-delta) + " units box\ngroup mover type 2\n";
     s += c == GROUND_PLANE
-        ? "fix floor all ground plane z 0 kn " + num(KC) + " gamma_n " + num(GAMMA) + " " + law
-        : "fix floor all ground sphere 0 0 " + num(L) + " " + num(L) + " kn " + num(KC) +
-            " gamma_n " + num(GAMMA) + " " + law;
+        ? "fix floor all ground plane z 0 kn " + num(k) + " gamma_n " + num(2.0 * std::sqrt(k)) +
+            " " + law
+        : "fix floor all ground sphere 0 0 " + num(L) + " " + num(L) + " kn " + num(k) +
+            " gamma_n " + num(2.0 * std::sqrt(k)) + " " + law;
     s += "\nfix_modify floor energy yes\nvariable lost equal f_floor[5]+f_floor[6]\n"
          "variable fric equal f_floor[5]\n";
   }
   const std::string id = (c == BUMPER) ? "2" : "1";
   return s + "fix g mover gravity " + num(G) + " vector " + num(sn) + " 0 " + num(-cs) +
       "\nfix_modify g energy yes\nfix 1 mover nve\ntimestep 1e-4\nthermo 0\n"
-      "variable x equal x[" + id + "]\nvariable v equal vx[" + id + "]\nrun 2000 post no\n";
+      "variable x equal x[" + id + "]\nvariable v equal vx[" + id + "]\n";
+}
+
+std::string scene(Contact c, double k, double tan_theta, double mu_s, double mu_d)
+{
+  const double cs = 1.0 / std::sqrt(1.0 + tan_theta * tan_theta);
+  std::string s = "units si\natom_style atomic\natom_modify map array\nboundary f f f\n"
+                  "region box block -1500 1500 -1500 1500 -1500 1500\ncreate_box 2 box\n"
+                  "mass * 1.0\n";
+  const double delta = G * cs / k;    // the penetration at rest
+  if (c == BUMPER)
+    s += "create_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single 0 0 " + num(L - delta) +
+        " units box\n";
+  else
+    s += "create_atoms 2 single 0 0 " + num(-delta) + " units box\n";
+  return s + models(c, k, tan_theta, mu_s, mu_d) + "run 2000 post no\n";
 }
 
 // the rows of a `fix vector` (every sample it took) of n values (n = 1: a global vector)
@@ -116,6 +129,13 @@ std::vector<Slip> slips_of(const std::vector<std::vector<double>> &s, double vth
 }
 
 }    // namespace
+
+// a spring K whose end moves at V from where the mover was at time v_t0 (v_xa)
+std::string drive(double K, double V)
+{
+  return "variable fx equal " + num(K) + "*(" + num(V) + "*(time-v_t0)-(v_x-v_xa))\n"
+         "fix pull mover addforce v_fx 0 0\nvariable t equal time-v_t0\n";
+}
 
 class FrictionRestick : public LammpsTest, public ::testing::WithParamInterface<Contact> {};
 
@@ -172,10 +192,8 @@ TEST_P(FrictionRestick, SpringBlockStickSlip)
   const double y0 = ((mu_s - mu_d) * N + tau * K * V) / K, w = std::sqrt(K);
   const double t_slip = (2.0 * M_PI - 2.0 * std::atan(y0 * w / V)) / w;
   const double d_slip = V * t_slip + 2.0 * y0, t_stick = 2.0 * y0 / V;
-  commands(scene(GetParam(), k, 0.0, mu_s, mu_d) +
-           "variable xa equal $(v_x:%.17g)\nvariable t0 equal $(time:%.17g)\n"
-           "variable fx equal " + num(K) + "*(" + num(V) + "*(time-v_t0)-(v_x-v_xa))\n"
-           "fix pull mover addforce v_fx 0 0\nvariable t equal time-v_t0\n"
+  commands(scene(GetParam(), k, 0.0, mu_s, mu_d) + "variable xa equal $(v_x:%.17g)\n"
+           "variable t0 equal $(time:%.17g)\n" + drive(K, V) +
            "fix s all vector 2 v_t v_x v_v\nrun 60000 post no");
   const auto sl = slips_of(rows_of(lmp, "s", 3), 2e-3, 1e-3);
   ASSERT_GE(sl.size(), 4u) << name_of(GetParam());
@@ -273,3 +291,47 @@ INSTANTIATE_TEST_SUITE_P(Contacts, FrictionRestick,
                                                   : (i.param == GROUND_SPHERE ? "GroundSphere"
                                                                               : "Bumper"));
                          });
+
+// The spring-block written in the middle of a slip and read back: the slide, its end, the stick
+// that follows and the next slip go as in the run that was not interrupted.
+TEST_P(FrictionRestick, RestartMidSlipContinuesThroughTheRestick)
+{
+  const std::string file = std::string(CEMENT_BINARY_DIR) + "/friction_restick_" +
+      std::to_string(static_cast<int>(GetParam())) + ".restart";
+  const double mu_s = 0.6, mu_d = 0.4, K = 100.0, V = 0.05, k = 1e6;
+  commands(scene(GetParam(), k, 0.0, mu_s, mu_d) + "variable xa equal $(v_x:%.17g)\n"
+           "variable t0 equal $(time:%.17g)\n" + drive(K, V) + "run 13000 post no");
+  ASSERT_GT(std::fabs(equal("v_v")), 0.05) << "written mid-slip";
+  const double xa = equal("v_xa"), t0 = equal("v_t0"), fr_written = equal("v_fric");
+  command("write_restart " + file);
+  command("run 12000 post no");    // the slip ends at 1.55 s, the next begins at 2.3 s
+  const double x = equal("v_x"), v = equal("v_v"), fr = equal("v_fric");
+  restart_instance();
+  commands("read_restart " + file + "\n" + models(GetParam(), k, 0.0, mu_s, mu_d, true) +
+           "variable xa equal " + num(xa) + "\nvariable t0 equal " + num(t0) + "\n" +
+           drive(K, V) + "run 12000 post no");
+  EXPECT_NEAR(equal("v_x"), x, 1e-12 * std::fabs(x) + 1e-15) << name_of(GetParam());
+  EXPECT_NEAR(equal("v_v"), v, 1e-9) << name_of(GetParam());
+  // (a pair style's ledger starts again at a read_restart: compute cement/dissipated's doc page)
+  const double fr_read = (GetParam() == BUMPER) ? fr - fr_written : fr;
+  EXPECT_NEAR(equal("v_fric"), fr_read, 1e-10 * fr) << name_of(GetParam());
+  EXPECT_GT(fr - fr_written, 0.05) << name_of(GetParam());    // the slip went on after the write
+  std::remove(file.c_str());
+}
+
+// newton off gives the bumper's friction the same re-sticking (each pair computed on both sides)
+TEST_F(LammpsTest, BumperStickSlipSameWithNewtonOff)
+{
+  std::vector<double> x[2];
+  for (int off = 0; off < 2; ++off) {
+    restart_instance();
+    std::string s = scene(BUMPER, 1e6, 0.0, 0.6, 0.4);
+    s.insert(s.find("atom_modify"), off ? "newton off\n" : "newton on\n");
+    commands(s + "variable xa equal $(v_x:%.17g)\nvariable t0 equal $(time:%.17g)\n" +
+             drive(100.0, 0.05) + "run 25000 post no");
+    x[off] = {equal("v_x"), equal("v_v"), equal("v_fric")};
+  }
+  for (int m = 0; m < 3; ++m) EXPECT_NEAR(x[1][m], x[0][m], 1e-12 * std::fabs(x[0][m]) + 1e-15);
+  EXPECT_GT(x[0][2], 0.1);    // it slipped (and stuck again: 2.5 s hold two slips)
+}
+
