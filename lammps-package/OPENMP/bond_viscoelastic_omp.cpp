@@ -1,0 +1,171 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+#include "omp_compat.h"
+#include "bond_viscoelastic_omp.h"
+
+#include "viscoelastic_link.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "force.h"
+#include "neighbor.h"
+#include "suffix.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+BondViscoelasticOMP::BondViscoelasticOMP(LAMMPS *_lmp) :
+    BondViscoelastic(_lmp), ThrOMP(_lmp, THR_BOND)
+{
+  suffix_flag |= Suffix::OMP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondViscoelasticOMP::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  bool damped = false;
+  for (int t = 1; t <= atom->nbondtypes; ++t) damped = damped || (setflag[t] && gamma[t] != 0.0);
+
+  const int nall = atom->nlocal + atom->nghost;
+  const int nthreads = comm->nthreads;
+  const int inum = neighbor->nbondlist;
+  power_thr.reset(nthreads);
+  tally_thr.assign(nthreads, Tally());
+
+#if defined(_OPENMP)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, damped)
+#endif
+  {
+    int ifrom, ito, tid;
+    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+    ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
+    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
+    Tally &tally = tally_thr[tid];
+    if (eflag_atom) tally.eatom = eatom + tid * nall;
+    if (vflag_atom) tally.vatom = vatom + tid * nall;
+
+    double power = 0.0;
+    if (inum > 0) {
+      const int nb = force->newton_bond;
+      if (evflag) {
+        if (eflag) {
+          if (nb) power = damped ? eval_thr<1, 1, 1, 1>(ifrom, ito, tally, thr) : eval_thr<1, 1, 1, 0>(ifrom, ito, tally, thr);
+          else power = damped ? eval_thr<1, 1, 0, 1>(ifrom, ito, tally, thr) : eval_thr<1, 1, 0, 0>(ifrom, ito, tally, thr);
+        } else {
+          if (nb) power = damped ? eval_thr<1, 0, 1, 1>(ifrom, ito, tally, thr) : eval_thr<1, 0, 1, 0>(ifrom, ito, tally, thr);
+          else power = damped ? eval_thr<1, 0, 0, 1>(ifrom, ito, tally, thr) : eval_thr<1, 0, 0, 0>(ifrom, ito, tally, thr);
+        }
+      } else {
+        if (nb) power = damped ? eval_thr<0, 0, 1, 1>(ifrom, ito, tally, thr) : eval_thr<0, 0, 1, 0>(ifrom, ito, tally, thr);
+        else power = damped ? eval_thr<0, 0, 0, 1>(ifrom, ito, tally, thr) : eval_thr<0, 0, 0, 0>(ifrom, ito, tally, thr);
+      }
+    }
+    power_thr[tid] = power;
+    thr->timer(Timer::BOND);
+    reduce_thr(this, eflag, vflag, thr);
+  }
+
+  // the global tallies in thread order (the per-atom ones ThrOMP's reduce_thr() summed)
+  for (const auto &t : tally_thr) {
+    if (eflag_global) energy += t.energy;
+    if (vflag_global)
+      for (int m = 0; m < 6; ++m) virial[m] += t.virial[m];
+  }
+  if (update->whichflag == 1)
+    ledger.add(power_thr.sum(), update->setupflag ? 0.0 : update->dt * dt_level);
+}
+
+/* ----------------------------------------------------------------------
+   bonds ifrom..ito-1 into this thread's forces; returns their dashpots' power
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int EFLAG, int NEWTON_BOND, int DAMPED>
+double BondViscoelasticOMP::eval_thr(int ifrom, int ito, Tally &tally, ThrData *const thr)
+{
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  double *const *const f = thr->get_f();
+  const int *const *const bondlist = neighbor->bondlist;
+  const int nlocal = atom->nlocal;
+
+  double dx[3], dv[3], fi[3];
+  double power = 0.0;
+
+  for (int n = ifrom; n < ito; n++) {
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
+    const int type = bondlist[n][2];
+
+    const CementKernel::ViscoelasticLink law{k[type], r0[type], gamma[type]};
+    for (int d = 0; d < 3; d++) dx[d] = x[i1][d] - x[i2][d];
+    double ebond = 0.0;
+    if (DAMPED && law.gamma != 0.0) {
+      for (int d = 0; d < 3; d++) dv[d] = v[i1][d] - v[i2][d];
+      double pdamp;
+      ebond = CementKernel::link_compute(law, dx, dv, fi, &pdamp);
+      if (NEWTON_BOND) power += pdamp;
+      else power += 0.5 * pdamp * ((i1 < nlocal) + (i2 < nlocal));
+    } else {
+      CementKernel::link_spring(law, dx, fi, EFLAG ? &ebond : nullptr);
+    }
+
+    if (NEWTON_BOND || i1 < nlocal) {
+      f[i1][0] += fi[0];
+      f[i1][1] += fi[1];
+      f[i1][2] += fi[2];
+    }
+    if (NEWTON_BOND || i2 < nlocal) {
+      f[i2][0] -= fi[0];
+      f[i2][1] -= fi[1];
+      f[i2][2] -= fi[2];
+    }
+
+    if (EVFLAG) tally_xyz(tally, i1, i2, nlocal, NEWTON_BOND, EFLAG ? ebond : 0.0, fi, dx);
+  }
+  return power;
+}
+
+/* ----------------------------------------------------------------------
+   Bond::ev_tally_xyz() into one thread's tally
+------------------------------------------------------------------------- */
+
+void BondViscoelasticOMP::tally_xyz(Tally &t, int i, int j, int nlocal, int newton_bond,
+                                    double ebond, const double *fi, const double *del) const
+{
+  if (eflag_either) {
+    const double half = 0.5 * ebond;
+    if (eflag_global)
+      t.energy += newton_bond ? ebond : half * ((i < nlocal) + (j < nlocal));
+    if (eflag_atom) {
+      if (newton_bond || i < nlocal) t.eatom[i] += half;
+      if (newton_bond || j < nlocal) t.eatom[j] += half;
+    }
+  }
+  if (vflag_either) {
+    const double v[6] = {del[0] * fi[0], del[1] * fi[1], del[2] * fi[2],
+                         del[0] * fi[1], del[0] * fi[2], del[1] * fi[2]};
+    if (vflag_global) {
+      const double w = newton_bond ? 1.0 : 0.5 * ((i < nlocal) + (j < nlocal));
+      for (int m = 0; m < 6; ++m) t.virial[m] += w * v[m];
+    }
+    if (vflag_atom) {
+      if (newton_bond || i < nlocal)
+        for (int m = 0; m < 6; ++m) t.vatom[i][m] += 0.5 * v[m];
+      if (newton_bond || j < nlocal)
+        for (int m = 0; m < 6; ++m) t.vatom[j][m] += 0.5 * v[m];
+    }
+  }
+}
