@@ -62,6 +62,11 @@ foreach(src IN LISTS LAMMPS_TESTS)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
+# the OPENMP forms are looked at as LAMMPS's ThrOMP
+if(TARGET lammps_test_omp_styles)
+  target_include_directories(lammps_test_omp_styles PRIVATE ${LAMMPS_SOURCE_DIR}/src/OPENMP)
+endif()
+
 # the bad-input suite (tests/bad_input) runs cement-build for its builder cases; it and the fuzzer
 # bound every case themselves, the timeouts catch what they cannot
 if(TARGET lammps_test_bad_input AND TARGET cement-build)
