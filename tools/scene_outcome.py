@@ -34,6 +34,7 @@ AFTER_IMPACT_S = 0.1      # Figures 12, 13: the parts "at the impact" = 0.1 s af
 TOUCH_M = 0.002           # a mass touches the ground closer than this above the plane
 STOP_M_S = 0.05           # an atom has stopped below this centre-of-mass speed
 SHORT_STOP_S = 0.5        # Figure 15: "stop quickly": within this time of touching the ground
+HOLD_S = 0.05             # Figure 15: and stay stopped this long at least before the record ends
 TURN_DEG = 10.0           # Figure 15: an atom "turns" by more than this between touch and stop
 SLIDE_M = 0.05            # Figure 14: the wall slides (centre of mass, along the flight)
 YAW_DEG = 10.0            # Figure 14: and turns about the vertical
@@ -260,7 +261,7 @@ def classify_wall(fig, snaps, meta):
         if not (p & bound) and len(p) <= SMALL_PIECE:
             sep += [m for m in p if m > nbound]
     frac = len(sep) / max(1, len(upper))
-    stops, turns, late = [], [], 0
+    stops, turns, late, unjudged = [], [], 0, 0
     for m in sorted(sep):
         tt = None
         for s in snaps:
@@ -268,6 +269,12 @@ def classify_wall(fig, snaps, meta):
                 tt = s
                 break
         if tt is None:
+            continue
+        # a block that touched the ground less than SHORT_STOP_S + HOLD_S before the record ends
+        # cannot be seen to stop within SHORT_STOP_S and stay stopped: not judged (its class would
+        # hang on its speed at the last snapshot or two)
+        if tt.time > end.time - (SHORT_STOP_S + HOLD_S) + 1e-9:
+            unjudged += 1
             continue
         # the centre-of-mass speed of the atom from snapshot to snapshot (speed[j]: from j-1 to
         # j); it has stopped at the snapshot after its last speed >= STOP_M_S (from its touch on)
@@ -289,7 +296,7 @@ def classify_wall(fig, snaps, meta):
                stop_s_median=None if not stops else round(med(stops), 3),
                stopped_within=f"{sum(1 for x in stops if x <= SHORT_STOP_S)} of {len(stops) + late}",
                turn_deg_median=None if not turns else round(med(turns), 1),
-               pieces_end=sizes(end.pieces()))
+               touched_late=unjudged, pieces_end=sizes(end.pieces()))
     if frac < SEPARATE:
         return False, out, f"{len(sep)} of {len(upper)} upper atoms in separate blocks, < {SEPARATE:.2f}"
     if not stops or sum(1 for x in stops if x <= SHORT_STOP_S) < 0.8 * (len(stops) + late):

@@ -124,16 +124,20 @@ def main():
 
     # Figure 15: bottom row of 3 bound atoms, 3 upper atoms that fall to the ground as single
     # blocks, turn 30 deg while they slide and stop 0.2 s after touching it (or never stop)
-    def wall15(d, stop):
+    # (late: the last of them touches at 1.6 instead, 0.4 s before the record ends, and is still
+    # sliding at the end: it cannot be judged and does not count)
+    def wall15(d, stop, late=False):
         snaps = []
         for k in range(0, 101):
             t = 1.0 + 0.01 * k
             mols = [(m, (0.05 * (m - 1), 0.0, 0.001), 0.0, 1) for m in range(1, 4)]
             for m in range(4, 7):
-                if t < 1.2:
+                t_touch = 1.6 if (late and m == 6) else 1.2
+                if t < t_touch:
                     c, yaw = (0.05 * (m - 4), 0.0, 0.05), 0.0
-                else:                                   # touches at 1.2, slides until 1.4
-                    s = min(t, 1.4) - 1.2 if stop else t - 1.2
+                else:                                   # touches, slides 0.2 s (or on and on)
+                    slides_on = not stop or (late and m == 6)
+                    s = t - t_touch if slides_on else min(t, t_touch + 0.2) - t_touch
                     c, yaw = (0.05 * (m - 4), 0.3 + 0.5 * s, 0.001), 150.0 * s
                 mols.append((m, c, yaw, m if t >= 1.1 else 1))
             snaps.append((t, mols, (0.0, -0.5, 0.05)))
@@ -142,6 +146,9 @@ def main():
     check("fig15 blocks stop and turn", classify(f"{base}/w15a", 15), "paper", "separate 3_of_3")
     wall15(f"{base}/w15b", False)
     check("fig15 blocks keep sliding", classify(f"{base}/w15b", 15), "other", "stopped_within 0_of_3")
+    wall15(f"{base}/w15c", True, late=True)
+    check("fig15 a block that lands at the end is not judged", classify(f"{base}/w15c", 15), "paper",
+          "stopped_within 2_of_2 turn_deg_median 30.0 touched_late 1")
     subprocess.run(["rm", "-rf", base])
     if fails:
         print(f"{len(fails)} case(s) failed: {', '.join(fails)}")
