@@ -16,7 +16,6 @@
 #include "bond_viscoelastic.h"
 
 #include "cement_checks.h"
-#include "viscoelastic_link.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -98,50 +97,21 @@ void BondViscoelastic::compute(int eflag, int vflag)
 template <int EVFLAG, int EFLAG, int NEWTON_BOND, int DAMPED>
 double BondViscoelastic::eval()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  int **bondlist = neighbor->bondlist;
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  double *const *const f = atom->f;
+  const int *const *const bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
 
-  double dx[3], dv[3], fi[3];
+  double dx[3], fi[3], ebond;
   double power = 0.0;
-
   for (int n = 0; n < nbondlist; n++) {
-    const int i1 = bondlist[n][0];
-    const int i2 = bondlist[n][1];
-    const int type = bondlist[n][2];
-
-    const CementKernel::ViscoelasticLink law{k[type], r0[type], gamma[type]};
-    for (int d = 0; d < 3; d++) dx[d] = x[i1][d] - x[i2][d];
-    double ebond = 0.0;
-    if (DAMPED && law.gamma != 0.0) {
-      for (int d = 0; d < 3; d++) dv[d] = v[i1][d] - v[i2][d];
-      double pdamp;
-      ebond = CementKernel::link_compute(law, dx, dv, fi, &pdamp);
-      // counted once over all processors, as ev_tally() counts the energy
-      if (NEWTON_BOND) power += pdamp;
-      else power += 0.5 * pdamp * ((i1 < nlocal) + (i2 < nlocal));
-    } else {
-      CementKernel::link_spring(law, dx, fi, EFLAG ? &ebond : nullptr);
-    }
-
-    if (NEWTON_BOND || i1 < nlocal) {
-      f[i1][0] += fi[0];
-      f[i1][1] += fi[1];
-      f[i1][2] += fi[2];
-    }
-    if (NEWTON_BOND || i2 < nlocal) {
-      f[i2][0] -= fi[0];
-      f[i2][1] -= fi[1];
-      f[i2][2] -= fi[2];
-    }
-
+    power += link<EFLAG, NEWTON_BOND, DAMPED>(bondlist[n], x, v, f, nlocal, fi, dx, ebond);
     // the isotropic damping of a zero-length link is not central: tally the force vector
     if (EVFLAG)
-      ev_tally_xyz(i1, i2, nlocal, NEWTON_BOND, EFLAG ? ebond : 0.0, fi[0], fi[1], fi[2], dx[0],
-                   dx[1], dx[2]);
+      ev_tally_xyz(bondlist[n][0], bondlist[n][1], nlocal, NEWTON_BOND, EFLAG ? ebond : 0.0,
+                   fi[0], fi[1], fi[2], dx[0], dx[1], dx[2]);
   }
   return power;
 }

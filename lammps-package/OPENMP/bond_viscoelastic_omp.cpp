@@ -10,8 +10,6 @@
 #include "omp_compat.h"
 #include "bond_viscoelastic_omp.h"
 
-#include "viscoelastic_link.h"
-
 #include "atom.h"
 #include "comm.h"
 #include "force.h"
@@ -101,39 +99,13 @@ double BondViscoelasticOMP::eval_thr(int ifrom, int ito, Tally &tally, ThrData *
   const int *const *const bondlist = neighbor->bondlist;
   const int nlocal = atom->nlocal;
 
-  double dx[3], dv[3], fi[3];
+  double dx[3], fi[3], ebond;
   double power = 0.0;
-
   for (int n = ifrom; n < ito; n++) {
-    const int i1 = bondlist[n][0];
-    const int i2 = bondlist[n][1];
-    const int type = bondlist[n][2];
-
-    const CementKernel::ViscoelasticLink law{k[type], r0[type], gamma[type]};
-    for (int d = 0; d < 3; d++) dx[d] = x[i1][d] - x[i2][d];
-    double ebond = 0.0;
-    if (DAMPED && law.gamma != 0.0) {
-      for (int d = 0; d < 3; d++) dv[d] = v[i1][d] - v[i2][d];
-      double pdamp;
-      ebond = CementKernel::link_compute(law, dx, dv, fi, &pdamp);
-      if (NEWTON_BOND) power += pdamp;
-      else power += 0.5 * pdamp * ((i1 < nlocal) + (i2 < nlocal));
-    } else {
-      CementKernel::link_spring(law, dx, fi, EFLAG ? &ebond : nullptr);
-    }
-
-    if (NEWTON_BOND || i1 < nlocal) {
-      f[i1][0] += fi[0];
-      f[i1][1] += fi[1];
-      f[i1][2] += fi[2];
-    }
-    if (NEWTON_BOND || i2 < nlocal) {
-      f[i2][0] -= fi[0];
-      f[i2][1] -= fi[1];
-      f[i2][2] -= fi[2];
-    }
-
-    if (EVFLAG) tally_xyz(tally, i1, i2, nlocal, NEWTON_BOND, EFLAG ? ebond : 0.0, fi, dx);
+    power += link<EFLAG, NEWTON_BOND, DAMPED>(bondlist[n], x, v, f, nlocal, fi, dx, ebond);
+    if (EVFLAG)
+      tally_xyz(tally, bondlist[n][0], bondlist[n][1], nlocal, NEWTON_BOND, EFLAG ? ebond : 0.0,
+                fi, dx);
   }
   return power;
 }
