@@ -175,16 +175,18 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
 
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
+      // a masked pair (special_bonds lj 0: bonded masses) is skipped before its position is
+      // read, as pair bpm/spring does: in a bonded solid most listed neighbours are such pairs
       const double factor_lj = special_lj[sbmask(j)];
+      if (factor_lj == 0.0) continue;
       j &= NEIGHMASK;
 
-      // the contact test first: most neighbours are not touching
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
       const double delz = zi - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const int jtype = type[j];
-      if (rsq >= Lsqi[jtype] || factor_lj == 0.0) continue;
+      if (rsq >= Lsqi[jtype]) continue;
 
       bump<EVFLAG, NEWTON_PAIR>(i, j, ki, Li, gammai, jtype, factor_lj, delx, dely, delz, rsq, v, f,
                                 nlocal, fi, power);
