@@ -53,12 +53,13 @@ PairBumper::PairBumper(LAMMPS *_lmp) :
 {
   born_matrix_enable = 1;
   writedata = 1;
-  // compute pair/local: p1 = overlap L - r (0 if none), p2 = normal speed v_n; but none inside
+  // compute pair/local: p1 = overlap L - r (0 if none), p2 = normal speed v_n, p3-p5 the
+  // tangential force on i and p6 the state of a contact with friction (single()); but none inside
   // a plain pair_style hybrid on a LAMMPS whose PairHybrid::copy_svector() would crash on them
   // (cement_compat.h)
   const bool plain_hybrid = force->pair && utils::strmatch(force->pair_style, "^hybrid$");
-  single_extra = CementCompat::pair_single_extra_for(plain_hybrid, 2);
-  svector = new double[2];
+  single_extra = CementCompat::pair_single_extra_for(plain_hybrid, NSINGLE);
+  svector = new double[NSINGLE];
   // the friction history (fix NEIGH_HISTORY) is kept for every pair of the neighbour list, not
   // only those closer than a sum of radii (there are none): the style resets what it leaves
   nondefault_history_transfer = 1;
@@ -781,7 +782,13 @@ void PairBumper::write_data_all(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   fforce: F_i = fforce * (x_i - x_j); the damping uses the atoms' velocities
+   the central force fforce (F_i = fforce (x_i - x_j)), damping and clamp
+   included, as compute() makes it at distance sqrt(rsq), the direction and
+   the velocities from the atoms; svector: the overlap L - r, the normal
+   speed v_n and, with friction, the tangential force on i (3) and the
+   contact's state (doc/pair_bumper.rst). As pair granular, the tangential
+   force goes into the extras, and it comes from the pair's history: the
+   force the pair's last evaluation in a run applied, nothing advanced.
 ------------------------------------------------------------------------- */
 
 double PairBumper::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
@@ -789,7 +796,7 @@ double PairBumper::single(int i, int j, int itype, int jtype, double rsq, double
 {
   const Bumper law{k[itype][jtype], L[itype][jtype], gamma[itype][jtype]};
   fforce = 0.0;
-  svector[0] = svector[1] = 0.0;
+  for (int m = 0; m < NSINGLE; m++) svector[m] = 0.0;
   if (rsq >= law.L * law.L) return 0.0;
 
   double dx[3], dv[3] = {0.0, 0.0, 0.0}, fi[3], fpair;
@@ -801,25 +808,48 @@ double PairBumper::single(int i, int j, int itype, int jtype, double rsq, double
   }
   // the caller's rsq decides, as in compute(); the direction comes from the positions
   const double r = sqrt(rsq);
-  const double ebump = CementKernel::bumper_energy(law, r);
+  double energy = CementKernel::bumper_energy(law, r);
   CementKernel::bumper_compute(law, dx, dv, fi, &fpair);
   fforce = factor_lj * fpair;
-  svector[0] = law.L - r;
-  svector[1] = (r > 0.0) ? (dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2]) / r : 0.0;
-  // with friction: fforce is the normal force only (a central factor cannot hold a tangential
-  // one); the energy adds the tangential spring's, from the pair's history (if i holds it)
-  if (friction && fix_history && mu_s[itype][jtype] > 0.0 && i < atom->nlocal && list) {
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
+  svector[S_OVERLAP] = law.L - r;
+  svector[S_VN] = (r > 0.0) ? (dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2]) / r : 0.0;
+
+  // with friction: the tangential force and the state stored by the last force evaluation, and
+  // the energy of the tangential spring, from the pair's history (kept by either atom)
+  if (friction && fix_history && mu_s[itype][jtype] > 0.0 && list) {
+    double sign = 1.0;
+    const double *h = contact_history(i, j, sign);
+    if (h && h[H_STATE] != CementKernel::GROUND_FREE) {
+      for (int d = 0; d < 3; d++) svector[S_FT + d] = sign * factor_lj * h[H_FT + d];
+      svector[S_STATE] = h[H_STATE];
+      energy += 0.5 * kt[itype][jtype] * CementKernel::dot3(&h[H_XI], &h[H_XI]);
+    }
+  }
+  return factor_lj * energy;
+}
+
+/* ----------------------------------------------------------------------
+   the history of the touching pair i-j: kept in the neighbour list of
+   whichever of the two is local and lists the other, seen from that atom
+   (sign = -1 if it is j: the vectors change sign); nullptr if none
+------------------------------------------------------------------------- */
+
+const double *PairBumper::contact_history(int i, int j, double &sign) const
+{
+  const int nlocal = atom->nlocal;
+  const int owner[2] = {i, j}, other[2] = {j, i};
+  for (int m = 0; m < 2; m++) {
+    if (owner[m] >= nlocal) continue;
+    const int *jlist = list->firstneigh[owner[m]];
+    const int jnum = list->numneigh[owner[m]];
     for (int jj = 0; jj < jnum; jj++)
-      if ((jlist[jj] & NEIGHMASK) == j) {
-        const double *h = &fix_history->firstvalue[i][NHISTORY * jj];
-        if (fix_history->firstflag[i][jj] && h[H_STATE] != CementKernel::GROUND_FREE)
-          return factor_lj * (ebump + 0.5 * kt[itype][jtype] * CementKernel::dot3(h, h));
-        break;
+      if ((jlist[jj] & NEIGHMASK) == other[m]) {
+        if (!fix_history->firstflag[owner[m]][jj]) return nullptr;
+        sign = (m == 0) ? 1.0 : -1.0;
+        return &fix_history->firstvalue[owner[m]][NHISTORY * jj];
       }
   }
-  return factor_lj * ebump;
+  return nullptr;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -50,6 +50,9 @@ class PairBumper : public Pair {
   // the pair): the tangential spring, the stick/slide state, the tangential force, the total
   // force on i and the elastic energy of the step before (for the ledger)
   enum { H_XI = 0, H_STATE = 3, H_FT = 4, H_FC = 7, H_EPREV = 10, NHISTORY = 11 };
+  // the extra values of single() (compute pair/local p1 ... p6): the overlap L - r, the normal
+  // speed, the tangential force on i, the friction state (CementKernel::GroundState)
+  enum { S_OVERLAP = 0, S_VN = 1, S_FT = 2, S_STATE = 5, NSINGLE = 6 };
 
  protected:
   template <int EVFLAG, int NEWTON_PAIR> void eval();
@@ -72,6 +75,9 @@ class PairBumper : public Pair {
   double **Lsq;    // L^2, the contact test of the inner loop (set by init_one)
   CementKernel::DissipationLedger ledger;    // what the dashpots took out on this processor
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
+
+  // the history of a touching pair (fix NEIGH_HISTORY), from either atom's list
+  const double *contact_history(int i, int j, double &sign) const;
 
   virtual void allocate();
   // The one check of a type pair's coefficients, wherever they come from: pair_coeff,

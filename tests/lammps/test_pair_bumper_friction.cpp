@@ -14,8 +14,11 @@
 // newton on/off, restart, data file, mixing, bad input.
 #include "cement_test.h"
 
+#include "atom.h"
 #include "fix.h"
+#include "force.h"
 #include "modify.h"
+#include "pair.h"
 
 #include "gmock/gmock.h"
 
@@ -358,4 +361,87 @@ TEST_F(PairBumperFriction, BadInputClearErrors)
   EXPECT_THAT(err("comm_modify vel yes\nspecial_bonds lj 0 0.5 1\n"
                   "pair_coeff * * 1000 1.0 kt 1e3 mu_s 0.5\nrun 0 post no"),
               HasSubstr("special_bonds lj weight 2 = 0.5 is not supported"));
+}
+
+TEST_F(PairBumperFriction, SingleGivesTheTangentialForceOfCompute)
+{
+  // Two free masses meeting obliquely, slowly (they stick) or fast (they slide; damped: slide,
+  // then stick), and parting. At every stop of the contact the force compute() put on each mass
+  // (the pair is all that acts on it) is single()'s central force fforce (x_i - x_j) plus its
+  // tangential extras p3-p5, for single(i, j) and single(j, i) (the history is kept by one of
+  // the two), with newton on and off; the energy is pe, and compute pair/local gives the same.
+  // Undamped, the forces of the last step depend on the positions and the history only: single()
+  // is called at the end of the step. Damped, they depend on the velocities, which velocity-Verlet
+  // has moved on since (as for every damped pair style): the forces are then those of a set-up
+  // (run 0) at the stop, made from the stored history.
+  int stick[2] = {0, 0}, slide[2] = {0, 0};
+  auto contact = [&](bool damped, double vt, const std::string &newton) {
+    const std::string tag = std::string(damped ? "damped" : "undamped") + ", v_t " + num(vt) +
+        ", newton " + newton;
+    restart_instance();
+    commands("units si\natom_style atomic\natom_modify map array\nnewton " + newton +
+             "\nboundary f f f\ncomm_modify vel yes\nregion box block -5 5 -5 5 -5 5\n"
+             "create_box 1 box\ncreate_atoms 1 single 0 0 0\ncreate_atoms 1 single 0 0 1.0\n"
+             "mass * 1.0\npair_style bumper 1.2\npair_coeff * * 1e4 1.0 " +
+             std::string(damped ? "20.0 kt 1e4 gamma_t 10.0" : "0.0 kt 1e4") +
+             " mu_s 0.5 mu_d 0.4\ngroup top id 2\nvelocity top set " + num(vt) + " " +
+             num(vt / 3.0) + " -0.5 units box\nfix 1 all nve\ntimestep 1e-5\n"
+             "compute pl all pair/local fx fy fz p3 p4 p5 p6\n"
+             "compute s all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] c_pl[6] c_pl[7] "
+             "inputs local\nthermo_style custom step pe c_s[*]\nthermo 25\n");
+    for (int stop = 0; stop < 100; ++stop) {
+      commands(damped ? "run 25 post no\nrun 0 post no" : "run 25 post no");
+      LAMMPS_NS::Pair *pair = lmp->force->pair;
+      ASSERT_GE(pair->single_extra, 6);
+      const int a[2] = {lmp->atom->map(1), lmp->atom->map(2)};
+      double **x = lmp->atom->x, **f = lmp->atom->f;
+      double dx[3], rsq = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        dx[d] = x[a[0]][d] - x[a[1]][d];
+        rsq += dx[d] * dx[d];
+      }
+      const double fmag = std::sqrt(f[a[0]][0] * f[a[0]][0] + f[a[0]][1] * f[a[0]][1] +
+                                    f[a[0]][2] * f[a[0]][2]);
+      // apart, or parting (the clamp holds the force at 0)
+      if (rsq >= 1.0 || fmag == 0.0) continue;
+      for (int m = 0; m < 2; ++m) {
+        const int i = a[m], j = a[1 - m];
+        const double sign = (m == 0) ? 1.0 : -1.0;    // x_i - x_j = sign dx
+        double fforce = 0.0;
+        EXPECT_NEAR(pair->single(i, j, 1, 1, rsq, 1.0, 1.0, fforce), equal("pe"),
+                    1e-12 * equal("pe"));
+        double ft2 = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const double ft = f[i][d] - fforce * sign * dx[d];
+          EXPECT_NEAR(pair->svector[2 + d], ft, 1e-12 * fmag)
+              << tag << ", stop " << stop << ", atom " << m + 1 << ", component " << d;
+          ft2 += ft * ft;
+        }
+        const int state = static_cast<int>(pair->svector[5]);
+        ASSERT_TRUE(state == 1 || state == 2) << tag << ", stop " << stop;
+        if (m == 1) continue;
+        (state == 1 ? stick : slide)[damped] += 1;
+        // a slip: the tangential force is mu_d Fn = mu_d fforce r
+        if (state == 2) EXPECT_NEAR(std::sqrt(ft2), 0.4 * fforce * std::sqrt(rsq), 1e-12 * fmag);
+      }
+      // compute pair/local: central + tangential = the force on its atom i, one of the two
+      double fl[3], dev[2] = {0.0, 0.0};
+      for (int d = 0; d < 3; ++d)
+        fl[d] = equal("c_s[" + std::to_string(d + 1) + "]") +
+            equal("c_s[" + std::to_string(d + 4) + "]");
+      for (int m = 0; m < 2; ++m)
+        for (int d = 0; d < 3; ++d) dev[m] = std::max(dev[m], std::fabs(fl[d] - f[a[m]][d]));
+      EXPECT_LE(std::min(dev[0], dev[1]), 1e-12 * fmag) << tag << ", stop " << stop;
+      EXPECT_EQ(equal("c_s[7]"), pair->svector[5]) << tag << ", stop " << stop;
+    }
+  };
+  for (const bool damped : {false, true})
+    for (const double vt : {0.12, 0.3})
+      for (const std::string newton : {"on", "off"}) contact(damped, vt, newton);
+  for (const int damped : {0, 1}) {
+    std::fprintf(stderr, "%s: %d stops sticking, %d sliding\n", damped ? "damped" : "undamped",
+                 stick[damped], slide[damped]);
+    EXPECT_GT(stick[damped], 20);
+    EXPECT_GT(slide[damped], 20);
+  }
 }
