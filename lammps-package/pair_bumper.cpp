@@ -16,6 +16,7 @@
 #include "pair_bumper.h"
 
 #include "bumper.h"
+#include "contact_ledger.h"
 #include "cement_checks.h"
 #include "cement_compat.h"
 #include "hybrid_substyles.h"
@@ -48,8 +49,8 @@ static const char HISTORY_ID[] = "NEIGH_HISTORY_BUMPER";
 
 PairBumper::PairBumper(LAMMPS *_lmp) :
     Pair(_lmp), cut_global(0.0), k(nullptr), L(nullptr), gamma(nullptr), cut(nullptr),
-    kt(nullptr), gamma_t(nullptr), mu_s(nullptr), mu_d(nullptr), friction(0),
-    fix_history(nullptr), dissip_fric(0.0), Lsq(nullptr), dt_level(1.0)
+    kt(nullptr), gamma_t(nullptr), mu_s(nullptr), mu_d(nullptr), friction(0), damping(0),
+    fix_history(nullptr), dissip_fric(0.0), Lsq(nullptr), param(nullptr), dt_level(1.0)
 {
   born_matrix_enable = 1;
   writedata = 1;
@@ -81,6 +82,7 @@ PairBumper::~PairBumper()
     memory->destroy(gamma);
     memory->destroy(cut);
     memory->destroy(Lsq);
+    memory->destroy(param);
     memory->destroy(kt);
     memory->destroy(gamma_t);
     memory->destroy(mu_s);
@@ -94,44 +96,55 @@ void PairBumper::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for
-  if (friction) {
-    if (evflag) {
-      if (force->newton_pair) eval_friction<1, 1>();
-      else eval_friction<1, 0>();
-    } else {
-      if (force->newton_pair) eval_friction<0, 1>();
-      else eval_friction<0, 0>();
-    }
-  } else if (evflag) {
-    if (force->newton_pair) eval<1, 1>();
-    else eval<1, 0>();
-  } else {
-    if (force->newton_pair) eval<0, 1>();
-    else eval<0, 0>();
-  }
+  // one loop, compiled for each case as LAMMPS's OPT styles are: the tallies when asked for,
+  // newton_pair; the special_bonds test before the position is read when the list holds pairs
+  // of weight 0 (a bonded solid, whose listed neighbours are mostly such pairs; elsewhere the
+  // contact test comes first, and the pairs of weight 0 are not in the list or not there at
+  // all); the damped law when some type pair has gamma > 0; the friction when some has
+  // mu_s > 0 (its weights are 0 or 1: init_style(), and its damping is per type pair)
+  bool masked = false;
+  for (int m = 1; m < 4; m++)
+    if (force->special_lj[m] == 0.0 && neighbor->special_flag[m] == 2) masked = true;
+  if (friction) masked ? eval_newton<1, 1, 1>() : eval_newton<0, 1, 1>();
+  else if (masked) damping ? eval_newton<1, 1, 0>() : eval_newton<1, 0, 0>();
+  else damping ? eval_newton<0, 1, 0>() : eval_newton<0, 0, 0>();
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-/* ---------------------------------------------------------------------- */
-
-template <int EVFLAG, int NEWTON_PAIR>
-void PairBumper::bump(int i, int j, const double *ki, const double *Li, const double *gammai,
-                      int jtype, double factor_lj, double delx, double dely, double delz,
-                      double rsq, double **v, double **f, int nlocal, double fi[3], double &power)
+template <int MASKED, int DAMPING, int FRICTION> void PairBumper::eval_newton()
 {
-  const double kij = ki[jtype], Lij = Li[jtype], gij = gammai[jtype];
+  if (evflag) {
+    if (force->newton_pair) eval<1, 1, MASKED, DAMPING, FRICTION>();
+    else eval<1, 0, MASKED, DAMPING, FRICTION>();
+  } else {
+    if (force->newton_pair) eval<0, 1, MASKED, DAMPING, FRICTION>();
+    else eval<0, 0, MASKED, DAMPING, FRICTION>();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the pairs within L of the type pairs without friction: the bumper
+   (kernels/bumper.h), the elastic law alone where gamma = 0, the dashpots'
+   power for the ledger (counted once over all processors, as ev_tally()
+   counts the energy)
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_PAIR, int DAMPING>
+void PairBumper::bump(int i, int j, const Param &c, double factor_lj, double delx, double dely,
+                      double delz, double rsq, double **v, double **f, int nlocal, double fi[3],
+                      double &power)
+{
   double fpair, ebump;
-  if (gij != 0.0) {
+  if (DAMPING && c.gamma != 0.0) {
     const double dxdv =
         delx * (v[i][0] - v[j][0]) + dely * (v[i][1] - v[j][1]) + delz * (v[i][2] - v[j][2]);
     double pdamp;
-    ebump = factor_lj * CementKernel::bumper_pair(Bumper{kij, Lij, gij}, rsq, dxdv, fpair, &pdamp);
-    // counted once over all processors, as ev_tally() counts the energy
+    ebump = factor_lj * CementKernel::bumper_pair(Bumper{c.k, c.L, c.gamma}, rsq, dxdv, fpair,
+                                                  &pdamp);
     power += (NEWTON_PAIR || j < nlocal) ? factor_lj * pdamp : 0.5 * factor_lj * pdamp;
   } else {
-    ebump = factor_lj * CementKernel::bumper_pair_elastic(kij, Lij, rsq, fpair);
+    ebump = factor_lj * CementKernel::bumper_pair_elastic(c.k, c.L, rsq, fpair);
   }
   fpair *= factor_lj;
 
@@ -146,75 +159,90 @@ void PairBumper::bump(int i, int j, const double *ki, const double *Li, const do
   if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, ebump, 0.0, fpair, delx, dely, delz);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   a listed pair of a type pair with friction: the ground's contact law on
+   the relative motion (kernels/bumper.h, bumper_friction_pair()), its
+   history h in fix NEIGH_HISTORY (touch: its "touching" flag), its force
+   added to fi and to j. The ledger of fix ground (kernels/contact_ledger.h):
+   what the contact took out of the motion over the step goes to `contact`,
+   the slider's share of it to `slipped`; a contact that has just ended books
+   the work of its last force, then its history is cleared. At the set-up of
+   a run (advance false) the force comes from the stored history, which is
+   not advanced, and nothing is booked; outside the dynamics (minimization)
+   nothing is stored either.
+------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval()
+template <int EVFLAG, int NEWTON_PAIR>
+void PairBumper::contact_with_friction(int i, int j, int itype, int jtype, const Param &c,
+                                       double Lsq_ij, double delx, double dely, double delz,
+                                       double rsq, double *h, int &touch, bool dynamics, bool advance,
+                                       double dt, double **v, double **f, int nlocal,
+                                       double fi[3], double &contact, double &slipped)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const double *special_lj = force->special_lj;
+  // counted once over all processors, as ev_tally() counts the energy
+  const double share = (NEWTON_PAIR || j < nlocal) ? 1.0 : 0.5;
+  const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-
-  double power = 0.0;    // of the dashpots, this processor's part
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double *Lsqi = Lsq[itype];
-    const double *ki = k[itype], *Li = L[itype], *gammai = gamma[itype];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    double fi[3] = {0.0, 0.0, 0.0};
-
-    for (int jj = 0; jj < jnum; jj++) {
-      int j = jlist[jj];
-      // a masked pair (special_bonds lj 0: bonded masses) is skipped before its position is
-      // read, as pair bpm/spring does: in a bonded solid most listed neighbours are such pairs
-      const double factor_lj = special_lj[sbmask(j)];
-      if (factor_lj == 0.0) continue;
-      j &= NEIGHMASK;
-
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const int jtype = type[j];
-      if (rsq >= Lsqi[jtype]) continue;
-
-      bump<EVFLAG, NEWTON_PAIR>(i, j, ki, Li, gammai, jtype, factor_lj, delx, dely, delz, rsq, v, f,
-                                nlocal, fi, power);
+  if (rsq >= Lsq_ij) {
+    if (touch && advance) {
+      static constexpr double none[3] = {0.0, 0.0, 0.0};
+      contact += share * CementKernel::contact_step_dissipation(&h[H_FC], none, dv, h[H_EPREV],
+                                                                0.0, dt);
+      for (int m = 0; m < NHISTORY; m++) h[m] = 0.0;
+      touch = 0;
     }
-    f[i][0] += fi[0];
-    f[i][1] += fi[1];
-    f[i][2] += fi[2];
+    return;
   }
 
-  // the dissipation ledger, once per step of the dynamics (not in a minimization)
-  if (update->whichflag == 1) ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
+  const GroundContact law = CementKernel::bumper_friction_law(
+      Bumper{c.k, c.L, c.gamma},
+      CementKernel::BumperFriction{kt[itype][jtype], gamma_t[itype][jtype], mu_s[itype][jtype],
+                                   mu_d[itype][jtype]});
+  const double dx[3] = {delx, dely, delz};
+  int state = touch ? static_cast<int>(h[H_STATE]) : CementKernel::GROUND_FREE;
+  if (!touch)
+    for (int m = 0; m < NHISTORY; m++) h[m] = 0.0;
+  GroundForce gf;
+  CementKernel::bumper_friction_pair(law, c.L, dx, rsq, dv, dt, advance, &h[H_XI], state, gf,
+                                     &h[H_FT]);
+  if (advance) h[H_STATE] = state;
+  if (advance || touch == 0) touch = 1;
+
+  const double *fc = gf.f;
+  if (advance) {
+    contact += share * CementKernel::contact_step_dissipation(&h[H_FC], fc, dv, h[H_EPREV],
+                                                              gf.energy, dt);
+    slipped += share * gf.slip_work;
+  }
+  if (dynamics) {
+    for (int d = 0; d < 3; d++) {
+      h[H_FC + d] = fc[d];
+      h[H_FT + d] = gf.ft_vec[d];
+    }
+    h[H_EPREV] = gf.energy;
+  }
+
+  fi[0] += fc[0];
+  fi[1] += fc[1];
+  fi[2] += fc[2];
+  if (NEWTON_PAIR || j < nlocal) {
+    f[j][0] -= fc[0];
+    f[j][1] -= fc[1];
+    f[j][2] -= fc[2];
+  }
+  if (EVFLAG)
+    ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, gf.energy, 0.0, fc[0], fc[1], fc[2], delx, dely, delz);
 }
 
 /* ----------------------------------------------------------------------
-   with friction: the type pairs with mu_s > 0 are the ground's contact law on
-   the relative motion (kernels/bumper.h, bumper_friction_pair()), their
-   history in fix NEIGH_HISTORY; the others as in eval(). The ledger of a
-   frictional pair is that of fix ground: the work of its force over the step
-   by the trapezoidal rule (what velocity-Verlet conserves) minus the change
-   of its elastic energy (normal and tangential springs, both in pe) is what
-   it dissipated; the slider's part (the kernel's slip work, >= 0) is the
-   friction, the rest the dashpots'. The step at which a contact ends books
-   the work of its last force. At the set-up of a run the force comes from
-   the stored history, which is not advanced (as fix ground, gran/hooke/history).
+   the loop over the neighbour list. The dissipation ledger is booked once
+   per step of the dynamics (not in a minimization, where velocities mean
+   nothing), by the dashpots' power (DissipationLedger) and, with friction,
+   by the contacts' own ledger.
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
+template <int EVFLAG, int NEWTON_PAIR, int MASKED, int DAMPING, int FRICTION>
+void PairBumper::eval()
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -227,26 +255,26 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history->firstflag;
-  double **firsthist = fix_history->firstvalue;
+  int **firsttouch = FRICTION ? fix_history->firstflag : nullptr;
+  double **firsthist = FRICTION ? fix_history->firstvalue : nullptr;
 
-  // advance the histories and book the ledger only in the steps of a run (not at its set-up,
-  // not in a minimization, where velocities mean nothing)
+  // advance the friction histories and book the ledger only in the steps of a run (not at its
+  // set-up, not in a minimization)
   const bool dynamics = (update->whichflag == 1);
   const bool advance = dynamics && !update->setupflag;
   const double dt = update->dt * dt_level;
 
-  double power = 0.0;    // of the dashpots of the pairs without friction
+  double power = 0.0;    // of the dashpots of the pairs without friction, this processor's part
   double contact = 0.0, slipped = 0.0;    // dissipated by the pairs with friction, slip part
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     const double *Lsqi = Lsq[itype];
-    const double *ki = k[itype], *Li = L[itype], *gammai = gamma[itype];
-    const double *mui = mu_s[itype];
-    int *touch = firsttouch[i];
-    double *allhist = firsthist[i];
+    const Param *ci = param[itype];
+    const double *mui = FRICTION ? mu_s[itype] : nullptr;
+    int *touch = FRICTION ? firsttouch[i] : nullptr;
+    double *allhist = FRICTION ? firsthist[i] : nullptr;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
@@ -254,82 +282,26 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
 
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
+      // a masked pair is skipped before its position is read (pair bpm/spring's order)
       const double factor_lj = special_lj[sbmask(j)];
+      if (MASKED && factor_lj == 0.0) continue;
       j &= NEIGHMASK;
-      if (factor_lj == 0.0) continue;    // 0 or 1 with friction (init_style)
 
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
       const double delz = zi - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const int jtype = type[j];
-      // counted once over all processors, as ev_tally() counts the energy
-      const double share = (NEWTON_PAIR || j < nlocal) ? 1.0 : 0.5;
-
-      if (mui[jtype] == 0.0) {
-        // no friction for this type pair: the law of eval()
-        if (rsq >= Lsqi[jtype]) continue;
-        bump<EVFLAG, NEWTON_PAIR>(i, j, ki, Li, gammai, jtype, factor_lj, delx, dely, delz, rsq,
-                                  v, f, nlocal, fi, power);
+      if (FRICTION && mui[jtype] != 0.0) {
+        contact_with_friction<EVFLAG, NEWTON_PAIR>(
+            i, j, itype, jtype, ci[jtype], Lsqi[jtype], delx, dely, delz, rsq,
+            &allhist[NHISTORY * jj], touch[jj], dynamics, advance, dt, v, f, nlocal, fi, contact,
+            slipped);
         continue;
       }
-
-      double *h = &allhist[NHISTORY * jj];
-      const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-
-      if (rsq >= Lsqi[jtype]) {
-        // apart: a contact that has just ended books the work of its last force, then its
-        // history is cleared (at a set-up, nothing moves: kept)
-        if (touch[jj] && advance) {
-          const double work = 0.5 * dt * (h[H_FC] * dv[0] + h[H_FC + 1] * dv[1] + h[H_FC + 2] * dv[2]);
-          contact += share * (-work + h[H_EPREV]);
-          for (int m = 0; m < NHISTORY; m++) h[m] = 0.0;
-          touch[jj] = 0;
-        }
-        continue;
-      }
-
-      const GroundContact law = CementKernel::bumper_friction_law(
-          Bumper{ki[jtype], Li[jtype], gammai[jtype]},
-          CementKernel::BumperFriction{kt[itype][jtype], gamma_t[itype][jtype], mui[jtype],
-                                       mu_d[itype][jtype]});
-      const double dx[3] = {delx, dely, delz};
-      int state = touch[jj] ? static_cast<int>(h[H_STATE]) : CementKernel::GROUND_FREE;
-      if (!touch[jj])
-        for (int m = 0; m < NHISTORY; m++) h[m] = 0.0;
-      GroundForce gf;
-      CementKernel::bumper_friction_pair(law, Li[jtype], dx, rsq, dv, dt, advance, &h[H_XI],
-                                         state, gf, &h[H_FT]);
-      if (advance) h[H_STATE] = state;
-      if (advance || touch[jj] == 0) touch[jj] = 1;
-
-      const double *fc = gf.f;
-      if (advance) {
-        const double work = 0.5 * dt *
-            ((h[H_FC] + fc[0]) * dv[0] + (h[H_FC + 1] + fc[1]) * dv[1] +
-             (h[H_FC + 2] + fc[2]) * dv[2]);
-        contact += share * (-work - (gf.energy - h[H_EPREV]));
-        slipped += share * gf.slip_work;
-      }
-      if (dynamics) {
-        for (int d = 0; d < 3; d++) {
-          h[H_FC + d] = fc[d];
-          h[H_FT + d] = gf.ft_vec[d];
-        }
-        h[H_EPREV] = gf.energy;
-      }
-
-      fi[0] += fc[0];
-      fi[1] += fc[1];
-      fi[2] += fc[2];
-      if (NEWTON_PAIR || j < nlocal) {
-        f[j][0] -= fc[0];
-        f[j][1] -= fc[1];
-        f[j][2] -= fc[2];
-      }
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, gf.energy, 0.0, fc[0], fc[1], fc[2], delx, dely,
-                     delz);
+      if (rsq >= Lsqi[jtype]) continue;
+      bump<EVFLAG, NEWTON_PAIR, DAMPING>(i, j, ci[jtype], factor_lj, delx, dely, delz, rsq, v, f,
+                                         nlocal, fi, power);
     }
     f[i][0] += fi[0];
     f[i][1] += fi[1];
@@ -338,8 +310,10 @@ template <int EVFLAG, int NEWTON_PAIR> void PairBumper::eval_friction()
 
   if (dynamics) {
     ledger.add(power, update->setupflag ? 0.0 : dt);
-    ledger.total += contact;
-    dissip_fric += slipped;
+    if (FRICTION) {
+      ledger.total += contact;
+      dissip_fric += slipped;
+    }
   }
 }
 
@@ -360,6 +334,7 @@ void PairBumper::allocate()
   memory->create(gamma, np1, np1, "pair:gamma");
   memory->create(cut, np1, np1, "pair:cut");
   memory->create(Lsq, np1, np1, "pair:Lsq");
+  memory->create(param, np1, np1, "pair:param");
   memory->create(kt, np1, np1, "pair:kt");
   memory->create(gamma_t, np1, np1, "pair:gamma_t");
   memory->create(mu_s, np1, np1, "pair:mu_s");
@@ -490,6 +465,7 @@ void PairBumper::init_style()
   // (the unlike pairs are mixed only later, in init_one(): a pair with friction has like pairs
   // with friction, mu_ij being a geometric mean)
   friction = any_friction();
+  damping = 0;    // raised by init_one() (after this), and by fix adapt through it
   if (friction) {
     if (!comm->ghost_velocity)
       error->all(FLERR, "Pair style bumper with friction (mu_s > 0) needs the velocities of "
@@ -649,6 +625,8 @@ double PairBumper::init_one(int i, int j)
 
   for (double **c : coefficients()) c[j][i] = c[i][j];
   Lsq[i][j] = Lsq[j][i] = L[i][j] * L[i][j];
+  param[i][j] = param[j][i] = Param{k[i][j], L[i][j], gamma[i][j]};
+  if (gamma[i][j] > 0.0) damping = 1;
   return cut[i][j];
 }
 

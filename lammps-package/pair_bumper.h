@@ -55,24 +55,37 @@ class PairBumper : public Pair {
   enum { S_OVERLAP = 0, S_VN = 1, S_FT = 2, S_STATE = 5, NSINGLE = 6 };
 
  protected:
-  template <int EVFLAG, int NEWTON_PAIR> void eval();
-  // the same loop when some type pair has friction (mu_s > 0): the other pairs as in eval()
-  template <int EVFLAG, int NEWTON_PAIR> void eval_friction();
-  // one pair i-j in contact (rsq < L^2) of a type pair without friction, the body of both
-  // loops (ki, Li, gammai: the rows of i's type): its force added to fi (i's sums) and to j
-  // (when this processor holds j's part), its energy tallied, its dashpot's power, counted once
-  // over all processors, added to power
+  // the coefficients of a type pair in contact, side by side (set by init_one())
+  struct Param {
+    double k, L, gamma;
+  };
+  // the loop over the neighbour list, compiled per case (compute())
+  template <int EVFLAG, int NEWTON_PAIR, int MASKED, int DAMPING, int FRICTION> void eval();
+  template <int MASKED, int DAMPING, int FRICTION> void eval_newton();
+  // one pair i-j in contact (rsq < L^2) of a type pair without friction (c: its parameters):
+  // its force added to fi (i's sums) and to j (when this processor holds j's part), its energy
+  // tallied, its dashpot's power, counted once over all processors, added to power
+  template <int EVFLAG, int NEWTON_PAIR, int DAMPING>
+  inline void bump(int i, int j, const Param &c, double factor_lj, double delx, double dely,
+                   double delz, double rsq, double **v, double **f, int nlocal, double fi[3],
+                   double &power);
+  // one listed pair i-j of a type pair with friction, in contact or not (pair_bumper.cpp)
   template <int EVFLAG, int NEWTON_PAIR>
-  inline void bump(int i, int j, const double *ki, const double *Li, const double *gammai,
-                   int jtype, double factor_lj, double delx, double dely, double delz, double rsq,
-                   double **v, double **f, int nlocal, double fi[3], double &power);
+  inline void contact_with_friction(int i, int j, int itype, int jtype, const Param &c,
+                                    double Lsq, double delx, double dely, double delz, double rsq,
+                                    double *h,
+                                    int &touch, bool dynamics, bool advance, double dt, double **v,
+                                    double **f, int nlocal, double fi[3], double &contact,
+                                    double &slipped);
   double cut_global;
   double **k, **L, **gamma, **cut;
-  double **kt, **gamma_t, **mu_s, **mu_d;    // friction (issue 14); mu_s = 0: none
-  int friction;    // some type pair has mu_s > 0: history requested, eval_friction() runs
+  double **kt, **gamma_t, **mu_s, **mu_d;    // friction; mu_s = 0: none
+  int friction;    // some type pair has mu_s > 0: history requested, friction in the loop
+  int damping;     // some type pair has had gamma > 0 in this run: the damped law in the loop
   class FixNeighHistory *fix_history;
   double dissip_fric;    // this processor's friction ledger (part of ledger.total), >= 0
-  double **Lsq;    // L^2, the contact test of the inner loop (set by init_one)
+  double **Lsq;     // L^2, the contact test of the inner loop (set by init_one())
+  Param **param;    // per type pair, for the inner loop
   CementKernel::DissipationLedger ledger;    // what the dashpots took out on this processor
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
 
