@@ -18,6 +18,8 @@
 
 #include "fix_ground.h"
 
+#include "contact_ledger.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -407,9 +409,9 @@ void FixGround::min_post_force(int /*vflag*/)
 /* ----------------------------------------------------------------------
    contact, friction and foundation forces. At the set-up of a run the force
    comes from the stored history and state, which are not advanced (as fix
-   wall/gran). The ledger: the work of the force applied, by the trapezoidal
-   rule over the step (what velocity-Verlet conserves: x moves by v dt with v
-   the half-step velocity seen here), minus the change of the elastic energy,
+   wall/gran). The ledger (kernels/contact_ledger.h, as pair_style bumper's
+   with friction): the work of the force applied, by the trapezoidal rule over
+   the step, minus the change of the elastic energy (contact and foundation),
    is what the contacts dissipated; the sliders' part (the kernel's slip work,
    >= 0) is the friction, the rest the dashpots'.
 ------------------------------------------------------------------------- */
@@ -490,9 +492,7 @@ void FixGround::ground_forces(bool setup)
     // or while everything sticks); the rest of what the contact took out of the mass over the
     // step is the dashpots' (with the integrator's rounding where the contact begins and ends)
     if (!setup) {
-      const double work = 0.5 * dt *
-          ((h[FC0] + fc[0]) * v[i][0] + (h[FC1] + fc[1]) * v[i][1] + (h[FC2] + fc[2]) * v[i][2]);
-      const double dtotal = -work - (energy - h[EPREV]);
+      const double dtotal = contact_step_dissipation(&h[FC0], fc, v[i], h[EPREV], energy, dt);
       dissip_fric_local += gf.slip_work;
       dissip_damp_local += dtotal - gf.slip_work;
     }
