@@ -18,6 +18,8 @@
 
 #include "fix_ground.h"
 
+#include "cement_checks.h"
+#include "contact_friction.h"
 #include "contact_ledger.h"
 
 #include "atom.h"
@@ -84,7 +86,7 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
   // positive number (strict = require > 0) read from arg[iarg], named for the error message
   auto number = [&](int iarg, const char *name, bool strict) {
     if (iarg >= narg)
-      error->all(FLERR, "Fix ground: missing value for {}; expected: {}", name, usage);
+      error->all(FLERR, "Fix ground: keyword '{}' needs a value; expected: {}", name, usage);
     const double value = utils::numeric(FLERR, arg[iarg], false, lmp);
     check_range(name, value, arg[iarg], strict);
     return value;
@@ -127,7 +129,8 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
                arg[iarg], usage);
   }
 
-  bool have_kn = false, have_mud = false;
+  bool have_kn = false;
+  CementContact::FrictionArgs friction;    // the keywords of pair_coeff bumper's friction
   while (iarg < narg) {
     const char *key = arg[iarg];
     if (strcmp(key, "kn") == 0) {
@@ -137,19 +140,8 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     } else if (strcmp(key, "gamma_n") == 0) {
       law.gamma_n = number(iarg + 1, "gamma_n", false);
       iarg += 2;
-    } else if (strcmp(key, "kt") == 0) {
-      law.kt = number(iarg + 1, "kt", false);
-      iarg += 2;
-    } else if (strcmp(key, "gamma_t") == 0) {
-      law.gamma_t = number(iarg + 1, "gamma_t", false);
-      iarg += 2;
-    } else if (strcmp(key, "mu_s") == 0) {
-      law.mu_s = number(iarg + 1, "mu_s", false);
-      iarg += 2;
-    } else if (strcmp(key, "mu_d") == 0) {
-      law.mu_d = number(iarg + 1, "mu_d", false);
-      have_mud = true;
-      iarg += 2;
+    } else if (CementContact::friction_keyword(key) >= 0) {
+      iarg = CementContact::read_friction_keyword(lmp, "Fix ground", narg, arg, iarg, friction);
     } else if (strcmp(key, "foundation") == 0) {
       if (iarg + 5 >= narg) utils::missing_cmd_args(FLERR, "fix ground foundation", error);
       const int igroup_found = group->find(arg[iarg + 1]);
@@ -170,8 +162,12 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     }
   }
   if (!have_kn) error->all(FLERR, "Fix ground: the keyword kn is required; expected: {}", usage);
-  if (!have_mud) law.mu_d = law.mu_s;
-  check_law(nullptr);
+  CementContact::finish_friction(error, "Fix ground", friction);
+  law.kt = friction.value[CementContact::KT];
+  law.gamma_t = friction.value[CementContact::GAMMA_T];
+  law.mu_s = friction.value[CementContact::MU_S];
+  law.mu_d = friction.value[CementContact::MU_D];
+  check_foundation_law();
   if (geometry == PLANE && domain->periodicity[dim])
     error->all(FLERR,
                "Fix ground: plane {} lies across a periodic dimension; "
@@ -217,37 +213,28 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
 }
 
 /* ----------------------------------------------------------------------
-   the one range check of a number: "must be > 0" (strict) or ">= 0", and
-   finite; where = nullptr for the command, else the source of the value
+   the one range check of a number, with the package's message (cement_checks.h):
+   finite and > 0 (strict) or >= 0; where = nullptr for the command, else the
+   source of the value
 ------------------------------------------------------------------------- */
 
 void FixGround::check_range(const char *name, double value, const char *text, bool strict,
                             const char *where)
 {
-  if (std::isfinite(value) && (strict ? value > 0.0 : value >= 0.0)) return;
+  const std::string who =
+      where ? fmt::format("Fix ground {} ({})", id, where) : std::string("Fix ground");
   const std::string shown = text ? std::string(text) : fmt::format("{}", value);
-  if (where)
-    error->all(FLERR, "Fix ground {} ({}): {} = {} is out of range (must be {} 0)", id, where,
-               name, shown, strict ? ">" : ">=");
-  error->all(FLERR, "Fix ground: {} = {} is out of range (must be {} 0)", name, shown,
-             strict ? ">" : ">=");
+  if (strict) CementCheck::finite_positive(error, FLERR, who, name, value, shown);
+  else CementCheck::finite_nonnegative(error, FLERR, who, name, value, shown);
 }
 
 /* ----------------------------------------------------------------------
-   the contact law and the foundations as a whole: the relations between the
-   coefficients and the derived quantities that must stay finite
+   the foundations' law as a whole: the derived quantities that must stay
+   finite (the friction is checked where it is read: contact_friction.h)
 ------------------------------------------------------------------------- */
 
-void FixGround::check_law(const char *where)
+void FixGround::check_foundation_law()
 {
-  const std::string who =
-      where ? fmt::format("Fix ground {} ({})", id, where) : std::string("Fix ground");
-  if (law.mu_d > law.mu_s)
-    error->all(FLERR,
-               "{}: mu_d = {} exceeds mu_s = {}: dynamic friction must not exceed static", who,
-               law.mu_d, law.mu_s);
-  if (law.mu_s > 0.0 && law.kt == 0.0)
-    error->all(FLERR, "{}: mu_s = {} > 0 needs kt > 0 (the sticking spring)", who, law.mu_s);
   if (foundation_flag) {
     // the strength k2 z2 / 2, the energies k2 z2^2 / 4 and k3 z3^2 / 4, the reach z2 + z3
     const double strength = 0.5 * cement.k2 * cement.z2;
@@ -257,10 +244,10 @@ void FixGround::check_law(const char *where)
     if (!std::isfinite(strength) || !std::isfinite(e2) || !std::isfinite(e3) ||
         !std::isfinite(reach))
       error->all(FLERR,
-                 "{}: foundation k2 = {:g}, k3 = {:g}, z2 = {:g}, z3 = {:g} overflow: the strength "
-                 "k2 z2 / 2 = {:g}, the energies k2 z2^2 / 4 = {:g}, k3 z3^2 / 4 = {:g} and the "
-                 "reach z2 + z3 = {:g} must be finite numbers", who, cement.k2, cement.k3, cement.z2, cement.z3,
-                 strength, e2, e3, reach);
+                 "Fix ground: foundation k2 = {:g}, k3 = {:g}, z2 = {:g}, z3 = {:g} overflow: the "
+                 "strength k2 z2 / 2 = {:g}, the energies k2 z2^2 / 4 = {:g}, k3 z3^2 / 4 = {:g} "
+                 "and the reach z2 + z3 = {:g} must be finite numbers",
+                 cement.k2, cement.k3, cement.z2, cement.z3, strength, e2, e3, reach);
   }
 }
 

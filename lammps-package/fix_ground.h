@@ -111,7 +111,7 @@ class FixGround : public Fix {
   // values read back from a restart file (text = nullptr: the value is printed)
   void check_range(const char *name, double value, const char *text, bool strict,
                    const char *where = nullptr);
-  void check_law(const char *where);
+  void check_foundation_law();
   void describe_geometry(std::string &) const;
 };
 

@@ -19,6 +19,7 @@
 #include "contact_ledger.h"
 #include "cement_checks.h"
 #include "cement_compat.h"
+#include "contact_friction.h"
 #include "hybrid_substyles.h"
 
 #include "atom.h"
@@ -369,18 +370,12 @@ void PairBumper::settings(int narg, char **arg)
    pair_coeff I J k L [gamma [cutoff]] [kt V] [gamma_t V] [mu_s V] [mu_d V]
 ------------------------------------------------------------------------- */
 
-static bool is_friction_keyword(const char *word)
-{
-  return strcmp(word, "kt") == 0 || strcmp(word, "gamma_t") == 0 || strcmp(word, "mu_s") == 0 ||
-      strcmp(word, "mu_d") == 0;
-}
-
 void PairBumper::coeff(int narg, char **arg)
 {
   const char *usage = "'pair_coeff I J k L [gamma [cutoff]] [kt V] [gamma_t V] [mu_s V] [mu_d V]'";
   // the positional values end at the first keyword
   int npos = 0;
-  while (npos < narg && !is_friction_keyword(arg[npos])) npos++;
+  while (npos < narg && CementContact::friction_keyword(arg[npos]) < 0) npos++;
   if (npos < 4 || npos > 6)
     error->all(FLERR, "Incorrect number of args for pair_coeff bumper: expected 'pair_coeff I J k "
                "L [gamma [cutoff]]', got {} args (then optionally the friction keywords kt, "
@@ -396,37 +391,22 @@ void PairBumper::coeff(int narg, char **arg)
   const double gamma_one = (npos > 4) ? utils::numeric(FLERR, arg[4], false, lmp) : 0.0;
   const double cut_one = (npos > 5) ? utils::numeric(FLERR, arg[5], false, lmp) : cut_global;
 
-  // friction keywords, as those of fix ground; mu_d defaults to mu_s
-  double fric[4] = {0.0, 0.0, 0.0, 0.0};    // kt, gamma_t, mu_s, mu_d
-  char *fric_text[4] = {(char *) "0", (char *) "0", (char *) "0", nullptr};
-  bool mu_d_given = false;
-  for (int iarg = npos; iarg < narg; iarg += 2) {
-    if (!is_friction_keyword(arg[iarg]))
-      error->all(FLERR, "Pair_coeff bumper {} {}: unknown keyword '{}' (expected kt, gamma_t, "
-                 "mu_s or mu_d): {}", arg[0], arg[1], arg[iarg], usage);
-    if (iarg + 1 >= narg)
-      error->all(FLERR, "Pair_coeff bumper {} {}: keyword '{}' needs a value", arg[0], arg[1],
-                 arg[iarg]);
-    const int m = strcmp(arg[iarg], "kt") == 0 ? 0
-        : strcmp(arg[iarg], "gamma_t") == 0    ? 1
-        : strcmp(arg[iarg], "mu_s") == 0       ? 2
-                                               : 3;
-    fric[m] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    fric_text[m] = arg[iarg + 1];
-    if (m == 3) mu_d_given = true;
-  }
-  if (!mu_d_given) {
-    fric[3] = fric[2];
-    fric_text[3] = fric_text[2];
+  // the friction keywords, those of fix ground (contact_friction.h)
+  const std::string who = fmt::format("Pair_coeff bumper {} {}", arg[0], arg[1]);
+  CementContact::FrictionArgs fric;
+  for (int iarg = npos; iarg < narg;) {
+    if (CementContact::friction_keyword(arg[iarg]) < 0)
+      error->all(FLERR, "{}: unknown keyword '{}' (expected kt, gamma_t, mu_s or mu_d): {}", who,
+                 arg[iarg], usage);
+    iarg = CementContact::read_friction_keyword(lmp, who, narg, arg, iarg, fric);
   }
 
   // as typed, for the messages; the cutoff's default is the global one
   const std::string cut_text = (npos > 5) ? std::string(arg[5]) : fmt::format("{}", cut_global);
   char *text[4] = {arg[2], arg[3], (npos > 4) ? arg[4] : (char *) "0",
                    const_cast<char *>(cut_text.c_str())};
-  const std::string who = fmt::format("Pair_coeff bumper {} {}", arg[0], arg[1]);
   validate(who, k_one, L_one, gamma_one, cut_one, text);
-  validate_friction(who, fric[0], fric[1], fric[2], fric[3], fric_text);
+  CementContact::finish_friction(error, who, fric);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -435,10 +415,10 @@ void PairBumper::coeff(int narg, char **arg)
       L[i][j] = L_one;
       gamma[i][j] = gamma_one;
       cut[i][j] = cut_one;
-      kt[i][j] = fric[0];
-      gamma_t[i][j] = fric[1];
-      mu_s[i][j] = fric[2];
-      mu_d[i][j] = fric[3];
+      kt[i][j] = fric.value[CementContact::KT];
+      gamma_t[i][j] = fric.value[CementContact::GAMMA_T];
+      mu_s[i][j] = fric.value[CementContact::MU_S];
+      mu_d[i][j] = fric.value[CementContact::MU_D];
       setflag[i][j] = 1;
       count++;
     }
@@ -554,28 +534,10 @@ void PairBumper::validate_cutoff(const std::string &who, double rc, const char *
                who, shown, LENGTH_MAX);
 }
 
-void PairBumper::validate_friction(const std::string &who, double kt_one, double gamma_t_one,
-                                   double mu_s_one, double mu_d_one, char **text)
-{
-  auto shown = [&](int m, double value) {
-    return (text && text[m]) ? std::string(text[m]) : fmt::format("{}", value);
-  };
-  CementCheck::finite_nonnegative(error, FLERR, who, "kt", kt_one, shown(0, kt_one));
-  CementCheck::finite_nonnegative(error, FLERR, who, "gamma_t", gamma_t_one, shown(1, gamma_t_one));
-  CementCheck::finite_nonnegative(error, FLERR, who, "mu_s", mu_s_one, shown(2, mu_s_one));
-  CementCheck::finite_nonnegative(error, FLERR, who, "mu_d", mu_d_one, shown(3, mu_d_one));
-  if (mu_d_one > mu_s_one)
-    error->all(FLERR, "{}: mu_d = {} exceeds mu_s = {}: dynamic friction must not exceed static",
-               who, shown(3, mu_d_one), shown(2, mu_s_one));
-  if (mu_s_one > 0.0 && !(kt_one > 0.0))
-    error->all(FLERR, "{}: mu_s = {} > 0 needs kt > 0 (the sticking spring; kt = {})", who,
-               shown(2, mu_s_one), shown(0, kt_one));
-}
-
 void PairBumper::validate_pair(const std::string &who, int i, int j)
 {
   validate(who, k[i][j], L[i][j], gamma[i][j], cut[i][j]);
-  validate_friction(who, kt[i][j], gamma_t[i][j], mu_s[i][j], mu_d[i][j]);
+  CementContact::check_friction(error, who, kt[i][j], gamma_t[i][j], mu_s[i][j], mu_d[i][j]);
 }
 
 int PairBumper::any_friction() const
@@ -677,7 +639,7 @@ void PairBumper::read_restart(FILE *fp)
         const std::string who = fmt::format("Pair bumper types {} {} in the restart file", i, j);
         validate(who, q[0], q[1], q[2], q[3]);
         if (code == 2) {
-          validate_friction(who, q[4], q[5], q[6], q[7]);
+          CementContact::check_friction(error, who, q[4], q[5], q[6], q[7]);
           if (!(q[6] > 0.0))
             error->all(FLERR, "{}: corrupt entry (a pair with friction but mu_s = {})", who,
                        q[6]);

@@ -99,9 +99,6 @@ class PairBumper : public Pair {
   // nullptr to print the values.
   void validate(const std::string &who, double k, double L, double gamma, double cut,
                 char **text = nullptr);
-  // the same for the friction of a type pair (kt, gamma_t, mu_s, mu_d as typed, or nullptr)
-  void validate_friction(const std::string &who, double kt, double gamma_t, double mu_s,
-                         double mu_d, char **text = nullptr);
   // both checks on the coefficients of type pair (i, j) as they stand
   void validate_pair(const std::string &who, int i, int j);
   int any_friction() const;

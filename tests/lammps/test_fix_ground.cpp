@@ -376,8 +376,8 @@ TEST_F(FixGround, BadInputClearErrors)
   const std::string setup = box();
   commands(setup);
   const std::string fix = "fix floor all ground plane z 0 ";
-  EXPECT_THAT(error_of(fix + "kn -1"), HasSubstr("kn = -1 is out of range (must be > 0)"));
-  EXPECT_THAT(error_of(fix + "kn 0"), HasSubstr("kn = 0 is out of range (must be > 0)"));
+  EXPECT_THAT(error_of(fix + "kn -1"), HasSubstr("kn = -1 is out of range (must be finite and > 0)"));
+  EXPECT_THAT(error_of(fix + "kn 0"), HasSubstr("kn = 0 is out of range (must be finite and > 0)"));
   EXPECT_THAT(error_of(fix + "kn 1e4 gamma_n -2"), HasSubstr("gamma_n = -2 is out of range"));
   EXPECT_THAT(error_of(fix + "kn 1e4 kt -5"), HasSubstr("kt = -5 is out of range"));
   EXPECT_THAT(error_of(fix + "kn 1e4 kt 1 gamma_t -1"), HasSubstr("gamma_t = -1 is out of range"));
@@ -387,7 +387,7 @@ TEST_F(FixGround, BadInputClearErrors)
   EXPECT_THAT(error_of(fix + "kn 1e4 mu_s 0.5"), HasSubstr("mu_s = 0.5 > 0 needs kt > 0"));
   EXPECT_THAT(error_of(fix + "gamma_n 3"), HasSubstr("the keyword kn is required"));
   EXPECT_THAT(error_of(fix + "kn 1e4 bogus 3"), HasSubstr("unknown keyword bogus"));
-  EXPECT_THAT(error_of(fix + "kn"), HasSubstr("missing value for kn"));
+  EXPECT_THAT(error_of(fix + "kn"), HasSubstr("keyword 'kn' needs a value"));
   EXPECT_THAT(error_of(fix + "kn abc"), HasSubstr("Expected floating point"));
   EXPECT_THAT(error_of("fix floor all ground plane w 0 kn 1"),
               HasSubstr("plane dimension w must be x, y or z"));
@@ -395,11 +395,11 @@ TEST_F(FixGround, BadInputClearErrors)
               HasSubstr("side up must be lo or hi"));
   EXPECT_THAT(error_of("fix floor all ground cube 0 kn 1"), HasSubstr("unknown geometry cube"));
   EXPECT_THAT(error_of("fix floor all ground sphere 0 0 0 0 kn 1"),
-              HasSubstr("R = 0 is out of range (must be > 0)"));
+              HasSubstr("R = 0 is out of range (must be finite and > 0)"));
   EXPECT_THAT(error_of(fix + "kn 1 foundation nobody 1 1 1 1"),
               HasSubstr("foundation group nobody does not exist"));
   EXPECT_THAT(error_of(fix + "kn 1 foundation all 1 1 0 1"),
-              HasSubstr("foundation z2 = 0 is out of range (must be > 0)"));
+              HasSubstr("foundation z2 = 0 is out of range (must be finite and > 0)"));
   EXPECT_THAT(error_of(fix + "kn 1 foundation all -1 1 1 1"),
               HasSubstr("foundation k2 = -1 is out of range"));
   // a plane across a periodic axis
