@@ -42,8 +42,8 @@ using namespace CementKernel;
 static constexpr int NOUT = 6;    // per-step sums in step_local
 static constexpr double BIG = 1.0e300;
 
-// the global restart record: a tag that the record of before (4 values: started, the two
-// ledgers, the broken count) cannot begin with, a version, then the values below
+// the global restart record: a tag that the record of the first version of the fix (4 values:
+// started, the two ledgers, the broken count) cannot begin with, a version, then the values below
 static constexpr double RESTART_TAG = -46368.0;
 static constexpr double RESTART_VERSION = 2.0;
 enum {
@@ -421,9 +421,8 @@ void FixGround::ground_forces(bool setup)
     double *h = hist[i];
     // the same skip as below, tested first and cheaply on a plane: the stored state, contact
     // force and energy (adjacent columns) all zero bits, no foundation, the penetration without
-    // its normal (issue 16: the skip took about 50 instructions a mass, 5 % of a column's
-    // instructions and 10 % of the Lego wall's strike; a stored -0.0 goes through the kernel,
-    // which gives the same zeros, and is +0.0 after it)
+    // its normal (a stored -0.0 goes through the kernel, which gives the same zeros, and is +0.0
+    // after it)
     if (geometry == PLANE && h[FOUND] != FOUND_HOLD && zero_bits(&h[STATE])) {
       const double d = side_lo ? coord - x[i][dim] : x[i][dim] - coord;    // ground_plane()'s
       if (!(d > 0.0)) continue;
@@ -435,7 +434,7 @@ void FixGround::ground_forces(bool setup)
     // a mass above the ground that was above it at the last step too, with no foundation: no
     // force, no energy, no work, nothing to store (the kernel would return GROUND_FREE and zeros
     // with xi already zero, the ledger would add 0): skipped. Most masses of a scene are there at
-    // most steps (issue 16: the ground was 8-10 % of a scene's instructions, doc/benchmarks.md)
+    // most steps
     if (!(delta > 0.0) && h[STATE] == GROUND_FREE && h[FOUND] != FOUND_HOLD && h[EPREV] == 0.0 &&
         h[FC0] == 0.0 && h[FC1] == 0.0 && h[FC2] == 0.0)
       continue;
@@ -681,7 +680,8 @@ void FixGround::restart(char *buf)
 
   double started_in, fric, damp, broken;
   if (list[R_TAG] != RESTART_TAG) {
-    // the record of before (started, the two ledgers, the broken count): no ground to check
+    // the record of the first version (started, the two ledgers, the broken count): no ground
+    // to check
     started_in = list[0];
     fric = list[1];
     damp = list[2];
@@ -854,8 +854,8 @@ void FixGround::unpack_restart(int nlocal, int nth)
     restart_bad_local += 1.0;
     return;
   }
-  // a holding foundation that this command does not ask for (a file of before, which does not
-  // say whether it has foundations): it would break at once, silently
+  // a holding foundation that this command does not ask for (a file of the first version, which
+  // does not say whether it has foundations): it would break at once, silently
   if (!foundation_flag && h[FOUND] == FOUND_HOLD) restart_lost_local += 1.0;
   // foundations asked for by this command, none in the file: anchored where the atom is now
   if (anchor_after_restart && h[FOUND] == FOUND_NONE && (atom->mask[nlocal] & groupbit) &&

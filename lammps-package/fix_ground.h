@@ -59,7 +59,8 @@ class FixGround : public Fix {
 
  private:
   enum { PLANE, SPHERE };
-  // per-atom history columns (restart files of before FT0-FT2 hold the first NHIST_V1)
+  // per-atom history columns (restart files written before FT0-FT2 existed hold the first
+  // NHIST_V1)
   enum { XI0, XI1, XI2, STATE, FC0, FC1, FC2, EPREV, AN0, AN1, AN2, FOUND, FT0, FT1, FT2, NHIST };
   static constexpr int NHIST_V1 = 12;
   static_assert(FC0 == STATE + 1 && FC1 == STATE + 2 && FC2 == STATE + 3 && EPREV == STATE + 4,

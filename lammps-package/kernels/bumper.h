@@ -138,7 +138,7 @@ inline double bumper_mix_threshold(double a, double b)
   return 0.5 * a + 0.5 * b;
 }
 
-// ---- dry friction between two masses (issue 14) ---------------------------------------------
+// ---- dry friction between two masses --------------------------------------------------------
 // The frictional bumper is the ground's contact law (ground_contact.h) applied to the relative
 // motion of the two masses: the "ground" of mass i is mass j, its outward normal n = dx / r,
 // its penetration L - r, its velocity v_i - v_j. One implementation for both: the normal part

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// LAMMPS-driven tests of fix ground (SPEC 1.4; issue 5): the analytic slides, slopes and
+// LAMMPS-driven tests of fix ground (SPEC 1.4): the analytic slides, slopes and
 // bounces, the energy ledger, restarts, foundations and bad input.
 #include "cement_test.h"
 
@@ -501,7 +501,7 @@ TEST(FixGroundLmp, SlopeAndFoundationExamples)
   EXPECT_EQ(nhold, 0.0);
 }
 
-// ---- issue 11: the friction ledger never decreases; the stick/slip state survives -------------
+// ---- the friction ledger never decreases; the stick/slip state survives ----------------------
 
 namespace {
 
@@ -544,10 +544,9 @@ std::string touch_down_sliding(const std::string &law)
 
 TEST_F(FixGround, FrictionLedgerNeverDecreasesWhenTouchingDownSliding)
 {
-  // before issue 11 the anchor of a sliding mass was put at -(Ft + gamma_t vt)/kt: touching
-  // down at 2 m/s the spring took the dashpot's force, and the friction ledger booked the
-  // energy that came out of it again as negative friction (measured on this scene: -0.018 J in
-  // one step with gamma_t = 20, -5.5 J with gamma_t = 632)
+  // an anchor put at -(Ft + gamma_t vt)/kt while sliding would load the spring with the
+  // dashpot's force when the mass touches down at 2 m/s, and the friction ledger would book the
+  // energy that came out of it again as negative friction
   for (const char *gt : {"20", "632"}) {
     restart_instance();
     commands(touch_down_sliding(std::string("kn 1e5 gamma_n 632 kt 1e5 gamma_t ") + gt +
@@ -571,8 +570,8 @@ TEST_F(FixGround, FrictionLedgerNeverDecreasesWhenTouchingDownSliding)
 TEST_F(FixGround, FrictionlessGroundBooksNoFriction)
 {
   // mu_s = mu_d = 0 (a spring and dashpot given for the tangent do nothing): the friction
-  // ledger is exactly 0 at every step, and the dashpots' ledger closes the energy alone (before
-  // issue 11 the dashpots' integration residue leaked into the friction: -0.014 J in one step)
+  // ledger is exactly 0 at every step, and the dashpots' ledger closes the energy alone (their
+  // integration residue must not leak into the friction)
   for (const char *law : {"kn 1e5 gamma_n 632 kt 1e5 gamma_t 20", "kn 1e5 gamma_n 632",
                           "kn 1e5"}) {
     restart_instance();
@@ -591,8 +590,8 @@ TEST_F(FixGround, FrictionlessGroundBooksNoFriction)
 
 TEST_F(FixGround, SlideStateSurvivesRunsAndRestarts)
 {
-  // before issue 11 the set-up of a run decided the state again from the stored spring, which
-  // holds mu_d Fn: a sliding mass was counted as sticking at every set-up
+  // a set-up that decided the state again from the stored spring, which holds mu_d Fn, would
+  // count a sliding mass as sticking at every set-up
   const std::string restart = std::string(CEMENT_BINARY_DIR) + "/fix_ground_slide_state.restart";
   for (const char *gt : {"20", "0"}) {
     restart_instance();

@@ -7,11 +7,11 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// LAMMPS-driven tests of pair_style bumper's dry friction (issue 14): the ground's contact law
+// LAMMPS-driven tests of pair_style bumper's dry friction: the ground's contact law
 // (kernels/ground_contact.h) between two masses, with its history in fix NEIGH_HISTORY.
 // Analytic checks (a slider stopping after v0^2 / (2 mu_d g), a block on an incline that sticks
 // below tan(theta) = mu_s and slides above it with g (sin theta - mu_d cos theta)), the ledger,
-// newton on/off, restart, data file, mixing, bad input.
+// newton on/off, restart, data file, mixing, single() against compute(), bad input.
 #include "cement_test.h"
 
 #include "atom.h"
