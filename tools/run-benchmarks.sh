@@ -6,7 +6,7 @@
 #   tools/run-benchmarks.sh --quick [DIR]    # smoke test (CI): tiny sizes, 1 repetition, writes
 #                                            # DIR/benchmarks.md (default build/bench-quick)
 # Options: --build DIR (plugin folder, default build), --reps N, --steps N,
-#   --only SECTIONS   rerun only these (comma-separated: costs, friction, versions, callgrind, wall,
+#   --only SECTIONS   rerun only these (comma-separated: costs, friction, bpm, versions, callgrind, wall,
 #                     scenes, realtime,
 #                     accuracy12, accuracy15) and keep the others' last results, which every run stores in
 #                     OUT/bench-data/ (one file per table, plus the date and commit of its section);
@@ -50,7 +50,7 @@ LV=$(lammps_version "$LMP")
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 B=$ROOT/tools/bench
-SECTIONS="costs friction versions callgrind wall scenes realtime accuracy12 accuracy15"
+SECTIONS="costs friction bpm versions callgrind wall scenes realtime accuracy12 accuracy15"
 DATA=$OUT/bench-data
 mkdir -p "$DATA"
 if [ -n "$ONLY" ]; then
@@ -64,7 +64,7 @@ save() {
   local sec=$1; shift
   for v in "$@"; do printf '%s\n' "${!v}" > "$DATA/$v.md"; done
   # the CPUs the run was allowed (`taskset -c N tools/run-benchmarks.sh ...`): on a shared host one
-  # of them can run 30 % slower than the other for a while (doc/benchmarks.md, session 8)
+  # of them can run 30 % slower than the other for a while (doc/benchmarks.md, 22 Dec 2026)
   local cpus
   cpus=$(taskset -pc $$ 2> /dev/null | sed 's/.*: //') || cpus=unknown
   echo "$sec: $(date -u '+%F %H:%M UTC'), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown), LAMMPS $LV, load $(cut -d' ' -f1-3 /proc/loadavg), CPUs ${cpus:-unknown}, $REPS repetition(s) of $STEPS steps" > "$DATA/$sec.stamp"
@@ -111,7 +111,7 @@ else
   load costs T_BONDS T_BPM T_PAIRS T_GROUND
 fi
 
-# ---- friction between masses: pair_style bumper with friction against pair_style granular (issue 14)
+# ---- friction between masses: pair_style bumper with friction against pair_style granular --------
 # the same packing as pairs.in, jiggled; one run, styles round-robin: the frictionless bumper
 # against harmonic/cut, the bumper with friction against granular hooke + mindlin (and
 # linear_history, the tangential model closest to the bumper's)
@@ -126,7 +126,7 @@ else
   load friction T_FRIC_BASE T_FRIC
 fi
 
-# ---- the same bond costs on each LAMMPS the project supports (issue 15) -----------------------------
+# ---- the same bond costs on each LAMMPS the project supports ---------------------------------------
 # VERSION_BUILDS: the plugin build folders to compare (default: build/ and build-20250204/, as
 # tools/setup.sh makes them for LAMMPS 4Jul2026 and 4Feb2025); each brings its own lmp.
 if want versions; then
@@ -232,6 +232,60 @@ in the small-extension zones as above."
   save callgrind T_CG
 fi
 
+# ---- a bonded-particle solid: cement + bumper against LAMMPS's BPM styles ---------------------------
+# LAMMPS's examples/bpm/impact scene (tools/bench/bpm_plate.in): bpm/spring's bond and pair styles,
+# then cement + bumper with the same laws, from the same start, round-robin; the sections of the
+# loop as ratios cement/bpm, and the instructions of the two pair styles (callgrind, 600 steps)
+if [ $QUICK = 1 ]; then BPM_SIZE=(-var radius 6); BPM_STEPS=200; BPM_CG=50
+else BPM_SIZE=(); BPM_STEPS=7500; BPM_CG=600; fi
+if want bpm; then
+  run bpm bpm_plate.in "${BPM_SIZE[@]}" -var steps $BPM_STEPS -var reps "$REPS"
+  T_BPM_PLATE=$(python3 - "$WORK/bpm.log" "$B" <<'PY'
+import statistics, sys
+sys.path.insert(0, sys.argv[2])
+import bench
+import re
+reps = [r for r in bench.by_rep(bench.sections(sys.argv[1])) if 'bpm' in r and 'cement' in r]
+atoms = re.search(r'^Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms',
+                  open(sys.argv[1]).read(), re.M).group(1)
+print(f'| part of the loop | cement + bumper / bpm/spring (median) | spread (min .. max) | repetitions | bpm/spring s | cement + bumper s |')
+print('|---|---|---|---|---|---|')
+for sec in ('Pair', 'Bond', 'Neigh', 'Modify', 'Loop'):
+    rat = [r['cement'][sec] / r['bpm'][sec] for r in reps if r['bpm'].get(sec, 0) > 0]
+    if not rat:
+        continue
+    tb = statistics.median(r['bpm'][sec] for r in reps)
+    tc = statistics.median(r['cement'][sec] for r in reps)
+    name = 'whole loop' if sec == 'Loop' else sec
+    print(f'| {name} | {statistics.median(rat):.3f} | {min(rat):.3f} .. {max(rat):.3f} | {len(rat)} | {tb:.3g} | {tc:.3g} |')
+print()
+print(f'{atoms} masses, {reps[0]["bpm"]["steps"]} steps per run; times: LAMMPS\'s breakdown (medians over the repetitions).')
+PY
+)
+  if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null; then
+    for st in bpm cement; do
+      cg "plate_$st" bpm_plate.in "${BPM_SIZE[@]}" -var styles $st -var steps $BPM_CG -var reps 1
+    done
+    PBS=$(ir plate_bpm 'PairBPMSpring::compute\(int, int\)')
+    PBU=$(ir plate_cement 'PairBumper::compute\(int, int\)')
+    BBS=$(ir plate_bpm 'BondBPMSpring::compute\(int, int\)')
+    BCE=$(ir plate_cement 'BondCement::compute\(int, int\)')
+    T_BPM_PLATE+="
+
+Instructions (callgrind, inclusive, $BPM_CG steps of each style alone: \`valgrind --tool=callgrind \$LMP -in tools/bench/bpm_plate.in -var styles bpm|cement -var steps $BPM_CG -var reps 1\`):
+
+| compute function | instructions | ratio |
+|---|---|---|
+| PairBPMSpring::compute | $PBS | 1 |
+| PairBumper::compute | $PBU | $(awk -v a="$PBU" -v b="$PBS" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "n/a" }') |
+| BondBPMSpring::compute | $BBS | 1 |
+| BondCement::compute | $BCE | $(awk -v a="$BCE" -v b="$BBS" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "n/a" }') |"
+  fi
+  STEPS=$BPM_STEPS save bpm T_BPM_PLATE
+else
+  load bpm T_BPM_PLATE
+fi
+
 # ---- whole scene: the Lego wall of inputs/large_wall.in on 1 and 2 ranks ------------------------
 if [ $QUICK = 1 ]; then WARGS="-var nx 10 -var ny 2 -var nz 10"; WSTEPS=5; else WARGS=""; WSTEPS=20; fi
 wall() {    # wall NP
@@ -286,7 +340,7 @@ else
   load scenes T_SCENES
 fi
 
-# ---- real time (issue 16): instant set on a network of mixed rest lengths, and the scenes ---------
+# ---- real time: instant set on a network of mixed rest lengths, and the scenes --------------------
 # (1) bond_style cement with r0 set against harmonic on the network with face diagonals (two rest
 # lengths per type for the built-ins, one per bond for the set law), newton_bond on and off, timed
 # (same run, round-robin) and in instructions (callgrind); (2) every scene on 1 core: its loop's
@@ -485,6 +539,23 @@ With friction (\`pair_coeff * * k L gamma kt KT gamma_t GAMMA mu_s MU mu_d MU\` 
 
 $T_FRIC
 
+## A bonded-particle solid: cement and bumpers against LAMMPS's BPM styles
+
+The scene of LAMMPS's \`examples/bpm/impact/in.bpm.impact.spring\` (a disk of masses on an fcc
+lattice bonded to their 12 neighbours, struck by a bonded ball: 11118 masses, 7500 steps of
+0.1), with \`special_bonds lj 0 1 1 coul 1 1 1\`: the bonded pairs stay in the neighbour lists,
+masked, and nearly every listed neighbour is one. Once with bpm/spring's bond and pair styles
+(\`bond_style bpm/spring smooth no\`, no bond damping), once with \`bond_style cement
+special/update yes\` (zones k1 = k2 = 1, \`r0 set\`, breaking at the same strain in tension) and
+\`pair_style bumper\` with bpm/spring's pair stiffness, threshold and damping; both from the same
+start, round-robin, $REPS repetition(s):
+
+    \$LMP -in tools/bench/bpm_plate.in -var steps $BPM_STEPS -var reps $REPS${BPM_SIZE[*]:+ ${BPM_SIZE[*]}}
+
+$T_BPM_PLATE
+
+Targets: Pair <= 1.1x pair bpm/spring, the whole loop <= 1.05x.
+
 ## Instruction counts (callgrind)
 
 The machine is shared and its load varies by a factor of several between runs (see the spreads
@@ -579,8 +650,8 @@ $T_ACC
 \`inputs/fig15_lego_wall.in\` (\`inputs/scene_wall.in\`: 24 Lego atoms, 1272 masses, bottom row on
 breakable foundations, dry friction, built by assembly, cement wall15, a 5 kg projectile at 1 m/s,
 1.5 simulated s), everything else at the scene's defaults (dt = 1e-4 s, link_gamma = 1.8 N s/m,
-bumper_gamma = 0.2, proj_gamma = 0.1, ground_gamma = 5; before issue 16's session 8: 5e-5 s, 2
-and 4.5), each choice over three strikes
+bumper_gamma = 0.2, proj_gamma = 0.1, ground_gamma = 5; before 22 Dec 2026, commit f88090b:
+5e-5 s, 2 and 4.5), each choice over three strikes
 (\`-var member 2, 3, 4\`: the projectile's speed x 0.9985, 1, 1.0015; with \`atoms=rigid\` the wall is
 assembled of deformable atoms at build_dt 1e-4 s, then each atom made one rigid body; \`bumpers=all\` cannot be assembled);
 columns as above, the energy error relative to the projectile's kinetic energy (2.5 J); "damping
