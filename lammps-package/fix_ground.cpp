@@ -18,6 +18,10 @@
 
 #include "fix_ground.h"
 
+#include "cement_checks.h"
+#include "contact_friction.h"
+#include "contact_ledger.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -38,8 +42,8 @@ using namespace CementKernel;
 static constexpr int NOUT = 6;    // per-step sums in step_local
 static constexpr double BIG = 1.0e300;
 
-// the global restart record: a tag that the record of before (4 values: started, the two
-// ledgers, the broken count) cannot begin with, a version, then the values below
+// the global restart record: a tag that the record of the first version of the fix (4 values:
+// started, the two ledgers, the broken count) cannot begin with, a version, then the values below
 static constexpr double RESTART_TAG = -46368.0;
 static constexpr double RESTART_VERSION = 2.0;
 enum {
@@ -82,7 +86,7 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
   // positive number (strict = require > 0) read from arg[iarg], named for the error message
   auto number = [&](int iarg, const char *name, bool strict) {
     if (iarg >= narg)
-      error->all(FLERR, "Fix ground: missing value for {}; expected: {}", name, usage);
+      error->all(FLERR, "Fix ground: keyword '{}' needs a value; expected: {}", name, usage);
     const double value = utils::numeric(FLERR, arg[iarg], false, lmp);
     check_range(name, value, arg[iarg], strict);
     return value;
@@ -125,7 +129,8 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
                arg[iarg], usage);
   }
 
-  bool have_kn = false, have_mud = false;
+  bool have_kn = false;
+  CementContact::FrictionArgs friction;    // the keywords of pair_coeff bumper's friction
   while (iarg < narg) {
     const char *key = arg[iarg];
     if (strcmp(key, "kn") == 0) {
@@ -135,19 +140,8 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     } else if (strcmp(key, "gamma_n") == 0) {
       law.gamma_n = number(iarg + 1, "gamma_n", false);
       iarg += 2;
-    } else if (strcmp(key, "kt") == 0) {
-      law.kt = number(iarg + 1, "kt", false);
-      iarg += 2;
-    } else if (strcmp(key, "gamma_t") == 0) {
-      law.gamma_t = number(iarg + 1, "gamma_t", false);
-      iarg += 2;
-    } else if (strcmp(key, "mu_s") == 0) {
-      law.mu_s = number(iarg + 1, "mu_s", false);
-      iarg += 2;
-    } else if (strcmp(key, "mu_d") == 0) {
-      law.mu_d = number(iarg + 1, "mu_d", false);
-      have_mud = true;
-      iarg += 2;
+    } else if (CementContact::friction_keyword(key) >= 0) {
+      iarg = CementContact::read_friction_keyword(lmp, "Fix ground", narg, arg, iarg, friction);
     } else if (strcmp(key, "foundation") == 0) {
       if (iarg + 5 >= narg) utils::missing_cmd_args(FLERR, "fix ground foundation", error);
       const int igroup_found = group->find(arg[iarg + 1]);
@@ -168,8 +162,12 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     }
   }
   if (!have_kn) error->all(FLERR, "Fix ground: the keyword kn is required; expected: {}", usage);
-  if (!have_mud) law.mu_d = law.mu_s;
-  check_law(nullptr);
+  CementContact::finish_friction(error, "Fix ground", friction);
+  law.kt = friction.value[CementContact::KT];
+  law.gamma_t = friction.value[CementContact::GAMMA_T];
+  law.mu_s = friction.value[CementContact::MU_S];
+  law.mu_d = friction.value[CementContact::MU_D];
+  check_foundation_law();
   if (geometry == PLANE && domain->periodicity[dim])
     error->all(FLERR,
                "Fix ground: plane {} lies across a periodic dimension; "
@@ -215,37 +213,28 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
 }
 
 /* ----------------------------------------------------------------------
-   the one range check of a number: "must be > 0" (strict) or ">= 0", and
-   finite; where = nullptr for the command, else the source of the value
+   the one range check of a number, with the package's message (cement_checks.h):
+   finite and > 0 (strict) or >= 0; where = nullptr for the command, else the
+   source of the value
 ------------------------------------------------------------------------- */
 
 void FixGround::check_range(const char *name, double value, const char *text, bool strict,
                             const char *where)
 {
-  if (std::isfinite(value) && (strict ? value > 0.0 : value >= 0.0)) return;
+  const std::string who =
+      where ? fmt::format("Fix ground {} ({})", id, where) : std::string("Fix ground");
   const std::string shown = text ? std::string(text) : fmt::format("{}", value);
-  if (where)
-    error->all(FLERR, "Fix ground {} ({}): {} = {} is out of range (must be {} 0)", id, where,
-               name, shown, strict ? ">" : ">=");
-  error->all(FLERR, "Fix ground: {} = {} is out of range (must be {} 0)", name, shown,
-             strict ? ">" : ">=");
+  if (strict) CementCheck::finite_positive(error, FLERR, who, name, value, shown);
+  else CementCheck::finite_nonnegative(error, FLERR, who, name, value, shown);
 }
 
 /* ----------------------------------------------------------------------
-   the contact law and the foundations as a whole: the relations between the
-   coefficients and the derived quantities that must stay finite
+   the foundations' law as a whole: the derived quantities that must stay
+   finite (the friction is checked where it is read: contact_friction.h)
 ------------------------------------------------------------------------- */
 
-void FixGround::check_law(const char *where)
+void FixGround::check_foundation_law()
 {
-  const std::string who =
-      where ? fmt::format("Fix ground {} ({})", id, where) : std::string("Fix ground");
-  if (law.mu_d > law.mu_s)
-    error->all(FLERR,
-               "{}: mu_d = {} exceeds mu_s = {}: dynamic friction must not exceed static", who,
-               law.mu_d, law.mu_s);
-  if (law.mu_s > 0.0 && law.kt == 0.0)
-    error->all(FLERR, "{}: mu_s = {} > 0 needs kt > 0 (the sticking spring)", who, law.mu_s);
   if (foundation_flag) {
     // the strength k2 z2 / 2, the energies k2 z2^2 / 4 and k3 z3^2 / 4, the reach z2 + z3
     const double strength = 0.5 * cement.k2 * cement.z2;
@@ -255,10 +244,10 @@ void FixGround::check_law(const char *where)
     if (!std::isfinite(strength) || !std::isfinite(e2) || !std::isfinite(e3) ||
         !std::isfinite(reach))
       error->all(FLERR,
-                 "{}: foundation k2 = {:g}, k3 = {:g}, z2 = {:g}, z3 = {:g} overflow: the strength "
-                 "k2 z2 / 2 = {:g}, the energies k2 z2^2 / 4 = {:g}, k3 z3^2 / 4 = {:g} and the "
-                 "reach z2 + z3 = {:g} must be finite numbers", who, cement.k2, cement.k3, cement.z2, cement.z3,
-                 strength, e2, e3, reach);
+                 "Fix ground: foundation k2 = {:g}, k3 = {:g}, z2 = {:g}, z3 = {:g} overflow: the "
+                 "strength k2 z2 / 2 = {:g}, the energies k2 z2^2 / 4 = {:g}, k3 z3^2 / 4 = {:g} "
+                 "and the reach z2 + z3 = {:g} must be finite numbers",
+                 cement.k2, cement.k3, cement.z2, cement.z3, strength, e2, e3, reach);
   }
 }
 
@@ -407,9 +396,9 @@ void FixGround::min_post_force(int /*vflag*/)
 /* ----------------------------------------------------------------------
    contact, friction and foundation forces. At the set-up of a run the force
    comes from the stored history and state, which are not advanced (as fix
-   wall/gran). The ledger: the work of the force applied, by the trapezoidal
-   rule over the step (what velocity-Verlet conserves: x moves by v dt with v
-   the half-step velocity seen here), minus the change of the elastic energy,
+   wall/gran). The ledger (kernels/contact_ledger.h, as pair_style bumper's
+   with friction): the work of the force applied, by the trapezoidal rule over
+   the step, minus the change of the elastic energy (contact and foundation),
    is what the contacts dissipated; the sliders' part (the kernel's slip work,
    >= 0) is the friction, the rest the dashpots'.
 ------------------------------------------------------------------------- */
@@ -432,9 +421,8 @@ void FixGround::ground_forces(bool setup)
     double *h = hist[i];
     // the same skip as below, tested first and cheaply on a plane: the stored state, contact
     // force and energy (adjacent columns) all zero bits, no foundation, the penetration without
-    // its normal (issue 16: the skip took about 50 instructions a mass, 5 % of a column's
-    // instructions and 10 % of the Lego wall's strike; a stored -0.0 goes through the kernel,
-    // which gives the same zeros, and is +0.0 after it)
+    // its normal (a stored -0.0 goes through the kernel, which gives the same zeros, and is +0.0
+    // after it)
     if (geometry == PLANE && h[FOUND] != FOUND_HOLD && zero_bits(&h[STATE])) {
       const double d = side_lo ? coord - x[i][dim] : x[i][dim] - coord;    // ground_plane()'s
       if (!(d > 0.0)) continue;
@@ -446,7 +434,7 @@ void FixGround::ground_forces(bool setup)
     // a mass above the ground that was above it at the last step too, with no foundation: no
     // force, no energy, no work, nothing to store (the kernel would return GROUND_FREE and zeros
     // with xi already zero, the ledger would add 0): skipped. Most masses of a scene are there at
-    // most steps (issue 16: the ground was 8-10 % of a scene's instructions, doc/benchmarks.md)
+    // most steps
     if (!(delta > 0.0) && h[STATE] == GROUND_FREE && h[FOUND] != FOUND_HOLD && h[EPREV] == 0.0 &&
         h[FC0] == 0.0 && h[FC1] == 0.0 && h[FC2] == 0.0)
       continue;
@@ -490,9 +478,7 @@ void FixGround::ground_forces(bool setup)
     // or while everything sticks); the rest of what the contact took out of the mass over the
     // step is the dashpots' (with the integrator's rounding where the contact begins and ends)
     if (!setup) {
-      const double work = 0.5 * dt *
-          ((h[FC0] + fc[0]) * v[i][0] + (h[FC1] + fc[1]) * v[i][1] + (h[FC2] + fc[2]) * v[i][2]);
-      const double dtotal = -work - (energy - h[EPREV]);
+      const double dtotal = contact_step_dissipation(&h[FC0], fc, v[i], h[EPREV], energy, dt);
       dissip_fric_local += gf.slip_work;
       dissip_damp_local += dtotal - gf.slip_work;
     }
@@ -694,7 +680,8 @@ void FixGround::restart(char *buf)
 
   double started_in, fric, damp, broken;
   if (list[R_TAG] != RESTART_TAG) {
-    // the record of before (started, the two ledgers, the broken count): no ground to check
+    // the record of the first version (started, the two ledgers, the broken count): no ground
+    // to check
     started_in = list[0];
     fric = list[1];
     damp = list[2];
@@ -867,8 +854,8 @@ void FixGround::unpack_restart(int nlocal, int nth)
     restart_bad_local += 1.0;
     return;
   }
-  // a holding foundation that this command does not ask for (a file of before, which does not
-  // say whether it has foundations): it would break at once, silently
+  // a holding foundation that this command does not ask for (a file of the first version, which
+  // does not say whether it has foundations): it would break at once, silently
   if (!foundation_flag && h[FOUND] == FOUND_HOLD) restart_lost_local += 1.0;
   // foundations asked for by this command, none in the file: anchored where the atom is now
   if (anchor_after_restart && h[FOUND] == FOUND_NONE && (atom->mask[nlocal] & groupbit) &&

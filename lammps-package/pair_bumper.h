@@ -50,28 +50,47 @@ class PairBumper : public Pair {
   // the pair): the tangential spring, the stick/slide state, the tangential force, the total
   // force on i and the elastic energy of the step before (for the ledger)
   enum { H_XI = 0, H_STATE = 3, H_FT = 4, H_FC = 7, H_EPREV = 10, NHISTORY = 11 };
+  // the extra values of single() (compute pair/local p1 ... p6): the overlap L - r, the normal
+  // speed, the tangential force on i, the friction state (CementKernel::GroundState)
+  enum { S_OVERLAP = 0, S_VN = 1, S_FT = 2, S_STATE = 5, NSINGLE = 6 };
 
  protected:
-  template <int EVFLAG, int NEWTON_PAIR> void eval();
-  // the same loop when some type pair has friction (mu_s > 0): the other pairs as in eval()
-  template <int EVFLAG, int NEWTON_PAIR> void eval_friction();
-  // one pair i-j in contact (rsq < L^2) of a type pair without friction, the body of both
-  // loops (ki, Li, gammai: the rows of i's type): its force added to fi (i's sums) and to j
-  // (when this processor holds j's part), its energy tallied, its dashpot's power, counted once
-  // over all processors, added to power
+  // the coefficients of a type pair in contact, side by side (set by init_one())
+  struct Param {
+    double k, L, gamma;
+  };
+  // the loop over the neighbour list, compiled per case (compute())
+  template <int EVFLAG, int NEWTON_PAIR, int MASKED, int DAMPING, int FRICTION> void eval();
+  template <int MASKED, int DAMPING, int FRICTION> void eval_newton();
+  // one pair i-j in contact (rsq < L^2) of a type pair without friction (c: its parameters):
+  // its force added to fi (i's sums) and to j (when this processor holds j's part), its energy
+  // tallied, its dashpot's power, counted once over all processors, added to power
+  template <int EVFLAG, int NEWTON_PAIR, int DAMPING>
+  inline void bump(int i, int j, const Param &c, double factor_lj, double delx, double dely,
+                   double delz, double rsq, double **v, double **f, int nlocal, double fi[3],
+                   double &power);
+  // one listed pair i-j of a type pair with friction, in contact or not (pair_bumper.cpp)
   template <int EVFLAG, int NEWTON_PAIR>
-  inline void bump(int i, int j, const double *ki, const double *Li, const double *gammai,
-                   int jtype, double factor_lj, double delx, double dely, double delz, double rsq,
-                   double **v, double **f, int nlocal, double fi[3], double &power);
+  inline void contact_with_friction(int i, int j, int itype, int jtype, const Param &c,
+                                    double Lsq, double delx, double dely, double delz, double rsq,
+                                    double *h,
+                                    int &touch, bool dynamics, bool advance, double dt, double **v,
+                                    double **f, int nlocal, double fi[3], double &contact,
+                                    double &slipped);
   double cut_global;
   double **k, **L, **gamma, **cut;
-  double **kt, **gamma_t, **mu_s, **mu_d;    // friction (issue 14); mu_s = 0: none
-  int friction;    // some type pair has mu_s > 0: history requested, eval_friction() runs
+  double **kt, **gamma_t, **mu_s, **mu_d;    // friction; mu_s = 0: none
+  int friction;    // some type pair has mu_s > 0: history requested, friction in the loop
+  int damping;     // some type pair has had gamma > 0 in this run: the damped law in the loop
   class FixNeighHistory *fix_history;
   double dissip_fric;    // this processor's friction ledger (part of ledger.total), >= 0
-  double **Lsq;    // L^2, the contact test of the inner loop (set by init_one)
+  double **Lsq;     // L^2, the contact test of the inner loop (set by init_one())
+  Param **param;    // per type pair, for the inner loop
   CementKernel::DissipationLedger ledger;    // what the dashpots took out on this processor
   double dt_level;      // the ledger's timestep over update->dt (1, or this rRESPA level's)
+
+  // the history of a touching pair (fix NEIGH_HISTORY), from either atom's list
+  const double *contact_history(int i, int j, double &sign) const;
 
   virtual void allocate();
   // The one check of a type pair's coefficients, wherever they come from: pair_coeff,
@@ -80,9 +99,6 @@ class PairBumper : public Pair {
   // nullptr to print the values.
   void validate(const std::string &who, double k, double L, double gamma, double cut,
                 char **text = nullptr);
-  // the same for the friction of a type pair (kt, gamma_t, mu_s, mu_d as typed, or nullptr)
-  void validate_friction(const std::string &who, double kt, double gamma_t, double mu_s,
-                         double mu_d, char **text = nullptr);
   // both checks on the coefficients of type pair (i, j) as they stand
   void validate_pair(const std::string &who, int i, int j);
   int any_friction() const;
