@@ -421,8 +421,16 @@ TEST_F(PairBumperFriction, SingleGivesTheTangentialForceOfCompute)
         ASSERT_TRUE(state == 1 || state == 2) << tag << ", stop " << stop;
         if (m == 1) continue;
         (state == 1 ? stick : slide)[damped] += 1;
-        // a slip: the tangential force is mu_d Fn = mu_d fforce r
-        if (state == 2) EXPECT_NEAR(std::sqrt(ft2), 0.4 * fforce * std::sqrt(rsq), 1e-12 * fmag);
+        // a slip: the tangential force is mu_d Fn = mu_d fforce r at the end of a step; a set-up
+        // (the damped case) decides nothing and keeps the stored state, its force within mu_d Fn
+        // (at the end of a contact, the normal force clamped at 0 by its dashpot, a pair is
+        // left sliding with its spring's remainder: the next step holds it again)
+        if (state == 2 && !damped)
+          EXPECT_NEAR(std::sqrt(ft2), 0.4 * fforce * std::sqrt(rsq), 1e-12 * fmag)
+              << tag << ", stop " << stop;
+        if (state == 2)
+          EXPECT_LE(std::sqrt(ft2), 0.4 * fforce * std::sqrt(rsq) + 1e-12 * fmag)
+              << tag << ", stop " << stop;
       }
       // compute pair/local: central + tangential = the force on its atom i, one of the two
       double fl[3], dev[2] = {0.0, 0.0};
