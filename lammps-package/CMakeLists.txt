@@ -29,10 +29,10 @@ target_compile_options(cementplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # symbols come from the LAMMPS executable/library that loads the plugin
 set_target_properties(cementplugin PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} LINK_FLAGS "-rdynamic")
-# the bond loops of cement and viscoelastic: sqrt() without the check for a negative argument that
-# would set errno (a compare and a branch per bond, the argument being a sum of squares; the same
-# results)
+# the bond loops of cement and viscoelastic, the bumpers' and the ground's: sqrt() without the
+# check for a negative argument that would set errno (a compare and a branch per bond or contact,
+# the argument being a sum of squares; the same results)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(bond_cement.cpp bond_viscoelastic.cpp PROPERTIES
-    COMPILE_OPTIONS -fno-math-errno)
+  set_source_files_properties(bond_cement.cpp bond_viscoelastic.cpp pair_bumper.cpp fix_ground.cpp
+    PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 endif()
