@@ -59,24 +59,49 @@ class PairBumper : public Pair {
   struct Param {
     double k, L, gamma;
   };
-  // the loop over the neighbour list, compiled per case (compute())
-  template <int EVFLAG, int NEWTON_PAIR, int MASKED, int DAMPING, int FRICTION> void eval();
-  template <int MASKED, int DAMPING, int FRICTION> void eval_newton();
+  // what a pass of the loop took out: the dashpots' power (pairs without friction) and what the
+  // frictional pairs dissipated over the step, its slip part (this processor's share)
+  struct LoopSums {
+    double power = 0.0, contact = 0.0, slipped = 0.0;
+  };
+  // the plain style's tallies (the OPENMP form has one thread's)
+  struct PlainTally {
+    PairBumper *pair;
+    void central(int i, int j, int nlocal, int newton, double e, double fpair, double dx,
+                 double dy, double dz)
+    {
+      pair->ev_tally(i, j, nlocal, newton, e, 0.0, fpair, dx, dy, dz);
+    }
+    void xyz(int i, int j, int nlocal, int newton, double e, const double *fi, double dx,
+             double dy, double dz)
+    {
+      pair->ev_tally_xyz(i, j, nlocal, newton, e, 0.0, fi[0], fi[1], fi[2], dx, dy, dz);
+    }
+  };
+  // the loop over atoms iifrom..iito-1 of the neighbour list, compiled per case
+  // (pair_bumper_impl.h); its forces in f
+  template <class Tally>
+  void loop(int iifrom, int iito, double **f, Tally &tally, LoopSums &sums);
+  template <int MASKED, int DAMPING, int FRICTION, class Tally>
+  void loop_newton(int iifrom, int iito, double **f, Tally &tally, LoopSums &sums);
+  template <int EVFLAG, int NEWTON_PAIR, int MASKED, int DAMPING, int FRICTION, class Tally>
+  void eval(int iifrom, int iito, double **f, Tally &tally, LoopSums &sums);
+  // the ledger of a step (compute()): what the loop's passes took out
+  void book(const LoopSums &sums);
   // one pair i-j in contact (rsq < L^2) of a type pair without friction (c: its parameters):
   // its force added to fi (i's sums) and to j (when this processor holds j's part), its energy
   // tallied, its dashpot's power, counted once over all processors, added to power
-  template <int EVFLAG, int NEWTON_PAIR, int DAMPING>
+  template <int EVFLAG, int NEWTON_PAIR, int DAMPING, class Tally>
   inline void bump(int i, int j, const Param &c, double factor_lj, double delx, double dely,
                    double delz, double rsq, double **v, double **f, int nlocal, double fi[3],
-                   double &power);
-  // one listed pair i-j of a type pair with friction, in contact or not (pair_bumper.cpp)
-  template <int EVFLAG, int NEWTON_PAIR>
+                   double &power, Tally &tally);
+  // one listed pair i-j of a type pair with friction, in contact or not
+  template <int EVFLAG, int NEWTON_PAIR, class Tally>
   inline void contact_with_friction(int i, int j, int itype, int jtype, const Param &c,
                                     double Lsq, double delx, double dely, double delz, double rsq,
-                                    double *h,
-                                    int &touch, bool dynamics, bool advance, double dt, double **v,
-                                    double **f, int nlocal, double fi[3], double &contact,
-                                    double &slipped);
+                                    double *h, int &touch, bool dynamics, bool advance, double dt,
+                                    double **v, double **f, int nlocal, double fi[3],
+                                    double &contact, double &slipped, Tally &tally);
   double cut_global;
   double **k, **L, **gamma, **cut;
   double **kt, **gamma_t, **mu_s, **mu_d;    // friction; mu_s = 0: none
