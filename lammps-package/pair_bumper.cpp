@@ -266,8 +266,12 @@ void PairBumper::init_style()
         error->all(FLERR, "Pair style bumper with friction: fix {} exists already; only one "
                    "pair_style bumper with friction per run (one sub-style of a hybrid)",
                    HISTORY_ID);
+      // (the plain fix even under `suffix omp`: LAMMPS's FixNeighHistoryOMP, in its newton on
+      // pass, gives the ghost atoms' partners memory in the master thread's share only, and
+      // crashes with more than one thread (LAMMPS 4 Jul 2026, granular pair styles too); the plain
+      // fix's serial pass runs at neighbour builds only)
       fix_history = dynamic_cast<FixNeighHistory *>(
-          modify->add_fix(fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, (int) NHISTORY), 1));
+          modify->add_fix(fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, (int) NHISTORY), 0));
       fix_history->pair = this;
     }
   } else {

@@ -14,6 +14,7 @@
 #include "cement_test.h"
 
 #include "bond.h"
+#include "pair.h"
 #include "force.h"
 #include "info.h"
 #include "lammps.h"
@@ -76,12 +77,12 @@ Lockstep lockstep(const std::string &scene, const char *omp_style, int nthreads,
   commands(plain, scene);
   commands(omp, "package omp " + std::to_string(nthreads) + "\nsuffix omp\n" + scene);
   // (a sub-style of bond_style hybrid goes by its name without the suffix)
-  auto *style = omp->force->bond_match(omp_style);
-  if (!style) {
-    const std::string name(omp_style);
-    style = omp->force->bond_match(name.substr(0, name.rfind("/omp")));
-  }
-  EXPECT_NE(dynamic_cast<LAMMPS_NS::ThrOMP *>(style), nullptr) << omp_style << " not in use";
+  const std::string name(omp_style), plain_name = name.substr(0, name.rfind("/omp"));
+  LAMMPS_NS::ThrOMP *thr = nullptr;
+  if (auto *b = omp->force->bond_match(name)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(b);
+  else if (auto *b = omp->force->bond_match(plain_name)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(b);
+  else if (auto *p = omp->force->pair_match(name, 1)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(p);
+  EXPECT_NE(thr, nullptr) << omp_style << " not in use";
   Lockstep r;
   for (int s = 0; s < steps; ++s) {
     command(plain, "run 1 post no");
@@ -121,3 +122,43 @@ TEST(OmpStyles, BondViscoelasticMatchesThePlainStyle)
         EXPECT_LT(r.max_rel_energy, 1e-12) << what;
       }
 }
+
+namespace {
+
+// A jiggled, shaken periodic 5x5x5 block of masses of two types, neighbours overlapping: bumpers
+// between all pairs (mixed between the types), damped or not, with friction or without
+std::string cloud(const std::string &newton, const std::string &coeffs)
+{
+  return "units si\natom_style atomic\natom_modify map array\nnewton " + newton +
+      "\nboundary p p p\ncomm_modify vel yes\nlattice sc 1.0\nregion box block 0 5 0 5 0 5\n"
+      "create_box 2 box\ncreate_atoms 1 box\nset type 1 type/fraction 2 0.4 1234\n"
+      "displace_atoms all random 0.1 0.1 0.1 4321 units box\nmass 1 1.0\nmass 2 2.0\n"
+      "pair_style bumper 1.4\n" + coeffs +
+      "\nvelocity all create 3e23 87287 loop geom\ntimestep 1e-3\nfix 1 all nve\nthermo 0\n"
+      "compute d all cement/dissipated\ncompute p all pressure NULL pair\nrun 0 post no\n";
+}
+
+const char *BUMPER_DAMPED = "pair_coeff 1 1 800.0 1.1 2.0\npair_coeff 2 2 500.0 1.2 4.0 1.3";
+const char *BUMPER_ELASTIC = "pair_coeff 1 1 800.0 1.1\npair_coeff 2 2 500.0 1.2 0.0 1.3";
+const char *BUMPER_FRICTION =
+    "pair_coeff 1 1 800.0 1.1 2.0 kt 600.0 gamma_t 1.0 mu_s 0.6 mu_d 0.4\n"
+    "pair_coeff 2 2 500.0 1.2 4.0 1.3 kt 400.0 gamma_t 2.0 mu_s 0.4 mu_d 0.3";
+
+}    // namespace
+
+TEST(OmpStyles, PairBumperMatchesThePlainStyle)
+{
+  if (!have_openmp()) GTEST_SKIP() << "LAMMPS without its OPENMP package";
+  for (const char *coeffs : {BUMPER_DAMPED, BUMPER_ELASTIC, BUMPER_FRICTION})
+    for (const char *newton : {"on", "off"})
+      for (const int nthreads : {1, 2}) {
+        // (the friction's ledger, c_d[5], never decreases: compared as the rest)
+        const auto r = lockstep(cloud(newton, coeffs), "bumper/omp", nthreads, 40,
+                                {"pe", "c_d", "c_d[5]", "c_p"});
+        const std::string what = std::string(coeffs).substr(0, 40) + ", newton " + newton +
+            ", " + std::to_string(nthreads) + " threads";
+        EXPECT_LT(r.max_rel_force, 1e-12) << what;
+        EXPECT_LT(r.max_rel_energy, 1e-12) << what;
+      }
+}
+
