@@ -405,18 +405,34 @@ void FixGround::min_post_force(int /*vflag*/)
 
 void FixGround::ground_forces(bool setup)
 {
+  RangeSums sums;
+  ground_range(setup, 0, atom->nlocal, sums);
+  book(sums);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGround::book(const RangeSums &sums)
+{
+  for (int m = 0; m < NOUT; ++m) step_local[m] = sums.step[m];
+  reduced = 0;
+  dissip_fric_local += sums.fric;
+  dissip_damp_local += sums.damp;
+  nbroken_local += sums.nbroken;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixGround::ground_range(bool setup, int ifrom, int ito, RangeSums &sums)
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
   int *mask = atom->mask;
   imageint *image = atom->image;
-  const int nlocal = atom->nlocal;
   const double dt = dt_ground;
 
-  for (double &s : step_local) s = 0.0;
-  reduced = 0;
-
-  for (int i = 0; i < nlocal; ++i) {
+  for (int i = ifrom; i < ito; ++i) {
     if (!(mask[i] & groupbit)) continue;
     double *h = hist[i];
     // the same skip as below, tested first and cheaply on a plane: the stored state, contact
@@ -446,10 +462,10 @@ void FixGround::ground_forces(bool setup)
     double fc[3] = {gf.f[0], gf.f[1], gf.f[2]};
     double energy = gf.energy;
     if (gf.state != GROUND_FREE) {
-      step_local[0] += 1.0;
-      if (gf.state == GROUND_STICK) step_local[1] += 1.0;
-      step_local[2] += gf.fn;
-      step_local[3] += gf.ft;
+      sums.step[0] += 1.0;
+      if (gf.state == GROUND_STICK) sums.step[1] += 1.0;
+      sums.step[2] += gf.fn;
+      sums.step[3] += gf.ft;
     }
 
     if (h[FOUND] == FOUND_HOLD) {
@@ -462,25 +478,25 @@ void FixGround::ground_forces(bool setup)
       const double fr = cement_force(cement, r, ecem, zone);
       if (zone == ZONE_FREE) {
         h[FOUND] = FOUND_BROKEN;    // for ever
-        nbroken_local += 1.0;
+        sums.nbroken += 1.0;
       } else {
         if (r > 0.0)
           for (int d = 0; d < 3; ++d) fc[d] += fr * dx[d] / r;
         energy += ecem;
-        step_local[5] += 1.0;
+        sums.step[5] += 1.0;
       }
     }
 
     for (int d = 0; d < 3; ++d) f[i][d] += fc[d];
-    step_local[4] += energy;
+    sums.step[4] += energy;
 
     // the ledger: friction is what the sliders took (>= 0, exactly 0 on a frictionless ground
     // or while everything sticks); the rest of what the contact took out of the mass over the
     // step is the dashpots' (with the integrator's rounding where the contact begins and ends)
     if (!setup) {
       const double dtotal = contact_step_dissipation(&h[FC0], fc, v[i], h[EPREV], energy, dt);
-      dissip_fric_local += gf.slip_work;
-      dissip_damp_local += dtotal - gf.slip_work;
+      sums.fric += gf.slip_work;
+      sums.damp += dtotal - gf.slip_work;
     }
     h[FC0] = fc[0];
     h[FC1] = fc[1];

@@ -57,7 +57,7 @@ class FixGround : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
- private:
+ protected:
   enum { PLANE, SPHERE };
   // per-atom history columns (restart files written before FT0-FT2 existed hold the first
   // NHIST_V1)
@@ -104,7 +104,26 @@ class FixGround : public Fix {
   int ilevel_respa;
   double dt_ground;    // timestep of the level the ground acts on
 
-  void ground_forces(bool setup);
+  // what a pass over some of the fix's atoms adds up: this step's sums (as step_local), what
+  // the contacts dissipated (friction, dashpots) and the foundations that broke
+  struct RangeSums {
+    double step[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double fric = 0.0, damp = 0.0, nbroken = 0.0;
+    void add(const RangeSums &o)
+    {
+      for (int m = 0; m < 6; ++m) step[m] += o.step[m];
+      fric += o.fric;
+      damp += o.damp;
+      nbroken += o.nbroken;
+    }
+  };
+  // the contact, friction and foundation forces of a step (or a set-up), over all local atoms
+  virtual void ground_forces(bool setup);
+  // the forces on local atoms ifrom..ito-1 (each written by this pass alone: shared out among
+  // threads by the OPENMP form), their histories, their sums
+  void ground_range(bool setup, int ifrom, int ito, RangeSums &sums);
+  // this step's sums into the fix's
+  void book(const RangeSums &sums);
   void reduce_output();
   void warn_inside();
   void check_foundations();

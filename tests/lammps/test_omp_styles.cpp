@@ -16,7 +16,9 @@
 #include "bond.h"
 #include "pair.h"
 #include "force.h"
+#include "fix.h"
 #include "info.h"
+#include "modify.h"
 #include "lammps.h"
 #include "thr_omp.h"
 
@@ -82,7 +84,9 @@ Lockstep lockstep(const std::string &scene, const char *omp_style, int nthreads,
   if (auto *b = omp->force->bond_match(name)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(b);
   else if (auto *b = omp->force->bond_match(plain_name)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(b);
   else if (auto *p = omp->force->pair_match(name, 1)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(p);
-  EXPECT_NE(thr, nullptr) << omp_style << " not in use";
+  bool fix_found = false;
+  for (auto *f : omp->modify->get_fix_list()) fix_found = fix_found || name == f->style;
+  EXPECT_TRUE(thr != nullptr || fix_found) << omp_style << " not in use";
   Lockstep r;
   for (int s = 0; s < steps; ++s) {
     command(plain, "run 1 post no");
@@ -160,5 +164,39 @@ TEST(OmpStyles, PairBumperMatchesThePlainStyle)
         EXPECT_LT(r.max_rel_force, 1e-12) << what;
         EXPECT_LT(r.max_rel_energy, 1e-12) << what;
       }
+}
+
+namespace {
+
+// 200 unit masses falling, sliding and bouncing on fix ground (plane or sphere), with friction;
+// a tenth of them on breakable foundations that a push breaks
+std::string on_the_ground(const std::string &geometry)
+{
+  return "units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+         "region box block 0 10 0 10 -1 3\ncreate_box 1 box\nmass 1 1.0\n"
+         "region air block 0 10 0 10 0.001 0.2\ncreate_atoms 1 random 200 8765 air overlap 0.1\n"
+         "group low id <= 20\n"
+         "set group low z 0.0\nvelocity all create 2e23 4321 loop geom\n"
+         "fix g all gravity 9.81 vector 0 0 -1\n"
+         "fix floor all ground " + geometry +
+         " kn 1e5 gamma_n 300 kt 1e5 gamma_t 600 mu_s 0.6 mu_d 0.4 foundation low 2e3 2e3 0.002 "
+         "0.0004\nfix_modify floor energy yes\nfix 1 all nve\ntimestep 1e-4\nthermo 0\n"
+         "velocity low set 2 0 0 sum yes\nrun 0 post no\n";
+}
+
+}    // namespace
+
+TEST(OmpStyles, FixGroundMatchesThePlainStyle)
+{
+  if (!have_openmp()) GTEST_SKIP() << "LAMMPS without its OPENMP package";
+  for (const char *geometry : {"plane z 0", "sphere 5 5 1000 1000"})
+    for (const int nthreads : {1, 2}) {
+      const auto r = lockstep(on_the_ground(geometry), "ground/omp", nthreads, 200,
+                              {"f_floor", "f_floor[1]", "f_floor[2]", "f_floor[5]", "f_floor[6]",
+                               "f_floor[7]"});
+      const std::string what = std::string(geometry) + ", " + std::to_string(nthreads) + " threads";
+      EXPECT_LT(r.max_rel_force, 1e-12) << what;
+      EXPECT_LT(r.max_rel_energy, 1e-12) << what;
+    }
 }
 
