@@ -4,6 +4,10 @@
 #
 #   tools/setup.sh               install what is missing, provide a LAMMPS, build the plugin and tests
 #   tools/setup.sh --fetch-only  only fetch, check and patch the LAMMPS source into the cache
+#   tools/setup.sh --in-tree [-- CMD ARGS...]
+#                                build LAMMPS with the package inside its tree, as src/CEMENT
+#                                (build_in_tree below), write build/lammps-intree.env (LMP_INTREE);
+#                                then run CMD, if given, while no one else may rebuild it
 #
 # Which LAMMPS: LAMMPS_CEMENT_LAMMPS=20260704 (LAMMPS 4Jul2026, the default) or 20250204 (4Feb2025,
 # Debian stable's). The plugin and tests are built into CEMENT_BUILD_DIR (default build/).
@@ -150,13 +154,68 @@ lammps_version() { # the LAMMPS_VERSION string of a source tree, e.g. "4 Feb 202
   sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$1/src/version.h"
 }
 
+# The cache key of a LAMMPS build of main's $src ($version, $patches_key) configured with the
+# CMake flags given as arguments, and of the compilers.
+build_key() {
+  { echo "$src"; echo "$version"; echo "$patches_key"; printf '%s\n' "$@"; c++ --version | sed -n 1p; mpicxx --showme:version 2>/dev/null || true; } \
+    | sha256sum | cut -c1-12
+}
+
+# The package built inside LAMMPS: a copy of the LAMMPS source in the cache (the cached source
+# itself stays as fetched) into which tools/install-in-tree.sh installs src/CEMENT as the package
+# is now, built with the same configuration plus PKG_CEMENT. The build folder is kept: the next
+# run recompiles only the package files that changed (the installer writes only those). The clones
+# on this machine share it under a lock, held until CMD (the arguments) has run.
+build_in_tree() {
+  local key dir tree build e pkgs
+  key=$(build_key "${LAMMPS_CMAKE_FLAGS[@]}" -D PKG_CEMENT=on)
+  dir="$CACHE/intree-$LAMMPS_TAG-$key"
+  tree="$dir/lammps" build="$dir/build"
+  command -v flock >/dev/null || die "flock (util-linux) not found"
+  mkdir -p "$dir" "$BUILD"
+  exec 9>"$dir/lock"
+  flock 9
+  if [ ! -f "$tree/.copied" ]; then
+    say "copying the LAMMPS source $src to $tree (without doc/, examples/, bench/)"
+    rm -rf "$tree" "$tree.partial"
+    mkdir -p "$tree.partial/examples"
+    for e in "$src"/*; do
+      case "${e##*/}" in doc|examples|bench) ;; *) cp -a "$e" "$tree.partial/" ;; esac
+    done
+    touch "$tree.partial/.copied"
+    mv "$tree.partial" "$tree"
+  fi
+  bash "$REPO/tools/install-in-tree.sh" "$tree"
+  if [ ! -f "$build/.configured" ]; then
+    rm -rf "$build"
+    cmake -S "$tree/cmake" -B "$build" "${LAMMPS_CMAKE_FLAGS[@]}" -D PKG_CEMENT=on >"$dir/configure.log" 2>&1 \
+      || die "configuring LAMMPS with CEMENT failed, see $dir/configure.log"
+    touch "$build/.configured"
+  fi
+  say "building LAMMPS '$version' with CEMENT in $build (the first time a whole LAMMPS, about 7 minutes on 2 cores; then what changed)"
+  if ! cmake --build "$build" -j "$JOBS" >"$dir/build.log" 2>&1; then
+    grep -E -A5 ': (error|fatal error):' "$dir/build.log" | head -n 60 >&2 || tail -n 40 "$dir/build.log" >&2
+    die "building LAMMPS with CEMENT failed: see $dir/build.log"
+  fi
+  pkgs=$("$build/lmp" -h 2>/dev/null | sed -n '/^Installed packages:/,/^List of/p')
+  grep -q -w CEMENT <<<"$pkgs" || die "the LAMMPS in $build lacks package CEMENT"
+  cat >"$BUILD/lammps-intree.env" <<EOF
+# written by tools/setup.sh --in-tree: LAMMPS with the CEMENT package in its tree (src/CEMENT)
+export LAMMPS_INTREE_SOURCE_DIR="$tree"
+export LMP_INTREE="$build/lmp"
+EOF
+  say "ready: LMP_INTREE=$build/lmp (in $BUILD/lammps-intree.env)"
+  if [ $# -gt 0 ]; then "$@"; fi
+}
+
 main() {
-  local fetch_only=0
+  local fetch_only=0 in_tree=0
   case "${1:-}" in
     --fetch-only) fetch_only=1 ;;  # fetch, check and patch the LAMMPS source, then stop (a test uses it)
+    --in-tree) in_tree=1; shift; [ "${1:-}" != -- ] || shift ;;
     "") ;;
     -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d'; exit 0 ;;
-    *) die "unknown argument '$1' (allowed: --fetch-only, --help)" ;;
+    *) die "unknown argument '$1' (allowed: --fetch-only, --in-tree [-- CMD ...], --help)" ;;
   esac
   select_lammps "${LAMMPS_CEMENT_LAMMPS:-${SUPPORTED_LAMMPS[0]}}"
   ensure_packages
@@ -191,6 +250,10 @@ main() {
     say "source ready: $src (LAMMPS '$version', patches key $patches_key)"
     return 0
   fi
+  if [ "$in_tree" -eq 1 ]; then
+    build_in_tree "$@"
+    return
+  fi
 
   local build
   if [ -n "${LAMMPS_BUILD_DIR:-}" ]; then
@@ -200,8 +263,7 @@ main() {
     fi
   else
     local key
-    key=$( { echo "$src"; echo "$version"; echo "$patches_key"; printf '%s\n' "${LAMMPS_CMAKE_FLAGS[@]}"; c++ --version | sed -n 1p; mpicxx --showme:version 2>/dev/null || true; } \
-           | sha256sum | cut -c1-12)
+    key=$(build_key "${LAMMPS_CMAKE_FLAGS[@]}")
     build="$CACHE/build-$LAMMPS_TAG-$key"
     if [ ! -f "$build/.complete" ]; then
       say "building LAMMPS '$version' into $build (about 6 minutes on 2 cores; cached afterwards)"

@@ -19,6 +19,6 @@ while IFS= read -r f; do
       head -n 3 "$f" | grep -q 'SPDX-License-Identifier: GPL-2.0-only' \
         || { echo "$f: no SPDX-License-Identifier line in its first 3 lines" >&2; fail=1; } ;;
   esac
-done < <(git ls-files | grep -E '\.(cpp|h|sh|py|pl)$|(^|/)CMakeLists\.txt$|^\.ci/run$')
+done < <(git ls-files | grep -E '\.(cpp|h|sh|py|pl|cmake)$|(^|/)CMakeLists\.txt$|^\.ci/run$')
 [ "$fail" -eq 0 ] || exit 1
 echo "$n sources carry the GPL-2 notice"
