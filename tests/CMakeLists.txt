@@ -193,6 +193,27 @@ if(CEMENT_LAMMPS_VERSION EQUAL 20250204 OR CEMENT_LAMMPS_VERSION EQUAL 20260704)
   set_tests_properties(setup.fetch_fresh PROPERTIES TIMEOUT 600 ENVIRONMENT "LAMMPS_SOURCE_DIR=")
 endif()
 
+# ---- the package built inside LAMMPS, as src/CEMENT ----------------------------------------------
+# tools/setup.sh --in-tree installs the package as it is now into a copy of this LAMMPS's source in
+# the cache (tools/install-in-tree.sh) and builds that LAMMPS (once whole, about 7 minutes on 2
+# cores; later only the package files that changed), then tests/intree/run_examples.sh runs the
+# examples of examples/PACKAGES/cement with it and with the plugin, on 1 and 2 ranks. On by default
+# against the default LAMMPS (CI's first suite); `ctest -LE intree` leaves it out.
+if(CEMENT_LAMMPS_VERSION EQUAL 20260704)
+  set(_in_tree_default ON)
+else()
+  set(_in_tree_default OFF)
+endif()
+option(CEMENT_TEST_IN_TREE "test the package built inside LAMMPS (a second LAMMPS build)" ${_in_tree_default})
+if(CEMENT_TEST_IN_TREE)
+  add_test(NAME intree.examples
+    COMMAND ${PROJECT_SOURCE_DIR}/tools/setup.sh --in-tree -- ${CMAKE_CURRENT_SOURCE_DIR}/intree/run_examples.sh
+            ${PROJECT_BINARY_DIR})
+  # the build and the 2-rank runs take both cores; started first (COST), as the longest test
+  set_tests_properties(intree.examples PROPERTIES LABELS intree TIMEOUT 3600 PROCESSORS 2 COST 10000
+    ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE};CEMENT_BUILD_DIR=${PROJECT_BINARY_DIR};LAMMPS_CEMENT_LAMMPS=${CEMENT_LAMMPS_VERSION};LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}")
+endif()
+
 # ---- the figures' outcomes as the paper tells them (issue 13) ----------------------------------
 # tools/scene_outcome.py: each figure's scene over an ensemble of 5 perturbed strikes; at least 4
 # of them must show the paper's outcome (doc/scenes.md, "The figures' outcomes"), at the scene's
