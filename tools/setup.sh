@@ -174,7 +174,7 @@ build_in_tree() {
   command -v flock >/dev/null || die "flock (util-linux) not found"
   mkdir -p "$dir" "$BUILD"
   exec 9>"$dir/lock"
-  flock 9
+  flock -n 9 || { say "waiting for another clone's use of $dir (its lock)"; flock 9; }
   if [ ! -f "$tree/.copied" ]; then
     say "copying the LAMMPS source $src to $tree (without doc/, examples/, bench/)"
     rm -rf "$tree" "$tree.partial"
