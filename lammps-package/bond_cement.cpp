@@ -22,7 +22,6 @@
 #include "bond_cement.h"
 
 #include "cement_compat.h"
-#include "cement_data_section.h"
 #include "cement_state.h"
 #include "fix_cement_break_records.h"
 
@@ -41,7 +40,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace CementKernel;
@@ -59,26 +57,21 @@ static const char cite_cement[] =
     " note =      {HAL Id: hal-00491654}\n"
     "}\n\n";
 
-
 /* ---------------------------------------------------------------------- */
 
 BondCement::BondCement(LAMMPS *_lmp) :
-    Bond(_lmp), set_check(_lmp, this), dt_level(1.0), law(nullptr), stateless(0), r0_max_set(nullptr),
-    fast_form(nullptr), nodes_dfast(nullptr), nodes_kend(nullptr),
-    set_zones_type(nullptr),
-    gamma_of(nullptr), any_damped(0), bond_state(nullptr), maxbond_state(0),
-    state_ncalls(-1), state_nbondlist(-1), fast_bond(nullptr), maxfast_bond(0), fast_bonds_stale(1),
-    id_fix_dummy_history(nullptr),
-    id_fix_bond_history(nullptr), fix_bond_history(nullptr), history_deleted(0),
-    breaks(_lmp, "BOND_CEMENT_HISTORY")
+    Bond(_lmp), stateless(0), dt_level(1.0), any_damped(0), bond_state(nullptr),
+    fast_bond(nullptr), maxbond_state(0), state_ncalls(-1), state_nbondlist(-1),
+    fast_bonds_stale(1), id_fix_dummy_history(nullptr), id_fix_bond_history(nullptr),
+    fix_bond_history(nullptr), history_deleted(0), breaks(_lmp, "BOND_CEMENT_HISTORY"),
+    set_report(_lmp)
 {
   if (lmp->citeme) lmp->citeme->add(cite_cement);
   writedata = 1;
   // a broken bond stays in the topology as type 0 (as bond_style quartic): partial_flag makes
   // LAMMPS's neighbor lists skip type-0 bonds before they look for the partner atom, so that
-  // broken bonds never count as lost when fragments part (LAMMPS's default lost/bond error).
-  // bond_style hybrid then only mixes the cement with styles that do the same (viscoelastic,
-  // quartic, bpm/*), and passes type 0 back from the sub-style's list to the whole list
+  // broken bonds never count as lost when fragments part. bond_style hybrid then only mixes
+  // the cement with styles that do the same (viscoelastic, quartic, bpm/*)
   partial_flag = 1;
   // b1-b4 of compute bond/local (single()), but none inside bond_style hybrid on a LAMMPS that
   // would crash on them or pass wrong ones (cement_compat.h)
@@ -113,55 +106,7 @@ BondCement::~BondCement()
   delete[] id_fix_bond_history;
   memory->destroy(bond_state);
   memory->sfree(fast_bond);
-  if (allocated && !copymode) {
-    memory->destroy(setflag);
-    memory->destroy(r0_max_set);
-    memory->destroy(fast_form);
-    memory->destroy(nodes_dfast);
-    memory->destroy(nodes_kend);
-    memory->destroy(set_zones_type);
-    memory->destroy(gamma_of);
-    delete[] law;
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-double BondCement::law_force(int type, double r0, double r, double &energy, int &zone) const
-{
-  return law_eval<true>(type, r0, r, energy, zone);
-}
-
-/* ---------------------------------------------------------------------- */
-
-template <bool ENERGY>
-double BondCement::law_eval(int type, double r0, double r, double &energy, int &zone) const
-{
-  const CementLaw &p = law[type];
-  if (p.kind == CementLaw::ZONES) return cement_force<ENERGY>(zones_at(p, r0), r, energy, zone);
-  // node law; relative: d and F/(force per length) in units of r0, so the slopes are kept
-  const double scale = p.relative ? r0 : 1.0;
-  if (scale <= 0.0) {
-    zone = ZONE_FREE;
-    energy = 0.0;
-    return 0.0;
-  }
-  int segment;
-  const double d = (r - r0) / scale;
-  const double f = cement_nodes_force(p.nodes, d, energy, segment);
-  zone = cement_nodes_zone(d, f, p.nodes);
-  energy *= scale * scale;
-  return f * scale;
-}
-
-/* ---------------------------------------------------------------------- */
-
-double BondCement::break_distance(int type, double r0) const
-{
-  const CementLaw &p = law[type];
-  const double scale = p.relative ? r0 : 1.0;
-  if (p.kind == CementLaw::ZONES) return r0 + scale * (p.zones.z2 + p.zones.z3);
-  return r0 + scale * cement_nodes_break_extension(p.nodes);
+  if (allocated && !copymode) memory->destroy(setflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -181,7 +126,7 @@ void BondCement::compute(int eflag, int vflag)
   if (fast_bonds_stale) refresh_fast_bonds();
 
   // as LAMMPS's OPT styles: the energy and the tallies are compiled out when not asked for,
-  // and so is the damping when no type has any (any_damped, worked out at init)
+  // and so is the damping when no type has any
   const int damped = any_damped;
   if (evflag) {
     if (force->newton_bond) damped ? eval<1, 1, 1>() : eval<1, 1, 0>();
@@ -190,6 +135,11 @@ void BondCement::compute(int eflag, int vflag)
     if (force->newton_bond) damped ? eval<0, 1, 1>() : eval<0, 1, 0>();
     else damped ? eval<0, 0, 1>() : eval<0, 0, 0>();
   }
+
+  // what the loop found that outlives it, in list order; then the watched bonds
+  for (const Change &c : changes) apply(c);
+  changes.clear();
+  if (!watched.empty()) check_watched();
 
   if (hybrid) fix_bond_history->uncompress_history();
 }
@@ -204,10 +154,13 @@ void BondCement::refresh_bond_state()
 {
   const int nbondlist = neighbor->nbondlist;
   if (neighbor->ncalls == state_ncalls && nbondlist == state_nbondlist) return;
-  if (nbondlist > maxbond_state) {
+  if (nbondlist > maxbond_state || !fast_bond) {
     maxbond_state = nbondlist + nbondlist / 4 + 1;
     memory->destroy(bond_state);
     memory->create(bond_state, maxbond_state, "bond:bond_state");
+    memory->sfree(fast_bond);
+    fast_bond = static_cast<FastBond *>(
+        memory->smalloc(sizeof(FastBond) * maxbond_state, "bond:fast_bond"));
   }
   int **bondlist = neighbor->bondlist;
   double **bondstore = fix_bond_history->bondstore;
@@ -216,7 +169,7 @@ void BondCement::refresh_bond_state()
     const int state = static_cast<int>(bondstore[n][1]);
     bond_state[n] = static_cast<unsigned char>(state);
     const int type = bondlist[n][2];
-    if (type > 0 && fast_form[type] == FAST_NODES && state != ZONE_STOP && state != ZONE_COHESION)
+    if (type > 0 && form[type].fast == FAST_NODES && !cement_state_near_rest(state))
       watched.push_back(n);
   }
   state_ncalls = neighbor->ncalls;
@@ -228,23 +181,16 @@ void BondCement::refresh_bond_state()
 }
 
 /* ----------------------------------------------------------------------
-   the per-bond rest lengths of the set 4-zone bonds in list order (see
-   FastBond), from the state cache and the bond store
+   every bond's fast path entry (see FastBond), from the state cache and the
+   bond store
 ------------------------------------------------------------------------- */
 
 void BondCement::refresh_fast_bonds()
 {
   fast_bonds_stale = 0;
-  const int nbondlist = neighbor->nbondlist;
-  if (nbondlist > maxfast_bond || !fast_bond) {
-    maxfast_bond = nbondlist + nbondlist / 4 + 1;
-    memory->sfree(fast_bond);
-    fast_bond = static_cast<FastBond *>(
-        memory->smalloc(sizeof(FastBond) * maxfast_bond, "bond:fast_bond"));
-  }
   int **bondlist = neighbor->bondlist;
   double **bondstore = fix_bond_history->bondstore;
-  for (int n = 0; n < nbondlist; n++) {
+  for (int n = 0; n < neighbor->nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type > 0 && bondstore) fast_bond_entry(n, type, bondstore[n][0], bond_state[n]);
     else fast_bond_entry(n, 0, 0.0, 0);
@@ -263,34 +209,27 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
-  const CementLaw *laws = law;
+  const CementLaw *laws = law.data();
   unsigned char *state_of = bond_state;
   const FastBond *fast_of = fast_bond;
-  const double *gamma_type = gamma_of;
+  const double *gamma_type = gamma_of.data();
   double power = 0.0;    // of the dashpots, this processor's part
 
   for (int n = 0; n < nbondlist; n++) {
-    // the atoms from the bond's entry, not from bondlist[n]: one load less and no pointer to
-    // follow (the entry is rebuilt with the list: see FastBond)
     const int i1 = fast_of[n].i1;
     const int i2 = fast_of[n].i2;
 
     // (x1 - x2)^2 and (x2 - x1)^2 are the same to the bit, so two processors holding a copy of
     // this bond (newton_bond off) compute the same r and decide a break identically, whichever
-    // way round their bond lists have it; the pair is ordered by atom ID only where it matters
-    // (records, per-atom history), in change_state()
+    // way round their bond lists have it
     const double delx = x[i1][0] - x[i2][0];
     const double dely = x[i1][1] - x[i2][1];
     const double delz = x[i1][2] - x[i2][2];
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double r = sqrt(rsq);
 
-    // the common case, kept to the cost of a harmonic bond: a 4-zone law (fixed rest length or
-    // instant set, captured) in zone 1 or 2 at the last look and now, with the bond's rest
-    // length and cohesion width: the prepared law of zones_at() to the bit (r1 = r0 + z2 as
-    // cement_prepare() makes it). The force depends on r alone, no state is read, zones 1 <-> 2
-    // need no record (see `watched`). z2 is -inf for any other bond (see FastBond), a broken
-    // one too (type 0): the broken-bond test is off this path.
+    // the common case: a 4-zone law in zone 1 or 2 at the last look and now, whose force
+    // depends on r alone (see FastBond); every other bond, a broken one too, goes off it
     const double r0 = fast_of[n].r0;
     const double z2 = fast_of[n].w[0];
     if (!(r < r0 + z2)) {
@@ -301,8 +240,8 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     double ebond = 0.0;
     double force_r;
     if (EVFLAG)
-      force_r = cement_force<EVFLAG>(zones_at(laws[bondlist[n][2]], r0), r, ebond, zone);
-    else    // only what zones 1-2 read, without the energies
+      force_r = cement_force<EVFLAG>(cement_law_zones(laws[bondlist[n][2]], r0), r, ebond, zone);
+    else
       force_r = cement_force_near_rest(r0, fast_of[n].w, r, zone);
     state_of[n] = static_cast<unsigned char>(zone);    // a break counts under the zone before
 
@@ -310,10 +249,8 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
     if (DAMPED)
       power += dashpot<NEWTON_BOND>(gamma_type[bondlist[n][2]], v, i1, i2, nlocal, delx, dely,
                                     delz, rsq, r, fbond);
-    // (the entry's own i1 and i2 compared, from memory: with i1 < nlocal the compiler copied
-    // both indices into other registers before the fast-path test, for the call off it; the
-    // force's components made once, before both tests: else newton_bond off made them in each
-    // branch)
+    // (the force's components made once, before both tests, and the entry's own atoms compared:
+    // so the compiler keeps the indices where the fast path needs them)
     const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
     if (NEWTON_BOND || fast_of[n].i1 < nlocal) {
       f[i1][0] += fx;
@@ -330,14 +267,13 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED> void BondCement::eval()
   // the dissipation ledger, once per step of the dynamics (not in a minimization)
   if (DAMPED && update->whichflag == 1)
     ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
-  if (!watched.empty()) check_watched();
 }
 
 /* ----------------------------------------------------------------------
-   bond n of the list (distance r) off the 4-zone fast path,
-   the whole of it (force, dashpot, tallies): broken (nothing), a fixed node
-   law near rest (its own fast path: the force from r alone), else
-   law_general(). Returns the dashpot's power.
+   bond n of the list (distance r) off the 4-zone fast path, the whole of it
+   (force, dashpot, tallies): broken (nothing), a fixed node law near rest
+   (its own fast path: the force from r alone), else law_general(). Returns
+   the dashpot's power.
 ------------------------------------------------------------------------- */
 
 template <int EVFLAG, int NEWTON_BOND, int DAMPED>
@@ -346,8 +282,7 @@ double BondCement::off_fast_path(int n, double delx, double dely, double delz, d
 {
   const int type = neighbor->bondlist[n][2];
   if (type <= 0) return 0.0;    // broken
-  // (not passed: the copies of i1 and i2 into the argument registers cost the fast path two
-  // instructions per bond)
+  // (the atoms read here, not passed: passing them costs the fast path two moves per bond)
   const int i1 = neighbor->bondlist[n][0];
   const int i2 = neighbor->bondlist[n][1];
   double **f = atom->f;
@@ -357,9 +292,9 @@ double BondCement::off_fast_path(int n, double delx, double dely, double delz, d
   double force_r;
   bool damped = true;    // zones 1 to 3 (stateless: 4 is not broken, but free)
   const double d = r - p.r0;
-  if (d < nodes_dfast[type]) {
+  if (d < form[type].nodes_dfast) {
     int segment;
-    force_r = cement_nodes_force<EVFLAG>(p.nodes, d, ebond, segment, nodes_kend[type]);
+    force_r = cement_nodes_force<EVFLAG>(p.nodes, d, ebond, segment, form[type].nodes_kend);
     if (static_cast<unsigned>(bond_state[n] - 1) <= 1u)    // near rest: see `watched`
       bond_state[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
   } else {
@@ -389,10 +324,10 @@ double BondCement::off_fast_path(int n, double delx, double dely, double delz, d
 }
 
 /* ----------------------------------------------------------------------
-   bond n of the list (atoms i1 i2, distance r) outside the fast path: its
-   rest length, force and energy, its new state (to the list, and to the
-   history when it must outlive the list), and the break.
-   zone = -1: broken now, no force.
+   bond n of the list (atoms i1 i2, distance r) outside the fast paths: its
+   rest length, force and energy, its new state (in the cache), and what
+   must outlive the loop (changes, made by apply()). zone = -1: broken now,
+   no force.
 ------------------------------------------------------------------------- */
 
 template <bool ENERGY>
@@ -401,35 +336,51 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
 {
   const CementLaw &p = law[type];
   const int previous = bond_state[n];
-  double r0 = p.r0;
-  if (p.set) {    // set: at rest
-    r0 = previous ? fix_bond_history->bondstore[n][0] : r;
-    if (!previous) check_set_rest_length(i1, i2, type, r0);
-  }
-  const double force_r = law_eval<ENERGY>(type, r0, r, energy, zone);
-  if (!previous) set_check.first_evaluation(i1, i2, type, r0, r);
+  const double r0 = cement_rest_length(p, previous != 0, fix_bond_history->bondstore[n][0], r);
+  if (!previous && p.set) check_set_rest_length(i1, i2, type, r0);
+  const double force_r = cement_law_force<ENERGY>(p, r0, r, energy, zone);
 
   const int state = cement_next_state(previous, zone, stateless);
   bond_state[n] = static_cast<unsigned char>(state);
   fast_bond_entry(n, type, r0, state);    // its 4-zone fast path from now on, or none
-  // zones 1 <-> 2 are kept in the list only; a fast-law bond leaving them is watched
-  const bool near_rest = cement_state_near_rest(state);
-  const bool was_near_rest = cement_state_near_rest(previous);
-  if (!cement_state_stored(previous, state)) return force_r;
-  if (change_state(n, i1, i2, type, r0, previous, state)) {
+  const bool stored = cement_state_stored(previous, state);
+  if (!previous || stored) changes.push_back({n, i1, i2, type, previous, state, r0, r});
+  if (stored && cement_state_breaks(state, stateless)) {
     zone = -1;
     return 0.0;
   }
-  if (fast_form[type] == FAST_NODES && was_near_rest && !near_rest) watched.push_back(n);
   return force_r;
 }
 
 /* ----------------------------------------------------------------------
-   the watched bonds (fast-law bonds whose state is not 1 or 2) that the
-   loop took through the fast path, i.e. that are back in zone 1 or 2 (a
-   first evaluation, the end of a visit to zone 3, a re-assembly in
-   stateless mode): their change of state, as law_general() would have made
-   it. The positions are those of the loop, so r is the same to the bit.
+   a change found by the loop: the set report of a first evaluation; a
+   change of state that must outlive the bond list to the history, and the
+   break itself when irreversible; a fixed node-law bond leaving zones 1-2
+   is watched
+------------------------------------------------------------------------- */
+
+void BondCement::apply(const Change &c)
+{
+  if (!c.previous) set_report.first_evaluation(c.i1, c.i2, c.type, law[c.type], c.r0, c.r);
+  if (!cement_state_stored(c.previous, c.state)) return;
+  const bool lower_first = atom->tag[c.i1] < atom->tag[c.i2];
+  const int lo = lower_first ? c.i1 : c.i2, hi = lower_first ? c.i2 : c.i1;
+  store_state(c.n, lo, hi, c.type, c.r0, c.state);
+  if (cement_state_breaks(c.state, stateless)) {
+    neighbor->bondlist[c.n][2] = 0;
+    breaks.break_bond(lo, hi, c.type, cement_break_zone(c.previous));
+  } else if (form[c.type].fast == FAST_NODES && cement_state_near_rest(c.previous) &&
+             !cement_state_near_rest(c.state)) {
+    watched.push_back(c.n);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the watched bonds that the loop took through the node law's fast path,
+   i.e. that are back in zone 1 or 2 (a first evaluation, the end of a visit
+   to zone 3, a re-assembly in stateless mode): their change of state, as
+   law_general() would have made it. The positions are those of the loop,
+   so r is the same to the bit.
 ------------------------------------------------------------------------- */
 
 void BondCement::check_watched()
@@ -447,43 +398,26 @@ void BondCement::check_watched()
     const double delz = x[i1][2] - x[i2][2];
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
     const int previous = bond_state[n];
-    if (!in_fast_path(type, r)) {    // through law_general(): already up to date
-      if (previous != ZONE_STOP && previous != ZONE_COHESION) watched[kept++] = n;
+    const double r0 = law[type].r0;
+    if (!(r - r0 < form[type].nodes_dfast)) {    // through law_general(): already up to date
+      if (!cement_state_near_rest(previous)) watched[kept++] = n;
       continue;
     }
-    const double r0 = law[type].r0;
     const int state = (r - r0 < 0.0) ? ZONE_STOP : ZONE_COHESION;
-    if (!previous) set_check.first_evaluation(i1, i2, type, r0, r);
     bond_state[n] = static_cast<unsigned char>(state);
-    change_state(n, i1, i2, type, r0, previous, state);
+    apply({n, i1, i2, type, previous, state, r0, r});
   }
   watched.resize(kept);
 }
 
 /* ----------------------------------------------------------------------
-   a change of state that must outlive the bond list: to the history; the
-   break itself when irreversible. Returns 1 if the bond broke.
+   remember rest length and zone of bond n (atoms lo, hi: tag[lo] < tag[hi])
+   in the list and in the per-atom arrays of the owned copies of both atoms
+   (so they travel with the atoms); called only when they change, which is
+   rare
 ------------------------------------------------------------------------- */
 
-int BondCement::change_state(int n, int i1, int i2, int type, double r0, int previous, int state)
-{
-  tagint *tag = atom->tag;
-  const bool lower_first = tag[i1] < tag[i2];
-  const int lo = lower_first ? i1 : i2, hi = lower_first ? i2 : i1;
-  store_state(n, lo, hi, type, r0, state);
-  if (!cement_state_breaks(state, stateless)) return 0;
-  neighbor->bondlist[n][2] = 0;
-  breaks.break_bond(lo, hi, type, cement_break_zone(previous));
-  return 1;
-}
-
-/* ----------------------------------------------------------------------
-   remember rest length and zone of bond n, in the list and in the per-atom
-   arrays of the owned copies of both atoms (so they travel with the atoms);
-   called only when they change, which is rare
-------------------------------------------------------------------------- */
-
-void BondCement::store_state(int n, int i1, int i2, int type, double r0, int state)
+void BondCement::store_state(int n, int lo, int hi, int type, double r0, int state)
 {
   double **bondstore = fix_bond_history->bondstore;
   bondstore[n][0] = r0;
@@ -491,7 +425,7 @@ void BondCement::store_state(int n, int i1, int i2, int type, double r0, int sta
 
   // stateless: separations and re-assemblies are counted once over all processors, where the
   // stored state changes at the copy of the lower-ID atom (newton_bond off) or the only copy
-  for_each_owned_copy(atom, i1, i2, type, [&](int a, int m, int k) {
+  for_each_owned_copy(atom, lo, hi, type, [&](int a, int m, int k) {
     if (stateless && (force->newton_bond || k == 0)) {
       const int old = static_cast<int>(fix_bond_history->get_atom_value(a, m, 1));
       breaks.count[CementBreaks::NSEPARATIONS] += cement_state_separates(old, state);
@@ -527,21 +461,11 @@ void BondCement::allocate()
 {
   allocated = 1;
   const int np1 = atom->nbondtypes + 1;
-  law = new CementLaw[np1];
-  memory->create(fast_form, np1, "bond:fast_form");
-  memory->create(nodes_dfast, np1, "bond:nodes_dfast");
-  memory->create(nodes_kend, np1, "bond:nodes_kend");
-  memory->create(set_zones_type, np1, "bond:set_zones_type");
-  memory->create(gamma_of, np1, "bond:gamma_of");
-  for (int i = 0; i < np1; i++) fast_form[i] = FAST_NONE;
-  for (int i = 0; i < np1; i++) nodes_dfast[i] = -HUGE_VAL;
-  for (int i = 0; i < np1; i++) nodes_kend[i] = CEMENT_MAX_NODES;
-  for (int i = 0; i < np1; i++) set_zones_type[i] = 0;
-  for (int i = 0; i < np1; i++) gamma_of[i] = 0.0;
+  law.assign(np1, CementLaw());
+  form.assign(np1, TypeForm());
+  gamma_of.assign(np1, 0.0);
   memory->create(setflag, np1, "bond:setflag");
-  memory->create(r0_max_set, np1, "bond:r0_max_set");
   for (int i = 0; i < np1; i++) setflag[i] = 0;
-  for (int i = 0; i < np1; i++) r0_max_set[i] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -562,6 +486,7 @@ void BondCement::check_history()
 
 /* ----------------------------------------------------------------------
    bond_style cement [mode irreversible|stateless] [store/local fix-ID N]
+   [special/update yes|no]
 ------------------------------------------------------------------------- */
 
 void BondCement::settings(int narg, char **arg)
@@ -663,6 +588,18 @@ void BondCement::init_style()
                    "pass another bond's (see tools/lammps-patches/, which tools/setup.sh "
                    "applies)");
 
+  init_history();
+  prepare_fast_paths();
+  check_break_distances();
+}
+
+/* ----------------------------------------------------------------------
+   fix CEMENT_HISTORY: made in place of its placeholder once the bonds exist,
+   told what it needs, given back what a restart file or a data file holds
+------------------------------------------------------------------------- */
+
+void BondCement::init_history()
+{
   check_history();
   if (!fix_bond_history && atom->bond_per_atom > 0) {
     auto *newfix = modify->replace_fix(
@@ -671,108 +608,29 @@ void BondCement::init_style()
     delete[] id_fix_dummy_history;
     id_fix_dummy_history = nullptr;
   }
+  if (!fix_bond_history) return;
+
+  fix_bond_history->setflag = setflag;
+  fix_bond_history->breaks = &breaks;
+  fix_bond_history->set_report = &set_report;
+  fix_bond_history->state_cache = &state_cache;
+  fix_bond_history->deleted_flag = &history_deleted;
+  if (fix_bond_history->restored) {    // after read_restart: the breaks go on from the file's
+    breaks.restore(fix_bond_history->saved);
+    fix_bond_history->restored = false;
+  }
+  fix_bond_history->data.import();
+  fix_bond_history->data.check_history();
 
   int anyset = 0;
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i] && law[i].set) anyset = 1;
-
-  if (fix_bond_history) {
-    fix_bond_history->setflag = setflag;
-    fix_bond_history->break_counts = breaks.count;
-    fix_bond_history->state_cache = &state_cache;
-    fix_bond_history->deleted_flag = &history_deleted;
-    // after read_restart: the break counts go on from the file's (held on proc 0, summed by
-    // compute cement/breaks over all processors like the counts made here)
-    if (fix_bond_history->counts_restored) {
-      for (int k = 1; k <= CementBreaks::NCOUNTS; k++)
-        breaks.count[k] = (comm->me == 0) ? fix_bond_history->restart_counts[k - 1] : 0.0;
-      fix_bond_history->counts_restored = 0;
-    }
-    fix_bond_history->records = breaks.record_fix() ? &breaks.record_fix()->unreleased() : nullptr;
-    if (!fix_bond_history->restart_records.empty()) {
-      if (breaks.record_fix()) {
-        if (comm->me == 0) breaks.record_fix()->restore(fix_bond_history->restart_records);
-      } else if (comm->me == 0) {
-        error->warning(FLERR,
-                       "Bond style cement: the restart file holds {} break records not yet "
-                       "dumped, and no store/local fix takes them: they are dropped",
-                       fix_bond_history->restart_records.size() / FixCementBreakRecords::NRECORD);
-      }
-      fix_bond_history->restart_records.clear();
-    }
-    CementDataSection::import(lmp, fix_bond_history, setflag);
-    CementDataSection::check_history(lmp, fix_bond_history, setflag);
-    fix_bond_history->data_relevant = anyset || stateless;
-    fix_bond_history->update_wd_section();
-  }
-
-  prepare_fast_paths();
-
-  // the largest rest length of the set bonds: captured, or their length now
-  const int ntypes = atom->nbondtypes;
-  for (int i = 0; i <= ntypes; i++) r0_max_set[i] = 0.0;
-  if (anyset && fix_bond_history) {
-    double **x = atom->x;
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int m = 0; m < atom->num_bond[i]; m++) {
-        const int type = atom->bond_type[i][m];
-        if (type <= 0 || !setflag[type] || !law[type].set) continue;
-        double r0;
-        if (fix_bond_history->get_atom_value(i, m, 1) != 0.0) {
-          r0 = fix_bond_history->get_atom_value(i, m, 0);
-        } else {
-          const int j = atom->map(atom->bond_atom[i][m]);
-          if (j < 0) continue;
-          double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-          CementCompat::minimum_image(domain, del);
-          r0 = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
-        }
-        r0_max_set[type] = MAX(r0_max_set[type], r0);
-      }
-    std::vector<double> all(ntypes + 1);
-    MPI_Allreduce(r0_max_set, all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
-    for (int i = 0; i <= ntypes; i++) r0_max_set[i] = all[i];
-  }
-
-  // a break distance a thousand times the box is a mistake of units or of a value, and LAMMPS,
-  // which sizes its ghost cutoff from it when there is no pair style, would crash on it
-  {
-    const double extent = MAX(domain->xprd, MAX(domain->yprd, domain->zprd));
-    for (int i = 1; i <= atom->nbondtypes; i++) {
-      if (!setflag[i]) continue;
-      const double r2 = break_distance(i, law[i].set ? r0_max_set[i] : law[i].r0);
-      if (!std::isfinite(r2) || r2 > 1e3 * extent)
-        error->all(FLERR,
-                   "Bond style cement: bond type {} breaks at r2 = {:.8g}, more than 1000 times "
-                   "the box ({:.8g}): check the law's widths and rest length (and their units)",
-                   i, r2, extent);
-    }
-  }
-
-  // a bond must not go missing before it breaks: its partner must stay within the ghost cutoff
-  if (comm->nprocs > 1 || domain->xperiodic || domain->yperiodic || domain->zperiodic) {
-    double r2max = 0.0;
-    int tmax = 0;
-    for (int i = 1; i <= atom->nbondtypes; i++) {
-      if (!setflag[i]) continue;
-      const double r2 = break_distance(i, law[i].set ? r0_max_set[i] : law[i].r0);
-      if (r2 > r2max) {
-        r2max = r2;
-        tmax = i;
-      }
-    }
-    const double cut = ghost_cutoff();
-    if (r2max > cut)
-      error->all(FLERR,
-                 "Bond style cement: bond type {} breaks at r2 = {:.8g}, beyond the ghost atom "
-                 "cutoff {:.8g}: bonds would go missing before they break; use "
-                 "'comm_modify cutoff {:.8g}' (or larger)",
-                 tmax, r2max, cut, r2max + neighbor->skin);
-  }
+  fix_bond_history->data_relevant = anyset || stateless;
+  fix_bond_history->update_wd_section();
 }
 
 /* ----------------------------------------------------------------------
-   the inner loop's form of each law (see fast_form in the header)
+   the inner loop's form of each law (see TypeForm in the header)
 ------------------------------------------------------------------------- */
 
 void BondCement::prepare_fast_paths()
@@ -783,21 +641,80 @@ void BondCement::prepare_fast_paths()
     const CementLaw &p = law[i];
     gamma_of[i] = setflag[i] ? p.gamma : 0.0;
     if (gamma_of[i] > 0.0) any_damped = 1;
-    fast_form[i] = FAST_NONE;
-    nodes_dfast[i] = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
-    set_zones_type[i] = setflag[i] && p.set && p.kind == CementLaw::ZONES;
-    if (!setflag[i] || p.set) continue;
-    if (p.kind == CementLaw::NODES) {
-      if (p.relative) continue;
-      fast_form[i] = FAST_NODES;
+    TypeForm &t = form[i];
+    t.fast = FAST_NONE;
+    t.nodes_dfast = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
+    if (!setflag[i]) continue;
+    if (p.kind == CementLaw::ZONES) {
+      t.fast = p.set ? FAST_SET_ZONES : FAST_ZONES;
+    } else if (!p.set && !p.relative) {
+      t.fast = FAST_NODES;
       // tested on d = r - r0 itself (not r against r0 + d_fast, which rounds): d < d_fast, so
       // the nodes from the first at or beyond d_fast on lie beyond d and need no counting
-      nodes_dfast[i] = cement_nodes_bonded_extension(p.nodes);
-      nodes_kend[i] = cement_nodes_first_at_or_beyond(p.nodes, nodes_dfast[i]);
-      continue;
+      t.nodes_dfast = cement_nodes_bonded_extension(p.nodes);
+      t.nodes_kend = cement_nodes_first_at_or_beyond(p.nodes, t.nodes_dfast);
     }
-    fast_form[i] = FAST_ZONES;
   }
+}
+
+/* ----------------------------------------------------------------------
+   the largest rest length of each set law's bonds (captured, or their
+   length now), then every law's break distance r2: not absurd, and within
+   the ghost cutoff, so that no bond goes missing before it breaks
+------------------------------------------------------------------------- */
+
+void BondCement::check_break_distances()
+{
+  const int ntypes = atom->nbondtypes;
+  std::vector<double> r0_max(ntypes + 1, 0.0);
+  if (fix_bond_history) {
+    double **x = atom->x;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < atom->num_bond[i]; m++) {
+        const int type = atom->bond_type[i][m];
+        if (type <= 0 || !setflag[type] || !law[type].set) continue;
+        double r = 0.0;
+        if (fix_bond_history->get_atom_value(i, m, 1) == 0.0) {    // not yet set
+          const int j = atom->map(atom->bond_atom[i][m]);
+          if (j < 0) continue;
+          double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+          CementCompat::minimum_image(domain, del);
+          r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+        }
+        r0_max[type] = MAX(r0_max[type], rest_length(i, m, type, r));
+      }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, r0_max.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // a break distance a thousand times the box is a mistake of units or of a value, and LAMMPS,
+  // which sizes its ghost cutoff from it when there is no pair style, would crash on it
+  const double extent = MAX(domain->xprd, MAX(domain->yprd, domain->zprd));
+  double r2max = 0.0;
+  int tmax = 0;
+  for (int i = 1; i <= ntypes; i++) {
+    form[i].r0_max = r0_max[i];
+    if (!setflag[i]) continue;
+    const double r2 = cement_law_break_distance(law[i], law[i].set ? r0_max[i] : law[i].r0);
+    if (!std::isfinite(r2) || r2 > 1e3 * extent)
+      error->all(FLERR,
+                 "Bond style cement: bond type {} breaks at r2 = {:.8g}, more than 1000 times "
+                 "the box ({:.8g}): check the law's widths and rest length (and their units)",
+                 i, r2, extent);
+    if (r2 > r2max) {
+      r2max = r2;
+      tmax = i;
+    }
+  }
+
+  // a bond must not go missing before it breaks: its partner must stay within the ghost cutoff
+  if (comm->nprocs == 1 && !domain->xperiodic && !domain->yperiodic && !domain->zperiodic) return;
+  const double cut = ghost_cutoff();
+  if (r2max > cut)
+    error->all(FLERR,
+               "Bond style cement: bond type {} breaks at r2 = {:.8g}, beyond the ghost atom "
+               "cutoff {:.8g}: bonds would go missing before they break; use "
+               "'comm_modify cutoff {:.8g}' (or larger)",
+               tmax, r2max, cut, r2max + neighbor->skin);
 }
 
 /* ----------------------------------------------------------------------
@@ -833,8 +750,8 @@ double BondCement::ghost_cutoff()
 double BondCement::equilibrium_distance(int i)
 {
   if (!setflag || !setflag[i]) return 0.0;
-  const double r0 = law[i].set ? r0_max_set[i] : law[i].r0;
-  return MAX(r0, break_distance(i, r0) / 1.5);
+  const double r0 = law[i].set ? form[i].r0_max : law[i].r0;
+  return MAX(r0, cement_law_break_distance(law[i], r0) / 1.5);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -896,8 +813,8 @@ void BondCement::read_restart(FILE *fp)
 
 /* ----------------------------------------------------------------------
    the laws as bond_coeff lines (CementCoeffs::data_line). The captured rest
-   lengths and states go to the "Cement Bonds" section, written
-   by fix CEMENT_HISTORY
+   lengths and states go to the "Cement Bonds" sections, written by fix
+   CEMENT_HISTORY
 ------------------------------------------------------------------------- */
 
 void BondCement::write_data(FILE *fp)
@@ -906,43 +823,44 @@ void BondCement::write_data(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   the bond i-j of this type as stored on an owned copy of i or j: returns
-   BROKEN (type 0: a file of an earlier version), BONDED
-   with its rest length (the captured one, the coefficient, or for set, not
-   yet computed, the length it has now), or NOT_A_BOND: i and j are not two
+   the rest length of bond slot m of owned atom a, of this type, whose
+   length is r now
+------------------------------------------------------------------------- */
+
+double BondCement::rest_length(int a, int m, int type, double r)
+{
+  const bool captured = fix_bond_history && fix_bond_history->get_atom_value(a, m, 1) != 0.0;
+  return cement_rest_length(law[type], captured,
+                            captured ? fix_bond_history->get_atom_value(a, m, 0) : 0.0, r);
+}
+
+/* ----------------------------------------------------------------------
+   the bond i-j of this type as stored on an owned copy of i or j: BROKEN
+   (type 0), BONDED with its rest length, or NOT_A_BOND: i and j are not two
    atoms holding such a bond (bond_write passes atom types as i and j)
 ------------------------------------------------------------------------- */
 
 int BondCement::rest_length_of(int i, int j, int type, double &r0)
 {
-  const CementLaw &p = law[type];
-  r0 = p.r0;
+  r0 = law[type].r0;
   const int nall = atom->nlocal + atom->nghost;
   if (i < 0 || j < 0 || i >= nall || j >= nall || i == j) return NOT_A_BOND;
 
-  tagint *tag = atom->tag;
-  const tagint t[2] = {tag[i], tag[j]};
+  const tagint t[2] = {atom->tag[i], atom->tag[j]};
   for (int k = 0; k < 2; k++) {
     const int a = atom->map(t[k]);
     if (a < 0 || a >= atom->nlocal) continue;
     for (int m = 0; m < atom->num_bond[a]; m++) {
-      if (atom->bond_atom[a][m] != t[1 - k]) continue;
       const int btype = atom->bond_type[a][m];
-      if (btype != type && btype != 0) continue;
+      if (atom->bond_atom[a][m] != t[1 - k] || (btype != type && btype != 0)) continue;
       if (btype == 0) return BROKEN;
-      if (p.set) {
-        if (fix_bond_history && fix_bond_history->get_atom_value(a, m, 1) != 0.0) {
-          r0 = fix_bond_history->get_atom_value(a, m, 0);
-        } else {
-          double **x = atom->x;
-          const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-          r0 = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
-        }
-      }
+      double **x = atom->x;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      r0 = rest_length(a, m, type, sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]));
       return BONDED;
     }
   }
-  return NOT_A_BOND;    // (broken bonds have left the topology: nothing asks for them)
+  return NOT_A_BOND;
 }
 
 /* ----------------------------------------------------------------------
@@ -966,7 +884,7 @@ double BondCement::single(int type, double rsq, int i, int j, double &fforce)
                type);
   double energy = 0.0;
   int zone = ZONE_FREE;
-  const double force_r = (found != BROKEN) ? law_force(type, r0, r, energy, zone) : 0.0;
+  const double force_r = (found != BROKEN) ? cement_law_force(p, r0, r, energy, zone) : 0.0;
   fforce = 0.0;
   if (r > 0.0 && (zone != ZONE_FREE || stateless)) {
     fforce = force_r / r;
@@ -992,16 +910,11 @@ void *BondCement::extract(const char *str, int &dim)
   dim = 0;
   if (strcmp(str, "stateless") == 0) return (void *) &stateless;
   if (strcmp(str, "dissipated") == 0) return (void *) &ledger.total;
-  // per bond type: the damping along the bond while bonded (the law's gamma; set at init), for
-  // fix dt/advisor
-  if (strcmp(str, "gamma") == 0) {
-    dim = 1;
-    return (void *) gamma_of;
-  }
-  if (strcmp(str, "set_check") == 0) {    // the last set report's figures (cement_set_check.h)
-    dim = 1;
-    return (void *) set_check.last;
-  }
+  dim = 1;
+  // per bond type: the damping along the bond while bonded (for fix dt/advisor)
+  if (strcmp(str, "gamma") == 0) return (void *) gamma_of.data();
+  // the last set report's figures (cement_set_report.h)
+  if (strcmp(str, "set_check") == 0) return (void *) set_report.last;
   return nullptr;
 }
 
@@ -1009,6 +922,6 @@ void *BondCement::extract(const char *str, int &dim)
 
 double BondCement::memory_usage()
 {
-  return (double) (atom->nbondtypes + 1) * (sizeof(CementLaw) + sizeof(int)) +
-      (double) maxbond_state * sizeof(unsigned char) + (double) maxfast_bond * sizeof(FastBond);
+  return (double) (atom->nbondtypes + 1) * (sizeof(CementLaw) + sizeof(TypeForm) + sizeof(int)) +
+      (double) maxbond_state * (sizeof(unsigned char) + sizeof(FastBond));
 }

@@ -23,6 +23,7 @@
 #include "modify.h"
 #include "update.h"
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -218,4 +219,81 @@ void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
     row[7] = from_zone;
     records->add(row);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the record: the format (NCOUNTS + WITH_RECORDS), the counts, the number of
+   records twice (n, -n-1: a corrupt count is told before it is used), the
+   records. Files of earlier versions hold the counts only (format NCOUNTS)
+------------------------------------------------------------------------- */
+
+static constexpr int WITH_RECORDS = 100;
+
+std::vector<double> CementBreaks::restart_values()
+{
+  double counts[NCOUNTS];
+  MPI_Allreduce(&count[1], counts, NCOUNTS, MPI_DOUBLE, MPI_SUM, world);
+
+  const std::vector<double> none;
+  const std::vector<double> &mine = records ? records->unreleased() : none;
+  const int n = static_cast<int>(mine.size());
+  std::vector<int> sizes(comm->nprocs), displs(comm->nprocs);
+  MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  for (int p = 0; p < comm->nprocs && comm->me == 0; p++) {
+    displs[p] = total;
+    total += sizes[p];
+  }
+  std::vector<double> rows(total);
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, rows.data(), sizes.data(), displs.data(), MPI_DOUBLE, 0,
+              world);
+
+  const double nrec = (double) (total / FixCementBreakRecords::NRECORD);
+  std::vector<double> values = {(double) (NCOUNTS + WITH_RECORDS)};
+  values.insert(values.end(), counts, counts + NCOUNTS);
+  values.push_back(nrec);
+  values.push_back(-nrec - 1.0);
+  values.insert(values.end(), rows.begin(), rows.end());
+  return values;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementBreaks::unpack(const double *values, Saved &saved, Error *error)
+{
+  if (values[0] != NCOUNTS && values[0] != NCOUNTS + WITH_RECORDS)
+    error->all(FLERR, "Bond style cement: corrupt restart file (format {}, expected {} or {})",
+               values[0], (int) NCOUNTS, NCOUNTS + WITH_RECORDS);
+  for (int k = 0; k < NCOUNTS; k++) {
+    const double c = values[1 + k];
+    if (!(c >= 0.0 && c <= 9.0e15) || c != std::floor(c))
+      error->all(FLERR, "Bond style cement: corrupt restart file (break count {} = {})", k + 1, c);
+    saved.count[k] = c;
+  }
+  saved.records.clear();
+  if (values[0] != NCOUNTS + WITH_RECORDS) return;
+  const double n = values[1 + NCOUNTS];
+  if (!(n >= 0.0 && n <= 1e12) || n != std::floor(n) || values[2 + NCOUNTS] != -n - 1.0)
+    error->all(FLERR, "Bond style cement: corrupt restart file ({} break records)", n);
+  const double *rows = values + 3 + NCOUNTS;
+  saved.records.assign(rows, rows + static_cast<bigint>(n) * FixCementBreakRecords::NRECORD);
+}
+
+/* ----------------------------------------------------------------------
+   after read_restart: the counts go on from the file's (held on processor 0,
+   summed by compute cement/breaks like the counts made here), the records
+   are released with the next ones
+------------------------------------------------------------------------- */
+
+void CementBreaks::restore(const Saved &saved)
+{
+  for (int k = 1; k <= NCOUNTS; k++) count[k] = (comm->me == 0) ? saved.count[k - 1] : 0.0;
+  if (saved.records.empty() || comm->me != 0) return;
+  if (records)
+    records->restore(saved.records);
+  else
+    error->warning(FLERR,
+                   "Bond style cement: the restart file holds {} break records not yet "
+                   "dumped, and no store/local fix takes them: they are dropped",
+                   saved.records.size() / FixCementBreakRecords::NRECORD);
 }

@@ -20,6 +20,8 @@
 #include "atom.h"
 #include "pointers.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // Calls fn(a, m, k) for the copy of bond i1-i2 (of this type) held in the bond list of each of
@@ -68,6 +70,18 @@ class CementBreaks : protected Pointers {
   // bond lo-hi (tag[lo] < tag[hi]) of this type breaks, from zone `from_zone`: type 0 in the
   // owned copies of lo and hi, counted and recorded once over all processors
   void break_bond(int lo, int hi, int type, int from_zone);
+
+  // The counts (summed over all processors) and the records not yet released (gathered), as
+  // the values of a restart record: collective, the values on processor 0. Fix CEMENT_HISTORY
+  // writes them (Bond::write_restart() runs on processor 0 only, which cannot sum them) and
+  // reads them back with unpack(), checked; restore() takes them at the next init.
+  struct Saved {
+    double count[NCOUNTS] = {0.0};
+    std::vector<double> records;
+  };
+  std::vector<double> restart_values();
+  static void unpack(const double *values, Saved &saved, class Error *error);
+  void restore(const Saved &saved);
 
  private:
   char *id_records;    // the user's store/local fix-ID

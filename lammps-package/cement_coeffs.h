@@ -25,18 +25,7 @@
 
 namespace LAMMPS_NS {
 
-// one cement law: a bond type's coefficients (plain data: it is written to restart files as is
-// and sent with MPI_BYTE, so it holds no pointers)
-struct CementLaw {
-  enum { ZONES = 0, NODES = 1 };
-  int kind = ZONES;                      // ZONES or NODES
-  int relative = 0;                      // widths (and node extensions) are fractions of r0
-  int set = 0;                           // instant set: each bond takes r0 from its own length
-  double r0 = 0.0;                       // rest length when not set (length)
-  double gamma = 0.0;                    // damping along the bond while bonded (force/velocity)
-  CementKernel::CementZones zones;       // k1 k2 k3 z2 z3 (zones.r0 unused)
-  CementKernel::CementNodes nodes;       // d_i (length, or fraction of r0), F_i (force)
-};
+using CementKernel::CementLaw;    // one bond type's law (kernels/cement_law.h)
 
 class CementCoeffs : protected Pointers {
  public:

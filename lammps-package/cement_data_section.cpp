@@ -8,8 +8,8 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   The "Cement Bonds" data-file sections read back into the bond history of
-   bond_style cement. See cement_data_section.h and doc/bond_cement.rst.
+   The "Cement Bonds" data-file sections of bond_style cement, written and
+   read back. See cement_data_section.h and doc/bond_cement.rst.
 ------------------------------------------------------------------------- */
 
 #include "cement_data_section.h"
@@ -20,6 +20,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_bond_history.h"
+#include "force.h"
 
 #include <cmath>
 #include <vector>
@@ -38,9 +39,8 @@ struct ImportedBond {
 
 // the ring's callback needs these
 struct ImportContext {
-  LAMMPS *lmp;
+  Atom *atom;
   FixBondHistory *history;
-  const int *setflag;
   std::vector<std::vector<char>> *given;    // per owned atom and slot: set by some row
 };
 
@@ -62,7 +62,7 @@ void error_all_from_any(LAMMPS *lmp, const std::string &mine)
 void import_callback(int n, char *cbuf, void *ptr)
 {
   auto *ctx = (ImportContext *) ptr;
-  Atom *atom = ctx->lmp->atom;
+  Atom *atom = ctx->atom;
   auto *rows = (ImportedBond *) cbuf;
   for (int e = 0; e < n; e++)
     for (int k = 0; k < 2; k++) {
@@ -70,7 +70,7 @@ void import_callback(int n, char *cbuf, void *ptr)
       if (a < 0 || a >= atom->nlocal) continue;
       for (int m = 0; m < atom->num_bond[a]; m++) {
         const int type = atom->bond_type[a][m];
-        if (atom->bond_atom[a][m] != rows[e].id[1 - k] || type <= 0 || !ctx->setflag[type])
+        if (atom->bond_atom[a][m] != rows[e].id[1 - k] || type <= 0 || !ctx->history->setflag[type])
           continue;
         char &given = (*ctx->given)[a][m];
         if (given) rows[e].twice = 1;
@@ -83,6 +83,13 @@ void import_callback(int n, char *cbuf, void *ptr)
     }
 }
 }    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+CementDataSection::CementDataSection(LAMMPS *_lmp, FixBondHistory *_history) :
+    Pointers(_lmp), history(_history)
+{
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -105,9 +112,8 @@ std::string CementDataSection::array_name(int m)
    then cleared, so that a later init imports nothing
 ------------------------------------------------------------------------- */
 
-void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *setflag)
+void CementDataSection::import()
 {
-  Atom *atom = lmp->atom;
   std::vector<ImportedBond> rows;
   std::vector<std::pair<double **, int>> arrays;
   std::string problem;
@@ -119,7 +125,7 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
     const int index = atom->find_custom(array_name(m).c_str(), flag, cols);
     if (index < 0) continue;
     if (flag != 1 || cols == 0 || cols % 3 != 0)
-      lmp->error->all(
+      error->all(
           FLERR,
           "Bond style cement: the per-atom property {} (section {}) must be an array of 3 "
           "floating-point values per bond (partner-ID r0 state), defined before read_data by "
@@ -153,8 +159,8 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
 
   std::vector<std::vector<char>> given(atom->nlocal);
   for (int i = 0; i < atom->nlocal; i++) given[i].assign(atom->num_bond[i], 0);
-  ImportContext ctx{lmp, history, setflag, &given};
-  lmp->comm->ring(rows.size(), sizeof(ImportedBond), rows.data(), 0, import_callback, rows.data(),
+  ImportContext ctx{atom, history, &given};
+  comm->ring(rows.size(), sizeof(ImportedBond), rows.data(), 0, import_callback, rows.data(),
                   (void *) &ctx);
 
   for (const auto &row : rows) {
@@ -178,7 +184,7 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
       pair[1] = row.id[1];
       twice_section = row.section;
     }
-  MPI_Allreduce(&twice, &any_twice, 1, MPI_INT, MPI_MAX, lmp->world);
+  MPI_Allreduce(&twice, &any_twice, 1, MPI_INT, MPI_MAX, world);
   if (any_twice)
     error_all_from_any(
         lmp, twice ? fmt::format("Bond style cement: section {} names the bond {}-{} twice (each "
@@ -187,8 +193,8 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
                    : std::string());
 
   bigint nmine = rows.size(), nimported;
-  MPI_Allreduce(&nmine, &nimported, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
-  if (lmp->comm->me == 0 && nimported > 0)
+  MPI_Allreduce(&nmine, &nimported, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0 && nimported > 0)
     utils::logmesg(lmp,
                    "Bond style cement: took the rest lengths and states of {} bonds from {} "
                    "section(s) Cement Bonds\n",
@@ -201,14 +207,13 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
 
 /* ---------------------------------------------------------------------- */
 
-void CementDataSection::check_history(LAMMPS *lmp, FixBondHistory *history, const int *setflag)
+void CementDataSection::check_history()
 {
-  Atom *atom = lmp->atom;
   std::string problem;
   for (int i = 0; i < atom->nlocal && problem.empty(); i++)
     for (int m = 0; m < atom->num_bond[i]; m++) {
       const int type = atom->bond_type[i][m];
-      if (type <= 0 || !setflag[type]) continue;
+      if (type <= 0 || !history->setflag[type]) continue;
       const double r0 = history->get_atom_value(i, m, 0);
       const double state = history->get_atom_value(i, m, 1);
       if (std::isfinite(r0) && r0 >= 0.0 && cement_state_valid(state)) continue;
@@ -219,4 +224,132 @@ void CementDataSection::check_history(LAMMPS *lmp, FixBondHistory *history, cons
       break;
     }
   error_all_from_any(lmp, problem);
+}
+
+/* ----------------------------------------------------------------------
+   bond i's slot m goes to the sections: a cement bond (type > 0; broken
+   bonds are not written to data files) that has been computed (state != 0),
+   once per bond: at its only copy (newton_bond on) or the lower-ID atom's
+------------------------------------------------------------------------- */
+
+bool CementDataSection::written_here(int i, int m)
+{
+  const int type = atom->bond_type[i][m];
+  if (type <= 0 || !history->setflag || !history->setflag[type]) return false;
+  if (!force->newton_bond && atom->bond_atom[i][m] < atom->tag[i]) return false;
+  return history->get_atom_value(i, m, 1) != 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   called at every init (the bond style's) and after every run (for
+   write_data noinit)
+------------------------------------------------------------------------- */
+
+int CementDataSection::count_sections(bool relevant)
+{
+  int nmax = 0;
+  if (relevant)
+    for (int i = 0; i < atom->nlocal; i++) {
+      int count = 0;
+      for (int m = 0; m < atom->num_bond[i]; m++) count += written_here(i, m);
+      nmax = MAX(nmax, count);
+    }
+  MPI_Allreduce(&nmax, &max_bonds, 1, MPI_INT, MPI_MAX, world);
+  nsections = (max_bonds + BONDS_PER_SECTION - 1) / BONDS_PER_SECTION;
+  return nsections;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int CementDataSection::bonds_in_section(int mth) const
+{
+  // property/atom needs a column at least
+  return MAX(1, MIN(BONDS_PER_SECTION, max_bonds - mth * BONDS_PER_SECTION));
+}
+
+/* ----------------------------------------------------------------------
+   section mth: one row per owned atom, ID then 3 values per bond (partner
+   ID, rest length, state) for the atom's bonds mth*B to mth*B + B - 1
+   (B = BONDS_PER_SECTION) of those written, padded with zeros (partner 0:
+   none). Collective
+------------------------------------------------------------------------- */
+
+void CementDataSection::size(int mth, int &nx, int &ny)
+{
+  if (mth == 0) {
+    if (nsections > MAX_SECTIONS)
+      error->all(FLERR,
+                 "Bond style cement: an atom has {} cement bonds with a captured state, more than "
+                 "the {} the Cement Bonds sections of a data file can hold: use write_restart",
+                 max_bonds, MAX_SECTIONS * BONDS_PER_SECTION);
+    bigint n = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < atom->num_bond[i]; m++) n += written_here(i, m);
+    MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  }
+  ncol = 3 * bonds_in_section(mth);
+  nx = atom->nlocal;
+  ny = 1 + ncol;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementDataSection::pack(int mth, double **buf)
+{
+  const int first = mth * BONDS_PER_SECTION;
+  const int last = first + bonds_in_section(mth);
+  for (int i = 0; i < atom->nlocal; i++) {
+    buf[i][0] = ubuf(atom->tag[i]).d;
+    int col = 1, k = 0;
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (!written_here(i, m)) continue;
+      if (k >= first && k < last) {
+        buf[i][col++] = ubuf(atom->bond_atom[i][m]).d;
+        buf[i][col++] = history->get_atom_value(i, m, 0);
+        buf[i][col++] = history->get_atom_value(i, m, 1);
+      }
+      k++;
+    }
+    for (; col <= ncol; col++) buf[i][col] = (col % 3 == 1) ? ubuf((tagint) 0).d : 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   only called by proc 0; the recipe goes into the log (with the first
+   section) and, as each section's comment (which read_data ignores), into
+   the file itself
+------------------------------------------------------------------------- */
+
+void CementDataSection::keyword(int mth, FILE *fp)
+{
+  utils::print(fp, "\n{} # ID then partner-ID r0 state per bond; read with fix ID all "
+                   "property/atom d2_{} {} writedata no\n\n",
+               section_name(mth), array_name(mth), ncol);
+  if (mth != 0) return;
+  std::string fixes, keywords;
+  for (int m = 0; m < nsections; m++) {
+    fixes += fmt::format("  fix {} all property/atom d2_{} {} writedata no\n", array_name(m),
+                         array_name(m), 3 * bonds_in_section(m));
+    keywords += fmt::format(" fix {} NULL \"{}\"", array_name(m), section_name(m));
+  }
+  utils::logmesg(lmp,
+                 "Bond style cement: wrote the rest lengths and states of {} cement bonds to {} "
+                 "section(s) 'Cement Bonds'. To read them back, before read_data:\n{}"
+                 "  read_data FILE{}\n",
+                 nwritten, nsections, fixes, keywords);
+}
+
+/* ----------------------------------------------------------------------
+   full precision ({} is the shortest exact form); only called by proc 0
+------------------------------------------------------------------------- */
+
+void CementDataSection::write(FILE *fp, int n, double **buf)
+{
+  for (int i = 0; i < n; i++) {
+    std::string line = fmt::format("{}", (tagint) ubuf(buf[i][0]).i);
+    for (int col = 1; col <= ncol; col += 3)
+      line += fmt::format(" {} {} {}", (tagint) ubuf(buf[i][col]).i, buf[i][col + 1],
+                          static_cast<int>(buf[i][col + 2]));
+    utils::print(fp, line + "\n");
+  }
 }

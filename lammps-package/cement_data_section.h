@@ -8,44 +8,66 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   The "Cement Bonds" sections of a data file, read back into the bond
-   history of bond_style cement, and the check of what a history holds
-   (from a restart file, a data file or an earlier run). Not a style.
+   The "Cement Bonds" sections of a data file: the captured rest lengths and
+   states of bond_style cement's history, written (fix CEMENT_HISTORY's
+   write_data_section_*() call the writing half) and read back. Not a style.
 
-   write_data writes the captured rest lengths and states (fix CEMENT_HISTORY)
-   as sections "Cement Bonds", "Cement Bonds 2", ..., each one line per atom
-   with at most BONDS_PER_SECTION bonds: read_data reads lines of at most 255
-   characters, and an atom may have any number of cement bonds. read_data
-   reads each section into the array of a user's fix property/atom
-   (d2_cement_bonds, d2_cement_bonds_2, ...; doc/bond_cement.rst), which
-   import() takes into the history at the next init, then clears.
+   Sections "Cement Bonds", "Cement Bonds 2", ...: one line per atom,
+   "ID partner-ID r0 state ..." with at most BONDS_PER_SECTION bonds
+   (read_data reads lines of at most 255 characters, and an atom may have
+   any number of cement bonds), each bond once, named by its partner's ID
+   (slots do not survive a data file). read_data reads each section into
+   the array of a user's fix property/atom (d2_cement_bonds,
+   d2_cement_bonds_2, ...; doc/bond_cement.rst), which import() takes into
+   the history at the next init, then clears.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_CEMENT_DATA_SECTION_H
 #define LMP_CEMENT_DATA_SECTION_H
 
+#include "pointers.h"
+
 #include <string>
 
 namespace LAMMPS_NS {
-class LAMMPS;
-class FixBondHistory;
 
-namespace CementDataSection {
+class CementDataSection : protected Pointers {
+ public:
   // 4 bonds of at most 48 characters (" partner r0 state": 20 + 25 + 3) after an ID of at most 20
-  constexpr int BONDS_PER_SECTION = 4;
-  constexpr int MAX_SECTIONS = 64;    // 256 bonds per atom: far more than bond_per_atom allows here
+  static constexpr int BONDS_PER_SECTION = 4;
+  static constexpr int MAX_SECTIONS = 64;    // 256 bonds per atom: far more than LAMMPS allows
+
+  CementDataSection(class LAMMPS *lmp, class FixBondHistory *history);
 
   // section m (0-based): its name in the data file and the name of its per-atom array
-  std::string section_name(int m);
-  std::string array_name(int m);
+  static std::string section_name(int m);
+  static std::string array_name(int m);
 
-  // the rows of every section read by read_data, into `history` (collective)
-  void import(LAMMPS *lmp, FixBondHistory *history, const int *setflag);
+  // the number of sections write_data is to write: as many as the atom with the most bonds worth
+  // writing needs (a bond computed at least once, if `relevant`: some type sets its rest length,
+  // or stateless mode), 0 if none. Collective
+  int count_sections(bool relevant);
+  // write_data's steps for section mth (FixCementHistory's write_data_section_*())
+  void size(int mth, int &nx, int &ny);
+  void pack(int mth, double **buf);
+  void keyword(int mth, FILE *fp);
+  void write(FILE *fp, int n, double **buf);
 
+  // the rows of every section read by read_data, into the history (collective)
+  void import();
   // every rest length and state the history holds is usable (collective): a corrupt restart
-  // file is an error naming the atom, not a crash
-  void check_history(LAMMPS *lmp, FixBondHistory *history, const int *setflag);
-}    // namespace CementDataSection
+  // file is an error naming the bond, not a crash
+  void check_history();
+
+ private:
+  class FixBondHistory *history;
+  int nsections = 0;     // sections to write
+  int max_bonds = 0;     // bonds written for the atom with the most
+  int ncol = 0;          // values per atom in the current section: 3 per bond
+  bigint nwritten = 0;   // bonds written
+  bool written_here(int i, int m);
+  int bonds_in_section(int mth) const;
+};
 
 }    // namespace LAMMPS_NS
 

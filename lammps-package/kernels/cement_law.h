@@ -125,18 +125,15 @@ inline CementZonesPrepared cement_prepare(const CementZones &p)
 // indexed by the zone (ZONE_STOP = 1, ZONE_COHESION = 2); zone receives the zone of r. Valid for
 // r < r0 + z2 (the prepared r1).
 // Without a branch: a bond at rest crosses r0 twice per vibration, so a branch on the sign of
-// s = r - r0 is mispredicted about every other bond, which costs more than the whole harmonic
-// bond. With t = z2 - s (> 0 here), F = -k min(s, t), k = k1 for s < 0 (there min(s, t) = s)
-// and k2 for s >= 0: the slope is a load indexed by the zone, which the sign test makes (not a
-// branch, not a select), and min() is one minsd. F is -k1 s, -k2 s or -k2 t, exactly as the
-// two-branch form (but for the sign of a zero force).
+// s = r - r0 would be mispredicted about every other bond. With t = z2 - s (> 0 here),
+// F = -k min(s, t), k = k1 for s < 0 (there min(s, t) = s) and k2 for s >= 0: the slope is a
+// load indexed by the zone. F is -k1 s, -k2 s or -k2 t, exactly as the two-branch form (but for
+// the sign of a zero force).
 inline double cement_force_near_rest(double r0, const double w[3], double r, int &zone)
 {
   const double s = r - r0;
   const double t = w[0] - s;
-  // (written so, GCC makes one setae for both the zone and the index, and an unsigned index needs
-  // no sign extension; from `zone` itself or with a long index it made a branch, or two compares)
-  const unsigned cohesion = (s >= 0.0);
+  const unsigned cohesion = (s >= 0.0);    // the zone and the slope's index from one compare
   zone = static_cast<int>(ZONE_STOP + cohesion);
   return w[ZONE_STOP + cohesion] * ((t < s) ? t : s);
 }
@@ -290,6 +287,88 @@ inline CementNodes cement_zones_as_nodes(const CementZones &p)
   }
   cement_nodes_finalize(q);
   return q;
+}
+
+/* ---------------------------------------------------------------------- */
+// A bond type's law as bond_style cement holds it: the 4-zone law or a node law, its rest
+// length (a value, or set per bond: taken from the bond's length at its first evaluation) and
+// its damping. With relative widths the zone widths and node extensions are fractions of r0,
+// and a node law's forces are forces per unit of r0 (its slopes do not change with r0).
+
+struct CementLaw {
+  enum { ZONES = 0, NODES = 1 };
+  int kind = ZONES;
+  int relative = 0;                 // widths (and node extensions) are fractions of r0
+  int set = 0;                      // instant set: each bond takes r0 from its own length
+  double r0 = 0.0;                  // rest length when not set (length)
+  double gamma = 0.0;               // damping along the bond while bonded (force/velocity)
+  CementZones zones;                // k1 k2 k3 z2 z3 (zones.r0 unused)
+  CementNodes nodes;                // d_i, F_i
+};
+
+// The rest length of a bond of law p whose length is r now: the law's, or for an instant-set
+// law the one captured at its first evaluation (if it has been evaluated), else r.
+inline double cement_rest_length(const CementLaw &p, bool captured, double r0_captured, double r)
+{
+  if (!p.set) return p.r0;
+  return captured ? r0_captured : r;
+}
+
+// the 4-zone law of p at rest length r0 (relative widths scaled), prepared
+inline CementZonesPrepared cement_law_zones(const CementLaw &p, double r0)
+{
+  CementZones z = p.zones;
+  z.r0 = r0;
+  if (p.relative) {
+    z.z2 *= r0;
+    z.z3 *= r0;
+  }
+  return cement_prepare(z);
+}
+
+// Force (positive = repulsive) and, if ENERGY, energy of law p at distance r and rest length
+// r0; zone receives the zone of r. Node laws need cement_nodes_finalize() first.
+template <bool ENERGY = true>
+inline double cement_law_force(const CementLaw &p, double r0, double r, double &energy, int &zone)
+{
+  if (p.kind == CementLaw::ZONES) return cement_force<ENERGY>(cement_law_zones(p, r0), r, energy, zone);
+  const double scale = p.relative ? r0 : 1.0;
+  if (scale <= 0.0) {
+    zone = ZONE_FREE;
+    energy = 0.0;
+    return 0.0;
+  }
+  int segment;
+  const double d = (r - r0) / scale;
+  const double f = cement_nodes_force<ENERGY>(p.nodes, d, energy, segment);
+  zone = cement_nodes_zone(d, f, p.nodes);
+  if (ENERGY) energy *= scale * scale;
+  return f * scale;
+}
+
+// the distance r2 at which a bond of law p and rest length r0 breaks
+inline double cement_law_break_distance(const CementLaw &p, double r0)
+{
+  const double scale = p.relative ? r0 : 1.0;
+  if (p.kind == CementLaw::ZONES) return r0 + scale * (p.zones.z2 + p.zones.z3);
+  return r0 + scale * cement_nodes_break_extension(p.nodes);
+}
+
+// where a bond of law p and rest length r0 stops holding (the end of its cohesion zone) and its
+// largest pull there (the cohesive strength, >= 0)
+inline void cement_law_reach(const CementLaw &p, double r0, double &reach, double &strength)
+{
+  const double scale = p.relative ? r0 : 1.0;
+  if (p.kind == CementLaw::ZONES) {
+    reach = r0 + scale * p.zones.z2;
+    strength = 0.5 * p.zones.k2 * scale * p.zones.z2;
+    return;
+  }
+  reach = r0 + scale * cement_nodes_bonded_extension(p.nodes);
+  double fmin = 0.0;
+  for (int k = 0; k < p.nodes.n; k++)
+    if (p.nodes.d[k] >= 0.0 && p.nodes.f[k] < fmin) fmin = p.nodes.f[k];
+  strength = -fmin * scale;
 }
 
 }    // namespace CementKernel

@@ -9,14 +9,13 @@
 
 /* ----------------------------------------------------------------------
    The set check of bond_style cement (property P1): what force the set
-   adds, reported once per set-up and run. See cement_set_check.h and
+   adds, reported once per set-up and run. See cement_set_report.h and
    doc/bond_cement.rst ("The set check").
 ------------------------------------------------------------------------- */
 
-#include "cement_set_check.h"
+#include "cement_set_report.h"
 
 #include "atom.h"
-#include "bond_cement.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -27,25 +26,9 @@
 #include <cmath>
 
 using namespace LAMMPS_NS;
+using namespace CementKernel;
 
 namespace {
-// where the cement stops holding (the end of the cohesion zone, zone 2/3) and its largest
-// attraction, for law `p` at rest length r0
-void reach_and_strength(const CementLaw &p, double r0, double &reach, double &strength)
-{
-  const double scale = p.relative ? r0 : 1.0;
-  if (p.kind == CementLaw::ZONES) {
-    reach = r0 + scale * p.zones.z2;
-    strength = 0.5 * p.zones.k2 * scale * p.zones.z2;
-    return;
-  }
-  reach = r0 + scale * CementKernel::cement_nodes_bonded_extension(p.nodes);
-  double fmin = 0.0;
-  for (int k = 0; k < p.nodes.n; k++)
-    if (p.nodes.d[k] >= 0.0) fmin = std::min(fmin, p.nodes.f[k]);
-  strength = -fmin * scale;
-}
-
 // LAMMPS's own pair exclusions (neigh_modify exclude type/group/molecule), as NPair::exclusion()
 bool excluded(const Neighbor *neighbor, const Atom *atom, int i, int j)
 {
@@ -74,7 +57,7 @@ bool excluded(const Neighbor *neighbor, const Atom *atom, int i, int j)
    reach for these types (pair_style bumper's L, else its cutoff)
 ------------------------------------------------------------------------- */
 
-double CementSetCheck::pair_force(int i1, int i2, double r, double &threshold) const
+double CementSetReport::pair_force(int i1, int i2, double r, double &threshold) const
 {
   threshold = 0.0;
   Pair *pair = force->pair;
@@ -100,7 +83,7 @@ double CementSetCheck::pair_force(int i1, int i2, double r, double &threshold) c
    positions), `fnow`
 ------------------------------------------------------------------------- */
 
-double CementSetCheck::pair_force_at(int i1, int i2, double r, double fnow) const
+double CementSetReport::pair_force_at(int i1, int i2, double r, double fnow) const
 {
   Pair *pair = force->pair;
   int dimk = -1, diml = -1;
@@ -113,7 +96,8 @@ double CementSetCheck::pair_force_at(int i1, int i2, double r, double fnow) cons
 
 /* ---------------------------------------------------------------------- */
 
-void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, double r)
+void CementSetReport::first_evaluation(int i1, int i2, int type, const CementLaw &law,
+                                       double r0, double r)
 {
   // with newton_bond off a bond between two processors is on both lists: counted where the atom
   // of the lower ID is owned (as the break records)
@@ -122,7 +106,7 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   const bool counted = force->newton_bond || lo < atom->nlocal;
   double energy;
   int zone;
-  const double fcement = bond->law_force(type, r0, r, energy, zone);
+  const double fcement = cement_law_force(law, r0, r, energy, zone);
   if (counted) nset += 1.0;
   fcement_max = std::max(fcement_max, std::fabs(fcement));
 
@@ -140,7 +124,7 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   // work is at risk. Sampled on 64 intervals: exact for the bumper's and the 4-zone law's
   // straight pieces up to the sampling of their kinks.
   double reach, strength;
-  reach_and_strength(bond->law_of(type), r0, reach, strength);
+  cement_law_reach(law, r0, reach, strength);
   const double fmid = pair_force_at(i1, i2, 0.5 * (r0 + reach), fpair);
   int status = HOLDS;
   if (fpair > 0.0 && reach > r0) {
@@ -151,7 +135,7 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
     for (int k = 1; k <= NSAMPLE; k++) {
       const double rk = r0 + dr * k;
       const double pk = pair_force_at(i1, i2, rk, fpair);
-      const double ck = -bond->law_force(type, r0, rk, energy, zone);
+      const double ck = -cement_law_force(law, r0, rk, energy, zone);
       push += 0.5 * (push_prev + pk) * dr;
       pull += 0.5 * (pull_prev + ck) * dr;
       push_prev = pk;
@@ -182,7 +166,7 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
 
 /* ---------------------------------------------------------------------- */
 
-void CementSetCheck::report(const char *when)
+void CementSetReport::report(const char *when)
 {
   double mine[4] = {nset, npushed, nfailing, natrisk}, all[4];
   MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);

@@ -7,14 +7,14 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-#ifndef LMP_CEMENT_SET_CHECK_H
-#define LMP_CEMENT_SET_CHECK_H
+#ifndef LMP_CEMENT_SET_REPORT_H
+#define LMP_CEMENT_SET_REPORT_H
 
 #include "pointers.h"
 
-namespace LAMMPS_NS {
+#include "cement_law.h"
 
-class BondCement;
+namespace LAMMPS_NS {
 
 // The paper's property P1 (setting the cement adds no force, section 5.1), checked by the
 // package at the moment each cement bond is first evaluated ("set"): the force of the cement
@@ -27,13 +27,14 @@ class BondCement;
 // first_evaluation() wherever a bond is evaluated for the first time; fix CEMENT_HISTORY calls
 // report() after each set-up and at the end of each run (all processors), which prints one line
 // when bonds were set since the last report and a warning when a set will not hold.
-class CementSetCheck : protected Pointers {
+class CementSetReport : protected Pointers {
  public:
-  CementSetCheck(class LAMMPS *lmp, const BondCement *bond) : Pointers(lmp), bond(bond) {}
+  CementSetReport(class LAMMPS *lmp) : Pointers(lmp) {}
 
-  // bond i1-i2 (local or ghost indices) of `type`, evaluated for the first time at distance r
-  // with rest length r0
-  void first_evaluation(int i1, int i2, int type, double r0, double r);
+  // bond i1-i2 (local or ghost indices) of `type` and law `law`, evaluated for the first time at
+  // distance r with rest length r0
+  void first_evaluation(int i1, int i2, int type, const CementKernel::CementLaw &law, double r0,
+                        double r);
 
   // all processors: the line about the bonds set since the last report, then start again
   void report(const char *when);
@@ -46,7 +47,6 @@ class CementSetCheck : protected Pointers {
   double last[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
  private:
-  const BondCement *bond;
   double nset = 0.0, fcement_max = 0.0, npushed = 0.0, nfailing = 0.0, natrisk = 0.0;
   enum { HOLDS = 0, AT_RISK = 1, FAILS_TWO_BODY = 2 };
   // the pair pushed hardest on this processor: force, tags, type, r, r0, reach, strength,
