@@ -756,8 +756,9 @@ double BondCement::equilibrium_distance(int i)
 
 /* ---------------------------------------------------------------------- */
 
-static constexpr int RESTART_FORMAT = -2;    // a marker before the settings: older files start
-                                             // with the mode itself (0 or 1) and hold nothing else
+// the first int of the style's restart record; -2 (laws as struct bytes) and 0 or 1 (the mode
+// first) are earlier formats, refused
+static constexpr int RESTART_FORMAT = -4;
 
 void BondCement::write_restart_settings(FILE *fp)
 {
@@ -773,15 +774,18 @@ void BondCement::read_restart_settings(FILE *fp)
   int format = 0;
   if (comm->me == 0) utils::sfread(FLERR, &format, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&format, 1, MPI_INT, 0, world);
-  stateless = format;
-  if (format == RESTART_FORMAT) {
-    if (comm->me == 0) utils::sfread(FLERR, &stateless, sizeof(int), 1, fp, nullptr, error);
-    MPI_Bcast(&stateless, 1, MPI_INT, 0, world);
-  }
+  if (format == -2 || format == 0 || format == 1)
+    error->all(FLERR, "Read_restart: bond_style cement restart file of an earlier version (format "
+               "{}): read it with that version and carry it over as a data file", format);
+  if (format != RESTART_FORMAT)
+    error->all(FLERR, "Read_restart: bond_style cement mode {} is corrupt (must be 0 irreversible "
+               "or 1 stateless)", format);
+  if (comm->me == 0) utils::sfread(FLERR, &stateless, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&stateless, 1, MPI_INT, 0, world);
   if (stateless != 0 && stateless != 1)
     error->all(FLERR, "Read_restart: bond_style cement mode {} is corrupt (must be 0 irreversible "
                "or 1 stateless)", stateless);
-  if (format == RESTART_FORMAT) breaks.read_restart_settings(fp);
+  breaks.read_restart_settings(fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -789,24 +793,22 @@ void BondCement::read_restart_settings(FILE *fp)
 void BondCement::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  fwrite(&law[1], sizeof(CementLaw), atom->nbondtypes, fp);
+  for (int i = 1; i <= atom->nbondtypes; i++) CementCoeffs::write_restart(fp, law[i]);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   what a restart file holds is checked as bond_coeff checks it: a corrupt
+   file is an error
+------------------------------------------------------------------------- */
 
 void BondCement::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   if (domain->box_exist) breaks.add_record_fix();    // for the dumps a script defines next
   allocate();
-  if (comm->me == 0)
-    utils::sfread(FLERR, &law[1], sizeof(CementLaw), atom->nbondtypes, fp, nullptr, error);
-  MPI_Bcast(&law[1], sizeof(CementLaw) * atom->nbondtypes, MPI_BYTE, 0, world);
-  // what a restart file holds is checked as bond_coeff checks it: a corrupt file is an error
   CementCoeffs coeffs(lmp);
   for (int i = 1; i <= atom->nbondtypes; i++) {
-    coeffs.check(law[i], fmt::format("Read_restart: bond_style cement type {}", i));
-    if (law[i].kind == CementLaw::NODES) cement_nodes_finalize(law[i].nodes);
+    law[i] = coeffs.read_restart(fp, i);
     setflag[i] = 1;
   }
 }

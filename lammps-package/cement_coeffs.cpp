@@ -30,6 +30,45 @@ using namespace LAMMPS_NS;
 using namespace CementKernel;
 
 namespace {
+// a law's values: NINTS ints, then NDOUBLES doubles, whatever its kind (a corrupt node count in a
+// restart file then shifts nothing that follows)
+constexpr int NINTS = 4;      // kind, relative, set, N
+constexpr int NFIXED = 7;     // r0, gamma, k1, k2, k3, z2, z3; then d_i, F_i of every node slot
+constexpr int NDOUBLES = NFIXED + 2 * CEMENT_MAX_NODES;
+
+void to_values(const CementLaw &p, int *ints, double *values)
+{
+  const int n = (p.kind == CementLaw::NODES) ? p.nodes.n : 0;
+  ints[0] = p.kind;
+  ints[1] = p.relative;
+  ints[2] = p.set;
+  ints[3] = n;
+  const CementZones &z = p.zones;
+  const double fixed[NFIXED] = {p.r0, p.gamma, z.k1, z.k2, z.k3, z.z2, z.z3};
+  for (int i = 0; i < NFIXED; i++) values[i] = fixed[i];
+  for (int i = 0; i < CEMENT_MAX_NODES; i++) {
+    values[NFIXED + 2 * i] = (i < n) ? p.nodes.d[i] : 0.0;
+    values[NFIXED + 2 * i + 1] = (i < n) ? p.nodes.f[i] : 0.0;
+  }
+}
+
+CementLaw from_values(const int *ints, const double *values)
+{
+  CementLaw p;
+  p.kind = ints[0];
+  p.relative = ints[1];
+  p.set = ints[2];
+  p.nodes.n = ints[3];
+  p.r0 = values[0];
+  p.gamma = values[1];
+  p.zones = {0.0, values[5], values[6], values[2], values[3], values[4]};
+  for (int i = 0; i < p.nodes.n; i++) {
+    p.nodes.d[i] = values[NFIXED + 2 * i];
+    p.nodes.f[i] = values[NFIXED + 2 * i + 1];
+  }
+  return p;
+}
+
 // the first quantity derived from law p at rest length r0 (1 when set: the relative widths'
 // scale is checked again where the rest lengths are known) that is not finite, or nullptr
 const char *overflow_of(const CementLaw &p, double r0)
@@ -338,7 +377,55 @@ void CementCoeffs::read_file_entry(CementLaw &p, const char *file, const char *e
     MPI_Bcast(&problem[0], len, MPI_CHAR, 0, world);
     error->all(FLERR, problem);
   }
-  MPI_Bcast(&p, sizeof(CementLaw), MPI_BYTE, 0, world);
+  broadcast(p);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementCoeffs::broadcast(CementLaw &p)
+{
+  int ints[NINTS];
+  double values[NDOUBLES];
+  to_values(p, ints, values);
+  MPI_Bcast(ints, NINTS, MPI_INT, 0, world);
+  MPI_Bcast(values, NDOUBLES, MPI_DOUBLE, 0, world);
+  p = from_values(ints, values);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementCoeffs::write_restart(FILE *fp, const CementLaw &p)
+{
+  int ints[NINTS];
+  double values[NDOUBLES];
+  to_values(p, ints, values);
+  fwrite(ints, sizeof(int), NINTS, fp);
+  fwrite(values, sizeof(double), NDOUBLES, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+CementLaw CementCoeffs::read_restart(FILE *fp, int type)
+{
+  int ints[NINTS];
+  double values[NDOUBLES];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, ints, sizeof(int), NINTS, fp, nullptr, error);
+    utils::sfread(FLERR, values, sizeof(double), NDOUBLES, fp, nullptr, error);
+  }
+  MPI_Bcast(ints, NINTS, MPI_INT, 0, world);
+  MPI_Bcast(values, NDOUBLES, MPI_DOUBLE, 0, world);
+  const std::string where = fmt::format("Read_restart: bond_style cement type {}", type);
+  const int n = ints[3];
+  if (ints[0] == CementLaw::ZONES && n != 0)
+    error->all(FLERR, "{}: N = {} nodes is out of range (must be 0 for a zones law)", where, n);
+  if (n < 0 || n > CEMENT_MAX_NODES)
+    error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", where, n,
+               CEMENT_MAX_NODES);
+  CementLaw p = from_values(ints, values);
+  check(p, where);
+  if (p.kind == CementLaw::NODES) cement_nodes_finalize(p.nodes);
+  return p;
 }
 
 /* ----------------------------------------------------------------------

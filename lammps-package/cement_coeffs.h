@@ -42,6 +42,15 @@ class CementCoeffs : protected Pointers {
   // the line write_data writes for type `type` (its bond_coeff arguments, full precision)
   static std::string data_line(int type, const CementLaw &law);
 
+  // A law as values, in restart files and between processors (no struct bytes): the ints
+  // {kind, relative, set, N} then the doubles {r0, gamma, k1, k2, k3, z2, z3, d_1, F_1, ...,
+  // d_32, F_32}, N = 0 for a zones law and the unused node slots 0. read_restart() reads one on
+  // processor 0, sends it to all and checks it (check()): a corrupt law is an error naming the
+  // value.
+  static void write_restart(FILE *fp, const CementLaw &law);
+  CementLaw read_restart(FILE *fp, int type);
+  void broadcast(CementLaw &law);
+
  private:
   int parse_keywords(CementLaw &, int narg, char **arg, int iarg, bool allow_r0, bool allow_widths);
   void read_file_entry(CementLaw &, const char *file, const char *entry);

@@ -13,7 +13,6 @@
 #include "cement_test.h"
 #include "cement_history_scene.h"
 
-#include "cement_coeffs.h"
 #include "cement_law.h"
 
 #include "gmock/gmock.h"
@@ -176,11 +175,10 @@ TEST_F(BondCementEdges, CorruptRestartCoefficientsAreAnError)
   const std::string key(reinterpret_cast<const char *>(&marker), sizeof(double));
   const auto at = good.find(key);
   ASSERT_NE(at, std::string::npos);
-  // the layout of LAMMPS_NS::CementLaw: f[0] is the marker, n is found from it
-  using LAMMPS_NS::CementLaw;
-  const std::ptrdiff_t n_from_f0 =
-      static_cast<std::ptrdiff_t>(offsetof(CementLaw, nodes) + offsetof(CementNodes, n)) -
-      static_cast<std::ptrdiff_t>(offsetof(CementLaw, nodes) + offsetof(CementNodes, f));
+  // a law in the restart file (doc/bond_cement.rst, Restart info): the ints kind, relative,
+  // set, N, then the doubles r0, gamma, k1, k2, k3, z2, z3, d_1, F_1, ...: F_1 is the marker,
+  // N the int 8 doubles before it
+  const std::ptrdiff_t n_from_f0 = -static_cast<std::ptrdiff_t>(8 * sizeof(double) + sizeof(int));
   const auto corrupt = [&](std::ptrdiff_t offset, const void *bytes, size_t size) {
     std::string bad = good;
     bad.replace(at + offset, size, reinterpret_cast<const char *>(bytes), size);

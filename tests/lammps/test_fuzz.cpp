@@ -44,7 +44,6 @@
 // CEMENT_FUZZ_KNOWN=run runs and fails them all. Whoever fixes one removes its line.
 #include "cement_test.h"
 
-#include "cement_coeffs.h"    // LAMMPS_NS::CementLaw: the layout of the cement's restart record
 
 #include "atom.h"
 #include "domain.h"
@@ -562,7 +561,7 @@ FuzzCase gen_computes(Rng &r)
 // base.data; the restart and data read-back scripts (the data recipe's N is filled in by the child)
 struct BaseScene {
   std::string name, setup, after_restart, data_head, after_data;
-  bool laws_in_restart;    // the Law structs of BondCement are in the restart (not under hybrid)
+  bool laws_in_restart;    // BondCement's laws are in the restart (not under hybrid)
 };
 
 const std::vector<BaseScene> &base_scenes()
@@ -675,7 +674,8 @@ struct Region {
 
 struct BaseFiles {
   long restart_size = 0, data_size = 0;
-  long law_begin = -1, law_end = -1;    // bytes of the cement's Law structs in the restart file
+  long law_begin = -1, law_end = -1;    // bytes of the cement's laws in the restart file
+  std::vector<long> law_starts;         // where each law starts (its 4 ints, then its doubles)
   std::vector<Region> records;          // the package's other records in the restart file
   int recipe_n = 0;
   std::string data_text;
@@ -719,7 +719,7 @@ void corrupt_at(Rng &r, FuzzCase &c, const std::string &bytes, long at, long beg
   for (int i = 0; i < width && aligned + i < end; i++) c.mutation.pokes.push_back({aligned + i, raw[i]});
 }
 
-// the package's own records in a restart file (not the Law structs: restart_law), one kind per
+// the package's own records in a restart file (not the laws: restart_law), one kind per
 // family: "mode" (BondCement's mode), "counts" (FixCementHistory's break counts), "history" (the
 // rest length and state of a bond in the atoms' records), "bumper" (PairBumper's settings and
 // coefficients), "ground" (FixGround's totals)
@@ -770,24 +770,22 @@ FuzzCase gen_restart_anywhere(Rng &r)
 
 FuzzCase gen_restart_law(Rng &r)
 {
-  // the bytes of BondCement::Law in the restart file: a flipped bit or an "interesting" value
+  // the values of BondCement's laws in the restart file: a flipped bit or an "interesting" value
   const BaseScene &s = base_scenes()[r.below(2)];    // the scenes with the laws in the restart
   FuzzCase c = restart_case(r, s);
   const BaseFiles &b = g_base[s.name];
   const std::string bytes = read_file(g_workdir + "/" + c.mutation.base);
-  if (b.law_begin < 0) return c;
-  const long law = sizeof(LAMMPS_NS::CementLaw);
+  if (b.law_starts.empty()) return c;
   for (int k = 1 + r.below(3); k > 0; k--) {
-    long at = b.law_begin + r.below(b.law_end - b.law_begin);
+    // a law: its ints kind, relative, set, N, then its doubles up to the next law
+    const size_t j = r.below(b.law_starts.size());
+    const long start = b.law_starts[j];
+    const long end = (j + 1 < b.law_starts.size()) ? b.law_starts[j + 1] : b.law_end;
     if (r.chance(0.5)) {
-      // one of the int fields of a law: kind, relative, set (offsets 0, 4, 8), nodes.n
-      const long start = b.law_begin + ((at - b.law_begin) / law) * law;
-      static const long fields[] = {0, 4, 8,
-                                    static_cast<long>(offsetof(LAMMPS_NS::CementLaw, nodes))};
-      at = start + fields[r.below(4)];
+      const long at = start + 4 * static_cast<long>(r.below(4));
       corrupt_at(r, c, bytes, at, at, at + 4);
     } else {
-      corrupt_at(r, c, bytes, at, b.law_begin, b.law_end);
+      corrupt_at(r, c, bytes, start + 16 + r.below(end - start - 16), start + 16, end);
     }
   }
   return c;
@@ -1064,8 +1062,9 @@ void load_base_files()
     b.restart_size = bytes.size();
     b.data_text = read_file(g_workdir + "/" + s.name + ".data");
     b.data_size = b.data_text.size();
-    // the bond style's part of the restart file: "cement\0", int -2 (the format), int mode,
-    // int special/update, int store/local N, int n + n chars of its fix-ID, one Law per bond type
+    // the bond style's part of the restart file: "cement\0", int (the format), int mode,
+    // int special/update, int store/local N, int n + n chars of its fix-ID, one law per bond
+    // type (4 ints, then 7 + 2 x 32 doubles: doc/bond_cement.rst, Restart info)
     const auto pos = bytes.find(std::string("cement") + '\0');
     const auto nt = b.data_text.find(" bond types");
     if (s.laws_in_restart && pos != std::string::npos && nt != std::string::npos) {
@@ -1074,7 +1073,9 @@ void load_base_files()
       int idlen = 0;
       std::memcpy(&idlen, bytes.data() + pos + 7 + 4 * sizeof(int), sizeof(int));
       b.law_begin = static_cast<long>(pos + 7 + 5 * sizeof(int) + idlen);
-      b.law_end = b.law_begin + ntypes * static_cast<long>(sizeof(LAMMPS_NS::CementLaw));
+      const long law = 4 * sizeof(int) + (7 + 2 * 32) * sizeof(double);
+      for (long t = 0; t < ntypes; t++) b.law_starts.push_back(b.law_begin + t * law);
+      b.law_end = b.law_begin + ntypes * law;
     }
     const auto rec = b.data_text.find("d2_cement_bonds ");
     if (rec != std::string::npos) b.recipe_n = std::atoi(b.data_text.c_str() + rec + 16);
