@@ -445,13 +445,11 @@ void BondCement::store_state(int n, int lo, int hi, int type, double r0, int sta
 void BondCement::check_set_rest_length(int i1, int i2, int type, double r0)
 {
   if (!std::isfinite(r0))
-    error->one(FLERR, "Bond style cement: bond {}-{} (type {}) has a non-finite length {} when its "
-               "rest length is set", atom->tag[i1], atom->tag[i2], type, r0);
+    error->one(FLERR, "Bond cement: bond {}-{} (type {}) has a non-finite length {} when its rest "
+               "length is set", atom->tag[i1], atom->tag[i2], type, r0);
   if (r0 == 0.0 && law[type].relative)
-    error->one(FLERR,
-               "Bond style cement: bond {}-{} (type {}) sets its rest length to 0 (the two masses "
-               "coincide) with widths relative to it: its zones would have width 0 and it would "
-               "be born broken; move the masses apart or use absolute widths",
+    error->one(FLERR, "Bond cement: bond {}-{} (type {}) sets its rest length to 0 (the two masses "
+               "coincide) with widths relative to it: zones of width 0; use absolute widths",
                atom->tag[i1], atom->tag[i2], type);
 }
 
@@ -477,11 +475,8 @@ void BondCement::check_history()
 {
   if (!history_deleted) return;
   fix_bond_history = nullptr;
-  error->all(FLERR,
-             "Bond style cement: its fix {} was deleted (unfix): the rest lengths and states of "
-             "the cement bonds are lost. It is internal to bond_style cement: never unfix it "
-             "(define bond_style cement again to start afresh)",
-             id_fix_bond_history);
+  error->all(FLERR, "Bond cement: its fix {} was deleted (unfix): the rest lengths and states of "
+             "the cement bonds are lost; define bond_style cement again", id_fix_bond_history);
 }
 
 /* ----------------------------------------------------------------------
@@ -500,20 +495,17 @@ void BondCement::settings(int narg, char **arg)
       else if (strcmp(arg[iarg + 1], "stateless") == 0)
         stateless = 1;
       else
-        error->all(FLERR,
-                   "Bond_style cement mode {} is unknown (must be irreversible or stateless)",
+        error->all(FLERR, "Bond cement: mode {} is unknown (must be irreversible or stateless)",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "store/local") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "bond_style cement store/local", error);
       if (!utils::is_id(arg[iarg + 1]))
-        error->all(FLERR,
-                   "Bond_style cement store/local fix-ID {} is not a valid ID (letters, digits "
-                   "and underscores)",
-                   arg[iarg + 1]);
+        error->all(FLERR, "Bond cement: store/local fix-ID {} is not a valid ID (letters, digits "
+                   "and underscores)", arg[iarg + 1]);
       const int every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
       if (every <= 0)
-        error->all(FLERR, "Bond_style cement store/local N = {} is out of range (must be > 0)",
+        error->all(FLERR, "Bond cement: store/local N = {} is out of range (must be > 0)",
                    arg[iarg + 2]);
       breaks.set_store_local(arg[iarg + 1], every);
       iarg += 3;
@@ -522,10 +514,8 @@ void BondCement::settings(int narg, char **arg)
       breaks.set_special_update(utils::logical(FLERR, arg[iarg + 1], false, lmp));
       iarg += 2;
     } else {
-      error->all(FLERR,
-                 "Bond_style cement keyword {} is unknown (expected mode irreversible|stateless, "
-                 "store/local fix-ID N or special/update yes|no)",
-                 arg[iarg]);
+      error->all(FLERR, "Bond cement: keyword {} is unknown (expected mode irreversible|stateless, "
+                 "store/local fix-ID N or special/update yes|no)", arg[iarg]);
     }
   }
   if (domain->box_exist) breaks.add_record_fix();
@@ -537,7 +527,7 @@ void BondCement::settings(int narg, char **arg)
 
 void BondCement::coeff(int narg, char **arg)
 {
-  if (narg < 1) error->all(FLERR, "Incorrect number of args for bond_coeff cement");
+  if (narg < 1) error->all(FLERR, "Bond cement: bond_coeff needs a bond type");
   if (!allocated) allocate();
 
   int ilo, ihi;
@@ -551,7 +541,7 @@ void BondCement::coeff(int narg, char **arg)
     count++;
   }
   if (count == 0)
-    error->all(FLERR, "Incorrect args for bond_coeff cement: no bond types in {}", arg[0]);
+    error->all(FLERR, "Bond cement: bond_coeff {}: no bond types", arg[0]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -567,26 +557,20 @@ void BondCement::init_style()
 
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i] && law[i].gamma > 0.0 && !comm->ghost_velocity)
-      error->all(FLERR,
-                 "Bond style cement with gamma > 0 (bond type {}) needs the velocities of ghost "
-                 "atoms: use 'comm_modify vel yes'",
-                 i);
+      error->all(FLERR, "Bond cement: gamma > 0 (bond type {}) needs the velocities of ghost "
+                 "atoms: use 'comm_modify vel yes'", i);
 
   // a broken bond leaves the topology, and would leave behind angles, dihedrals and impropers
   // that name it (bond_style quartic refuses them for the same reason)
   if (atom->nangles || atom->ndihedrals || atom->nimpropers)
-    error->all(FLERR,
-               "Bond style cement cannot be used with angles, dihedrals or impropers ({} {} {} "
-               "defined): a cement bond can break, and they would still act across it",
-               atom->nangles, atom->ndihedrals, atom->nimpropers);
+    error->all(FLERR, "Bond cement: cannot be used with angles, dihedrals or impropers ({} {} {} "
+               "defined): they would act across a broken bond", atom->nangles, atom->ndihedrals,
+               atom->nimpropers);
 
   breaks.init();
   if (single_extra == 0 && comm->me == 0)
-    error->warning(FLERR,
-                   "Bond style cement inside bond_style hybrid offers no extra values (b1-b4 of "
-                   "compute bond/local) on this LAMMPS: its BondHybrid would crash on them or "
-                   "pass another bond's (see tools/lammps-patches/, which tools/setup.sh "
-                   "applies)");
+    error->warning(FLERR, "Bond cement: inside bond_style hybrid on this LAMMPS, no extra values "
+                   "(b1-b4 of compute bond/local): see tools/lammps-patches/");
 
   init_history();
   prepare_fast_paths();
@@ -696,10 +680,8 @@ void BondCement::check_break_distances()
     if (!setflag[i]) continue;
     const double r2 = cement_law_break_distance(law[i], law[i].set ? r0_max[i] : law[i].r0);
     if (!std::isfinite(r2) || r2 > 1e3 * extent)
-      error->all(FLERR,
-                 "Bond style cement: bond type {} breaks at r2 = {:.8g}, more than 1000 times "
-                 "the box ({:.8g}): check the law's widths and rest length (and their units)",
-                 i, r2, extent);
+      error->all(FLERR, "Bond cement: bond type {} breaks at r2 = {:.8g}, more than 1000 times the "
+                 "box ({:.8g}): check the law's widths, rest length and units", i, r2, extent);
     if (r2 > r2max) {
       r2max = r2;
       tmax = i;
@@ -710,11 +692,9 @@ void BondCement::check_break_distances()
   if (comm->nprocs == 1 && !domain->xperiodic && !domain->yperiodic && !domain->zperiodic) return;
   const double cut = ghost_cutoff();
   if (r2max > cut)
-    error->all(FLERR,
-               "Bond style cement: bond type {} breaks at r2 = {:.8g}, beyond the ghost atom "
-               "cutoff {:.8g}: bonds would go missing before they break; use "
-               "'comm_modify cutoff {:.8g}' (or larger)",
-               tmax, r2max, cut, r2max + neighbor->skin);
+    error->all(FLERR, "Bond cement: bond type {} breaks at r2 = {:.8g}, beyond the ghost atom "
+               "cutoff {:.8g}: use 'comm_modify cutoff {:.8g}' (or larger)", tmax, r2max, cut,
+               r2max + neighbor->skin);
 }
 
 /* ----------------------------------------------------------------------
@@ -775,16 +755,16 @@ void BondCement::read_restart_settings(FILE *fp)
   if (comm->me == 0) utils::sfread(FLERR, &format, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&format, 1, MPI_INT, 0, world);
   if (format == -2 || format == 0 || format == 1)
-    error->all(FLERR, "Read_restart: bond_style cement restart file of an earlier version (format "
-               "{}): read it with that version and carry it over as a data file", format);
+    error->all(FLERR, "Bond cement: read_restart: restart file of an earlier version (format {}): "
+               "carry it over as a data file written by that version", format);
   if (format != RESTART_FORMAT)
-    error->all(FLERR, "Read_restart: bond_style cement mode {} is corrupt (must be 0 irreversible "
-               "or 1 stateless)", format);
+    error->all(FLERR, "Bond cement: read_restart: mode {} is corrupt (must be 0 irreversible or 1 "
+               "stateless)", format);
   if (comm->me == 0) utils::sfread(FLERR, &stateless, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&stateless, 1, MPI_INT, 0, world);
   if (stateless != 0 && stateless != 1)
-    error->all(FLERR, "Read_restart: bond_style cement mode {} is corrupt (must be 0 irreversible "
-               "or 1 stateless)", stateless);
+    error->all(FLERR, "Bond cement: read_restart: mode {} is corrupt (must be 0 irreversible or 1 "
+               "stateless)", stateless);
   breaks.read_restart_settings(fp);
 }
 
@@ -879,11 +859,8 @@ double BondCement::single(int type, double rsq, int i, int j, double &fforce)
   double r0;
   const int found = rest_length_of(i, j, type, r0);
   if (found == NOT_A_BOND && p.set)
-    error->one(FLERR,
-               "Bond style cement: bond type {} sets its rest length per bond (r0 set), so its law "
-               "has no curve of its own to write (bond_write) or evaluate between two atoms "
-               "without that bond: give it a fixed 'r0 VALUE' to tabulate it",
-               type);
+    error->one(FLERR, "Bond cement: bond type {} sets its rest length per bond (r0 set): it has no "
+               "curve of its own (bond_write); give it 'r0 VALUE' to tabulate it", type);
   double energy = 0.0;
   int zone = ZONE_FREE;
   const double force_r = (found != BROKEN) ? cement_law_force(p, r0, r, energy, zone) : 0.0;

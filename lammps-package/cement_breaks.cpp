@@ -29,6 +29,8 @@
 
 using namespace LAMMPS_NS;
 
+static constexpr int WITH_RECORDS = 100;    // the restart format NCOUNTS + 100: records follow
+
 /* ---------------------------------------------------------------------- */
 
 CementBreaks::CementBreaks(LAMMPS *_lmp, const char *id_prefix) :
@@ -78,11 +80,10 @@ void CementBreaks::set_special_update(int flag)
 
 void CementBreaks::write_restart_settings(FILE *fp)
 {
-  const int len = id_records ? static_cast<int>(strlen(id_records)) + 1 : 0;
-  fwrite(&special, sizeof(int), 1, fp);
-  fwrite(&records_every, sizeof(int), 1, fp);
-  fwrite(&len, sizeof(int), 1, fp);
-  if (len) fwrite(id_records, sizeof(char), len, fp);
+  const int flags[3] = {special, records_every,
+                        id_records ? static_cast<int>(strlen(id_records)) + 1 : 0};
+  fwrite(flags, sizeof(int), 3, fp);
+  if (flags[2]) fwrite(id_records, sizeof(char), flags[2], fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -94,16 +95,14 @@ void CementBreaks::read_restart_settings(FILE *fp)
   MPI_Bcast(flags, 3, MPI_INT, 0, world);
   if ((flags[0] != 0 && flags[0] != 1) || flags[1] < 0 || flags[2] < 0 || flags[2] > 256 ||
       (flags[2] > 0) != (flags[1] > 0))
-    error->all(FLERR,
-               "Read_restart: bond_style cement settings are corrupt (special/update {}, "
-               "store/local every {}, fix-ID length {})",
-               flags[0], flags[1], flags[2]);
+    error->all(FLERR, "Bond cement: read_restart: settings are corrupt (special/update {}, "
+               "store/local every {}, fix-ID length {})", flags[0], flags[1], flags[2]);
   std::string id(flags[2], '\0');
   if (flags[2]) {
     if (comm->me == 0) utils::sfread(FLERR, &id[0], sizeof(char), flags[2], fp, nullptr, error);
     MPI_Bcast(&id[0], flags[2], MPI_CHAR, 0, world);
     if (id.back() != '\0' || !utils::is_id(id.c_str()))
-      error->all(FLERR, "Read_restart: bond_style cement store/local fix-ID is corrupt");
+      error->all(FLERR, "Bond cement: read_restart: store/local fix-ID is corrupt");
   }
   set_special_update(flags[0]);
   if (flags[2]) set_store_local(id.c_str(), flags[1]);
@@ -119,13 +118,11 @@ void CementBreaks::add_record_fix()
     ifix = modify->add_fix(fmt::format("{} all CEMENT/BREAK/RECORDS {}", id_records, records_every));
   records = dynamic_cast<FixCementBreakRecords *>(ifix);
   if (!records)
-    error->all(FLERR, "Bond_style cement store/local {}: fix {} exists and is of style {}, not "
-                      "the cement's break records: choose another fix-ID",
-               id_records, id_records, ifix->style);
+    error->all(FLERR, "Bond cement: store/local {}: fix {} exists and is of style {}, not the "
+               "cement's break records: choose another fix-ID", id_records, id_records, ifix->style);
   if (records->every() != records_every)
-    error->all(FLERR, "Bond_style cement store/local {} {}: fix {} exists with period {}: "
-                      "unfix it or use the same period",
-               id_records, records_every, id_records, records->every());
+    error->all(FLERR, "Bond cement: store/local {} {}: fix {} exists with period {}: unfix it or "
+               "use the same period", id_records, records_every, id_records, records->every());
 }
 
 /* ----------------------------------------------------------------------
@@ -149,36 +146,30 @@ void CementBreaks::init()
 void CementBreaks::init_special_update()
 {
   if (force->newton_bond)
-    error->all(FLERR,
-               "Bond_style cement special/update yes needs newton_bond off: use 'newton on off'");
-  if (force->special_lj[1] != 0.0 || force->special_lj[2] != 1.0 || force->special_lj[3] != 1.0 ||
-      force->special_coul[1] != 1.0 || force->special_coul[2] != 1.0 ||
-      force->special_coul[3] != 1.0)
-    error->all(FLERR,
-               "Bond_style cement special/update yes needs 'special_bonds lj 0 1 1 coul 1 1 1' "
+    error->all(FLERR, "Bond cement: special/update yes needs newton_bond off: use 'newton on off'");
+  const double *lj = force->special_lj, *coul = force->special_coul;
+  if (lj[1] != 0.0 || lj[2] != 1.0 || lj[3] != 1.0 || coul[1] != 1.0 || coul[2] != 1.0 ||
+      coul[3] != 1.0)
+    error->all(FLERR, "Bond cement: special/update yes needs 'special_bonds lj 0 1 1 coul 1 1 1' "
                "(bonded pairs excluded from the pair style until their bond breaks)");
-  if (fix_special) {
-    // made here before: it must still be there
-    bool there = false;
-    for (auto *f : modify->get_fix_by_style("UPDATE_SPECIAL_BONDS")) there |= (f == fix_special);
-    if (there) return;
-    error->all(FLERR,
-               "Bond_style cement special/update yes: its fix UPDATE_SPECIAL_BONDS ({}) was "
-               "deleted (unfix): breaks could no longer update the special lists. It is internal "
-               "to bond_style cement: never unfix it",
-               id_special);
-  }
   auto fixes = modify->get_fix_by_style("UPDATE_SPECIAL_BONDS");
-  if (!fixes.empty()) {
-    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(fixes[0]);
-  } else if (id_dummy_special && modify->get_fix_by_id(id_dummy_special)) {
-    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(
-        modify->replace_fix(id_dummy_special, fmt::format("{} all UPDATE_SPECIAL_BONDS", id_special), 1));
-  } else {
-    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(
-        modify->add_fix(fmt::format("{} all UPDATE_SPECIAL_BONDS", id_special)));
+  if (fix_special) {    // made here before: it must still be there
+    for (auto *f : fixes)
+      if (f == fix_special) return;
+    error->all(FLERR, "Bond cement: special/update yes: its fix UPDATE_SPECIAL_BONDS ({}) was "
+               "deleted (unfix); it is internal to bond_style cement: never unfix it", id_special);
   }
-  if (id_dummy_special && modify->get_fix_by_id(id_dummy_special)) modify->delete_fix(id_dummy_special);
+  const std::string command = fmt::format("{} all UPDATE_SPECIAL_BONDS", id_special);
+  const bool placeholder = id_dummy_special && modify->get_fix_by_id(id_dummy_special);
+  if (!fixes.empty())
+    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(fixes[0]);
+  else if (placeholder)
+    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(
+        modify->replace_fix(id_dummy_special, command, 1));
+  else
+    fix_special = dynamic_cast<FixUpdateSpecialBonds *>(modify->add_fix(command));
+  if (id_dummy_special && modify->get_fix_by_id(id_dummy_special))
+    modify->delete_fix(id_dummy_special);
   delete[] id_dummy_special;
   id_dummy_special = nullptr;
 }
@@ -187,10 +178,9 @@ void CementBreaks::init_special_update()
    break the bond lo-hi for ever: type 0 in the owned copies on this
    processor (as bond_style quartic does; with the style's partial_flag,
    LAMMPS's neighbor lists skip type-0 bonds before they look for the
-   partner, so two fragments may part beyond the ghost cutoff with LAMMPS's
-   default thermo_modify lost/bond error). Counted and recorded once over all
-   processors: at the copy of the atom with the lower ID (newton_bond off:
-   both atoms hold the bond) or at the only copy (newton_bond on)
+   partner). Counted and recorded once over all processors: at the copy of
+   the atom with the lower ID (newton_bond off: both atoms hold the bond) or
+   at the only copy (newton_bond on)
 ------------------------------------------------------------------------- */
 
 void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
@@ -208,31 +198,27 @@ void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
   if (!counted) return;
 
   count[from_zone] += 1.0;
-  if (records) {
-    double **x = atom->x;
-    double row[FixCementBreakRecords::NRECORD];
-    row[0] = update->ntimestep;
-    row[1] = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-    row[2] = atom->tag[lo];
-    row[3] = atom->tag[hi];
-    for (int d = 0; d < 3; d++) row[4 + d] = 0.5 * (x[lo][d] + x[hi][d]);
-    row[7] = from_zone;
-    records->add(row);
-  }
+  if (!records) return;
+  double **x = atom->x;
+  double row[FixCementBreakRecords::NRECORD];
+  row[0] = update->ntimestep;
+  row[1] = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  row[2] = atom->tag[lo];
+  row[3] = atom->tag[hi];
+  for (int d = 0; d < 3; d++) row[4 + d] = 0.5 * (x[lo][d] + x[hi][d]);
+  row[7] = from_zone;
+  records->add(row);
 }
 
 /* ----------------------------------------------------------------------
-   the record: the format (NCOUNTS + WITH_RECORDS), the counts, the number of
-   records twice (n, -n-1: a corrupt count is told before it is used), the
-   records. Files of earlier versions hold the counts only (format NCOUNTS)
+   the format (NCOUNTS + WITH_RECORDS), the counts, the number of records
+   twice (n, -n-1: a corrupt count is told before it is used), the records
 ------------------------------------------------------------------------- */
-
-static constexpr int WITH_RECORDS = 100;
 
 std::vector<double> CementBreaks::restart_values()
 {
-  double counts[NCOUNTS];
-  MPI_Allreduce(&count[1], counts, NCOUNTS, MPI_DOUBLE, MPI_SUM, world);
+  std::vector<double> values(1 + NCOUNTS, (double) (NCOUNTS + WITH_RECORDS));
+  MPI_Allreduce(&count[1], &values[1], NCOUNTS, MPI_DOUBLE, MPI_SUM, world);
 
   const std::vector<double> none;
   const std::vector<double> &mine = records ? records->unreleased() : none;
@@ -247,34 +233,33 @@ std::vector<double> CementBreaks::restart_values()
   std::vector<double> rows(total);
   MPI_Gatherv(mine.data(), n, MPI_DOUBLE, rows.data(), sizes.data(), displs.data(), MPI_DOUBLE, 0,
               world);
-
   const double nrec = (double) (total / FixCementBreakRecords::NRECORD);
-  std::vector<double> values = {(double) (NCOUNTS + WITH_RECORDS)};
-  values.insert(values.end(), counts, counts + NCOUNTS);
   values.push_back(nrec);
   values.push_back(-nrec - 1.0);
   values.insert(values.end(), rows.begin(), rows.end());
   return values;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   files of earlier versions hold the counts only (format NCOUNTS)
+------------------------------------------------------------------------- */
 
 void CementBreaks::unpack(const double *values, Saved &saved, Error *error)
 {
   if (values[0] != NCOUNTS && values[0] != NCOUNTS + WITH_RECORDS)
-    error->all(FLERR, "Bond style cement: corrupt restart file (format {}, expected {} or {})",
+    error->all(FLERR, "Bond cement: corrupt restart file (format {}, expected {} or {})",
                values[0], (int) NCOUNTS, NCOUNTS + WITH_RECORDS);
   for (int k = 0; k < NCOUNTS; k++) {
     const double c = values[1 + k];
     if (!(c >= 0.0 && c <= 9.0e15) || c != std::floor(c))
-      error->all(FLERR, "Bond style cement: corrupt restart file (break count {} = {})", k + 1, c);
+      error->all(FLERR, "Bond cement: corrupt restart file (break count {} = {})", k + 1, c);
     saved.count[k] = c;
   }
   saved.records.clear();
   if (values[0] != NCOUNTS + WITH_RECORDS) return;
   const double n = values[1 + NCOUNTS];
   if (!(n >= 0.0 && n <= 1e12) || n != std::floor(n) || values[2 + NCOUNTS] != -n - 1.0)
-    error->all(FLERR, "Bond style cement: corrupt restart file ({} break records)", n);
+    error->all(FLERR, "Bond cement: corrupt restart file ({} break records)", n);
   const double *rows = values + 3 + NCOUNTS;
   saved.records.assign(rows, rows + static_cast<bigint>(n) * FixCementBreakRecords::NRECORD);
 }
@@ -292,8 +277,7 @@ void CementBreaks::restore(const Saved &saved)
   if (records)
     records->restore(saved.records);
   else
-    error->warning(FLERR,
-                   "Bond style cement: the restart file holds {} break records not yet "
-                   "dumped, and no store/local fix takes them: they are dropped",
+    error->warning(FLERR, "Bond cement: the restart file holds {} break records not yet dumped, "
+                   "and no store/local fix takes them: they are dropped",
                    saved.records.size() / FixCementBreakRecords::NRECORD);
 }

@@ -7,13 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   What a break of bond_style cement does besides stopping the force: the
-   bond turns type 0 (as bond_style quartic does), the pair leaves the
-   special lists (special/update yes), it is counted by the zone it came
-   from, and recorded (store/local). Not a style: owned by BondCement.
-------------------------------------------------------------------------- */
-
 #ifndef LMP_CEMENT_BREAKS_H
 #define LMP_CEMENT_BREAKS_H
 
@@ -41,6 +34,9 @@ template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type
   }
 }
 
+// What a break of bond_style cement does besides stopping the force: the bond turns type 0 (as
+// bond_style quartic does), the pair leaves the special lists (special/update yes), the break is
+// counted by the zone the bond came from and recorded (store/local). Owned by BondCement.
 class CementBreaks : protected Pointers {
  public:
   CementBreaks(class LAMMPS *, const char *id_prefix);
@@ -52,12 +48,9 @@ class CementBreaks : protected Pointers {
   enum { NCOUNTS = 6, NSEPARATIONS = 5, NREASSEMBLIES = 6 };
   double count[NCOUNTS + 1];
 
-  // bond_style keywords: store/local fix-ID N, special/update yes|no
+  // bond_style keywords store/local fix-ID N and special/update yes|no, and their restart
   void set_store_local(const char *id, int every);
   void set_special_update(int flag);
-  int special_update() const { return special; }
-
-  // the store/local and special/update settings, in the bond style's restart settings
   void write_restart_settings(FILE *);
   void read_restart_settings(FILE *);
 
@@ -65,14 +58,13 @@ class CementBreaks : protected Pointers {
   void init();
   // once the box exists: the record fix (so that it exists for dumps defined before the run)
   void add_record_fix();
-  class FixCementBreakRecords *record_fix() const { return records; }
 
   // bond lo-hi (tag[lo] < tag[hi]) of this type breaks, from zone `from_zone`: type 0 in the
   // owned copies of lo and hi, counted and recorded once over all processors
   void break_bond(int lo, int hi, int type, int from_zone);
 
-  // The counts (summed over all processors) and the records not yet released (gathered), as
-  // the values of a restart record: collective, the values on processor 0. Fix CEMENT_HISTORY
+  // The counts (summed over all processors) and the records not yet released (gathered) as the
+  // values of a restart record: collective, the values on processor 0. Fix CEMENT_HISTORY
   // writes them (Bond::write_restart() runs on processor 0 only, which cannot sum them) and
   // reads them back with unpack(), checked; restore() takes them at the next init.
   struct Saved {

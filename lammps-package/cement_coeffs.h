@@ -7,13 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   The coefficients of bond_style cement: one CementLaw per bond type, read
-   from a bond_coeff line (zones, nodes or a named entry of a cement file),
-   checked, and written back to data files. The one check serves bond_coeff,
-   read_restart and fix adapt alike: whatever comes in is validated here.
-------------------------------------------------------------------------- */
-
 #ifndef LMP_CEMENT_COEFFS_H
 #define LMP_CEMENT_COEFFS_H
 
@@ -27,32 +20,35 @@ namespace LAMMPS_NS {
 
 using CementKernel::CementLaw;    // one bond type's law (kernels/cement_law.h)
 
+// The coefficients of bond_style cement: one CementLaw per bond type, read from a bond_coeff
+// line (zones, nodes or a named entry of a cement file), checked, written back to data files
+// and restart files. The one check serves bond_coeff, read_restart and fix adapt alike.
 class CementCoeffs : protected Pointers {
  public:
   CementCoeffs(class LAMMPS *lmp) : Pointers(lmp) {}
 
-  // bond_coeff T zones|nodes|file ... (arg[0] is T): the law, checked (error->all otherwise)
+  // bond_coeff T zones|nodes|file ... (arg[0] is T): the law, checked
   CementLaw parse(int narg, char **arg);
 
   // every value of a law in range, and the quantities derived from it finite (the strength,
-  // the energy to break, the node slopes); `where` names the origin in the message
-  // ("Bond_coeff cement 2", "Read_restart bond_style cement type 2")
-  void check(const CementLaw &law, const std::string &where);
+  // the energy to break, the node slopes); `who` begins the message ("Bond cement: bond_coeff 2")
+  void check(const CementLaw &law, const std::string &who);
 
   // the line write_data writes for type `type` (its bond_coeff arguments, full precision)
   static std::string data_line(int type, const CementLaw &law);
 
-  // A law as values, in restart files and between processors (no struct bytes): the ints
-  // {kind, relative, set, N} then the doubles {r0, gamma, k1, k2, k3, z2, z3, d_1, F_1, ...,
-  // d_32, F_32}, N = 0 for a zones law and the unused node slots 0. read_restart() reads one on
-  // processor 0, sends it to all and checks it (check()): a corrupt law is an error naming the
-  // value.
+  // A law as values, in restart files and between processors (never struct bytes): the ints
+  // {kind, relative, set, N}, then the doubles {r0, gamma, k1, k2, k3, z2, z3, d_1, F_1, ...,
+  // d_32, F_32} (N = 0 for a zones law, unused node slots 0). read_restart() reads one on
+  // processor 0, sends it to all and checks it.
   static void write_restart(FILE *fp, const CementLaw &law);
   CementLaw read_restart(FILE *fp, int type);
-  void broadcast(CementLaw &law);
+  void broadcast(CementLaw &law);    // from processor 0
 
  private:
-  int parse_keywords(CementLaw &, int narg, char **arg, int iarg, bool allow_r0, bool allow_widths);
+  void rest_length(CementLaw &, const std::string &who, const char *value);
+  void parse_keywords(CementLaw &, int narg, char **arg, int iarg, const std::string &who,
+                      bool allow_r0, bool allow_widths);
   void read_file_entry(CementLaw &, const char *file, const char *entry);
 };
 

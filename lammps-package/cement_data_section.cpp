@@ -125,33 +125,26 @@ void CementDataSection::import()
     const int index = atom->find_custom(array_name(m).c_str(), flag, cols);
     if (index < 0) continue;
     if (flag != 1 || cols == 0 || cols % 3 != 0)
-      error->all(
-          FLERR,
-          "Bond style cement: the per-atom property {} (section {}) must be an array of 3 "
-          "floating-point values per bond (partner-ID r0 state), defined before read_data by "
-          "'fix ID all property/atom d2_{} N writedata no' with N as written by write_data; "
-          "found {}",
-          array_name(m), section_name(m), array_name(m),
-          cols == 0   ? std::string("a vector")
-              : flag != 1 ? std::string("an integer array")
-                          : fmt::format("an array of {} values", cols));
+      error->all(FLERR, "Bond cement: the per-atom property {} (section {}) must be an array of 3 "
+                 "floating-point values per bond (doc: Restart, data file info); found {}",
+                 array_name(m), section_name(m),
+                 cols == 0 ? std::string("a vector") : flag != 1 ? std::string("an integer array")
+                                                     : fmt::format("an array of {} values", cols));
     double **data = atom->darray[index];
     arrays.emplace_back(data, cols);
     for (int i = 0; i < atom->nlocal; i++)
       for (int c = 0; c < cols; c += 3) {
         const double partner = data[i][c], r0 = data[i][c + 1], state = data[i][c + 2];
         if (partner == 0.0 && r0 == 0.0 && state == 0.0) continue;    // padding
-        if (partner < 1.0 || partner > atom->map_tag_max || partner != std::floor(partner) ||
-            !std::isfinite(r0) || r0 < 0.0 || state == 0.0 || !cement_state_valid(state)) {
-          if (problem.empty())
-            problem = fmt::format(
-                "Bond style cement: bad entry in section {} ({}) of atom {}: partner {} r0 {} "
-                "state {} (expected an atom ID, r0 finite and >= 0, state 1 to 4 or 11 to 14); "
-                "was the section written by write_data with bond_style cement?",
-                section_name(m), array_name(m), atom->tag[i], partner, r0, state);
-          continue;
+        if (partner >= 1.0 && partner <= atom->map_tag_max && partner == std::floor(partner) &&
+            std::isfinite(r0) && r0 >= 0.0 && state != 0.0 && cement_state_valid(state)) {
+          rows.push_back({{atom->tag[i], static_cast<tagint>(partner)}, r0, state, m, 0, 0});
+        } else if (problem.empty()) {
+          problem = fmt::format("Bond cement: bad entry in section {} ({}) of atom {}: partner {} "
+                                "r0 {} state {} (expected an atom ID, r0 finite and >= 0, state 1 "
+                                "to 4 or 11 to 14)", section_name(m), array_name(m),
+                                atom->tag[i], partner, r0, state);
         }
-        rows.push_back({{atom->tag[i], static_cast<tagint>(partner)}, r0, state, m, 0, 0});
       }
   }
   if (arrays.empty()) return;
@@ -161,45 +154,26 @@ void CementDataSection::import()
   for (int i = 0; i < atom->nlocal; i++) given[i].assign(atom->num_bond[i], 0);
   ImportContext ctx{atom, history, &given};
   comm->ring(rows.size(), sizeof(ImportedBond), rows.data(), 0, import_callback, rows.data(),
-                  (void *) &ctx);
+             (void *) &ctx);
 
-  for (const auto &row : rows) {
-    if (!problem.empty()) break;
-    if (!row.found)
-      problem = fmt::format("Bond style cement: section {} names the bond {}-{}, which is not a "
-                            "cement bond here: the section must come from the same data file as "
-                            "the bonds",
-                            section_name(row.section), row.id[0], row.id[1]);
+  // a bond that is not a cement bond here, then (seen by the processor owning it as the second
+  // row went by, brought back by the ring) a bond named twice
+  for (const bool twice : {false, true}) {
+    for (const auto &row : rows)
+      if (problem.empty() && (twice ? row.twice : !row.found))
+        problem = fmt::format("Bond cement: section {} names the bond {}-{}{}",
+                              section_name(row.section), row.id[0], row.id[1],
+                              twice ? " twice (each bond once: one row, at one of its atoms)"
+                                    : ", which is not a cement bond here (the section must come "
+                                      "from the data file of the bonds)");
+    error_all_from_any(lmp, problem);
   }
-  error_all_from_any(lmp, problem);
-  // a bond named twice is seen by the processor owning it as the second row goes by; the ring
-  // brings the flag back to the row's processor
-  int twice = 0, any_twice;
-  tagint pair[2] = {0, 0};
-  int twice_section = 0;
-  for (const auto &row : rows)
-    if (row.twice && !twice) {
-      twice = 1;
-      pair[0] = row.id[0];
-      pair[1] = row.id[1];
-      twice_section = row.section;
-    }
-  MPI_Allreduce(&twice, &any_twice, 1, MPI_INT, MPI_MAX, world);
-  if (any_twice)
-    error_all_from_any(
-        lmp, twice ? fmt::format("Bond style cement: section {} names the bond {}-{} twice (each "
-                                 "bond once: one row, at one of its atoms)",
-                                 section_name(twice_section), pair[0], pair[1])
-                   : std::string());
 
   bigint nmine = rows.size(), nimported;
   MPI_Allreduce(&nmine, &nimported, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (comm->me == 0 && nimported > 0)
-    utils::logmesg(lmp,
-                   "Bond style cement: took the rest lengths and states of {} bonds from {} "
-                   "section(s) Cement Bonds\n",
-                   nimported, arrays.size());
-
+    utils::logmesg(lmp, "Bond cement: took the rest lengths and states of {} bonds from {} "
+                   "section(s) Cement Bonds\n", nimported, arrays.size());
   for (auto &a : arrays)
     for (int i = 0; i < atom->nlocal; i++)
       for (int c = 0; c < a.second; c++) a.first[i][c] = 0.0;
@@ -211,17 +185,16 @@ void CementDataSection::check_history()
 {
   std::string problem;
   for (int i = 0; i < atom->nlocal && problem.empty(); i++)
-    for (int m = 0; m < atom->num_bond[i]; m++) {
+    for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
       const int type = atom->bond_type[i][m];
       if (type <= 0 || !history->setflag[type]) continue;
       const double r0 = history->get_atom_value(i, m, 0);
       const double state = history->get_atom_value(i, m, 1);
-      if (std::isfinite(r0) && r0 >= 0.0 && cement_state_valid(state)) continue;
-      problem = fmt::format("Bond style cement: the bond {}-{} (type {}) has rest length {} and "
-                            "state {} in its history (expected r0 finite and >= 0, state 0 to 4 "
-                            "or 11 to 14): corrupt restart file?",
-                            atom->tag[i], atom->bond_atom[i][m], type, r0, state);
-      break;
+      if (!std::isfinite(r0) || r0 < 0.0 || !cement_state_valid(state))
+        problem = fmt::format("Bond cement: the bond {}-{} (type {}) has rest length {} and state "
+                              "{} in its history (expected r0 >= 0, state 0 to 4 or 11 to 14): "
+                              "corrupt restart file?", atom->tag[i], atom->bond_atom[i][m], type,
+                              r0, state);
     }
   error_all_from_any(lmp, problem);
 }
@@ -278,10 +251,9 @@ void CementDataSection::size(int mth, int &nx, int &ny)
 {
   if (mth == 0) {
     if (nsections > MAX_SECTIONS)
-      error->all(FLERR,
-                 "Bond style cement: an atom has {} cement bonds with a captured state, more than "
-                 "the {} the Cement Bonds sections of a data file can hold: use write_restart",
-                 max_bonds, MAX_SECTIONS * BONDS_PER_SECTION);
+      error->all(FLERR, "Bond cement: an atom has {} cement bonds with a captured state, more than "
+                 "the {} the Cement Bonds sections can hold: use write_restart", max_bonds,
+                 MAX_SECTIONS * BONDS_PER_SECTION);
     bigint n = 0;
     for (int i = 0; i < atom->nlocal; i++)
       for (int m = 0; m < atom->num_bond[i]; m++) n += written_here(i, m);
@@ -332,11 +304,9 @@ void CementDataSection::keyword(int mth, FILE *fp)
                          array_name(m), 3 * bonds_in_section(m));
     keywords += fmt::format(" fix {} NULL \"{}\"", array_name(m), section_name(m));
   }
-  utils::logmesg(lmp,
-                 "Bond style cement: wrote the rest lengths and states of {} cement bonds to {} "
-                 "section(s) 'Cement Bonds'. To read them back, before read_data:\n{}"
-                 "  read_data FILE{}\n",
-                 nwritten, nsections, fixes, keywords);
+  utils::logmesg(lmp, "Bond cement: wrote the rest lengths and states of {} cement bonds to {} "
+                 "section(s) 'Cement Bonds'. To read them back, before read_data:\n{}  read_data "
+                 "FILE{}\n", nwritten, nsections, fixes, keywords);
 }
 
 /* ----------------------------------------------------------------------

@@ -194,25 +194,18 @@ void CementSetReport::report(const char *when)
   last[5] = all[3];
 
   if (comm->me != 0) return;
-  utils::logmesg(lmp,
-                 "Bond style cement: set {:.0f} bonds at the {}; largest cement force at the set "
-                 "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach "
-                 "(largest pair force {:.6g}), {:.0f} of them will not hold, {:.0f} more at "
-                 "risk\n",
+  utils::logmesg(lmp, "Bond cement: set {:.0f} bonds at the {}; largest cement force at the set "
+                 "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach (largest "
+                 "pair force {:.6g}), {:.0f} of them will not hold, {:.0f} more at risk\n",
                  all[0], when, fmax, all[1], w[FPAIR], all[2], all[3]);
   // at risk only: no warning (a settled pair carrying the weight above it is pushed as hard,
-  // and the set adds nothing to that: inputs/cement_construction.in has 4 such pairs)
+  // and the set adds nothing to that)
   if (all[2] == 0.0) return;
-  error->warning(FLERR,
-                 "Bond style cement: {:.0f} cement pairs set inside the pair style's reach will "
-                 "not hold: from rest, the pair pushes them beyond the end of the cement's "
-                 "cohesion zone (its push does more work than the cement's pull can take). E.g. "
-                 "bond {:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}: pair force {:.6g} there "
-                 "and {:.6g} in the middle of the cohesion zone (positive = repulsive), pair "
-                 "threshold {:.6g}, against the cement's strength {:.6g} and reach r1 = {:.6g} "
-                 "(the end of its cohesion zone). Make the pair's threshold shorter than the "
-                 "cement's rest length (the distance at the set), or keep the pair out of cement "
-                 "pairs (special_bonds lj 0 for 1-2 neighbors, neigh_modify exclude)",
+  error->warning(FLERR, "Bond cement: {:.0f} cement pairs set inside the pair style's reach will "
+                 "not hold: from rest, the pair pushes them beyond the cement's cohesion zone. "
+                 "E.g. bond {:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}: pair force {:.6g} there "
+                 "and {:.6g} in the middle of the cohesion zone, pair threshold {:.6g}, against "
+                 "the cement's strength {:.6g} and reach r1 = {:.6g} (doc: The set check)",
                  all[2], w[TAG1], w[TAG2], w[TYPE], w[R], w[FPAIR], w[FMID], w[THRESHOLD],
                  w[STRENGTH], w[REACH]);
 }

@@ -91,14 +91,11 @@ void FixCementBreakRecords::init()
     }
     if (!uses) continue;
     if (output->every_dump[i] != nevery_release)
-      error->all(FLERR,
-                 "Bond_style cement store/local {} {}: dump {} writes these break records every "
-                 "{} steps, but they are released every {} steps, so records would be lost: use "
-                 "the same period in both (store/local {} {})",
+      error->all(FLERR, "Bond cement: store/local {} {}: dump {} writes these break records every "
+                 "{} steps, but they are released every {} steps: use the same period in both",
                  id, nevery_release, dump->id,
                  output->every_dump[i] ? std::to_string(output->every_dump[i]) : "variable",
-                 nevery_release, id,
-                 output->every_dump[i] ? std::to_string(output->every_dump[i]) : "N");
+                 nevery_release);
   }
 }
 

@@ -131,7 +131,7 @@ void FixCementHistory::restart(char *buf)
 {
   auto *list = (double *) buf;
   if (list[0] != 0.0 && list[0] != 1.0)
-    error->all(FLERR, "Bond style cement: corrupt restart file (history flag {})", list[0]);
+    error->all(FLERR, "Bond cement: corrupt restart file (history flag {})", list[0]);
   stored_flag = static_cast<int>(list[0]);
   CementBreaks::unpack(list + 1, saved, error);
   restored = true;

@@ -41,7 +41,7 @@ RUN_LANGS = {"sh": "sh", "bash": "sh", "shell": "sh", "console": "sh", "lammps":
              "python": "python"}
 TEXT_LANGS = {"text", "none", "output", "log"}
 TIMEOUT = 300    # seconds per block
-FAILING_OUTPUT = r"^(ERROR|Open of file .* failed|WARNING: Bond style cement: .* will not hold)"
+FAILING_OUTPUT = r"^(ERROR|Open of file .* failed|WARNING: Bond cement: .* will not hold)"
 
 
 class Block:

@@ -188,7 +188,7 @@ TEST_F(BondCementEdges, CorruptRestartCoefficientsAreAnError)
   };
   const int huge = 100000000;
   EXPECT_THAT(corrupt(n_from_f0, &huge, sizeof(int)),
-              HasSubstr("Read_restart: bond_style cement type 1: N = 100000000 nodes is out of range"));
+              HasSubstr("Bond cement: read_restart type 1: N = 100000000 nodes is out of range"));
   const double nan = std::nan("");
   EXPECT_THAT(corrupt(0, &nan, sizeof(double)), HasSubstr("bad node law: node values must be finite"));
   std::remove(file.c_str());
@@ -278,7 +278,7 @@ TEST_F(BondCementEdges, AnglesWithBreakableBondsAreRefused)
            "create_bonds single/bond 1 1 2\ncreate_bonds single/bond 1 1 3\n"
            "create_bonds single/angle 1 2 1 3\n");
   EXPECT_THAT(error_of("run 0 post no"),
-              HasSubstr("Bond style cement cannot be used with angles, dihedrals or impropers"));
+              HasSubstr("Bond cement: cannot be used with angles, dihedrals or impropers"));
 }
 
 // ---------------------------------------------------------------------------------------------

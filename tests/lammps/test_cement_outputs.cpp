@@ -57,10 +57,10 @@ std::vector<double> set_figures(LAMMPS_NS::LAMMPS *lmp)
   return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 
-// "Bond style cement: set N bonds ...; K cement pairs ..." of an output: {N, F, K, F2}
+// "Bond cement: set N bonds ...; K cement pairs ..." of an output: {N, F, K, F2}
 std::vector<double> set_line(const std::string &output)
 {
-  static const std::regex line("Bond style cement: set ([0-9]+) bonds at the set-up; largest "
+  static const std::regex line("Bond cement: set ([0-9]+) bonds at the set-up; largest "
                                "cement force at the set ([-+0-9.eE]+) \\(force units\\); "
                                "([0-9]+) cement pairs inside the pair style's reach \\(largest "
                                "pair force ([-+0-9.eE]+)\\), ([0-9]+) of them will not hold, ([0-9]+) more at risk");
@@ -114,7 +114,7 @@ TEST_F(CementOutputs, SetCheckSoundSceneReportsNoForce)
 
   std::string output;
   ASSERT_EQ(run_lmp(pair_scene(0.9, 1000.0, "1"), output), 0) << output;
-  EXPECT_THAT(output, HasSubstr("Bond style cement: set 1 bonds at the set-up; largest cement "
+  EXPECT_THAT(output, HasSubstr("Bond cement: set 1 bonds at the set-up; largest cement "
                                 "force at the set 0 (force units); 0 cement pairs"));
   EXPECT_THAT(output, Not(HasSubstr("WARNING")));
 }
@@ -131,7 +131,7 @@ TEST_F(CementOutputs, SetCheckWarnsWhenTheBumperPushesAcrossTheCement)
   EXPECT_EQ(fig[2], 1.0);
   EXPECT_NEAR(fig[3], 200.0, 1e-9);
   EXPECT_EQ(fig[4], 1.0);
-  EXPECT_THAT(output, HasSubstr("WARNING: Bond style cement: 1 cement pairs set inside the pair "
+  EXPECT_THAT(output, HasSubstr("WARNING: Bond cement: 1 cement pairs set inside the pair "
                                 "style's reach will not hold"));
   EXPECT_THAT(output, HasSubstr("bond 1-2 (type 1) set at r = 1: pair force 200 there and 150 in "
                                 "the middle of the cohesion zone"));

@@ -66,7 +66,7 @@ void check_small_wall(const std::string &script, const std::string &tag, int mas
 
   // every set: the cement adds no force (r0 set) and no pushed pair will not hold
   static const std::regex set_line(
-      "Bond style cement: set ([0-9]+) bonds at the set-up; largest cement force at the set "
+      "Bond cement: set ([0-9]+) bonds at the set-up; largest cement force at the set "
       "([-+0-9.eE]+) \\(force units\\); ([0-9]+) cement pairs inside the pair style's reach "
       "\\(largest pair force ([-+0-9.eE]+)\\), ([0-9]+) of them will not hold");
   int sets = 0;
@@ -257,7 +257,7 @@ TEST(WallAssembly, FigureWallsStandThenAreStruck)
     // every set: no pair that will not hold; P1: no force changed at any set
     static const std::regex bad_set("[1-9][0-9]* of them will not hold");
     EXPECT_FALSE(std::regex_search(output, bad_set)) << script;
-    EXPECT_NE(output.find("Bond style cement: set "), std::string::npos) << script;
+    EXPECT_NE(output.find("Bond cement: set "), std::string::npos) << script;
     EXPECT_NE(output.find("largest force change at a set 0 N"), std::string::npos) << output;
     return output;
   };
