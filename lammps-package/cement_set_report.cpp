@@ -119,10 +119,9 @@ void CementSetReport::first_evaluation(int i1, int i2, int type, const CementLaw
   // cement's reach (the end of its cohesion zone, where the cement stops pulling) if the work of
   // the pair's push minus the cement's pull stays positive all the way from r0 to the reach
   // (other forces and the masses' inertia aside): it will not hold. In an object the waves of
-  // the set gather the energy of several pairs (a block whose every pair's push did 72 % of the
-  // work its cement can take lost 9 of 117 bonds): a pair whose push does more than half that
-  // work is at risk. Sampled on 64 intervals: exact for the bumper's and the 4-zone law's
-  // straight pieces up to the sampling of their kinks.
+  // the set gather the energy of several pairs: a pair whose push does more than half that work
+  // is at risk (doc/bond_cement.rst, The set check). Sampled on 64 intervals: exact for the
+  // bumper's and the 4-zone law's straight pieces up to the sampling of their kinks.
   double reach, strength;
   cement_law_reach(law, r0, reach, strength);
   const double fmid = pair_force_at(i1, i2, 0.5 * (r0 + reach), fpair);

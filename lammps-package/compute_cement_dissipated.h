@@ -20,7 +20,7 @@ ComputeStyle(cement/dissipated,ComputeCementDissipated);
 
 namespace LAMMPS_NS {
 
-// The energy ledger of a scene (issue 7): what the dashpots and the friction have dissipated,
+// The energy ledger of a scene: what the dashpots and the friction have dissipated,
 // summed over processors. vector[1] = total, [2] = bond styles, [3] = pair styles,
 // [4] = fix ground (friction + dashpots), [5] = the pair styles' friction (part of [3]), [6] =
 // fix ground's friction (part of [4]); scalar = total. The bond and pair styles (also inside

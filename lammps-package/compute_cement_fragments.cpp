@@ -116,8 +116,7 @@ void ComputeCementFragments::init()
    bond has type 0); 0 outside the group. The iteration of LAMMPS's compute
    aggregate/atom, whose IDs these are when its cutoff joins no unbonded pair
    (aggregate/atom 1e-6 in the scenes), without the full neighbour list it
-   builds at each call for that cutoff (issue 16: that list was 4 % of the
-   column's instructions, the fragment count of its history every 0.01 s)
+   builds at each call for that cutoff
 ------------------------------------------------------------------------- */
 
 static constexpr int MAXLOOP = 100;    // as compute aggregate/atom

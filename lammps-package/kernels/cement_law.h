@@ -13,7 +13,7 @@
    fix ground, by the builders and by the kernel tests.
 
    Force along the bond, positive = repulsive, as a function of the distance r.
-   With r1 = r0 + z2 and r2 = r1 + z3 (SPEC 1.2):
+   With r1 = r0 + z2 and r2 = r1 + z3:
 
      zone 1  r <  r0        F = k1 (r0 - r)                       stop: repels
      zone 2  r0 <= r < r1   tent, F = -k2 (r - r0) down to

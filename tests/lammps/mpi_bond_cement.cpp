@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// bond_style cement on 1 and 2 MPI ranks (issue 3): a bar in tension breaks the same bonds at
+// bond_style cement on 1 and 2 MPI ranks: a bar in tension breaks the same bonds at
 // the same steps, with newton_bond on and off, and also when the bar (and its weak plane)
 // straddles the periodic boundary. Run as `mpirun -np 2`: rank 0 first runs each scene alone
 // (MPI_COMM_SELF), then both ranks run it together; the break records are compared.
@@ -333,7 +333,7 @@ INSTANTIATE_TEST_SUITE_P(NewtonAndMode, BondCementMPIHistory,
 
 // Fragments part far beyond the ghost cutoff on two ranks with LAMMPS's defaults (thermo_modify
 // lost/bond error): broken bonds stay in the topology as type 0 and never count as lost bonds
-// (issue 11). Two cemented blocks, the right one pulled 18 m away onto the other rank.
+// Two cemented blocks, the right one pulled 18 m away onto the other rank.
 TEST(BondCementMPIPart, FragmentsPartWithLammpsDefaults)
 {
   std::string s = "units si\natom_style bond\natom_modify map array\nboundary f f f\n"

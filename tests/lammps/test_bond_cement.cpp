@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// LAMMPS-driven tests of bond_style cement and compute cement/breaks (SPEC 1.2; issue 3).
+// LAMMPS-driven tests of bond_style cement and compute cement/breaks.
 #include "cement_test.h"
 #include "cement_history_scene.h"
 

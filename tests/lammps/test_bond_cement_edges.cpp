@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// bond_style cement off the shipped demos (issue 11): valid input that crashed, files that lost
+// bond_style cement off the shipped demos: valid input that crashed, files that lost
 // data, nonsense that was accepted, counts under the wrong zone. Each case of the issue is a
 // test here; the error texts are asserted so that a message cannot silently lose its cause.
 #include "cement_test.h"

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// The outputs people expect from a cement scene (issue 12): the set check of bond_style cement
+// The outputs people expect from a cement scene: the set check of bond_style cement
 // (property P1, cement_set_report.h), compute cement/damage/atom, compute cement/fragments, the
 // named columns of the break records, and the scenes' output folders.
 #include "cement_test.h"

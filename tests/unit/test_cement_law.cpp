@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// Kernel tests for the cement law (SPEC 1.2; issue 3), no LAMMPS involved.
+// Kernel tests for the cement law, no LAMMPS involved.
 #include "cement_law.h"
 
 #include "gtest/gtest.h"
