@@ -61,7 +61,7 @@ static const char cite_cement[] =
 
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), stateless(0), dt_level(1.0), any_damped(0), bond_state(nullptr),
-    fast_bond(nullptr), maxbond_state(0), state_ncalls(-1), state_nbondlist(-1),
+    fast_bond(nullptr), maxbond_state(0),
     fast_bonds_stale(1), id_fix_dummy_history(nullptr), id_fix_bond_history(nullptr),
     fix_bond_history(nullptr), history_deleted(0), breaks(_lmp, "BOND_CEMENT_HISTORY"),
     set_report(_lmp)
@@ -153,7 +153,7 @@ void BondCement::compute(int eflag, int vflag)
 void BondCement::refresh_bond_state()
 {
   const int nbondlist = neighbor->nbondlist;
-  if (neighbor->ncalls == state_ncalls && nbondlist == state_nbondlist) return;
+  if (neighbor->ncalls == state_cache.ncalls && nbondlist == state_cache.nbondlist) return;
   if (nbondlist > maxbond_state || !fast_bond) {
     maxbond_state = nbondlist + nbondlist / 4 + 1;
     memory->destroy(bond_state);
@@ -172,11 +172,9 @@ void BondCement::refresh_bond_state()
     if (type > 0 && form[type].fast == FAST_NODES && !cement_state_near_rest(state))
       watched.push_back(n);
   }
-  state_ncalls = neighbor->ncalls;
-  state_nbondlist = nbondlist;
   state_cache.state = bond_state;
-  state_cache.ncalls = state_ncalls;
-  state_cache.nbondlist = state_nbondlist;
+  state_cache.ncalls = neighbor->ncalls;
+  state_cache.nbondlist = nbondlist;
   refresh_fast_bonds();
 }
 

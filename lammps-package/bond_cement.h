@@ -110,12 +110,10 @@ class BondCement : public Bond {
   unsigned char *bond_state;
   FastBond *fast_bond;
   int maxbond_state;
-  bigint state_ncalls;    // neighbor->ncalls when the cache was built
-  int state_nbondlist;
   int fast_bonds_stale;    // the coefficients changed since fast_bond was built
   std::vector<int> watched;
   std::vector<Change> changes;
-  CementStateCache state_cache;    // what fix CEMENT_HISTORY sees of bond_state
+  CementStateCache state_cache;    // bond_state and the list it was built for
 
   void refresh_bond_state();
   void refresh_fast_bonds();
