@@ -169,7 +169,7 @@ void BondCement::refresh_bond_state()
     const int state = static_cast<int>(bondstore[n][1]);
     bond_state[n] = static_cast<unsigned char>(state);
     const int type = bondlist[n][2];
-    if (type > 0 && form[type].fast == FAST_NODES && !cement_state_near_rest(state))
+    if (type > 0 && fast_form[type] == FAST_NODES && !cement_state_near_rest(state))
       watched.push_back(n);
   }
   state_cache.state = bond_state;
@@ -290,9 +290,9 @@ double BondCement::off_fast_path(int n, double delx, double dely, double delz, d
   double force_r;
   bool damped = true;    // zones 1 to 3 (stateless: 4 is not broken, but free)
   const double d = r - p.r0;
-  if (d < form[type].nodes_dfast) {
+  if (d < nodes_dfast[type]) {
     int segment;
-    force_r = cement_nodes_force<EVFLAG>(p.nodes, d, ebond, segment, form[type].nodes_kend);
+    force_r = cement_nodes_force<EVFLAG>(p.nodes, d, ebond, segment, nodes_kend[type]);
     if (static_cast<unsigned>(bond_state[n] - 1) <= 1u)    // near rest: see `watched`
       bond_state[n] = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
   } else {
@@ -367,7 +367,7 @@ void BondCement::apply(const Change &c)
   if (cement_state_breaks(c.state, stateless)) {
     neighbor->bondlist[c.n][2] = 0;
     breaks.break_bond(lo, hi, c.type, cement_break_zone(c.previous));
-  } else if (form[c.type].fast == FAST_NODES && cement_state_near_rest(c.previous) &&
+  } else if (fast_form[c.type] == FAST_NODES && cement_state_near_rest(c.previous) &&
              !cement_state_near_rest(c.state)) {
     watched.push_back(c.n);
   }
@@ -397,7 +397,7 @@ void BondCement::check_watched()
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
     const int previous = bond_state[n];
     const double r0 = law[type].r0;
-    if (!(r - r0 < form[type].nodes_dfast)) {    // through law_general(): already up to date
+    if (!(r - r0 < nodes_dfast[type])) {    // through law_general(): already up to date
       if (!cement_state_near_rest(previous)) watched[kept++] = n;
       continue;
     }
@@ -458,7 +458,10 @@ void BondCement::allocate()
   allocated = 1;
   const int np1 = atom->nbondtypes + 1;
   law.assign(np1, CementLaw());
-  form.assign(np1, TypeForm());
+  fast_form.assign(np1, FAST_NONE);
+  nodes_dfast.assign(np1, -HUGE_VAL);
+  nodes_kend.assign(np1, CEMENT_MAX_NODES);
+  r0_max.assign(np1, 0.0);
   gamma_of.assign(np1, 0.0);
   memory->create(setflag, np1, "bond:setflag");
   for (int i = 0; i < np1; i++) setflag[i] = 0;
@@ -508,7 +511,8 @@ void BondCement::settings(int narg, char **arg)
       breaks.set_store_local(arg[iarg + 1], every);
       iarg += 3;
     } else if (strcmp(arg[iarg], "special/update") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style cement special/update", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "bond_style cement special/update", error);
       breaks.set_special_update(utils::logical(FLERR, arg[iarg + 1], false, lmp));
       iarg += 2;
     } else {
@@ -612,7 +616,7 @@ void BondCement::init_history()
 }
 
 /* ----------------------------------------------------------------------
-   the inner loop's form of each law (see TypeForm in the header)
+   the inner loop's form of each law (see fast_form in the header)
 ------------------------------------------------------------------------- */
 
 void BondCement::prepare_fast_paths()
@@ -623,18 +627,17 @@ void BondCement::prepare_fast_paths()
     const CementLaw &p = law[i];
     gamma_of[i] = setflag[i] ? p.gamma : 0.0;
     if (gamma_of[i] > 0.0) any_damped = 1;
-    TypeForm &t = form[i];
-    t.fast = FAST_NONE;
-    t.nodes_dfast = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
+    fast_form[i] = FAST_NONE;
+    nodes_dfast[i] = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
     if (!setflag[i]) continue;
     if (p.kind == CementLaw::ZONES) {
-      t.fast = p.set ? FAST_SET_ZONES : FAST_ZONES;
+      fast_form[i] = p.set ? FAST_SET_ZONES : FAST_ZONES;
     } else if (!p.set && !p.relative) {
-      t.fast = FAST_NODES;
+      fast_form[i] = FAST_NODES;
       // tested on d = r - r0 itself (not r against r0 + d_fast, which rounds): d < d_fast, so
       // the nodes from the first at or beyond d_fast on lie beyond d and need no counting
-      t.nodes_dfast = cement_nodes_bonded_extension(p.nodes);
-      t.nodes_kend = cement_nodes_first_at_or_beyond(p.nodes, t.nodes_dfast);
+      nodes_dfast[i] = cement_nodes_bonded_extension(p.nodes);
+      nodes_kend[i] = cement_nodes_first_at_or_beyond(p.nodes, nodes_dfast[i]);
     }
   }
 }
@@ -648,7 +651,7 @@ void BondCement::prepare_fast_paths()
 void BondCement::check_break_distances()
 {
   const int ntypes = atom->nbondtypes;
-  std::vector<double> r0_max(ntypes + 1, 0.0);
+  for (double &r0 : r0_max) r0 = 0.0;
   if (fix_bond_history) {
     double **x = atom->x;
     for (int i = 0; i < atom->nlocal; i++)
@@ -674,7 +677,6 @@ void BondCement::check_break_distances()
   double r2max = 0.0;
   int tmax = 0;
   for (int i = 1; i <= ntypes; i++) {
-    form[i].r0_max = r0_max[i];
     if (!setflag[i]) continue;
     const double r2 = cement_law_break_distance(law[i], law[i].set ? r0_max[i] : law[i].r0);
     if (!std::isfinite(r2) || r2 > 1e3 * extent)
@@ -728,7 +730,7 @@ double BondCement::ghost_cutoff()
 double BondCement::equilibrium_distance(int i)
 {
   if (!setflag || !setflag[i]) return 0.0;
-  const double r0 = law[i].set ? form[i].r0_max : law[i].r0;
+  const double r0 = law[i].set ? r0_max[i] : law[i].r0;
   return MAX(r0, cement_law_break_distance(law[i], r0) / 1.5);
 }
 
@@ -899,6 +901,7 @@ void *BondCement::extract(const char *str, int &dim)
 
 double BondCement::memory_usage()
 {
-  return (double) (atom->nbondtypes + 1) * (sizeof(CementLaw) + sizeof(TypeForm) + sizeof(int)) +
+  const double per_type = sizeof(CementLaw) + 2 * sizeof(int) + 3 * sizeof(double);
+  return (double) (atom->nbondtypes + 1) * per_type +
       (double) maxbond_state * (sizeof(unsigned char) + sizeof(FastBond));
 }

@@ -68,13 +68,10 @@ class BondCement : public Bond {
   // for the 4-zone law (per bond: FastBond), r - r0 < nodes_dfast (the node law's bonded
   // extension) for a node law; -inf for every other law, so that none of its bonds takes it.
   enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_SET_ZONES = 2, FAST_NODES = 3 };
-  struct TypeForm {
-    int fast = FAST_NONE;
-    int nodes_kend = CementKernel::CEMENT_MAX_NODES;    // the first node at or beyond nodes_dfast
-    double nodes_dfast = -HUGE_VAL;
-    double r0_max = 0.0;    // a set law: the largest rest length of its bonds at the last init
-  };
-  std::vector<TypeForm> form;
+  std::vector<int> fast_form;
+  std::vector<double> nodes_dfast;
+  std::vector<int> nodes_kend;    // FAST_NODES: the first node at or beyond nodes_dfast
+  std::vector<double> r0_max;     // a set law: its bonds' largest rest length at the last init
   std::vector<double> gamma_of;    // per type: law[type].gamma, 0 where unset (extract "gamma")
   int any_damped;
 
@@ -95,7 +92,8 @@ class BondCement : public Bond {
   //    separated), looked at again after the loop (check_watched()), since the node law's fast
   //    path records no change of state.
   //  - changes: what the loop found that must outlive it (a first evaluation, a stored change
-  //    of state, a break), made after the loop in list order (apply()).
+  //    of state, a break), made after the loop in list order (apply()): a threaded loop keeps
+  //    one list per thread and applies them in list order.
   // The fast paths keep 1 <-> 2 up to date in bond_state, so that a break is counted under the
   // zone the bond was in the step before.
   struct FastBond {
@@ -119,7 +117,7 @@ class BondCement : public Bond {
   void refresh_fast_bonds();
   void fast_bond_entry(int n, int type, double r0, int state)
   {
-    const int fast = form[type].fast;
+    const int fast = fast_form[type];
     const bool zones = (fast == FAST_ZONES || fast == FAST_SET_ZONES) &&
         static_cast<unsigned>(state - 1) <= 1u;
     if (zones && fast == FAST_ZONES) r0 = law[type].r0;    // as fix adapt left it

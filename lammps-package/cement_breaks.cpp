@@ -115,11 +115,13 @@ void CementBreaks::add_record_fix()
   if (!id_records) return;
   Fix *ifix = modify->get_fix_by_id(id_records);
   if (!ifix)
-    ifix = modify->add_fix(fmt::format("{} all CEMENT/BREAK/RECORDS {}", id_records, records_every));
+    ifix = modify->add_fix(
+        fmt::format("{} all CEMENT/BREAK/RECORDS {}", id_records, records_every));
   records = dynamic_cast<FixCementBreakRecords *>(ifix);
   if (!records)
     error->all(FLERR, "Bond cement: store/local {}: fix {} exists and is of style {}, not the "
-               "cement's break records: choose another fix-ID", id_records, id_records, ifix->style);
+               "cement's break records: choose another fix-ID", id_records, id_records,
+               ifix->style);
   if (records->every() != records_every)
     error->all(FLERR, "Bond cement: store/local {} {}: fix {} exists with period {}: unfix it or "
                "use the same period", id_records, records_every, id_records, records->every());

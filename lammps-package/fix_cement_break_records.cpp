@@ -46,7 +46,8 @@ const char *const FixCementBreakRecords::column_names[NRECORD] = {"step", "time"
 FixCementBreakRecords::FixCementBreakRecords(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), nevery_release(0)
 {
-  if (narg != 4) error->all(FLERR, "Illegal fix CEMENT/BREAK/RECORDS command: made by bond_style cement");
+  if (narg != 4)
+    error->all(FLERR, "Illegal fix CEMENT/BREAK/RECORDS command: made by bond_style cement");
   nevery_release = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nevery_release <= 0)
     error->all(FLERR, "Fix CEMENT/BREAK/RECORDS: N = {} is out of range (must be > 0)", arg[3]);

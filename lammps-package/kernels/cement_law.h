@@ -331,7 +331,8 @@ inline CementZonesPrepared cement_law_zones(const CementLaw &p, double r0)
 template <bool ENERGY = true>
 inline double cement_law_force(const CementLaw &p, double r0, double r, double &energy, int &zone)
 {
-  if (p.kind == CementLaw::ZONES) return cement_force<ENERGY>(cement_law_zones(p, r0), r, energy, zone);
+  if (p.kind == CementLaw::ZONES)
+    return cement_force<ENERGY>(cement_law_zones(p, r0), r, energy, zone);
   const double scale = p.relative ? r0 : 1.0;
   if (scale <= 0.0) {
     zone = ZONE_FREE;
