@@ -7,11 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   The break of a cement bond: topology, special lists, counts, records.
-   See cement_breaks.h and doc/bond_cement.rst.
-------------------------------------------------------------------------- */
-
 #include "cement_breaks.h"
 
 #include "atom.h"

@@ -7,12 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   The coefficients of bond_style cement: parsing (bond_coeff and cement
-   files through LAMMPS's PotentialFileReader), the one check that every
-   way in goes through, the data-file line and the restart values.
-------------------------------------------------------------------------- */
-
 #include "cement_coeffs.h"
 
 #include "cement_checks.h"

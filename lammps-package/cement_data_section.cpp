@@ -7,11 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   The "Cement Bonds" data-file sections of bond_style cement, written and
-   read back. See cement_data_section.h and doc/bond_cement.rst.
-------------------------------------------------------------------------- */
-
 #include "cement_data_section.h"
 
 #include "cement_state.h"

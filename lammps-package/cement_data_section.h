@@ -7,21 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   The "Cement Bonds" sections of a data file: the captured rest lengths and
-   states of bond_style cement's history, written (fix CEMENT_HISTORY's
-   write_data_section_*() call the writing half) and read back. Not a style.
-
-   Sections "Cement Bonds", "Cement Bonds 2", ...: one line per atom,
-   "ID partner-ID r0 state ..." with at most BONDS_PER_SECTION bonds
-   (read_data reads lines of at most 255 characters, and an atom may have
-   any number of cement bonds), each bond once, named by its partner's ID
-   (slots do not survive a data file). read_data reads each section into
-   the array of a user's fix property/atom (d2_cement_bonds,
-   d2_cement_bonds_2, ...; doc/bond_cement.rst), which import() takes into
-   the history at the next init, then clears.
-------------------------------------------------------------------------- */
-
 #ifndef LMP_CEMENT_DATA_SECTION_H
 #define LMP_CEMENT_DATA_SECTION_H
 
@@ -31,6 +16,13 @@
 
 namespace LAMMPS_NS {
 
+// The "Cement Bonds" sections of a data file: the rest lengths and states of bond_style
+// cement's history, written through fix CEMENT_HISTORY's write_data_section_*() and read back.
+// Sections "Cement Bonds", "Cement Bonds 2", ...: one line per atom, "ID partner-ID r0 state
+// ..." with at most BONDS_PER_SECTION bonds (read_data reads lines of at most 255 characters),
+// each bond once, named by its partner's ID (slots do not survive a data file). read_data reads
+// each section into the array of a user's fix property/atom (d2_cement_bonds, d2_cement_bonds_2,
+// ...: doc/bond_cement.rst), which import() takes into the history at the next init, then clears.
 class CementDataSection : protected Pointers {
  public:
   // 4 bonds of at most 48 characters (" partner r0 state": 20 + 25 + 3) after an ID of at most 20

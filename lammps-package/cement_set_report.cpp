@@ -7,12 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   The set check of bond_style cement (property P1): what force the set
-   adds, reported once per set-up and run. See cement_set_report.h and
-   doc/bond_cement.rst ("The set check").
-------------------------------------------------------------------------- */
-
 #include "cement_set_report.h"
 
 #include "atom.h"

@@ -7,11 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   fix CEMENT/BREAK/RECORDS: the break records of bond_style cement for
-   dump local, none lost (see the header). See doc/bond_cement.rst.
-------------------------------------------------------------------------- */
-
 #include "fix_cement_break_records.h"
 
 #include "comm.h"

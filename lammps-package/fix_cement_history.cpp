@@ -7,14 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   fix CEMENT_HISTORY: the per-bond history of bond_style cement. LAMMPS's
-   FixBondHistory (rest length and state per bond slot of each atom, which
-   travel with the atoms and are kept in restart files) plus the breaks'
-   restart values and the "Cement Bonds" data file sections. Made by
-   BondCement::init_style(); see doc/bond_cement.rst.
-------------------------------------------------------------------------- */
-
 #include "fix_cement_history.h"
 
 #include "cement_set_report.h"
