@@ -7,11 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   The "Cement Bonds" data-file sections read back into the bond history of
-   bond_style cement. See cement_data_section.h and doc/bond_cement.rst.
-------------------------------------------------------------------------- */
-
 #include "cement_data_section.h"
 
 #include "cement_state.h"
@@ -20,6 +15,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_bond_history.h"
+#include "force.h"
 
 #include <cmath>
 #include <vector>
@@ -38,9 +34,8 @@ struct ImportedBond {
 
 // the ring's callback needs these
 struct ImportContext {
-  LAMMPS *lmp;
+  Atom *atom;
   FixBondHistory *history;
-  const int *setflag;
   std::vector<std::vector<char>> *given;    // per owned atom and slot: set by some row
 };
 
@@ -62,7 +57,7 @@ void error_all_from_any(LAMMPS *lmp, const std::string &mine)
 void import_callback(int n, char *cbuf, void *ptr)
 {
   auto *ctx = (ImportContext *) ptr;
-  Atom *atom = ctx->lmp->atom;
+  Atom *atom = ctx->atom;
   auto *rows = (ImportedBond *) cbuf;
   for (int e = 0; e < n; e++)
     for (int k = 0; k < 2; k++) {
@@ -70,7 +65,7 @@ void import_callback(int n, char *cbuf, void *ptr)
       if (a < 0 || a >= atom->nlocal) continue;
       for (int m = 0; m < atom->num_bond[a]; m++) {
         const int type = atom->bond_type[a][m];
-        if (atom->bond_atom[a][m] != rows[e].id[1 - k] || type <= 0 || !ctx->setflag[type])
+        if (atom->bond_atom[a][m] != rows[e].id[1 - k] || type <= 0 || !ctx->history->setflag[type])
           continue;
         char &given = (*ctx->given)[a][m];
         if (given) rows[e].twice = 1;
@@ -83,6 +78,13 @@ void import_callback(int n, char *cbuf, void *ptr)
     }
 }
 }    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+CementDataSection::CementDataSection(LAMMPS *_lmp, FixBondHistory *_history) :
+    Pointers(_lmp), history(_history)
+{
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -105,9 +107,8 @@ std::string CementDataSection::array_name(int m)
    then cleared, so that a later init imports nothing
 ------------------------------------------------------------------------- */
 
-void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *setflag)
+void CementDataSection::import()
 {
-  Atom *atom = lmp->atom;
   std::vector<ImportedBond> rows;
   std::vector<std::pair<double **, int>> arrays;
   std::string problem;
@@ -119,33 +120,26 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
     const int index = atom->find_custom(array_name(m).c_str(), flag, cols);
     if (index < 0) continue;
     if (flag != 1 || cols == 0 || cols % 3 != 0)
-      lmp->error->all(
-          FLERR,
-          "Bond style cement: the per-atom property {} (section {}) must be an array of 3 "
-          "floating-point values per bond (partner-ID r0 state), defined before read_data by "
-          "'fix ID all property/atom d2_{} N writedata no' with N as written by write_data; "
-          "found {}",
-          array_name(m), section_name(m), array_name(m),
-          cols == 0   ? std::string("a vector")
-              : flag != 1 ? std::string("an integer array")
-                          : fmt::format("an array of {} values", cols));
+      error->all(FLERR, "Bond cement: the per-atom property {} (section {}) must be an array of 3 "
+                 "floating-point values per bond (doc: Restart, data file info); found {}",
+                 array_name(m), section_name(m),
+                 cols == 0 ? std::string("a vector") : flag != 1 ? std::string("an integer array")
+                                                     : fmt::format("an array of {} values", cols));
     double **data = atom->darray[index];
     arrays.emplace_back(data, cols);
     for (int i = 0; i < atom->nlocal; i++)
       for (int c = 0; c < cols; c += 3) {
         const double partner = data[i][c], r0 = data[i][c + 1], state = data[i][c + 2];
         if (partner == 0.0 && r0 == 0.0 && state == 0.0) continue;    // padding
-        if (partner < 1.0 || partner > atom->map_tag_max || partner != std::floor(partner) ||
-            !std::isfinite(r0) || r0 < 0.0 || state == 0.0 || !cement_state_valid(state)) {
-          if (problem.empty())
-            problem = fmt::format(
-                "Bond style cement: bad entry in section {} ({}) of atom {}: partner {} r0 {} "
-                "state {} (expected an atom ID, r0 finite and >= 0, state 1 to 4 or 11 to 14); "
-                "was the section written by write_data with bond_style cement?",
-                section_name(m), array_name(m), atom->tag[i], partner, r0, state);
-          continue;
+        if (partner >= 1.0 && partner <= atom->map_tag_max && partner == std::floor(partner) &&
+            std::isfinite(r0) && r0 >= 0.0 && state != 0.0 && cement_state_valid(state)) {
+          rows.push_back({{atom->tag[i], static_cast<tagint>(partner)}, r0, state, m, 0, 0});
+        } else if (problem.empty()) {
+          problem = fmt::format("Bond cement: bad entry in section {} ({}) of atom {}: partner {} "
+                                "r0 {} state {} (expected an atom ID, r0 finite and >= 0, state 1 "
+                                "to 4 or 11 to 14)", section_name(m), array_name(m),
+                                atom->tag[i], partner, r0, state);
         }
-        rows.push_back({{atom->tag[i], static_cast<tagint>(partner)}, r0, state, m, 0, 0});
       }
   }
   if (arrays.empty()) return;
@@ -153,47 +147,28 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
 
   std::vector<std::vector<char>> given(atom->nlocal);
   for (int i = 0; i < atom->nlocal; i++) given[i].assign(atom->num_bond[i], 0);
-  ImportContext ctx{lmp, history, setflag, &given};
-  lmp->comm->ring(rows.size(), sizeof(ImportedBond), rows.data(), 0, import_callback, rows.data(),
-                  (void *) &ctx);
+  ImportContext ctx{atom, history, &given};
+  comm->ring(rows.size(), sizeof(ImportedBond), rows.data(), 0, import_callback, rows.data(),
+             (void *) &ctx);
 
-  for (const auto &row : rows) {
-    if (!problem.empty()) break;
-    if (!row.found)
-      problem = fmt::format("Bond style cement: section {} names the bond {}-{}, which is not a "
-                            "cement bond here: the section must come from the same data file as "
-                            "the bonds",
-                            section_name(row.section), row.id[0], row.id[1]);
+  // a bond that is not a cement bond here, then (seen by the processor owning it as the second
+  // row went by, brought back by the ring) a bond named twice
+  for (const bool twice : {false, true}) {
+    for (const auto &row : rows)
+      if (problem.empty() && (twice ? row.twice : !row.found))
+        problem = fmt::format("Bond cement: section {} names the bond {}-{}{}",
+                              section_name(row.section), row.id[0], row.id[1],
+                              twice ? " twice (each bond once: one row, at one of its atoms)"
+                                    : ", which is not a cement bond here (the section must come "
+                                      "from the data file of the bonds)");
+    error_all_from_any(lmp, problem);
   }
-  error_all_from_any(lmp, problem);
-  // a bond named twice is seen by the processor owning it as the second row goes by; the ring
-  // brings the flag back to the row's processor
-  int twice = 0, any_twice;
-  tagint pair[2] = {0, 0};
-  int twice_section = 0;
-  for (const auto &row : rows)
-    if (row.twice && !twice) {
-      twice = 1;
-      pair[0] = row.id[0];
-      pair[1] = row.id[1];
-      twice_section = row.section;
-    }
-  MPI_Allreduce(&twice, &any_twice, 1, MPI_INT, MPI_MAX, lmp->world);
-  if (any_twice)
-    error_all_from_any(
-        lmp, twice ? fmt::format("Bond style cement: section {} names the bond {}-{} twice (each "
-                                 "bond once: one row, at one of its atoms)",
-                                 section_name(twice_section), pair[0], pair[1])
-                   : std::string());
 
   bigint nmine = rows.size(), nimported;
-  MPI_Allreduce(&nmine, &nimported, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
-  if (lmp->comm->me == 0 && nimported > 0)
-    utils::logmesg(lmp,
-                   "Bond style cement: took the rest lengths and states of {} bonds from {} "
-                   "section(s) Cement Bonds\n",
-                   nimported, arrays.size());
-
+  MPI_Allreduce(&nmine, &nimported, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0 && nimported > 0)
+    utils::logmesg(lmp, "Bond cement: took the rest lengths and states of {} bonds from {} "
+                   "section(s) Cement Bonds\n", nimported, arrays.size());
   for (auto &a : arrays)
     for (int i = 0; i < atom->nlocal; i++)
       for (int c = 0; c < a.second; c++) a.first[i][c] = 0.0;
@@ -201,22 +176,145 @@ void CementDataSection::import(LAMMPS *lmp, FixBondHistory *history, const int *
 
 /* ---------------------------------------------------------------------- */
 
-void CementDataSection::check_history(LAMMPS *lmp, FixBondHistory *history, const int *setflag)
+void CementDataSection::check_history()
 {
-  Atom *atom = lmp->atom;
   std::string problem;
   for (int i = 0; i < atom->nlocal && problem.empty(); i++)
-    for (int m = 0; m < atom->num_bond[i]; m++) {
+    for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
       const int type = atom->bond_type[i][m];
-      if (type <= 0 || !setflag[type]) continue;
+      if (type <= 0 || !history->setflag[type]) continue;
       const double r0 = history->get_atom_value(i, m, 0);
       const double state = history->get_atom_value(i, m, 1);
-      if (std::isfinite(r0) && r0 >= 0.0 && cement_state_valid(state)) continue;
-      problem = fmt::format("Bond style cement: the bond {}-{} (type {}) has rest length {} and "
-                            "state {} in its history (expected r0 finite and >= 0, state 0 to 4 "
-                            "or 11 to 14): corrupt restart file?",
-                            atom->tag[i], atom->bond_atom[i][m], type, r0, state);
-      break;
+      if (!std::isfinite(r0) || r0 < 0.0 || !cement_state_valid(state))
+        problem = fmt::format("Bond cement: the bond {}-{} (type {}) has rest length {} and state "
+                              "{} in its history (expected r0 >= 0, state 0 to 4 or 11 to 14): "
+                              "corrupt restart file?", atom->tag[i], atom->bond_atom[i][m], type,
+                              r0, state);
     }
   error_all_from_any(lmp, problem);
+}
+
+/* ----------------------------------------------------------------------
+   bond i's slot m goes to the sections: a cement bond (type > 0; broken
+   bonds are not written to data files) that has been computed (state != 0),
+   once per bond: at its only copy (newton_bond on) or the lower-ID atom's
+------------------------------------------------------------------------- */
+
+bool CementDataSection::written_here(int i, int m)
+{
+  const int type = atom->bond_type[i][m];
+  if (type <= 0 || !history->setflag || !history->setflag[type]) return false;
+  if (!force->newton_bond && atom->bond_atom[i][m] < atom->tag[i]) return false;
+  return history->get_atom_value(i, m, 1) != 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   called at every init (the bond style's) and after every run (for
+   write_data noinit)
+------------------------------------------------------------------------- */
+
+int CementDataSection::count_sections(bool relevant)
+{
+  int nmax = 0;
+  if (relevant)
+    for (int i = 0; i < atom->nlocal; i++) {
+      int count = 0;
+      for (int m = 0; m < atom->num_bond[i]; m++) count += written_here(i, m);
+      nmax = MAX(nmax, count);
+    }
+  MPI_Allreduce(&nmax, &max_bonds, 1, MPI_INT, MPI_MAX, world);
+  nsections = (max_bonds + BONDS_PER_SECTION - 1) / BONDS_PER_SECTION;
+  return nsections;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int CementDataSection::bonds_in_section(int mth) const
+{
+  // property/atom needs a column at least
+  return MAX(1, MIN(BONDS_PER_SECTION, max_bonds - mth * BONDS_PER_SECTION));
+}
+
+/* ----------------------------------------------------------------------
+   section mth: one row per owned atom, ID then 3 values per bond (partner
+   ID, rest length, state) for the atom's bonds mth*B to mth*B + B - 1
+   (B = BONDS_PER_SECTION) of those written, padded with zeros (partner 0:
+   none). Collective
+------------------------------------------------------------------------- */
+
+void CementDataSection::size(int mth, int &nx, int &ny)
+{
+  if (mth == 0) {
+    if (nsections > MAX_SECTIONS)
+      error->all(FLERR, "Bond cement: an atom has {} cement bonds with a captured state, more than "
+                 "the {} the Cement Bonds sections can hold: use write_restart", max_bonds,
+                 MAX_SECTIONS * BONDS_PER_SECTION);
+    bigint n = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < atom->num_bond[i]; m++) n += written_here(i, m);
+    MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  }
+  ncol = 3 * bonds_in_section(mth);
+  nx = atom->nlocal;
+  ny = 1 + ncol;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementDataSection::pack(int mth, double **buf)
+{
+  const int first = mth * BONDS_PER_SECTION;
+  const int last = first + bonds_in_section(mth);
+  for (int i = 0; i < atom->nlocal; i++) {
+    buf[i][0] = ubuf(atom->tag[i]).d;
+    int col = 1, k = 0;
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (!written_here(i, m)) continue;
+      if (k >= first && k < last) {
+        buf[i][col++] = ubuf(atom->bond_atom[i][m]).d;
+        buf[i][col++] = history->get_atom_value(i, m, 0);
+        buf[i][col++] = history->get_atom_value(i, m, 1);
+      }
+      k++;
+    }
+    for (; col <= ncol; col++) buf[i][col] = (col % 3 == 1) ? ubuf((tagint) 0).d : 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   only called by proc 0; the recipe goes into the log (with the first
+   section) and, as each section's comment (which read_data ignores), into
+   the file itself
+------------------------------------------------------------------------- */
+
+void CementDataSection::keyword(int mth, FILE *fp)
+{
+  utils::print(fp, "\n{} # ID then partner-ID r0 state per bond; read with fix ID all "
+                   "property/atom d2_{} {} writedata no\n\n",
+               section_name(mth), array_name(mth), ncol);
+  if (mth != 0) return;
+  std::string fixes, keywords;
+  for (int m = 0; m < nsections; m++) {
+    fixes += fmt::format("  fix {} all property/atom d2_{} {} writedata no\n", array_name(m),
+                         array_name(m), 3 * bonds_in_section(m));
+    keywords += fmt::format(" fix {} NULL \"{}\"", array_name(m), section_name(m));
+  }
+  utils::logmesg(lmp, "Bond cement: wrote the rest lengths and states of {} cement bonds to {} "
+                 "section(s) 'Cement Bonds'. To read them back, before read_data:\n{}  read_data "
+                 "FILE{}\n", nwritten, nsections, fixes, keywords);
+}
+
+/* ----------------------------------------------------------------------
+   full precision ({} is the shortest exact form); only called by proc 0
+------------------------------------------------------------------------- */
+
+void CementDataSection::write(FILE *fp, int n, double **buf)
+{
+  for (int i = 0; i < n; i++) {
+    std::string line = fmt::format("{}", (tagint) ubuf(buf[i][0]).i);
+    for (int col = 1; col <= ncol; col += 3)
+      line += fmt::format(" {} {} {}", (tagint) ubuf(buf[i][col]).i, buf[i][col + 1],
+                          static_cast<int>(buf[i][col + 2]));
+    utils::print(fp, line + "\n");
+  }
 }

@@ -7,11 +7,6 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   fix CEMENT/BREAK/RECORDS: the break records of bond_style cement for
-   dump local, none lost (see the header). See doc/bond_cement.rst.
-------------------------------------------------------------------------- */
-
 #include "fix_cement_break_records.h"
 
 #include "comm.h"
@@ -46,7 +41,8 @@ const char *const FixCementBreakRecords::column_names[NRECORD] = {"step", "time"
 FixCementBreakRecords::FixCementBreakRecords(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), nevery_release(0)
 {
-  if (narg != 4) error->all(FLERR, "Illegal fix CEMENT/BREAK/RECORDS command: made by bond_style cement");
+  if (narg != 4)
+    error->all(FLERR, "Illegal fix CEMENT/BREAK/RECORDS command: made by bond_style cement");
   nevery_release = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nevery_release <= 0)
     error->all(FLERR, "Fix CEMENT/BREAK/RECORDS: N = {} is out of range (must be > 0)", arg[3]);
@@ -91,14 +87,11 @@ void FixCementBreakRecords::init()
     }
     if (!uses) continue;
     if (output->every_dump[i] != nevery_release)
-      error->all(FLERR,
-                 "Bond_style cement store/local {} {}: dump {} writes these break records every "
-                 "{} steps, but they are released every {} steps, so records would be lost: use "
-                 "the same period in both (store/local {} {})",
+      error->all(FLERR, "Bond cement: store/local {} {}: dump {} writes these break records every "
+                 "{} steps, but they are released every {} steps: use the same period in both",
                  id, nevery_release, dump->id,
                  output->every_dump[i] ? std::to_string(output->every_dump[i]) : "variable",
-                 nevery_release, id,
-                 output->every_dump[i] ? std::to_string(output->every_dump[i]) : "N");
+                 nevery_release);
   }
 }
 

@@ -7,13 +7,12 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// bond_style cement off the shipped demos (issue 11): valid input that crashed, files that lost
+// bond_style cement off the shipped demos: valid input that crashed, files that lost
 // data, nonsense that was accepted, counts under the wrong zone. Each case of the issue is a
 // test here; the error texts are asserted so that a message cannot silently lose its cause.
 #include "cement_test.h"
 #include "cement_history_scene.h"
 
-#include "cement_coeffs.h"
 #include "cement_law.h"
 
 #include "gmock/gmock.h"
@@ -176,11 +175,10 @@ TEST_F(BondCementEdges, CorruptRestartCoefficientsAreAnError)
   const std::string key(reinterpret_cast<const char *>(&marker), sizeof(double));
   const auto at = good.find(key);
   ASSERT_NE(at, std::string::npos);
-  // the layout of LAMMPS_NS::CementLaw: f[0] is the marker, n is found from it
-  using LAMMPS_NS::CementLaw;
-  const std::ptrdiff_t n_from_f0 =
-      static_cast<std::ptrdiff_t>(offsetof(CementLaw, nodes) + offsetof(CementNodes, n)) -
-      static_cast<std::ptrdiff_t>(offsetof(CementLaw, nodes) + offsetof(CementNodes, f));
+  // a law in the restart file (doc/bond_cement.rst, Restart info): the ints kind, relative,
+  // set, N, then the doubles r0, gamma, k1, k2, k3, z2, z3, d_1, F_1, ...: F_1 is the marker,
+  // N the int 8 doubles before it
+  const std::ptrdiff_t n_from_f0 = -static_cast<std::ptrdiff_t>(8 * sizeof(double) + sizeof(int));
   const auto corrupt = [&](std::ptrdiff_t offset, const void *bytes, size_t size) {
     std::string bad = good;
     bad.replace(at + offset, size, reinterpret_cast<const char *>(bytes), size);
@@ -190,7 +188,7 @@ TEST_F(BondCementEdges, CorruptRestartCoefficientsAreAnError)
   };
   const int huge = 100000000;
   EXPECT_THAT(corrupt(n_from_f0, &huge, sizeof(int)),
-              HasSubstr("Read_restart: bond_style cement type 1: N = 100000000 nodes is out of range"));
+              HasSubstr("Bond cement: read_restart type 1: N = 100000000 nodes is out of range"));
   const double nan = std::nan("");
   EXPECT_THAT(corrupt(0, &nan, sizeof(double)), HasSubstr("bad node law: node values must be finite"));
   std::remove(file.c_str());
@@ -280,7 +278,7 @@ TEST_F(BondCementEdges, AnglesWithBreakableBondsAreRefused)
            "create_bonds single/bond 1 1 2\ncreate_bonds single/bond 1 1 3\n"
            "create_bonds single/angle 1 2 1 3\n");
   EXPECT_THAT(error_of("run 0 post no"),
-              HasSubstr("Bond style cement cannot be used with angles, dihedrals or impropers"));
+              HasSubstr("Bond cement: cannot be used with angles, dihedrals or impropers"));
 }
 
 // ---------------------------------------------------------------------------------------------

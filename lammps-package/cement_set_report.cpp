@@ -7,16 +7,9 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   The set check of bond_style cement (property P1): what force the set
-   adds, reported once per set-up and run. See cement_set_check.h and
-   doc/bond_cement.rst ("The set check").
-------------------------------------------------------------------------- */
-
-#include "cement_set_check.h"
+#include "cement_set_report.h"
 
 #include "atom.h"
-#include "bond_cement.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -27,25 +20,9 @@
 #include <cmath>
 
 using namespace LAMMPS_NS;
+using namespace CementKernel;
 
 namespace {
-// where the cement stops holding (the end of the cohesion zone, zone 2/3) and its largest
-// attraction, for law `p` at rest length r0
-void reach_and_strength(const CementLaw &p, double r0, double &reach, double &strength)
-{
-  const double scale = p.relative ? r0 : 1.0;
-  if (p.kind == CementLaw::ZONES) {
-    reach = r0 + scale * p.zones.z2;
-    strength = 0.5 * p.zones.k2 * scale * p.zones.z2;
-    return;
-  }
-  reach = r0 + scale * CementKernel::cement_nodes_bonded_extension(p.nodes);
-  double fmin = 0.0;
-  for (int k = 0; k < p.nodes.n; k++)
-    if (p.nodes.d[k] >= 0.0) fmin = std::min(fmin, p.nodes.f[k]);
-  strength = -fmin * scale;
-}
-
 // LAMMPS's own pair exclusions (neigh_modify exclude type/group/molecule), as NPair::exclusion()
 bool excluded(const Neighbor *neighbor, const Atom *atom, int i, int j)
 {
@@ -74,7 +51,7 @@ bool excluded(const Neighbor *neighbor, const Atom *atom, int i, int j)
    reach for these types (pair_style bumper's L, else its cutoff)
 ------------------------------------------------------------------------- */
 
-double CementSetCheck::pair_force(int i1, int i2, double r, double &threshold) const
+double CementSetReport::pair_force(int i1, int i2, double r, double &threshold) const
 {
   threshold = 0.0;
   Pair *pair = force->pair;
@@ -100,7 +77,7 @@ double CementSetCheck::pair_force(int i1, int i2, double r, double &threshold) c
    positions), `fnow`
 ------------------------------------------------------------------------- */
 
-double CementSetCheck::pair_force_at(int i1, int i2, double r, double fnow) const
+double CementSetReport::pair_force_at(int i1, int i2, double r, double fnow) const
 {
   Pair *pair = force->pair;
   int dimk = -1, diml = -1;
@@ -113,7 +90,8 @@ double CementSetCheck::pair_force_at(int i1, int i2, double r, double fnow) cons
 
 /* ---------------------------------------------------------------------- */
 
-void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, double r)
+void CementSetReport::first_evaluation(int i1, int i2, int type, const CementLaw &law,
+                                       double r0, double r)
 {
   // with newton_bond off a bond between two processors is on both lists: counted where the atom
   // of the lower ID is owned (as the break records)
@@ -122,7 +100,7 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   const bool counted = force->newton_bond || lo < atom->nlocal;
   double energy;
   int zone;
-  const double fcement = bond->law_force(type, r0, r, energy, zone);
+  const double fcement = cement_law_force(law, r0, r, energy, zone);
   if (counted) nset += 1.0;
   fcement_max = std::max(fcement_max, std::fabs(fcement));
 
@@ -135,12 +113,11 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
   // cement's reach (the end of its cohesion zone, where the cement stops pulling) if the work of
   // the pair's push minus the cement's pull stays positive all the way from r0 to the reach
   // (other forces and the masses' inertia aside): it will not hold. In an object the waves of
-  // the set gather the energy of several pairs (a block whose every pair's push did 72 % of the
-  // work its cement can take lost 9 of 117 bonds): a pair whose push does more than half that
-  // work is at risk. Sampled on 64 intervals: exact for the bumper's and the 4-zone law's
-  // straight pieces up to the sampling of their kinks.
+  // the set gather the energy of several pairs: a pair whose push does more than half that work
+  // is at risk (doc/bond_cement.rst, The set check). Sampled on 64 intervals: exact for the
+  // bumper's and the 4-zone law's straight pieces up to the sampling of their kinks.
   double reach, strength;
-  reach_and_strength(bond->law_of(type), r0, reach, strength);
+  cement_law_reach(law, r0, reach, strength);
   const double fmid = pair_force_at(i1, i2, 0.5 * (r0 + reach), fpair);
   int status = HOLDS;
   if (fpair > 0.0 && reach > r0) {
@@ -151,7 +128,7 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
     for (int k = 1; k <= NSAMPLE; k++) {
       const double rk = r0 + dr * k;
       const double pk = pair_force_at(i1, i2, rk, fpair);
-      const double ck = -bond->law_force(type, r0, rk, energy, zone);
+      const double ck = -cement_law_force(law, r0, rk, energy, zone);
       push += 0.5 * (push_prev + pk) * dr;
       pull += 0.5 * (pull_prev + ck) * dr;
       push_prev = pk;
@@ -182,7 +159,7 @@ void CementSetCheck::first_evaluation(int i1, int i2, int type, double r0, doubl
 
 /* ---------------------------------------------------------------------- */
 
-void CementSetCheck::report(const char *when)
+void CementSetReport::report(const char *when)
 {
   double mine[4] = {nset, npushed, nfailing, natrisk}, all[4];
   MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
@@ -210,25 +187,18 @@ void CementSetCheck::report(const char *when)
   last[5] = all[3];
 
   if (comm->me != 0) return;
-  utils::logmesg(lmp,
-                 "Bond style cement: set {:.0f} bonds at the {}; largest cement force at the set "
-                 "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach "
-                 "(largest pair force {:.6g}), {:.0f} of them will not hold, {:.0f} more at "
-                 "risk\n",
+  utils::logmesg(lmp, "Bond cement: set {:.0f} bonds at the {}; largest cement force at the set "
+                 "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach (largest "
+                 "pair force {:.6g}), {:.0f} of them will not hold, {:.0f} more at risk\n",
                  all[0], when, fmax, all[1], w[FPAIR], all[2], all[3]);
   // at risk only: no warning (a settled pair carrying the weight above it is pushed as hard,
-  // and the set adds nothing to that: inputs/cement_construction.in has 4 such pairs)
+  // and the set adds nothing to that)
   if (all[2] == 0.0) return;
-  error->warning(FLERR,
-                 "Bond style cement: {:.0f} cement pairs set inside the pair style's reach will "
-                 "not hold: from rest, the pair pushes them beyond the end of the cement's "
-                 "cohesion zone (its push does more work than the cement's pull can take). E.g. "
-                 "bond {:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}: pair force {:.6g} there "
-                 "and {:.6g} in the middle of the cohesion zone (positive = repulsive), pair "
-                 "threshold {:.6g}, against the cement's strength {:.6g} and reach r1 = {:.6g} "
-                 "(the end of its cohesion zone). Make the pair's threshold shorter than the "
-                 "cement's rest length (the distance at the set), or keep the pair out of cement "
-                 "pairs (special_bonds lj 0 for 1-2 neighbors, neigh_modify exclude)",
+  error->warning(FLERR, "Bond cement: {:.0f} cement pairs set inside the pair style's reach will "
+                 "not hold: from rest, the pair pushes them beyond the cement's cohesion zone. "
+                 "E.g. bond {:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}: pair force {:.6g} there "
+                 "and {:.6g} in the middle of the cohesion zone, pair threshold {:.6g}, against "
+                 "the cement's strength {:.6g} and reach r1 = {:.6g} (doc: The set check)",
                  all[2], w[TAG1], w[TAG2], w[TYPE], w[R], w[FPAIR], w[FMID], w[THRESHOLD],
                  w[STRENGTH], w[REACH]);
 }
