@@ -14,7 +14,7 @@
 ------------------------------------------------------------------------- */
 
 #include "assembly.h"
-#include "check.h"
+#include "atom_check.h"
 #include "cli.h"
 #include "geometry.h"
 #include "network.h"

@@ -14,7 +14,7 @@
    perturbed atom relaxes back to its one shape, molecule files.
 ------------------------------------------------------------------------- */
 
-#include "check.h"
+#include "atom_check.h"
 #include "geometry.h"
 #include "network.h"
 #include "assembly.h"

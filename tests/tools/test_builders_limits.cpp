@@ -16,7 +16,7 @@
    not apply is an error; a number out of range is not "not a number".
 ------------------------------------------------------------------------- */
 
-#include "check.h"
+#include "atom_check.h"
 #include "cli.h"
 #include "geometry.h"
 #include "network.h"

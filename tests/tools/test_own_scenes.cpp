@@ -17,7 +17,7 @@
 ------------------------------------------------------------------------- */
 
 #include "assembly.h"
-#include "check.h"
+#include "atom_check.h"
 #include "geometry.h"
 #include "scene.h"
 

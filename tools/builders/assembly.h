@@ -15,7 +15,7 @@
 #ifndef CEMENT_BUILD_ASSEMBLY_H
 #define CEMENT_BUILD_ASSEMBLY_H
 
-#include "atom.h"
+#include "build_types.h"
 
 namespace CementBuild {
 

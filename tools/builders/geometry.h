@@ -16,7 +16,7 @@
 #ifndef CEMENT_BUILD_GEOMETRY_H
 #define CEMENT_BUILD_GEOMETRY_H
 
-#include "atom.h"
+#include "build_types.h"
 
 #include <string>
 #include <vector>

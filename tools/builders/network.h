@@ -17,7 +17,7 @@
 #ifndef CEMENT_BUILD_NETWORK_H
 #define CEMENT_BUILD_NETWORK_H
 
-#include "atom.h"
+#include "build_types.h"
 
 namespace CementBuild {
 

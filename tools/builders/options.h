@@ -16,7 +16,7 @@
 #ifndef CEMENT_BUILD_OPTIONS_H
 #define CEMENT_BUILD_OPTIONS_H
 
-#include "atom.h"
+#include "build_types.h"
 
 #include <cctype>
 #include <cerrno>

@@ -14,7 +14,7 @@
 #include "scene.h"
 
 #include "assembly.h"
-#include "check.h"
+#include "atom_check.h"
 #include "geometry.h"
 #include "network.h"
 #include "options.h"

@@ -23,7 +23,7 @@
 #ifndef CEMENT_BUILD_SCENE_H
 #define CEMENT_BUILD_SCENE_H
 
-#include "atom.h"
+#include "build_types.h"
 
 #include <iosfwd>
 #include <string>

@@ -17,7 +17,7 @@
 #ifndef CEMENT_BUILD_SIZE_H
 #define CEMENT_BUILD_SIZE_H
 
-#include "atom.h"
+#include "build_types.h"
 
 #include <string>
 

@@ -47,7 +47,7 @@
 #ifndef CEMENT_BUILD_SPARSE_H
 #define CEMENT_BUILD_SPARSE_H
 
-#include "atom.h"
+#include "build_types.h"
 
 #include <Eigen/Sparse>
 

@@ -15,7 +15,7 @@
 #ifndef CEMENT_BUILD_WRITER_H
 #define CEMENT_BUILD_WRITER_H
 
-#include "atom.h"
+#include "build_types.h"
 
 #include <string>
 #include <utility>

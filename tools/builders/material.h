@@ -8,37 +8,19 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   lammps-cement builders: cement-build check, the scales of a scene before it
-   is run (doc/own_scene.md, "The check"): for a data file written by
-   cement-build (and its .coeffs file), a cement law and a load, the stable
-   timestep, the network's wave speed against the impact speed, and the
-   static forces of the standing structure under gravity on its most loaded
-   cement bonds against what the cement carries, each with a verdict.
+   lammps-cement builders: cement-build material, the links, masses and
+   cement law of a material given by its Young's modulus, tensile strength
+   and fracture energy at a spacing (doc/own_scene.md, "From a material").
 ------------------------------------------------------------------------- */
 
-#ifndef CEMENT_BUILD_SCALE_H
-#define CEMENT_BUILD_SCALE_H
+#ifndef CEMENT_BUILD_MATERIAL_H
+#define CEMENT_BUILD_MATERIAL_H
 
 #include <iosfwd>
 #include <string>
 #include <vector>
 
 namespace CementBuild {
-
-// What the check found (SI units), for the tests; run_check prints it with the verdicts.
-struct ScaleReport {
-  double dt_limit = 0.0;           // s, velocity-Verlet limit of links + cement (Gershgorin bound)
-  double wave_speed = 0.0;         // m/s, spacing * sqrt(k / m) of the softest of links and cement
-  double impact_ratio = 0.0;       // impact speed / wave speed
-  double max_compression = 0.0;    // N, largest compressive force on one cement bond, standing
-  double compression_capacity = 0.0;   // N, k1 r0 of that bond (the stop's travel)
-  double max_crush = 0.0;          // largest compression / (k1 r0) of a cement bond (sound below 0.5)
-  double max_tension = 0.0;        // N, largest tensile force on one cement bond, standing
-  double strength = 0.0;           // N, the cement's peak pull
-  double max_link_strain = 0.0;    // largest |r - r_rest| / r0 of a link under the weight
-  bool held = true;                // false: the structure is not held (a mechanism, a free part)
-  int verdicts_failed = 0;         // how many verdicts are not "sound"
-};
 
 // The link and cement parameters of a material (doc/own_scene.md, "From a material"): a bar of
 // cube atoms of edge `spacing`, `gap` apart, cemented face to face by the 4 facing pairs, pulled
@@ -62,9 +44,6 @@ std::string material_cement_entry(const Material &m, const std::string &name);
 // cement-build material --E .. --tensile-strength .. --fracture-energy .. --spacing .. (args
 // without "material")
 int run_material(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
-
-// cement-build check DATA --cement-file FILE --cement ENTRY [options] (args without "check")
-int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 
 }    // namespace CementBuild
 

@@ -11,10 +11,10 @@
    lammps-cement builders, stage 3: check an atom before it is written.
 ------------------------------------------------------------------------- */
 
-#ifndef CEMENT_BUILD_CHECK_H
-#define CEMENT_BUILD_CHECK_H
+#ifndef CEMENT_BUILD_ATOM_CHECK_H
+#define CEMENT_BUILD_ATOM_CHECK_H
 
-#include "atom.h"
+#include "build_types.h"
 #include "network.h"
 
 #include <string>

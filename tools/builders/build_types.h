@@ -13,8 +13,8 @@
    stage takes what it needs and returns a value.
 ------------------------------------------------------------------------- */
 
-#ifndef CEMENT_BUILD_ATOM_H
-#define CEMENT_BUILD_ATOM_H
+#ifndef CEMENT_BUILD_TYPES_H
+#define CEMENT_BUILD_TYPES_H
 
 #include <Eigen/Dense>
 

@@ -11,7 +11,7 @@
    lammps-cement builders: checks and the summary printed by cement-build.
 ------------------------------------------------------------------------- */
 
-#include "check.h"
+#include "atom_check.h"
 
 #include "sparse.h"
 
