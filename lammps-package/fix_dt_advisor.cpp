@@ -52,7 +52,8 @@ FixDtAdvisor::FixDtAdvisor(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nfixes(0), fix_ids(nullptr), list(nullptr), nmax(0), diag(nullptr),
     off(nullptr), cdiag(nullptr), coff(nullptr), zvec(nullptr), yvec(nullptr), comm_mode(0),
     dt_limit(std::numeric_limits<double>::infinity()), omega_max(0.0), c_max(0.0), zeta(0.0),
-    c_gersh(0.0), c_iterations(0), limiting_tag(0), last_eval(-1), warned_nothing(0)
+    c_gersh(0.0), c_iterations(0), limiting_tag(0), last_eval(-1), warned_nothing(0),
+    above_limit(false)
 {
   scalar_flag = 1;
   vector_flag = 1;
@@ -88,7 +89,9 @@ FixDtAdvisor::FixDtAdvisor(LAMMPS *lmp, int narg, char **arg) :
     } else
       error->all(FLERR, "Unknown fix dt/advisor keyword: {} (allowed: warn, check, fix)", arg[iarg]);
   }
-  nevery = (check_every > 0) ? check_every : 1;
+  // end_of_step() at every step: the guard runs every check_every steps, and at every step of a
+  // run whose timestep is above warn x the stable limit (such a run blows up within a few steps)
+  nevery = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -162,7 +165,8 @@ void FixDtAdvisor::setup(int)
                        "with the keyword 'fix'", id, natoms, group->names[igroup], id);
     }
   }
-  if (comm->me == 0 && update->dt > warn_fraction * dt_limit)
+  above_limit = update->dt > warn_fraction * dt_limit;
+  if (comm->me == 0 && above_limit)
     error->warning(FLERR,
                    "Timestep {:.6g} is above the stable limit {:.6g} of this scene (stiffest at atom "
                    "{}, omega {:.6g}; damping rate {:.6g} 1/s, damping ratio {:.3g}): "
@@ -173,7 +177,7 @@ void FixDtAdvisor::setup(int)
 
 void FixDtAdvisor::end_of_step()
 {
-  if (check_every) guard();
+  if (check_every && (above_limit || update->ntimestep % check_every == 0)) guard();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -716,8 +720,13 @@ void FixDtAdvisor::guard()
       else if (!std::isfinite(f[i][d])) what = 3;
     }
     if (!what && reach > 0.0) {
-      const double step = dt * sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      const double step = dt * sqrt(v2);
+      // the next step's move, x += dt (v + dt f / 2m): a force that throws the atom beyond the
+      // ghost cutoff would be seen only after the atoms have been lost
+      const double h = 0.5 * dt / mass_of(i);
+      const double vx = v[i][0] + h * f[i][0], vy = v[i][1] + h * f[i][1], vz = v[i][2] + h * f[i][2];
       if (step > reach) what = 4;
+      else if (dt * sqrt(vx * vx + vy * vy + vz * vz) > reach) what = 5;
     }
     if (what) bad = atom->tag[i];
   }
@@ -727,8 +736,16 @@ void FixDtAdvisor::guard()
   if (first == MAXTAGINT) return;
   int what_all = 0, mine = (bad == first) ? what : 0;
   MPI_Allreduce(&mine, &what_all, 1, MPI_INT, MPI_MAX, world);
-  const char *cause[5] = {"", "a non-finite position", "a non-finite velocity", "a non-finite force",
-                          "a speed that carries it further than the ghost cutoff in one step"};
+  const char *cause[6] = {"", "a non-finite position", "a non-finite velocity", "a non-finite force",
+                          "a speed that carries it further than the ghost cutoff in one step",
+                          "a force that throws it further than the ghost cutoff in the next step"};
+  // above the limit the cause is known: say it, with the timestep to use
+  if (above_limit)
+    error->all(FLERR,
+               "Atom {} has {} at step {}: the run cannot go on: it blew up, the timestep {:.6g} "
+               "is above the stable limit {:.6g} of this scene (stiffest at atom {}); use timestep "
+               "<= {:.6g}", first, cause[what_all], update->ntimestep, dt, dt_limit, limiting_tag,
+               0.5 * dt_limit);
   error->all(FLERR,
              "Atom {} has {} at step {}: the run cannot go on (timestep {:.6g}, stable limit {:.6g} "
              "when last evaluated at step {})",

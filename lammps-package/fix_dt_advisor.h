@@ -62,6 +62,7 @@ class FixDtAdvisor : public Fix {
   tagint limiting_tag;
   bigint last_eval;
   int warned_nothing;          // the warning that nothing puts a stiffness on the group was given
+  bool above_limit;            // this run's timestep is above warn x the limit (guarded every step)
 
   // the first stiffness or frequency found not finite on this processor (reported by evaluate())
   struct NonFinite {

@@ -285,7 +285,7 @@ TEST(FixDtAdvisorRuns, DampedPairBoundedBelowTheLimitAndBlowsUpAbove)
 TEST(FixDtAdvisorRuns, Figure15WallWarnedAt2e4NotAtItsTimestep)
 {
   // inputs/fig15_lego_wall.in (links 1.8 times critical, gamma 1.8 N s/m on 1 g masses): it blows up
-  // at dt = 2e-4 s (LAMMPS's "Too many neighbor bins" in the first row's settling); the
+  // at dt = 2e-4 s in the first row's settling (ScenesFarAboveTheLimitStopWithTheCause); the
   // advisor warns there, and not at the scene's 1e-4 (5e-5 before issue 16). Short settling and
   // strike: only the set-ups' warnings are looked at.
   auto scene = [&](const std::string &dt, const std::string &tag) {
@@ -307,6 +307,35 @@ TEST(FixDtAdvisorRuns, Figure15WallWarnedAt2e4NotAtItsTimestep)
   const double limit = std::stod(out.substr(pos + 14));
   EXPECT_GT(limit, 1e-4);
   EXPECT_LT(limit, 2e-4);
+}
+
+TEST(FixDtAdvisorRuns, ScenesFarAboveTheLimitStopWithTheCause)
+{
+  // a timestep far too large, with the scenes' guard every 10 steps: the run blows up within
+  // a few steps; the advisor guards every step of a run it warned about and stops it with the
+  // cause and the timestep to use, before LAMMPS's "Too many neighbor bins" or "Lost atoms"
+  struct Case {
+    const char *script, *dt, *tag;
+  };
+  for (const Case &c : {Case{"inputs/fig12.in", "1e-2", "fig12_dt_1e-2"},
+                        Case{"inputs/fig12.in", "1e-3", "fig12_dt_1e-3"},
+                        Case{"inputs/fig15_lego_wall.in", "2e-4", "fig15_dt_2e-4"}}) {
+    const std::string input = std::string("variable dt index ") + c.dt +
+        "\nvariable frames index 0\nvariable out index " + scene_out(c.tag) +
+        "\nvariable builder index " + CEMENT_BINARY_DIR + "/cement-build\nvariable inputs index " +
+        source_path("inputs") + "\ninclude " + source_path(c.script) + "\n";
+    std::string out;
+    EXPECT_NE(run_lmp(input, out), 0) << c.tag;
+    EXPECT_THAT(out, ::testing::ContainsRegex("ERROR: Atom [0-9]+ has a (speed|force) that (carries|throws) "
+                                              "it further than the ghost cutoff in (one|the next) step "
+                                              "at step [0-9]+: the run cannot go on: it blew up, the "
+                                              "timestep [0-9.e-]+ is above the stable limit "
+                                              "0.000[0-9]+ of this scene \\(stiffest at atom [0-9]+\\); "
+                                              "use timestep <= [0-9.e-]+"))
+        << c.tag << "\n" << out;
+    EXPECT_THAT(out, Not(HasSubstr("neighbor bins"))) << c.tag;
+    EXPECT_THAT(out, Not(HasSubstr("Lost atoms"))) << c.tag;
+  }
 }
 
 TEST_F(FixDtAdvisor, NonFiniteDampingOverMassNamesTheAtom)
