@@ -217,6 +217,10 @@ foreach(fig 12 13 14 15)
     endif()
   endforeach()
 endforeach()
+# the scenes run from any working folder, writing there (doc/scenes.md)
+add_test(NAME setup.run_anywhere COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_run_anywhere.sh)
+set_tests_properties(setup.run_anywhere PROPERTIES TIMEOUT 300
+  ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
 # the figures' pictures (tools/figure_pictures.sh): panels and GIF of short strikes, its errors
 add_test(NAME setup.figure_pictures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_figure_pictures.sh)
 set_tests_properties(setup.figure_pictures PROPERTIES TIMEOUT 300

@@ -369,8 +369,8 @@ def main():
         cmd += extra
         if a.np > 1:
             cmd = ["mpirun", "-np", str(a.np)] + (["--oversubscribe"] if a.np > 2 else []) + cmd
-        # from the repository root: the scripts' defaults (builder build/cement-build, the
-        # plotter) are relative to it
+        # from the repository root (the scripts find their includes, builder and plotter
+        # from any folder: inputs/scene_paths.in)
         r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, cwd=REPO)
         if r.returncode != 0:
             err = [l for l in open(os.path.join(out, "log.lammps")).read().splitlines()
