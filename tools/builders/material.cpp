@@ -74,6 +74,20 @@ Material material_parameters(Material m)
       << " J/m^2: give a smaller --spacing, a smaller --joint-compliance or a larger --fracture-energy";
     throw BuildError(e.str());
   }
+  // a joint that stretches further than a link length before it breaks reaches past the masses
+  // of the next atom: no longer a joint between neighbours (and longer than the ghost cutoff the
+  // scenes give their bonds); most often a fracture energy in the wrong unit
+  if (m.d_break > m.spacing) {
+    std::ostringstream e;
+    e.precision(4);
+    e << "the fracture energy " << m.fracture_energy << " J/m^2 with the strength " << m.strength
+      << " Pa makes a joint that stretches " << m.d_break << " m (" << m.d_break / m.spacing
+      << " link lengths) before it breaks (2 G / S); a joint must break within a link length: it needs "
+      << "fracture energy <= strength x spacing / 2 = " << 0.5 * m.strength * m.spacing
+      << " J/m^2: check the unit of --fracture-energy (J/m^2, not J/mm^2 or N/mm), or give a larger "
+      << "--tensile-strength or --spacing";
+    throw BuildError(e.str());
+  }
   return m;
 }
 
@@ -81,6 +95,7 @@ std::string material_cement_entry(const Material &m, const std::string &name)
 {
   std::ostringstream s;
   s.precision(10);
+  s << "# UNITS: si CONTRIBUTOR: cement-build material\n";
   s << "# from cement-build material --E " << m.E << " --tensile-strength " << m.strength << " --fracture-energy "
     << m.fracture_energy << " --spacing " << m.spacing << " --gap " << m.gap << " --density " << m.density
     << " --joint-compliance " << m.joint_compliance << "\n";

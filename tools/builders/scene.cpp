@@ -230,6 +230,31 @@ struct Line {
 };
 
 // a hash of cells of size h for pair searches
+// the atom of a placement as an error names it: "this cube" (of the line the error is on, with
+// "(copy 2 of its repeat)" if the line has copies), "the cube of line 1", "copy 1 of the same line"
+std::string this_atom(const Placement &p)
+{
+  if (p.copies == 1) return "this " + p.kind;
+  return "this " + p.kind + " (copy " + std::to_string(p.copy + 1) + " of its repeat)";
+}
+std::string other_atom(const Placement &p, const Placement &from)
+{
+  if (p.line == from.line) return "copy " + std::to_string(p.copy + 1) + " of the same line";
+  std::string s = "the " + p.kind + " of line " + std::to_string(p.line);
+  if (p.copies > 1) s += " (copy " + std::to_string(p.copy + 1) + ")";
+  return s;
+}
+
+// a link length of 0.5 m or more is most likely centimetres or millimetres typed as metres
+std::string unit_hint(double spacing)
+{
+  if (spacing < 0.5) return "";
+  std::ostringstream s;
+  s << " (the link length is " << spacing << " m: scene files are in SI units, metres; for "
+    << spacing << " cm give --spacing " << spacing / 100 << ")";
+  return s.str();
+}
+
 struct Grid {
   double h;
   std::unordered_map<long long, std::vector<int>> cells;
@@ -426,7 +451,7 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
         all.molecule.push_back(mol);
       }
       for (const Link &l : a.links) all.links.push_back({l.i + base, l.j + base, l.type + type_offset[L.key]});
-      sc.placed.push_back({L.number, mol, L.kind});
+      sc.placed.push_back({L.number, mol, L.kind, c, L.copies});
     }
   }
   // overlaps: two masses of different atoms closer than 2 % of the smallest link length (a tenth
@@ -437,11 +462,39 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
       if (all.molecule[i] == all.molecule[j]) return;
       const Placement &A = sc.placed[all.molecule[i] - 1], &B = sc.placed[all.molecule[j] - 1];
       std::ostringstream s;
-      s << name << ":" << B.line << ": this " << B.kind << " overlaps the " << A.kind << " of line " << A.line
+      s << name << ":" << B.line << ": " << this_atom(B) << " overlaps " << other_atom(A, B)
         << ": masses " << (all.x[i] - all.x[j]).norm() << " m apart (less than 2 % of the link length "
-        << dmin << " m); leave a gap between the atoms (cement-build's walls leave 0.1 link length)";
+        << dmin << " m); leave a gap between the atoms (cement-build's walls leave 0.1 link length)"
+        << unit_hint(dmin);
       throw BuildError(s.str());
     });
+  }
+  // atoms inside each other: a mass with two masses of another atom within 0.9 link length is
+  // between them (across a joint a mass has one, its facing mass; the next are a link length
+  // away). A few such masses are nesting (the Lego's studs in the cells above, a wedge's
+  // intrados); a quarter of an atom's masses or more is an atom placed partly inside another
+  {
+    std::map<std::pair<int, int>, std::map<int, int>> near;    // (atom, other) -> mass -> count
+    Grid g{0.9 * dmin, {}};
+    g.pairs(all.x, [&](int i, int j) {
+      const int mi = all.molecule[i], mj = all.molecule[j];
+      if (mi == mj) return;
+      ++near[{mi, mj}][i];
+      ++near[{mj, mi}][j];
+    });
+    for (const auto &kv : near) {
+      int inside = 0;
+      for (const auto &mc : kv.second) inside += mc.second >= 2;
+      const int natom = static_cast<int>(std::count(all.molecule.begin(), all.molecule.end(), kv.first.first));
+      if (4 * inside < natom) continue;
+      const Placement &B = sc.placed[kv.first.first - 1], &A = sc.placed[kv.first.second - 1];
+      std::ostringstream s;
+      s << name << ":" << B.line << ": " << this_atom(B) << " is partly inside " << other_atom(A, B)
+        << ": " << inside << " of its " << natom << " masses lie between masses of the other (two of them within "
+        << 0.9 * dmin << " m, 0.9 link length); place the atoms side by side, a gap apart (repeat N x|y|z "
+        << "does it), or check the positions for a unit slip" << unit_hint(dmin);
+      throw BuildError(s.str());
+    }
   }
   // the cement: every pair of masses of different atoms closer than cement_rmax
   std::map<std::pair<int, int>, int> interfaces;

@@ -36,6 +36,7 @@ struct Placement {
   int line = 0;
   int molecule = 0;
   std::string kind;
+  int copy = 0, copies = 1;    // which copy of its line (repeat), from 0
 };
 
 struct Scene {

@@ -404,6 +404,9 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
         << " m) has a mechanism or a free part (an atom without cement, a piece not on the ground, or a joint whose "
            "cement bonds are all parallel and so cannot resist shear: cement the neighbours across the gap too, "
            "cement RMAX a little above the link length)\n"
+        << "  (a linear static solve: a mechanism costs no energy to first order. LAMMPS may still show it "
+           "standing for a while, held by bumpers, the ground's friction and the links' stiffness at finite "
+           "displacement, until a disturbance finds the mechanism: run it longer with no load to see)\n"
         << "VERDICT standing NOT SOUND: it falls apart under gravity\n";
     } else if (g > 0.0) {
       double strength = 0.0, cap_at = 0.0;
