@@ -95,12 +95,14 @@ TEST(ScenesMistakes, FoundationsSayWhatIsAnchored)
   // Figure 15's bottom row: 318 masses, 90 of them on the ground
   const std::string anchor = run_scene("inputs/fig15_lego_wall.in", "mistakes_anchor",
                                        kShortWall + "variable t_strike index 0.002\n");
-  EXPECT_THAT(anchor, HasSubstr("foundations anchor: 318 of the 318 masses of the bottom row bound to the ground"));
-  EXPECT_THAT(anchor, HasSubstr("foundations anchor anchored_masses 318 of 318"));
+  EXPECT_THAT(anchor, HasSubstr("foundations anchor: 318 of the 318 masses of the bottom row bound, 90 of them on the "
+                                       "ground (within found_z2) and 228 above it, bound where they are"));
+  EXPECT_THAT(anchor, HasSubstr("foundations anchor anchored_masses 318 of 318 anchored_on_ground 90"));
   const std::string contact = run_scene("inputs/fig15_lego_wall.in", "mistakes_contact",
                                         kShortWall + "variable t_strike index 0.002\nvariable foundations index contact\n");
-  EXPECT_THAT(contact, HasSubstr("foundations contact: 90 of the 318 masses of the bottom row bound to the ground"));
-  EXPECT_THAT(contact, HasSubstr("foundations contact anchored_masses 90 of 318"));
+  EXPECT_THAT(contact, HasSubstr("foundations contact: 90 of the 318 masses of the bottom row bound, 90 of them on the "
+                                        "ground (within found_z2) and 0 above it"));
+  EXPECT_THAT(contact, HasSubstr("foundations contact anchored_masses 90 of 318 anchored_on_ground 90"));
   EXPECT_THAT(contact, Not(HasSubstr("do not touch the ground")));
   int rc = 0;
   const std::string yes = run_scene("inputs/fig15_lego_wall.in", "mistakes_found_yes",
