@@ -236,8 +236,14 @@ fi
 if [ $QUICK = 1 ]; then WARGS="-var nx 10 -var ny 2 -var nz 10"; WSTEPS=5; else WARGS=""; WSTEPS=20; fi
 wall() {    # wall NP
   echo "== wall on $1 rank(s): mpirun -np $1 \$LMP -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS" >&2
+  # the resident memory a user measures: the largest rank's max RSS (GNU time's %M of mpirun;
+  # without GNU time, Debian's package time, the column says so)
+  local timer=()
+  rm -f "$WORK/wall$1.rss"
+  if [ -x /usr/bin/time ]; then timer=(/usr/bin/time -f %M -o "$WORK/wall$1.rss"); fi
   # shellcheck disable=SC2086
-  (cd "$ROOT" && mpirun -np "$1" "$LMP" -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS \
+  (cd "$ROOT" && "${timer[@]}" \
+      mpirun -np "$1" "$LMP" -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS \
       -log "$WORK/wall$1.log" -screen none > /dev/null) ||
     { echo "wall on $1 ranks failed" >&2; tail -20 "$WORK/wall$1.log" >&2; exit 1; }
 }
@@ -256,15 +262,19 @@ for np_ in (1, 2):
     mem = re.findall(r'Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \|', part)[0]
     bonds = int(re.search(r'WALL_RUN masses \d+ bonds (\d+)', part).group(1))
     bond_t = float(re.search(r'^Bond\s+\|\s*\S+\s*\|\s*(\S+)', part, re.M).group(1))
+    try:
+        rss_kb = float(open(f'{w}/wall{np_}.rss').read().split()[-1])
+    except OSError:
+        rss_kb = float('nan')    # no /usr/bin/time
     rows[np_] = dict(loop=loop, steps=steps, atoms=atoms, mem=float(mem) * np_, bonds=bonds,
-                     bond=bond_t)
-print('| ranks | masses | bonds | steps/s | simulated s per wall-clock s at 1 kHz | bond evaluations / s | Bond share of the step | memory per mass (bytes) | parallel efficiency |')
-print('|---|---|---|---|---|---|---|---|---|')
+                     bond=bond_t, rss=rss_kb * 1024 * np_)
+print('| ranks | masses | bonds | steps/s | simulated s per wall-clock s at 1 kHz | bond evaluations / s | Bond share of the step | resident memory per mass (bytes) | of which LAMMPS arrays | parallel efficiency |')
+print('|---|---|---|---|---|---|---|---|---|---|')
 for np_, r in rows.items():
     sps = r['steps'] / r['loop']
     eff = sps / (np_ * rows[1]['steps'] / rows[1]['loop'])
     print(f"| {np_} | {r['atoms']} | {r['bonds']} | {sps:.3g} | {sps / 1000:.3g} | {sps * r['bonds']:.3g} "
-          f"| {100 * r['bond'] / r['loop']:.0f} % | {r['mem'] * 2**20 / r['atoms']:.0f} | {eff:.2f} |")
+          f"| {100 * r['bond'] / r['loop']:.0f} % | {'-' if r['rss'] != r['rss'] else format(r['rss'] / r['atoms'], '.0f')} | {r['mem'] * 2**20 / r['atoms']:.0f} | {eff:.2f} |")
 r = rows[1]
 print()
 print(f"Links one rank of this machine evaluates in real time at 1 kHz (bond evaluations per second "
@@ -496,8 +506,10 @@ $T_CG
 
 \`inputs/large_wall.in\` (masses, links and cement made in LAMMPS), then $WSTEPS steps of free
 motion (fix nve; links and cement, no bumpers, no ground), from LAMMPS's Loop time. "Simulated s
-per wall-clock s at 1 kHz" is steps/s / 1000 (the paper's 1 ms step); memory per mass is LAMMPS's
-per-rank allocation summed over ranks, divided by the masses.
+per wall-clock s at 1 kHz" is steps/s / 1000 (the paper's 1 ms step); memory per mass is what a
+user measures, the resident memory (the largest rank's maximum resident set size, \`/usr/bin/time
+-v\`'s "Maximum resident set size", times the ranks) divided by the masses, beside LAMMPS's own
+per-rank allocation ("Per MPI rank memory allocation") summed the same way.
 
     mpirun -np 1 \$LMP -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS
     mpirun -np 2 \$LMP -in tools/bench/wall_run.in $WARGS -var steps $WSTEPS
