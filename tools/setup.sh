@@ -72,7 +72,7 @@ LAMMPS_CMAKE_FLAGS=(
 DEB_PACKAGES=(build-essential cmake pkg-config xz-utils ca-certificates
   libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev libgmock-dev libyaml-dev
   libpng-dev libjpeg-dev zlib1g-dev gnuplot-nox python3 python3-numpy python3-matplotlib patch
-  shellcheck imagemagick gifsicle fonts-dejavu-core)  # the last three: tools/figure_pictures.sh
+  shellcheck imagemagick gifsicle fonts-dejavu-core time)  # imagemagick, gifsicle, fonts: tools/figure_pictures.sh; time: the benchmarks' resident memory
 
 say() { printf '[setup] %s\n' "$*" >&2; }
 die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
