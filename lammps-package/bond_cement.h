@@ -127,11 +127,34 @@ class BondCement : public Bond {
     fast_bond[n].w[CementKernel::ZONE_COHESION] = zones ? -law[type].zones.k2 : 0.0;
   }
 
-  template <int EVFLAG, int NEWTON_BOND, int DAMPED> void eval();
-  template <int EVFLAG, int NEWTON_BOND, int DAMPED>
-  double off_fast_path(int n, double delx, double dely, double delz, double rsq, double r);
+  // Where a pass of the loop over a range of the bond list puts what it finds: the forces (f),
+  // the changes that outlive the loop (in list order), the dashpots' power; and its tallies
+  // (tally(): the plain style's Bond::ev_tally(), or one thread's in the OPENMP form)
+  struct PassOut {
+    double **f;
+    std::vector<Change> *changes;
+    double power;
+  };
+  struct PlainPass : PassOut {
+    BondCement *bond;
+    void tally(int i1, int i2, int nlocal, int newton, double ebond, double fbond, double dx,
+               double dy, double dz)
+    {
+      bond->ev_tally(i1, i2, nlocal, newton, ebond, fbond, dx, dy, dz);
+    }
+  };
+  // the loop over bonds nfrom..nto-1 (bond_cement_impl.h), then what follows every pass (the
+  // ledger, the changes in list order, the watched bonds)
+  template <class Pass> void run_pass(int nfrom, int nto, Pass &pass);
+  void after_passes(double power);
+  template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
+  void eval(int nfrom, int nto, Pass &pass);
+  template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
+  double off_fast_path(int n, double delx, double dely, double delz, double rsq, double r,
+                       Pass &pass);
   template <bool ENERGY>
-  double law_general(int n, int i1, int i2, int type, double r, double &energy, int &zone);
+  double law_general(int n, int i1, int i2, int type, double r, double &energy, int &zone,
+                     std::vector<Change> &found);
   void apply(const Change &);
   void check_watched();
   void store_state(int n, int lo, int hi, int type, double r0, int state);
