@@ -63,7 +63,7 @@ static const char cite_cement[] =
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), stateless(0), dt_level(1.0), any_damped(0), bond_state(nullptr),
     fast_bond(nullptr), maxbond_state(0),
-    fast_bonds_stale(1), id_fix_dummy_history(nullptr), id_fix_bond_history(nullptr),
+    fast_bonds_stale(1), compressed(0), id_fix_dummy_history(nullptr), id_fix_bond_history(nullptr),
     fix_bond_history(nullptr), history_deleted(0), breaks(_lmp, "BOND_CEMENT_HISTORY"),
     set_report(_lmp)
 {
@@ -115,22 +115,37 @@ BondCement::~BondCement()
 void BondCement::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (history_deleted) check_history();
-  if (!fix_bond_history) return;    // no bonds can exist
-
-  int hybrid = 0;
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    if (!setflag[i]) hybrid = 1;
-  if (hybrid) fix_bond_history->compress_history();
-  state_cache.full_list = !hybrid;
-  refresh_bond_state();
-  if (fast_bonds_stale) refresh_fast_bonds();
-
+  if (!begin_compute()) return;
   PlainPass pass{{atom->f, &changes, 0.0}, this};
   run_pass(0, neighbor->nbondlist, pass);
   after_passes(pass.power);
+  end_compute();
+}
 
-  if (hybrid) fix_bond_history->uncompress_history();
+/* ----------------------------------------------------------------------
+   what every step does before the loop: the history (compressed to this
+   style's bonds under bond_style hybrid), the state cache and the fast
+   paths' entries; false when no bonds can exist
+------------------------------------------------------------------------- */
+
+bool BondCement::begin_compute()
+{
+  if (history_deleted) check_history();
+  if (!fix_bond_history) return false;
+
+  compressed = 0;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (!setflag[i]) compressed = 1;
+  if (compressed) fix_bond_history->compress_history();
+  state_cache.full_list = !compressed;
+  refresh_bond_state();
+  if (fast_bonds_stale) refresh_fast_bonds();
+  return true;
+}
+
+void BondCement::end_compute()
+{
+  if (compressed) fix_bond_history->uncompress_history();
 }
 
 /* ----------------------------------------------------------------------

@@ -147,6 +147,10 @@ class BondCement : public Bond {
   // ledger, the changes in list order, the watched bonds)
   template <class Pass> void run_pass(int nfrom, int nto, Pass &pass);
   void after_passes(double power);
+  // what every step does around the loop (compute())
+  bool begin_compute();
+  void end_compute();
+  int compressed;    // this step's history is compressed to this style's bonds (hybrid)
   template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
   void eval(int nfrom, int nto, Pass &pass);
   template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>

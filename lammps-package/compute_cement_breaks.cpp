@@ -15,6 +15,7 @@
 #include "compute_cement_breaks.h"
 
 #include "bond_cement.h"
+#include "hybrid_substyles.h"
 
 #include "error.h"
 #include "force.h"
@@ -49,7 +50,10 @@ ComputeCementBreaks::~ComputeCementBreaks()
 
 void ComputeCementBreaks::init()
 {
-  bond = dynamic_cast<BondCement *>(force->bond_match("cement"));
+  // bond_style cement or its accelerated forms, alone or a sub-style of bond_style hybrid
+  bond = nullptr;
+  for (Bond *b : CementHybrid::bond_styles(force->bond))
+    if (!bond) bond = dynamic_cast<BondCement *>(b);
   if (!bond) error->all(FLERR, "Compute cement/breaks needs bond_style cement");
 }
 

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -198,5 +199,92 @@ TEST(OmpStyles, FixGroundMatchesThePlainStyle)
       EXPECT_LT(r.max_rel_force, 1e-12) << what;
       EXPECT_LT(r.max_rel_energy, 1e-12) << what;
     }
+}
+
+namespace {
+
+// A 10 x 2 x 2 bar of unit masses cemented to its nearest neighbours (instant set, damped), weaker
+// across its middle, its ends pulled apart at 0.1 m/s: its bonds break in the middle over the
+// run, one record each (bond_style cement store/local brk 1); newton_bond as given
+std::string bar(const std::string &newton, const std::string &style)
+{
+  std::string s = "newton on " + newton +
+      "\nunits si\natom_style bond\natom_modify map array\nboundary f f f\n"
+      "comm_modify vel yes cutoff 2.0\nlattice sc 1.0\nregion box block -2 18 -2 4 -2 4\n"
+      "create_box 1 box bond/types 2 extra/bond/per/atom 6 extra/special/per/atom 12\n"
+      "mass 1 1.0\npair_style zero 1.1\npair_coeff * *\n" + style +
+      "\nspecial_bonds lj/coul 0 1 1\n";
+  for (int iz = 0; iz < 2; ++iz)
+    for (int iy = 0; iy < 2; ++iy)
+      for (int ix = 0; ix < 10; ++ix)
+        s += "create_atoms 1 single " + std::to_string(ix) + " " + std::to_string(iy) + " " +
+            std::to_string(iz) + " units box\n";
+  return s + "region left block -0.1 4.5 -0.1 1.1 -0.1 1.1 units box\n"
+             "region right block 4.5 9.1 -0.1 1.1 -0.1 1.1 units box\n"
+             "group left region left\ngroup right region right\n"
+             "create_bonds many left left 1 0.99 1.01\ncreate_bonds many right right 1 0.99 1.01\n"
+             "create_bonds many left right 2 0.99 1.01\n"
+             "region e0 block -0.1 0.1 -0.1 1.1 -0.1 1.1 units box\n"
+             "region e1 block 8.9 9.1 -0.1 1.1 -0.1 1.1 units box\n"
+             "group e0 region e0\ngroup e1 region e1\ngroup inner subtract all e0 e1\n"
+             "displace_atoms inner random 0.01 0.01 0.01 1234 units box\n"
+             "compute nb all cement/breaks\nfix m0 e0 move linear -0.1 0 0\n"
+             "fix m1 e1 move linear 0.1 0 0\nfix 1 inner nve\ntimestep 1e-3\nthermo 0\n"
+             "compute d all cement/dissipated\nrun 0 post no\n";
+}
+
+const char *CEMENT = "bond_style cement store/local brk 1\n"
+                     "bond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative gamma 0.5\n"
+                     "bond_coeff 2 zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5";
+const char *CEMENT_HYBRID =
+    "bond_style hybrid cement store/local brk 1 viscoelastic\n"
+    "bond_coeff 1 viscoelastic 500 1.0 0.5\n"
+    "bond_coeff 2 cement zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5";
+
+// the break records (fix brk's rows: step, time, id1, id2, x, y, z, zone), written by a dump
+// local at every step (the fix holds each step's rows until the next)
+std::string dump_records(const std::string &file)
+{
+  return "dump rec all local 1 " + file + " f_brk[*]\ndump_modify rec format float %.17g\n";
+}
+
+}    // namespace
+
+TEST(OmpStyles, BondCementMatchesThePlainStyleAndBreaksTheSameBonds)
+{
+  if (!have_openmp()) GTEST_SKIP() << "LAMMPS without its OPENMP package";
+  for (const char *style : {CEMENT, CEMENT_HYBRID})
+    for (const char *newton : {"on", "off"})
+      for (const int nthreads : {1, 2}) {
+        const std::string what = std::string(style).substr(0, 28) + ", newton_bond " + newton +
+            ", " + std::to_string(nthreads) + " threads";
+        // step by step for 50 steps, then the whole 1500 steps of the pull: the same breaks
+        const auto r = lockstep(bar(newton, style), "cement/omp", nthreads, 50,
+                                {"ebond", "c_d", "c_nb"});
+        EXPECT_LT(r.max_rel_force, 1e-12) << what;
+        EXPECT_LT(r.max_rel_energy, 1e-12) << what;
+        const std::string fa = std::string(CEMENT_BINARY_DIR) + "/omp_breaks_plain.dump",
+                          fb = std::string(CEMENT_BINARY_DIR) + "/omp_breaks_omp.dump";
+        auto *plain = make_lammps();
+        auto *omp = make_lammps();
+        commands(plain, bar(newton, style) + dump_records(fa) + "run 1500 post no");
+        commands(omp, "package omp " + std::to_string(nthreads) + "\nsuffix omp\n" +
+                          bar(newton, style) + dump_records(fb) + "run 1500 post no");
+        EXPECT_EQ(equal(plain, "c_nb"), equal(omp, "c_nb")) << what;
+        delete plain;    // (the dumps closed)
+        delete omp;
+        const auto ra = read_dump_local(fa), rb = read_dump_local(fb);
+        // the middle broke; the same bonds at the same steps, from the same zones, at the same
+        // places (to the rounding that summing the threads' forces brings into the positions)
+        EXPECT_GT(ra.size(), 3u) << what;
+        ASSERT_EQ(ra.size(), rb.size()) << what;
+        for (size_t k = 0; k < ra.size(); ++k)
+          for (size_t c = 0; c < ra[k].size(); ++c) {
+            if (c >= 4 && c <= 6) EXPECT_NEAR(ra[k][c], rb[k][c], 1e-9) << what << ", record " << k;
+            else EXPECT_EQ(ra[k][c], rb[k][c]) << what << ", record " << k << ", column " << c;
+          }
+        std::remove(fa.c_str());
+        std::remove(fb.c_str());
+      }
 }
 
