@@ -123,6 +123,13 @@ if(EXISTS ${FS}/test_bond_style.cpp)
     add_dependencies(cement_${tester} cementplugin)
     foreach(yaml IN LISTS YAMLS)
       get_filename_component(tname ${yaml} NAME_WE)
+      # a LAMMPS whose harness differs takes its own references, where we have them:
+      # force-styles/lammps-<version>/ (LAMMPS 4 Jul 2026's fix tests read their groups from
+      # an input_coeffs file, coeffs.ground, and without it are all skipped)
+      set(_own ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/lammps-${CEMENT_LAMMPS_VERSION}/${tname}.yaml)
+      if(EXISTS ${_own})
+        set(yaml ${_own})
+      endif()
       add_test(NAME force-styles.${tname} COMMAND cement_${tester} ${yaml})
       # the plugin is loaded at start-up from LAMMPS_PLUGIN_PATH, as users may load it
       set_tests_properties(force-styles.${tname} PROPERTIES

@@ -75,37 +75,52 @@ struct Lockstep {
 Lockstep lockstep(const std::string &scene, const char *omp_style, int nthreads, int steps,
                   const std::vector<std::string> &values)
 {
-  auto *plain = make_lammps();
-  auto *omp = make_lammps();
-  commands(plain, scene);
-  commands(omp, "package omp " + std::to_string(nthreads) + "\nsuffix omp\n" + scene);
-  // (a sub-style of bond_style hybrid goes by its name without the suffix)
-  const std::string name(omp_style), plain_name = name.substr(0, name.rfind("/omp"));
-  LAMMPS_NS::ThrOMP *thr = nullptr;
-  if (auto *b = omp->force->bond_match(name)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(b);
-  else if (auto *b = omp->force->bond_match(plain_name)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(b);
-  else if (auto *p = omp->force->pair_match(name, 1)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(p);
-  bool fix_found = false;
-  for (auto *f : omp->modify->get_fix_list()) fix_found = fix_found || name == f->style;
-  EXPECT_TRUE(thr != nullptr || fix_found) << omp_style << " not in use";
+  // one after the other (two instances must not coexist: LAMMPS 4 Feb 2025 registers a plugin's
+  // styles in the first instance that loads it only), each step's forces and values kept
+  struct Record {
+    std::vector<std::vector<double>> f, v;
+  };
+  auto run = [&](bool accelerated) {
+    Record rec;
+    auto *lmp = make_lammps();
+    commands(lmp, (accelerated ? "package omp " + std::to_string(nthreads) + "\nsuffix omp\n"
+                               : std::string()) + scene);
+    if (accelerated) {
+      // (a sub-style of bond_style hybrid goes by its name without the suffix)
+      const std::string name(omp_style), plain_name = name.substr(0, name.rfind("/omp"));
+      LAMMPS_NS::ThrOMP *thr = nullptr;
+      if (auto *b = lmp->force->bond_match(name)) thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(b);
+      else if (auto *b = lmp->force->bond_match(plain_name))
+        thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(b);
+      else if (auto *p = lmp->force->pair_match(name, 1))
+        thr = dynamic_cast<LAMMPS_NS::ThrOMP *>(p);
+      bool fix_found = false;
+      for (auto *f : lmp->modify->get_fix_list()) fix_found = fix_found || name == f->style;
+      EXPECT_TRUE(thr != nullptr || fix_found) << omp_style << " not in use";
+    }
+    for (int s = 0; s < steps; ++s) {
+      command(lmp, "run 1 post no");
+      rec.f.push_back(gather(lmp, "f"));
+      std::vector<double> vals;
+      for (const auto &v : values) vals.push_back(equal(lmp, v));
+      rec.v.push_back(vals);
+    }
+    delete lmp;
+    return rec;
+  };
+  const Record a = run(false), b = run(true);
   Lockstep r;
   for (int s = 0; s < steps; ++s) {
-    command(plain, "run 1 post no");
-    command(omp, "run 1 post no");
-    const auto fa = gather(plain, "f"), fb = gather(omp, "f");
     double fmax = 0.0, dmax = 0.0;
-    for (size_t i = 0; i < fa.size(); ++i) {
-      fmax = std::max(fmax, std::fabs(fa[i]));
-      dmax = std::max(dmax, std::fabs(fa[i] - fb[i]));
+    for (size_t i = 0; i < a.f[s].size(); ++i) {
+      fmax = std::max(fmax, std::fabs(a.f[s][i]));
+      dmax = std::max(dmax, std::fabs(a.f[s][i] - b.f[s][i]));
     }
     r.max_rel_force = std::max(r.max_rel_force, dmax / fmax);
-    for (const auto &v : values) {
-      const double a = equal(plain, v), b = equal(omp, v);
-      r.max_rel_energy = std::max(r.max_rel_energy, std::fabs(a - b) / std::max(std::fabs(a), 1e-300));
-    }
+    for (size_t m = 0; m < values.size(); ++m)
+      r.max_rel_energy = std::max(r.max_rel_energy, std::fabs(a.v[s][m] - b.v[s][m]) /
+                                                        std::max(std::fabs(a.v[s][m]), 1e-300));
   }
-  delete plain;
-  delete omp;
   return r;
 }
 
@@ -266,12 +281,13 @@ TEST(OmpStyles, BondCementMatchesThePlainStyleAndBreaksTheSameBonds)
         const std::string fa = std::string(CEMENT_BINARY_DIR) + "/omp_breaks_plain.dump",
                           fb = std::string(CEMENT_BINARY_DIR) + "/omp_breaks_omp.dump";
         auto *plain = make_lammps();
-        auto *omp = make_lammps();
         commands(plain, bar(newton, style) + dump_records(fa) + "run 1500 post no");
+        const double nb_plain = equal(plain, "c_nb");
+        delete plain;    // (the dump closed; and one instance at a time, as above)
+        auto *omp = make_lammps();
         commands(omp, "package omp " + std::to_string(nthreads) + "\nsuffix omp\n" +
                           bar(newton, style) + dump_records(fb) + "run 1500 post no");
-        EXPECT_EQ(equal(plain, "c_nb"), equal(omp, "c_nb")) << what;
-        delete plain;    // (the dumps closed)
+        EXPECT_EQ(equal(omp, "c_nb"), nb_plain) << what;
         delete omp;
         const auto ra = read_dump_local(fa), rb = read_dump_local(fb);
         // the middle broke; the same bonds at the same steps, from the same zones, at the same
