@@ -246,8 +246,8 @@ sys.path.insert(0, sys.argv[2])
 import bench
 import re
 reps = [r for r in bench.by_rep(bench.sections(sys.argv[1])) if 'bpm' in r and 'cement' in r]
-atoms = re.search(r'^Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms',
-                  open(sys.argv[1]).read(), re.M).group(1)
+# the masses made for the first run (disk and ball), before any leave the box
+made = [int(n) for n in re.findall(r'^Created (\d+) atoms', open(sys.argv[1]).read(), re.M)[:2]]
 print(f'| part of the loop | cement + bumper / bpm/spring (median) | spread (min .. max) | repetitions | bpm/spring s | cement + bumper s |')
 print('|---|---|---|---|---|---|')
 for sec in ('Pair', 'Bond', 'Neigh', 'Modify', 'Loop'):
@@ -259,7 +259,8 @@ for sec in ('Pair', 'Bond', 'Neigh', 'Modify', 'Loop'):
     name = 'whole loop' if sec == 'Loop' else sec
     print(f'| {name} | {statistics.median(rat):.3f} | {min(rat):.3f} .. {max(rat):.3f} | {len(rat)} | {tb:.3g} | {tc:.3g} |')
 print()
-print(f'{atoms} masses, {reps[0]["bpm"]["steps"]} steps per run; times: LAMMPS\'s breakdown (medians over the repetitions).')
+print(f'{sum(made)} masses, {reps[0]["bpm"]["steps"]} steps per run; times: LAMMPS\'s breakdown '
+      '(medians over the repetitions).')
 PY
 )
   if command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null; then
