@@ -97,12 +97,12 @@ void PairBumper::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  // one loop, compiled for each case as LAMMPS's OPT styles are: the tallies when asked for,
+  // one loop, compiled for each case as LAMMPS's OPT styles are: the tallies when asked for;
   // newton_pair; the special_bonds test before the position is read when the list holds pairs
-  // of weight 0 (a bonded solid, whose listed neighbours are mostly such pairs; elsewhere the
-  // contact test comes first, and the pairs of weight 0 are not in the list or not there at
-  // all); the damped law when some type pair has gamma > 0; the friction when some has
-  // mu_s > 0 (its weights are 0 or 1: init_style(), and its damping is per type pair)
+  // of weight 0 (a bonded solid, whose listed neighbours are mostly such pairs; otherwise the
+  // contact test comes first and no weight is tested: LAMMPS leaves such pairs out of the list,
+  // or there are none); the damped law when some type pair has gamma > 0; the friction when
+  // some has mu_s > 0 (its weights are 0 or 1, init_style(); its damping is per type pair)
   bool masked = false;
   for (int m = 1; m < 4; m++)
     if (force->special_lj[m] == 0.0 && neighbor->special_flag[m] == 2) masked = true;

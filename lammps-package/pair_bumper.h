@@ -72,11 +72,10 @@ class PairBumper : public Pair {
   // one listed pair i-j of a type pair with friction, in contact or not (pair_bumper.cpp)
   template <int EVFLAG, int NEWTON_PAIR>
   inline void contact_with_friction(int i, int j, int itype, int jtype, const Param &c,
-                                    double Lsq, double delx, double dely, double delz, double rsq,
-                                    double *h,
-                                    int &touch, bool dynamics, bool advance, double dt, double **v,
-                                    double **f, int nlocal, double fi[3], double &contact,
-                                    double &slipped);
+                                    double Lsq_ij, double delx, double dely, double delz,
+                                    double rsq, double *h, int &touch, bool dynamics, bool advance,
+                                    double dt, double **v, double **f, int nlocal, double fi[3],
+                                    double &contact, double &slipped);
   double cut_global;
   double **k, **L, **gamma, **cut;
   double **kt, **gamma_t, **mu_s, **mu_d;    // friction; mu_s = 0: none
