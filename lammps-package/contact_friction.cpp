@@ -16,6 +16,7 @@
 
 #include "cement_checks.h"
 #include "error.h"
+#include "lammps.h"
 #include "utils.h"
 
 #include <cstring>
