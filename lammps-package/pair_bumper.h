@@ -98,7 +98,7 @@ class PairBumper : public Pair {
   // one listed pair i-j of a type pair with friction, in contact or not
   template <int EVFLAG, int NEWTON_PAIR, class Tally>
   inline void contact_with_friction(int i, int j, int itype, int jtype, const Param &c,
-                                    double Lsq, double delx, double dely, double delz, double rsq,
+                                    double Lsq_ij, double delx, double dely, double delz, double rsq,
                                     double *h, int &touch, bool dynamics, bool advance, double dt,
                                     double **v, double **f, int nlocal, double fi[3],
                                     double &contact, double &slipped, Tally &tally);
