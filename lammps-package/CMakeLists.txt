@@ -59,5 +59,6 @@ set_target_properties(cementplugin PROPERTIES PREFIX "" SUFFIX ".so"
 # the argument being a sum of squares; the same results)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(bond_cement.cpp bond_viscoelastic.cpp pair_bumper.cpp fix_ground.cpp
-    PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+    OPENMP/bond_cement_omp.cpp OPENMP/bond_viscoelastic_omp.cpp OPENMP/pair_bumper_omp.cpp
+    OPENMP/fix_ground_omp.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 endif()
