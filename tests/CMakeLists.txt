@@ -254,6 +254,11 @@ endforeach()
 add_test(NAME setup.run_anywhere COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_run_anywhere.sh)
 set_tests_properties(setup.run_anywhere PROPERTIES TIMEOUT 300
   ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
+# the shipped scenes with the OPENMP forms (-sf omp -pk omp 2): they run, and the strikes of
+# Figures 12 and 15 give the plain runs' SUMMARY
+add_test(NAME setup.omp_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_omp_scenes.sh)
+set_tests_properties(setup.omp_scenes PROPERTIES TIMEOUT 900 PROCESSORS 2
+  ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
 # the figures' pictures (tools/figure_pictures.sh): panels and GIF of short strikes, its errors
 add_test(NAME setup.figure_pictures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_figure_pictures.sh)
 set_tests_properties(setup.figure_pictures PROPERTIES TIMEOUT 300
