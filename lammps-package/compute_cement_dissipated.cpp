@@ -17,6 +17,8 @@
 
 #include "hybrid_substyles.h"
 
+#include <string>
+
 #include "bond.h"
 #include "error.h"
 #include "fix.h"
@@ -96,13 +98,16 @@ void ComputeCementDissipated::sum(double *all)
   // fix ground keeps its own ledger, already summed over processors: friction + dashpots
   // (its output vector [5] and [6]); compute_vector() is collective, as is this compute
   double ground = 0.0, ground_friction = 0.0;
-  // (fix ground and its accelerated forms, ground/omp)
-  for (auto *fix : modify->get_fix_by_style("^ground(/.+)?$"))
+  // fix ground and its accelerated forms, ground/omp (LAMMPS's style match knows no groups)
+  for (auto *fix : modify->get_fix_by_style("^ground")) {
+    const std::string style(fix->style);
+    if (style != "ground" && style.rfind("ground/", 0) != 0) continue;
     if (fix->vector_flag && fix->size_vector >= 6) {
       const double fric = fix->compute_vector(4);
       ground += fric + fix->compute_vector(5);
       ground_friction += fric;
     }
+  }
 
   all[1] = styles[0];
   all[2] = styles[1];

@@ -202,6 +202,24 @@ std::string on_the_ground(const std::string &geometry)
 
 }    // namespace
 
+// compute cement/dissipated books fix ground's ledger, plain and omp (it once matched the style's
+// name with a pattern LAMMPS's style match does not know, and booked none)
+TEST(OmpStyles, TheLedgerHoldsFixGroundPlainAndOmp)
+{
+  for (const bool omp : {false, true}) {
+    if (omp && !have_openmp()) continue;
+    auto *lmp = make_lammps();
+    commands(lmp, (omp ? "package omp 2\nsuffix omp\n" : "") + on_the_ground("plane z 0") +
+                      "compute d all cement/dissipated\nrun 300 post no");
+    const double ground = equal(lmp, "f_floor[5]+f_floor[6]");
+    EXPECT_GT(ground, 0.0);
+    EXPECT_NEAR(equal(lmp, "c_d[4]"), ground, 1e-12 * ground) << (omp ? "omp" : "plain");
+    EXPECT_NEAR(equal(lmp, "c_d[6]"), equal(lmp, "f_floor[5]"), 1e-12 * ground);
+    EXPECT_NEAR(equal(lmp, "c_d"), ground, 1e-12 * ground);    // nothing else dissipates here
+    delete lmp;
+  }
+}
+
 TEST(OmpStyles, FixGroundMatchesThePlainStyle)
 {
   if (!have_openmp()) GTEST_SKIP() << "LAMMPS without its OPENMP package";
