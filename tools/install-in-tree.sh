@@ -11,6 +11,8 @@
 #                                (cementplugin.cpp: LAMMPS's own style_*.h files register the
 #                                styles from their BondStyle()/PairStyle()/... lines), and
 #                                src/CEMENT/kernels/ (the header-only force laws)
+#   src/OPENMP/, src/KOKKOS/     the /omp and /kk forms (lammps-package/OPENMP, lammps-package/KOKKOS),
+#                                beside LAMMPS's own, listed in .lammps-cement there
 #   cmake/Modules/Packages/CEMENT.cmake   its CMake settings (tools/in-tree/CEMENT.cmake)
 #   cmake/CMakeLists.txt         CEMENT in the package list, pkg_depends(CEMENT BPM) (the breaks
 #                                use BPM's fix update/special/bonds), the include of CEMENT.cmake
@@ -64,11 +66,19 @@ install_text() {
 }
 
 # sync_dir DEST SRC_ROOT RELPATH...: install SRC_ROOT/RELPATH as DEST/RELPATH for each RELPATH, then
-# remove what an earlier install put in DEST (listed in DEST/.lammps-cement) and is no longer given
+# remove what an earlier install put in DEST (listed in DEST/.lammps-cement) and is no longer given.
+# With SHARED=1 DEST is a folder of LAMMPS's own (src/OPENMP, src/KOKKOS): there the files listed in
+# its manifest are ours, and a file of the same name that is not listed is LAMMPS's, never replaced.
 sync_dir() {
   local dest=$1 root=$2 rel
   shift 2
-  if [ -d "$dest" ] && [ ! -f "$dest/$MANIFEST" ] && [ -n "$(ls -A "$dest")" ]; then
+  if [ "${SHARED:-0}" -eq 1 ]; then
+    for rel in "$@"; do
+      if [ -e "$dest/$rel" ] && ! grep -qxF -- "$rel" "$dest/$MANIFEST" 2>/dev/null; then
+        die "$dest/$rel is LAMMPS's own (not in $dest/$MANIFEST): rename the package's $rel"
+      fi
+    done
+  elif [ -d "$dest" ] && [ ! -f "$dest/$MANIFEST" ] && [ -n "$(ls -A "$dest")" ]; then
     die "$dest exists and was not installed by this script (no $MANIFEST in it): remove or rename it first"
   fi
   mkdir -p "$dest"
@@ -107,6 +117,26 @@ cement/breaks, cement/damage/atom, cement/dissipated and cement/fragments.
 Needs the BPM package (-D PKG_BPM=on). Examples: examples/PACKAGES/cement. Doc pages: the
 doc/*.rst files of lammps-cement.
 EOF
+
+# ---- the accelerated forms, in LAMMPS's accelerator packages: lammps-package/OPENMP/* to src/OPENMP,
+# lammps-package/KOKKOS/* to src/KOKKOS. LAMMPS's CMake (RegisterStylesExt) builds a style's
+# foo_omp.cpp / foo_kokkos.cpp there when that package is on and the style's base header foo.h is
+# registered (src/CEMENT/foo.h with PKG_CEMENT); their helper headers come along.
+for accel in OPENMP KOKKOS; do
+  [ -d "$REPO/lammps-package/$accel" ] || continue
+  [ -d "$TREE/src/$accel" ] || die "$TREE has no src/$accel (LAMMPS's $accel package) for lammps-package/$accel"
+  cd "$REPO/lammps-package/$accel"
+  accel_files=()
+  for f in *.cpp *.h; do if [ -f "$f" ]; then accel_files+=("$f"); fi; done
+  cd "$REPO"
+  # a helper header named like one elsewhere in LAMMPS would shadow it (one include path for all)
+  for f in "${accel_files[@]}"; do
+    case "$f" in *.h) ;; *) continue ;; esac
+    other=$(find "$TREE/src" -path "$TREE/src/$accel/$f" -prune -o -name "$f" -print -quit)
+    [ -z "$other" ] || die "lammps-package/$accel/$f is named like LAMMPS's $other (rename it)"
+  done
+  SHARED=1 sync_dir "$TREE/src/$accel" "$REPO/lammps-package/$accel" "${accel_files[@]}"
+done
 
 # ---- the CMake glue: the package's settings, and its place in LAMMPS's package list
 sed "s/@CEMENT_VERSION@/$CEMENT_VERSION/" "$REPO/tools/in-tree/CEMENT.cmake" \

@@ -8,6 +8,13 @@
 #                                build LAMMPS with the package inside its tree, as src/CEMENT
 #                                (build_in_tree below), write build/lammps-intree.env (LMP_INTREE);
 #                                then run CMD, if given, while no one else may rebuild it
+#   tools/setup.sh --kokkos [-- CMD ARGS...]
+#                                the same with LAMMPS's KOKKOS package (the /kk styles), in a cache
+#                                folder of its own, against Kokkos built into the cache (provide_kokkos
+#                                below), write build/lammps-intree-kokkos.env (LMP_KOKKOS); never part
+#                                of the two README commands. KOKKOS_BACKEND=openmp (default: the OpenMP
+#                                and Serial back-ends) or cuda (CUDA and Serial, tools/check-gpu.sh);
+#                                KOKKOS_DIR=/path/to/prefix uses a Kokkos installed there instead.
 #
 # Which LAMMPS: LAMMPS_CEMENT_LAMMPS=20260704 (LAMMPS 4Jul2026, the default) or 20250204 (4Feb2025,
 # Debian stable's). The plugin and tests are built into CEMENT_BUILD_DIR (default build/).
@@ -111,11 +118,13 @@ debian_uri() {
 # Fetch, check and unpack the selected Debian source package into $1, then apply its patches.
 # Runs in a subshell so that its temporary folder is removed however it ends (a `trap ... RETURN`
 # would stay set for every later function return, where $tmp is out of scope under set -u).
+# The package is DEB_PKG (lammps, or kokkos: fetch_kokkos_source); DEB_CHECK_FILE is a file its
+# source must have.
 fetch_debian_source() (
-  dest=$1
+  dest=$1 check=${DEB_CHECK_FILE:-src/lammps.h}
   uri=$(debian_uri || true)
-  [ -n "$uri" ] || die "no Debian archive found in /etc/apt/sources*: cannot fetch the LAMMPS source.
-  Bring your own LAMMPS tree instead: LAMMPS_SOURCE_DIR=/path/to/lammps $0"
+  [ -n "$uri" ] || die "no Debian archive found in /etc/apt/sources*: cannot fetch the $DEB_PKG source.
+  ${DEB_OWN_HINT:-Bring your own LAMMPS tree instead: LAMMPS_SOURCE_DIR=/path/to/lammps $0}"
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp" "$dest.partial"' EXIT
   mkdir -p "$tmp/lists/partial"
@@ -128,14 +137,15 @@ fetch_debian_source() (
   # apt-get source may fail on the .dsc (the archive can drop a Debian revision while the
   # tarball stays) and exit non-zero while the tarball arrived intact: the SHA256 is what we trust.
   (cd "$tmp" && apt-get "${aptopts[@]}" source --download-only "$DEB_PKG=$DEB_VERSION" >"$tmp/source.log" 2>&1) || true
-  [ -f "$tmp/$DEB_TARBALL" ] || die "apt-get source did not deliver $DEB_TARBALL: $(tail -n 3 "$tmp/source.log")"
+  [ -f "$tmp/$DEB_TARBALL" ] || die "apt-get source did not deliver $DEB_TARBALL: $(grep -E '^(E|Err):' "$tmp/source.log" | tail -n 3)${DEB_OWN_HINT:+
+  $DEB_OWN_HINT}"
   echo "$DEB_SHA256  $tmp/$DEB_TARBALL" | sha256sum -c --quiet - \
     || die "$DEB_TARBALL does not match its pinned SHA256; refusing to build it"
   say "unpacking $DEB_TARBALL"
   rm -rf "$dest.partial"; mkdir -p "$dest.partial"
   tar -xf "$tmp/$DEB_TARBALL" -C "$dest.partial"
-  [ -f "$dest.partial/$DEB_TOPDIR/src/lammps.h" ] || die "$DEB_TARBALL has no $DEB_TOPDIR/src/lammps.h"
-  apply_patches "$dest.partial/$DEB_TOPDIR"
+  [ -f "$dest.partial/$DEB_TOPDIR/$check" ] || die "$DEB_TARBALL has no $DEB_TOPDIR/$check"
+  [ "$DEB_PKG" != lammps ] || apply_patches "$dest.partial/$DEB_TOPDIR"
   if [ "$DEB_TOPDIR" = . ]; then mv "$dest.partial" "$dest"; else mv "$dest.partial/$DEB_TOPDIR" "$dest"; fi
 )
 
@@ -166,10 +176,19 @@ build_key() {
 # is now, built with the same configuration plus PKG_CEMENT. The build folder is kept: the next
 # run recompiles only the package files that changed (the installer writes only those). The clones
 # on this machine share it under a lock, held until CMD (the arguments) has run.
+# The layout of the installed tree is part of the key: a tree installed by an installer that put
+# the /omp forms nowhere (before src/OPENMP) must not be shared with one that does.
+# A variant (IN_TREE_VARIANT, e.g. kokkos) adds IN_TREE_FLAGS to the configuration, in a cache
+# folder and an env file (build/lammps-intree-<variant>.env, LMP_<VARIANT>) of its own.
+IN_TREE_LAYOUT="src/CEMENT src/OPENMP src/KOKKOS"
+IN_TREE_VARIANT="" IN_TREE_FLAGS=()
 build_in_tree() {
-  local key dir tree build e pkgs
-  key=$(build_key "${LAMMPS_CMAKE_FLAGS[@]}" -D PKG_CEMENT=on)
-  dir="$CACHE/intree-$LAMMPS_TAG-$key"
+  local key dir tree build e pkgs flags variant=$IN_TREE_VARIANT envfile envvar=LMP_INTREE
+  flags=("${LAMMPS_CMAKE_FLAGS[@]}" -D PKG_CEMENT=on "${IN_TREE_FLAGS[@]}")
+  key=$(build_key "${flags[@]}" "layout: $IN_TREE_LAYOUT")
+  dir="$CACHE/intree${variant:+-$variant}-$LAMMPS_TAG-$key"
+  envfile="$BUILD/lammps-intree${variant:+-$variant}.env"
+  [ -z "$variant" ] || envvar="LMP_$(tr '[:lower:]' '[:upper:]' <<<"$variant")"
   tree="$dir/lammps" build="$dir/build"
   command -v flock >/dev/null || die "flock (util-linux) not found"
   mkdir -p "$dir" "$BUILD"
@@ -188,8 +207,8 @@ build_in_tree() {
   bash "$REPO/tools/install-in-tree.sh" "$tree"
   if [ ! -f "$build/.configured" ]; then
     rm -rf "$build"
-    cmake -S "$tree/cmake" -B "$build" "${LAMMPS_CMAKE_FLAGS[@]}" -D PKG_CEMENT=on >"$dir/configure.log" 2>&1 \
-      || die "configuring LAMMPS with CEMENT failed, see $dir/configure.log"
+    cmake -S "$tree/cmake" -B "$build" "${flags[@]}" >"$dir/configure.log" 2>&1 \
+      || die "configuring LAMMPS with CEMENT${variant:+ ($variant)} failed, see $dir/configure.log"
     touch "$build/.configured"
   fi
   say "building LAMMPS '$version' with CEMENT in $build (the first time a whole LAMMPS, about 7 minutes on 2 cores; then what changed)"
@@ -199,23 +218,84 @@ build_in_tree() {
   fi
   pkgs=$("$build/lmp" -h 2>/dev/null | sed -n '/^Installed packages:/,/^List of/p')
   grep -q -w CEMENT <<<"$pkgs" || die "the LAMMPS in $build lacks package CEMENT"
-  cat >"$BUILD/lammps-intree.env" <<EOF
-# written by tools/setup.sh --in-tree: LAMMPS with the CEMENT package in its tree (src/CEMENT)
+  [ "$variant" != kokkos ] || grep -q -w KOKKOS <<<"$pkgs" || die "the LAMMPS in $build lacks package KOKKOS"
+  cat >"$envfile" <<EOF
+# written by tools/setup.sh --${variant:-in-tree}: LAMMPS with the CEMENT package in its tree (src/CEMENT)
 export LAMMPS_INTREE_SOURCE_DIR="$tree"
-export LMP_INTREE="$build/lmp"
+export $envvar="$build/lmp"
 EOF
-  say "ready: LMP_INTREE=$build/lmp (in $BUILD/lammps-intree.env)"
+  say "ready: $envvar=$build/lmp (in $envfile)"
   if [ $# -gt 0 ]; then "$@"; fi
 }
 
+# ---- Kokkos, for LAMMPS's KOKKOS package (--kokkos) ---------------------------------------------
+# LAMMPS 4Jul2026 builds KOKKOS only against an external Kokkos >= 5.1.0 (Debian's LAMMPS source
+# has no lib/kokkos). It comes from Debian's `kokkos` source package, fetched as LAMMPS is
+# (fetch_debian_source), and is built and installed into the cache keyed by its version, its
+# configuration (KOKKOS_BACKEND) and the compilers. The SHA256 is the one in sid's signed Sources
+# index (Checksums-Sha256 of kokkos 5.2.2-2).
+KOKKOS_VERSION=5.2.2
+select_kokkos_backend() {
+  KOKKOS_LAMMPS_FLAGS=() KOKKOS_CXX_WRAPPER=""
+  case "${KOKKOS_BACKEND:-openmp}" in
+    openmp) KOKKOS_CMAKE_FLAGS=(-D Kokkos_ENABLE_OPENMP=ON -D Kokkos_ENABLE_SERIAL=ON) ;;
+    cuda)   KOKKOS_CMAKE_FLAGS=(-D Kokkos_ENABLE_CUDA=ON -D Kokkos_ENABLE_SERIAL=ON)
+            # nvcc_wrapper (installed with Kokkos) compiles Kokkos's and LAMMPS's sources for the device
+            KOKKOS_CXX_WRAPPER=bin/nvcc_wrapper ;;
+    *) die "KOKKOS_BACKEND=$KOKKOS_BACKEND is not supported; choose openmp or cuda" ;;
+  esac
+  KOKKOS_CMAKE_FLAGS+=(-D CMAKE_BUILD_TYPE=Release -D CMAKE_CXX_STANDARD=20 -D BUILD_SHARED_LIBS=ON
+    -D Kokkos_ENABLE_IMPL_VIEW_LEGACY=ON)  # the view implementation LAMMPS's KOKKOS.cmake asks for
+}
+
+fetch_kokkos_source() {
+  DEB_PKG=kokkos DEB_VERSION=$KOKKOS_VERSION-2 DEB_SUITE=sid DEB_TARBALL=kokkos_$KOKKOS_VERSION.orig.tar.gz \
+  DEB_SHA256=491fe02cb127559dd3c996f6693686f1eab00a53fd5c184e18e663896884175e \
+  DEB_TOPDIR=kokkos-$KOKKOS_VERSION DEB_CHECK_FILE=core/src/Kokkos_Core.hpp \
+  DEB_OWN_HINT="Or use a Kokkos >= 5.1.0 installed with the OpenMP and Serial back-ends: KOKKOS_DIR=/its/prefix $0 --kokkos" \
+    fetch_debian_source "$1"
+}
+
+# Sets KOKKOS_PREFIX: KOKKOS_DIR, or the cached build of Debian's Kokkos (built if missing).
+provide_kokkos() {
+  local ksrc key kdir cxx=()
+  select_kokkos_backend
+  if [ -n "${KOKKOS_DIR:-}" ]; then
+    KOKKOS_PREFIX=$(cd "$KOKKOS_DIR" 2>/dev/null && pwd) || die "KOKKOS_DIR=$KOKKOS_DIR does not exist"
+  else
+    ksrc="$CACHE/src/kokkos-$KOKKOS_VERSION"
+    if [ ! -f "$ksrc/CMakeLists.txt" ]; then
+      mkdir -p "$CACHE/src"
+      rm -rf "$ksrc"
+      fetch_kokkos_source "$ksrc"
+    fi
+    key=$(build_key "${KOKKOS_CMAKE_FLAGS[@]}")
+    kdir="$CACHE/kokkos-$KOKKOS_VERSION-${KOKKOS_BACKEND:-openmp}-$key"
+    KOKKOS_PREFIX="$kdir/install"
+    if [ ! -f "$kdir/.complete" ]; then
+      say "building Kokkos $KOKKOS_VERSION (${KOKKOS_BACKEND:-openmp}) into $kdir"
+      rm -rf "$kdir"; mkdir -p "$kdir"
+      [ -z "$KOKKOS_CXX_WRAPPER" ] || cxx=(-D "CMAKE_CXX_COMPILER=$ksrc/$KOKKOS_CXX_WRAPPER")
+      { cmake -S "$ksrc" -B "$kdir/build" "${KOKKOS_CMAKE_FLAGS[@]}" "${cxx[@]}" -D "CMAKE_INSTALL_PREFIX=$KOKKOS_PREFIX" \
+          && cmake --build "$kdir/build" -j "$JOBS" && cmake --install "$kdir/build"; } >"$kdir/build.log" 2>&1 \
+        || die "building Kokkos failed, see $kdir/build.log"
+      touch "$kdir/.complete"
+    fi
+  fi
+  ls "$KOKKOS_PREFIX"/lib*/cmake/Kokkos/KokkosConfig.cmake >/dev/null 2>&1 \
+    || die "$KOKKOS_PREFIX has no lib*/cmake/Kokkos/KokkosConfig.cmake (not a Kokkos installation)"
+  [ -z "$KOKKOS_CXX_WRAPPER" ] || KOKKOS_LAMMPS_FLAGS=(-D "CMAKE_CXX_COMPILER=$KOKKOS_PREFIX/$KOKKOS_CXX_WRAPPER")
+}
+
 main() {
-  local fetch_only=0 in_tree=0
+  local fetch_only=0 in_tree=0 kokkos=0
   case "${1:-}" in
     --fetch-only) fetch_only=1 ;;  # fetch, check and patch the LAMMPS source, then stop (a test uses it)
     --in-tree) in_tree=1; shift; [ "${1:-}" != -- ] || shift ;;
+    --kokkos) in_tree=1 kokkos=1; shift; [ "${1:-}" != -- ] || shift ;;
     "") ;;
     -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d'; exit 0 ;;
-    *) die "unknown argument '$1' (allowed: --fetch-only, --in-tree [-- CMD ...], --help)" ;;
+    *) die "unknown argument '$1' (allowed: --fetch-only, --in-tree [-- CMD ...], --kokkos [-- CMD ...], --help)" ;;
   esac
   select_lammps "${LAMMPS_CEMENT_LAMMPS:-${SUPPORTED_LAMMPS[0]}}"
   ensure_packages
@@ -249,6 +329,12 @@ main() {
   if [ "$fetch_only" -eq 1 ]; then
     say "source ready: $src (LAMMPS '$version', patches key $patches_key)"
     return 0
+  fi
+  if [ "$kokkos" -eq 1 ]; then
+    provide_kokkos
+    IN_TREE_VARIANT=kokkos
+    IN_TREE_FLAGS=(-D PKG_KOKKOS=on -D EXTERNAL_KOKKOS=on -D "Kokkos_ROOT=$KOKKOS_PREFIX"
+      -D CMAKE_CXX_STANDARD=20 "${KOKKOS_LAMMPS_FLAGS[@]}")
   fi
   if [ "$in_tree" -eq 1 ]; then
     build_in_tree "$@"
