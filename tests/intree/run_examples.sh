@@ -5,7 +5,7 @@
 # ($LMP_INTREE, no plugin loaded) and with the plugin ($LMP, LAMMPS_PLUGIN_PATH). For each number
 # of ranks, its SUMMARY line must be the same from both builds and the same as in the example's
 # log of that number of ranks (log.<date>.<name>.g++.<ranks>), and must show the example's
-# outcome (expect() below).
+# outcome (expect() below). The /omp forms of lammps-package/OPENMP must be styles of the in-tree lmp.
 #
 #   tools/setup.sh --in-tree -- tests/intree/run_examples.sh [BUILD]     (ctest: intree.examples)
 #   tools/setup.sh --in-tree -- tests/intree/run_examples.sh --write-logs [BUILD]
@@ -76,6 +76,17 @@ run() {
   fi
   grep '^SUMMARY ' "$dir/log.$name" || { echo "FAIL: $name ($kind, $np ranks): no SUMMARY in $dir/log.$name" >&2; return 1; }
 }
+
+# the /omp forms, installed into src/OPENMP, are styles of the in-tree LAMMPS (LAMMPS's CMake builds
+# a foo_omp.cpp when its base style foo.h is registered): each lammps-package/OPENMP/*_omp.h's
+# style name is listed by lmp -h
+styles=$(env -u LAMMPS_PLUGIN_PATH LD_LIBRARY_PATH="${LMP_INTREE%/*}" "$LMP_INTREE" -h 2>/dev/null \
+  | sed -n '/^\* Atom styles:/,$p')
+for h in "$REPO"/lammps-package/OPENMP/*_omp.h; do
+  style=$(sed -n 's/^[A-Za-z]*Style(\([^,]*\),.*/\1/p' "$h")
+  [ -n "$style" ] || { bad "${h##*/}: no ...Style(name, class) line"; continue; }
+  grep -q -w -F -- "$style" <<<"$styles" || bad "the in-tree LAMMPS has no style $style (${h##*/} in src/OPENMP)"
+done
 
 names=()
 for f in "$EXAMPLES"/in.*; do names+=("${f##*/in.}"); done
