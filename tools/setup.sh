@@ -282,7 +282,8 @@ provide_kokkos() {
       touch "$kdir/.complete"
     fi
   fi
-  ls "$KOKKOS_PREFIX"/lib*/cmake/Kokkos/KokkosConfig.cmake >/dev/null 2>&1 \
+  compgen -G "$KOKKOS_PREFIX/lib*/cmake/Kokkos/KokkosConfig.cmake" >/dev/null \
+    || compgen -G "$KOKKOS_PREFIX/lib/*/cmake/Kokkos/KokkosConfig.cmake" >/dev/null \
     || die "$KOKKOS_PREFIX has no lib*/cmake/Kokkos/KokkosConfig.cmake (not a Kokkos installation)"
   [ -z "$KOKKOS_CXX_WRAPPER" ] || KOKKOS_LAMMPS_FLAGS=(-D "CMAKE_CXX_COMPILER=$KOKKOS_PREFIX/$KOKKOS_CXX_WRAPPER")
 }
