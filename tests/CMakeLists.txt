@@ -191,6 +191,11 @@ set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 600
 # as tools/setup.sh on a fresh machine, without the build
 add_test(NAME setup.scripts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_scripts.sh)
 add_test(NAME setup.licence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_licence.sh)
+# tools/setup.sh --kokkos refuses bad settings before any build; tools/check-gpu.sh skips (exit 0)
+# where nvidia-smi finds no GPU
+add_test(NAME setup.kokkos_settings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_kokkos_setup.sh)
+set_tests_properties(setup.kokkos_settings PROPERTIES TIMEOUT 300
+  ENVIRONMENT "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR};LAMMPS_CEMENT_LAMMPS=${CEMENT_LAMMPS_VERSION}")
 if(CEMENT_LAMMPS_VERSION EQUAL 20250204 OR CEMENT_LAMMPS_VERSION EQUAL 20260704)
   add_test(NAME setup.fetch_fresh COMMAND sh -c
     "cache=$(mktemp -d) && LAMMPS_CEMENT_CACHE=$cache LAMMPS_CEMENT_LAMMPS=${CEMENT_LAMMPS_VERSION} \
