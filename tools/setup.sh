@@ -233,7 +233,8 @@ EOF
 # has no lib/kokkos). It comes from Debian's `kokkos` source package, fetched as LAMMPS is
 # (fetch_debian_source), and is built and installed into the cache keyed by its version, its
 # configuration (KOKKOS_BACKEND) and the compilers. The SHA256 is the one in sid's signed Sources
-# index (Checksums-Sha256 of kokkos 5.2.2-2).
+# index (Checksums-Sha256 of kokkos 5.2.2-2), and its top folder that of Kokkos's release
+# tarballs: the archive this was written on did not deliver the tarball (doc/accelerated.md).
 KOKKOS_VERSION=5.2.2
 select_kokkos_backend() {
   KOKKOS_LAMMPS_FLAGS=() KOKKOS_CXX_WRAPPER=""
@@ -269,13 +270,14 @@ provide_kokkos() {
       rm -rf "$ksrc"
       fetch_kokkos_source "$ksrc"
     fi
-    key=$(build_key "${KOKKOS_CMAKE_FLAGS[@]}")
+    [ -z "$KOKKOS_CXX_WRAPPER" ] || cxx=(-D "CMAKE_CXX_COMPILER=$ksrc/$KOKKOS_CXX_WRAPPER")
+    # (build_key of Kokkos's source, version and configuration, not LAMMPS's)
+    key=$(src=$ksrc version=$KOKKOS_VERSION patches_key="" build_key "${KOKKOS_CMAKE_FLAGS[@]}" "${cxx[@]}")
     kdir="$CACHE/kokkos-$KOKKOS_VERSION-${KOKKOS_BACKEND:-openmp}-$key"
     KOKKOS_PREFIX="$kdir/install"
     if [ ! -f "$kdir/.complete" ]; then
       say "building Kokkos $KOKKOS_VERSION (${KOKKOS_BACKEND:-openmp}) into $kdir"
       rm -rf "$kdir"; mkdir -p "$kdir"
-      [ -z "$KOKKOS_CXX_WRAPPER" ] || cxx=(-D "CMAKE_CXX_COMPILER=$ksrc/$KOKKOS_CXX_WRAPPER")
       { cmake -S "$ksrc" -B "$kdir/build" "${KOKKOS_CMAKE_FLAGS[@]}" "${cxx[@]}" -D "CMAKE_INSTALL_PREFIX=$KOKKOS_PREFIX" \
           && cmake --build "$kdir/build" -j "$JOBS" && cmake --install "$kdir/build"; } >"$kdir/build.log" 2>&1 \
         || die "building Kokkos failed, see $kdir/build.log"
