@@ -96,7 +96,8 @@ void ComputeCementDissipated::sum(double *all)
   // fix ground keeps its own ledger, already summed over processors: friction + dashpots
   // (its output vector [5] and [6]); compute_vector() is collective, as is this compute
   double ground = 0.0, ground_friction = 0.0;
-  for (auto *fix : modify->get_fix_by_style("^ground$"))
+  // (fix ground and its accelerated forms: ground/omp)
+  for (auto *fix : modify->get_fix_by_style("^ground"))
     if (fix->vector_flag && fix->size_vector >= 6) {
       const double fric = fix->compute_vector(4);
       ground += fric + fix->compute_vector(5);

@@ -181,7 +181,7 @@ std::string on_the_ground(const std::string &geometry)
          "fix floor all ground " + geometry +
          " kn 1e5 gamma_n 300 kt 1e5 gamma_t 600 mu_s 0.6 mu_d 0.4 foundation low 2e3 2e3 0.002 "
          "0.0004\nfix_modify floor energy yes\nfix 1 all nve\ntimestep 1e-4\nthermo 0\n"
-         "velocity low set 2 0 0 sum yes\nrun 0 post no\n";
+         "compute d all cement/dissipated\nvelocity low set 2 0 0 sum yes\nrun 0 post no\n";
 }
 
 }    // namespace
@@ -193,7 +193,7 @@ TEST(OmpStyles, FixGroundMatchesThePlainStyle)
     for (const int nthreads : {1, 2}) {
       const auto r = lockstep(on_the_ground(geometry), "ground/omp", nthreads, 200,
                               {"f_floor", "f_floor[1]", "f_floor[2]", "f_floor[5]", "f_floor[6]",
-                               "f_floor[7]"});
+                               "f_floor[7]", "c_d", "c_d[4]"});    // (c_d[4]: the ground's share)
       const std::string what = std::string(geometry) + ", " + std::to_string(nthreads) + " threads";
       EXPECT_LT(r.max_rel_force, 1e-12) << what;
       EXPECT_LT(r.max_rel_energy, 1e-12) << what;
