@@ -365,7 +365,7 @@ double FixDtAdvisor::damping_rate()
 
 /* ----------------------------------------------------------------------
    the dashpots of C, collected once per evaluation for the power iteration's
-   products (issue 16: reading the bond and pair lists again at each of up to
+   products (reading the bond and pair lists again at each of up to
    300 products took 12 % of the Lego wall's instructions, at each run's
    set-up): the bonds once each (newton_bond: on either side, then summed to
    the owners), then the pairs of the full list (each local atom its own
@@ -706,7 +706,7 @@ void FixDtAdvisor::guard()
   tagint bad = 0;
   int what = 0;
   // a mass whose nine values sum to a finite number and whose dt^2 v^2 is clearly below reach^2
-  // passes without the tests one by one (issue 16: the guard took 70 instructions a mass);
+  // passes without the tests one by one (the guard took 70 instructions a mass);
   // the others are tested one by one as before (a finite sum of finite values, or an overflow)
   const double clear2 = 0.81 * reach * reach;
   for (int i = 0; i < atom->nlocal && !bad; i++) {

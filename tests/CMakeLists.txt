@@ -156,7 +156,7 @@ foreach(src IN LISTS TOOL_TESTS)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
-# ---- Python and the docs as tests (issue 12) ----------------------------------------------------
+# ---- Python and the docs as tests ----------------------------------------------------
 # Debian's python3 (python3-numpy, python3-matplotlib from tools/setup.sh), with LAMMPS's own
 # Python module from the source tree the plugin is built against and its liblammps.so
 find_program(CEMENT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -182,7 +182,7 @@ add_test(NAME docs.extractor
           ${PROJECT_BINARY_DIR})
 set_tests_properties(docs.extractor PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
-# ---- benchmark smoke run (issue 7) ----------------------------------------------------------------
+# ---- benchmark smoke run ----------------------------------------------------------------
 # tools/run-benchmarks.sh --quick: the benchmark inputs run on tiny sizes and their logs are parsed
 # into a benchmarks page in the build folder. Fails only on a LAMMPS error or an unreadable log,
 # never on a timing.
@@ -192,7 +192,7 @@ add_test(NAME bench.quick
 set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 600
   ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
 
-# ---- the set-up itself (issue 11) -------------------------------------------------------------------
+# ---- the set-up itself -------------------------------------------------------------------
 # every script parses and passes shellcheck; and a first set-up's fetch of the LAMMPS source (the
 # Debian source package, its SHA256, its patches) into an empty cache, through the same code path
 # as tools/setup.sh on a fresh machine, without the build
@@ -231,7 +231,7 @@ if(CEMENT_TEST_IN_TREE)
     ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE};CEMENT_BUILD_DIR=${PROJECT_BINARY_DIR};LAMMPS_CEMENT_LAMMPS=${CEMENT_LAMMPS_VERSION};LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}")
 endif()
 
-# ---- the figures' outcomes as the paper tells them (issue 13) ----------------------------------
+# ---- the figures' outcomes as the paper tells them ----------------------------------
 # tools/scene_outcome.py: each figure's scene over an ensemble of 5 perturbed strikes; at least 4
 # of them must show the paper's outcome (doc/scenes.md, "The figures' outcomes"), at the scene's
 # timestep, at half of it, and on 2 MPI ranks. The classifier itself: tests/python/test_scene_outcome.py.

@@ -8,7 +8,7 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   lammps-cement bad-input suite (issue 11): the case files and the runner
+   lammps-cement bad-input suite: the case files and the runner
    shared by test_bad_input.cpp (1 rank, builder cases) and mpi_bad_input.cpp
    (2 ranks). The format of tests/bad_input/*.cases (also in
    tests/bad_input/README.md):

@@ -9,7 +9,7 @@
 
 /* ----------------------------------------------------------------------
    The set cement network whose history (captured rest lengths, states,
-   break counts) must survive data files and restarts (issue 3), shared by
+   break counts) must survive data files and restarts, shared by
    the serial test (test_bond_cement.cpp) and the 2-rank one
    (mpi_bond_cement.cpp): the script, the read-back recipe of
    doc/bond_cement.rst, and the bond-by-bond table to compare.

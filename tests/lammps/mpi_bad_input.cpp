@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// The bad-input suite (issue 11), 2-rank part: the cases of tests/bad_input/*.cases with
+// The bad-input suite, 2-rank part: the cases of tests/bad_input/*.cases with
 // `ranks: 2`, each in a LAMMPS instance on both ranks of MPI_COMM_WORLD (the serial ones are in
 // test_bad_input.cpp). Format and assertions: bad_input_runner.h, tests/bad_input/README.md.
 #include "bad_input_runner.h"

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// compute cement/dissipated on 1 and 2 MPI ranks (issue 7): the same ledger, link by link and
+// compute cement/dissipated on 1 and 2 MPI ranks: the same ledger, link by link and
 // pair by pair counted once whatever the ranks and the newton setting.
 // Run as `mpirun -np 2`: rank 0 first runs the scene alone (MPI_COMM_SELF), then both ranks
 // run it together.

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// Stability at the extremes on 2 MPI ranks (issue 7): 2500 cement bonds breaking in the same
+// Stability at the extremes on 2 MPI ranks: 2500 cement bonds breaking in the same
 // step are counted exactly once each, at the same step, on 1 rank and on 2 ranks, with
 // newton_bond on and off. The processor boundary is put between the two cemented layers, so
 // that every bond straddles it. Run as `mpirun -np 2`: rank 0 first runs the scene alone

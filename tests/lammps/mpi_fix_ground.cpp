@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// fix ground on 1 and 2 MPI ranks (issue 5): sliders that cross the processor boundary carry
+// fix ground on 1 and 2 MPI ranks: sliders that cross the processor boundary carry
 // their friction history with them and stop where the serial run stops, v0^2 / (2 mu_d g).
 // Run as `mpirun -np 2`: rank 0 first runs the scene alone (MPI_COMM_SELF), then both ranks
 // run it together.
@@ -127,7 +127,7 @@ TEST(FixGroundMPI, SerialRestartMidSlideContinuesOnTwoRanks)
 
 TEST(FixGroundMPI, FrictionLedgerNeverDecreasesAndSlidesSurviveSetupsOnTwoRanks)
 {
-  // issue 11 on two ranks: the friction ledger (summed over the ranks) never decreases, and a
+  // on two ranks: the friction ledger (summed over the ranks) never decreases, and a
   // run's set-up counts the sliders as sliding, as the step before it did
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);

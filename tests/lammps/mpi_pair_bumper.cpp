@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// pair_style bumper on 1 and 2 MPI ranks: the same trajectory (issue 4).
+// pair_style bumper on 1 and 2 MPI ranks: the same trajectory.
 // Run as `mpirun -np 2`: rank 0 first runs the scene alone (MPI_COMM_SELF), then both ranks
 // run it together; positions are compared atom by atom.
 #include "cement_test.h"

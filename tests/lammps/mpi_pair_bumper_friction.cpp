@@ -8,7 +8,7 @@
 ------------------------------------------------------------------------- */
 
 // pair_style bumper with friction on 1 and 2 MPI ranks: the same trajectory and the same ledger
-// (issue 14). The friction history of a pair lives in fix NEIGH_HISTORY and must follow its
+//. The friction history of a pair lives in fix NEIGH_HISTORY and must follow its
 // atoms across processors and neighbour-list rebuilds. Run as `mpirun -np 2`: rank 0 first runs
 // the scene alone (MPI_COMM_SELF), then both ranks run it together.
 #include "cement_test.h"

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// The bad-input suite (issue 11), serial part: every case of tests/bad_input/*.cases without
+// The bad-input suite, serial part: every case of tests/bad_input/*.cases without
 // `ranks: 2` (those run in mpi_bad_input.cpp), LAMMPS cases and builder cases (`command:`).
 // Each LAMMPS case runs in a fresh instance in a fresh temporary folder (its working directory),
 // with the index variable CASES = tests/bad_input; a case may write files there and corrupt them

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// LAMMPS-driven tests of bond_style viscoelastic (SPEC 1.1; issue 2).
+// LAMMPS-driven tests of bond_style viscoelastic (SPEC 1.1).
 #include "cement_test.h"
 
 #include "atom.h"
@@ -238,7 +238,7 @@ TEST(BondViscoelasticPlugin, LoadsFromPluginPathAndByName)
   EXPECT_THAT(out, HasSubstr("bond style plugin viscoelastic"));
 }
 
-// ---- issue 11: fix adapt and restart files are checked as bond_coeff is ---------------------------
+// ---- fix adapt and restart files are checked as bond_coeff is ---------------------------
 
 namespace {
 

@@ -8,7 +8,7 @@
 ------------------------------------------------------------------------- */
 
 // LAMMPS-driven tests of compute cement/dissipated and the dissipation ledgers of bond_style
-// viscoelastic and pair_style bumper (issue 7, the "energy error" of a scene):
+// viscoelastic and pair_style bumper (the "energy error" of a scene):
 // E_kin + E_pot + dissipated is constant up to the integration error, which shrinks with dt.
 #include "cement_test.h"
 

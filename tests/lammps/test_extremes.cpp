@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// Stability at the extremes (issue 7): behaviour asserted, never timing.
+// Stability at the extremes: behaviour asserted, never timing.
 //   - stiffnesses 1e-3 .. 1e9 N/m and masses 1e-6 .. 1 kg in one scene, at the advisor's timestep
 //   - zero-length links, coincident masses
 //   - an impact at 1000 m/s

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// fix dt/advisor: the stable-timestep advisor and the non-finite guard (issue 7).
+// fix dt/advisor: the stable-timestep advisor and the non-finite guard.
 #include "cement_test.h"
 
 #include "gmock/gmock.h"
@@ -163,7 +163,7 @@ TEST_F(FixDtAdvisor, BadInput)
               HasSubstr("does not expose a stiffness 'kn'"));
 }
 
-// ---- issue 11: nothing to advise on; stiffnesses that are not finite numbers ---------------------
+// ---- nothing to advise on; stiffnesses that are not finite numbers ---------------------
 
 TEST(FixDtAdvisorRuns, NothingToAdviseOnWarnsOnce)
 {
@@ -286,7 +286,7 @@ TEST(FixDtAdvisorRuns, Figure15WallWarnedAt2e4NotAtItsTimestep)
 {
   // inputs/fig15_lego_wall.in (links 1.8 times critical, gamma 1.8 N s/m on 1 g masses): it blows up
   // at dt = 2e-4 s in the first row's settling (ScenesFarAboveTheLimitStopWithTheCause); the
-  // advisor warns there, and not at the scene's 1e-4 (5e-5 before issue 16). Short settling and
+  // advisor warns there, and not at the scene's 1e-4 (5e-5 before 22 Dec 2026). Short settling and
   // strike: only the set-ups' warnings are looked at.
   auto scene = [&](const std::string &dt, const std::string &tag) {
     return "variable dt index " + dt + "\nvariable frames index 0\nvariable t_strike index 0.002\n"

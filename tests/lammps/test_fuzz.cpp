@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// The bad-input fuzzer (issue 11): random coefficient and argument lines of every style and fix
+// The bad-input fuzzer: random coefficient and argument lines of every style and fix
 // of the package (bond_coeff cement/viscoelastic and under hybrid, bond_style cement, pair_style
 // and pair_coeff bumper, fix ground, fix dt/advisor, the two computes: valid-looking and garbage
 // tokens, extreme numbers), and restart and data files of three scenes with bytes flipped,
@@ -1531,7 +1531,7 @@ TEST(FuzzFiles, DataPackageSections) { fuzz_family("data_package"); }
 TEST(FuzzFiles, DataTruncated) { fuzz_family("data_truncate"); }
 TEST(FuzzFiles, DataAnyBytes) { fuzz_family("data_anywhere"); }
 
-// at least 2000 cases (issue 11), and how long they took (printed; not asserted: the machine is
+// at least 2000 cases, and how long they took (printed; not asserted: the machine is
 // shared)
 TEST(FuzzSummary, AtLeast2000Cases)
 {

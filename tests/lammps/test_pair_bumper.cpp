@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// LAMMPS-driven tests of pair_style bumper (SPEC 1.3; issue 4).
+// LAMMPS-driven tests of pair_style bumper (SPEC 1.3).
 #include "cement_test.h"
 
 #include "bumper.h"
@@ -492,7 +492,7 @@ TEST_F(PairBumper, BadInputClearErrors)
   EXPECT_THAT(error_of("run 0"), HasSubstr("All pair coeffs are not set"));
 }
 
-// ---- issue 11: fix adapt, restart files and derived quantities are checked as pair_coeff is ------
+// ---- fix adapt, restart files and derived quantities are checked as pair_coeff is ------
 
 TEST_F(PairBumper, FixAdaptCheckedAsPairCoeff)
 {

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// The dry-stone wall (issue 14): inputs/dry_stone_wall.in, the Lego wall of Figure 15 without
+// The dry-stone wall: inputs/dry_stone_wall.in, the Lego wall of Figure 15 without
 // cement, held by its weight and the dry friction of pair_style bumper between the masses of its
 // blocks. It stands under gravity; the same wall on ice (no friction between the blocks)
 // collapses; struck like Figure 15, blocks are knocked off and stop. Outcomes from the script's

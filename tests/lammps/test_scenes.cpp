@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// The paper's column scenes (Luciani & Godard 1997, Figures 11, 12, 13; issue 6): the full
+// The paper's column scenes (Luciani & Godard 1997, Figures 11, 12, 13): the full
 // scripts inputs/column.in (via the fig1x.in cements) run in the LAMMPS library, and the
 // outcomes are asserted from the counted fragments (bond-connected pieces, compute
 // cement/fragments bonds: aggregate/atom's IDs): Figure 11 stays in one piece, Figure 12

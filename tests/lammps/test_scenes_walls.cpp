@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// The paper's walls (Luciani & Godard 1997, Figures 14 and 15; issue 6): the full scripts
+// The paper's walls (Luciani & Godard 1997, Figures 14 and 15): the full scripts
 // inputs/fig14_hexa_wall.in and inputs/fig15_lego_wall.in (both through inputs/scene_wall.in)
 // run in the LAMMPS library; the outcomes are measured and asserted: Figure 14 (hexa wall, no
 // foundations, frictionless ground) slides and rotates about the vertical on impact, and stands

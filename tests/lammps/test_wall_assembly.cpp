@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// Walls built by physical assembly (issue 13, inputs/wall_assembly.in through
+// Walls built by physical assembly (inputs/wall_assembly.in through
 // inputs/scene_wall.in -var construction assembled): a small Lego wall (2 rows x 3 atoms) is
 // built row by row, each row settling on bumpers and the ground before its cement is set; then
 // it stands 0.2 s under gravity without the projectile. Asserted: no cement bond breaks (1 and 2

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
-# Every shell script of the project parses (bash -n) and passes shellcheck (issue 11).
+# Every shell script of the project parses (bash -n) and passes shellcheck.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 mapfile -t scripts < <(ls tools/*.sh tools/bench/*.sh tests/setup/*.sh tests/intree/*.sh .ci/run)

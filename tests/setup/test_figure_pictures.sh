@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
-# tools/figure_pictures.sh works (issue 13): on short strikes of a column (Figure 12) and a wall
+# tools/figure_pictures.sh works: on short strikes of a column (Figure 12) and a wall
 # (Figure 15) it writes the panels picture and an animated GIF of more than one frame, its panels
 # after the run's end are left out with a warning, and bad input stops it with a named error.
 #

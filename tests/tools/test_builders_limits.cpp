@@ -8,7 +8,7 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   lammps-cement: the builders' limits (issue 11). Large atoms are relaxed
+   lammps-cement: the builders' limits. Large atoms are relaxed
    and checked with sparse matrices (and agree with the dense path where
    both run); what cannot fit is refused at once with the memory it would
    need; files are written whole or not at all (an older file stays byte

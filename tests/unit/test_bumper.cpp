@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// Kernel tests for the visco-elastic bumper (SPEC 1.3; issue 4), no LAMMPS involved.
+// Kernel tests for the visco-elastic bumper (SPEC 1.3), no LAMMPS involved.
 #include "bumper.h"
 
 #include "gtest/gtest.h"
@@ -189,7 +189,7 @@ TEST(Bumper, Mixing)
 
 TEST(Bumper, MixingNeverOverflowsFiniteValues)
 {
-  // issue 11: 2 k1 k2 / (k1 + k2) overflowed to inf for k = 1e200 per type
+  // 2 k1 k2 / (k1 + k2) overflowed to inf for k = 1e200 per type
   EXPECT_DOUBLE_EQ(bumper_mix_series(1e200, 1e200), 1e200);
   EXPECT_DOUBLE_EQ(bumper_mix_series(1e200, 3e200), 1.5e200);
   const double big = std::numeric_limits<double>::max();

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// Kernel tests of the bumper's dry friction (issue 14): bumper_friction_pair() is the ground's
+// Kernel tests of the bumper's dry friction: bumper_friction_pair() is the ground's
 // contact law on the relative motion of two masses, the same normal force as the bumper, the
 // history equal and opposite seen from the other mass, and the mixing rules.
 #include "bumper.h"

@@ -7,7 +7,7 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// Kernel tests of the ground contact and its stick/slip update (SPEC 1.4; issue 5).
+// Kernel tests of the ground contact and its stick/slip update (SPEC 1.4).
 #include "ground_contact.h"
 
 #include "gtest/gtest.h"
@@ -219,7 +219,7 @@ TEST(GroundContact, DtLimit)
 
 TEST(GroundContact, TouchDownWhileSlidingStoresNoDashpotForce)
 {
-  // issue 11: with the anchor set to -(Ft + gamma_t vt)/kt a mass touching down at 2 m/s
+  // with the anchor set to -(Ft + gamma_t vt)/kt a mass touching down at 2 m/s
   // stored the dashpot's 40 N in the spring (8 J at kt = 100); now the spring holds at most
   // mu_d Fn, never more than the motion stretched it, and the slider's dissipation is >= 0 at
   // every step

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
-"""Scan of the column scenes' knobs (issue 13): for each setting (a list of -var name value),
+"""Scan of the column scenes' knobs: for each setting (a list of -var name value),
 runs tools/scene_outcome.py ensemble for Figure 12 and 13 and the same ensemble with cement fig11
 (Figure 11: must stay 1 piece, < 5 % broken), one LAMMPS process at a time, and prints one line:
 

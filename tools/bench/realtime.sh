@@ -1,6 +1,6 @@
 #!/bin/bash
 # SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
-# Real time (issue 16): every shipped scene of the paper (inputs/fig11.in .. fig15_lego_wall.in) on
+# Real time: every shipped scene of the paper (inputs/fig11.in .. fig15_lego_wall.in) on
 # 1 MPI rank, its strike's run only (the last run of the scene): LAMMPS's loop-time breakdown
 # (Pair, Bond, Neigh, Comm, Output, Modify, Other, in % of the loop), the neighbour-list builds,
 # the simulated seconds per CPU second and per wall-clock second, and the outcome (broken bonds,
