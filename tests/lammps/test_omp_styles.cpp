@@ -209,8 +209,9 @@ TEST(OmpStyles, TheLedgerHoldsFixGroundPlainAndOmp)
   for (const bool omp : {false, true}) {
     if (omp && !have_openmp()) continue;
     auto *lmp = make_lammps();
+    // (on_the_ground() defines compute d, cement/dissipated)
     commands(lmp, (omp ? "package omp 2\nsuffix omp\n" : "") + on_the_ground("plane z 0") +
-                      "compute d all cement/dissipated\nrun 300 post no");
+                      "run 300 post no");
     const double ground = equal(lmp, "f_floor[5]+f_floor[6]");
     EXPECT_GT(ground, 0.0);
     EXPECT_NEAR(equal(lmp, "c_d[4]"), ground, 1e-12 * ground) << (omp ? "omp" : "plain");
