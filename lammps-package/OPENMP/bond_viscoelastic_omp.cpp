@@ -39,7 +39,6 @@ void BondViscoelasticOMP::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
   const int inum = neighbor->nbondlist;
-  power_thr.reset(nthreads);
   tally_thr.assign(nthreads, Tally());
 
 #if defined(_OPENMP)
@@ -71,19 +70,22 @@ void BondViscoelasticOMP::compute(int eflag, int vflag)
         else power = damped ? eval_thr<0, 0, 0, 1>(ifrom, ito, tally, thr) : eval_thr<0, 0, 0, 0>(ifrom, ito, tally, thr);
       }
     }
-    power_thr[tid] = power;
+    tally.power = power;
     thr->timer(Timer::BOND);
     reduce_thr(this, eflag, vflag, thr);
   }
 
-  // the global tallies in thread order (the per-atom ones ThrOMP's reduce_thr() summed)
+  // the global tallies and the dashpots' power in thread order (the per-atom tallies ThrOMP's
+  // reduce_thr() summed)
+  double power = 0.0;
   for (const auto &t : tally_thr) {
+    power += t.power;
     if (eflag_global) energy += t.energy;
     if (vflag_global)
       for (int m = 0; m < 6; ++m) virial[m] += t.virial[m];
   }
   if (update->whichflag == 1)
-    ledger.add(power_thr.sum(), update->setupflag ? 0.0 : update->dt * dt_level);
+    ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
 }
 
 /* ----------------------------------------------------------------------

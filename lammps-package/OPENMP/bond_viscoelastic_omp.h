@@ -17,7 +17,6 @@ BondStyle(viscoelastic/omp,BondViscoelasticOMP);
 #define LMP_BOND_VISCOELASTIC_OMP_H
 
 #include "bond_viscoelastic.h"
-#include "cement_thr.h"
 #include "thr_omp.h"
 
 #include <vector>
@@ -26,7 +25,7 @@ namespace LAMMPS_NS {
 
 // bond_style viscoelastic on OpenMP threads, as LAMMPS's OPENMP bond styles: each thread takes a
 // contiguous share of the bond list, its forces and tallies are reduced by ThrOMP, the dashpots'
-// power summed in thread order for the ledger.
+// power (in the thread's Tally) summed in thread order for the ledger.
 class BondViscoelasticOMP : public BondViscoelastic, public ThrOMP {
  public:
   BondViscoelasticOMP(class LAMMPS *);
@@ -36,12 +35,12 @@ class BondViscoelasticOMP : public BondViscoelastic, public ThrOMP {
   // what one thread tallies itself: ThrOMP tallies central bond forces only, and the damping of
   // a zero-length link is not central (Bond::ev_tally_xyz())
   struct Tally {
+    double power = 0.0;    // of the thread's dashpots
     double energy = 0.0, virial[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     double *eatom = nullptr;     // this thread's share of the per-atom arrays (as ThrOMP lays
     double **vatom = nullptr;    // them out: thread tid at tid * nall)
   };
   std::vector<Tally> tally_thr;
-  CementThr::PerThread power_thr;
 
   template <int EVFLAG, int EFLAG, int NEWTON_BOND, int DAMPED>
   double eval_thr(int ifrom, int ito, Tally &tally, ThrData *thr);
