@@ -50,7 +50,7 @@ void BondViscoelasticOMP::compute(int eflag, int vflag)
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
-    Tally &tally = tally_thr[tid];
+    Tally tally;  // on the thread's own stack, stored once below (the entries share cache lines)
     if (eflag_atom) tally.eatom = eatom + tid * nall;
     if (vflag_atom) tally.vatom = vatom + tid * nall;
 
@@ -71,6 +71,7 @@ void BondViscoelasticOMP::compute(int eflag, int vflag)
       }
     }
     tally.power = power;
+    tally_thr[tid] = tally;
     thr->timer(Timer::BOND);
     reduce_thr(this, eflag, vflag, thr);
   }

@@ -44,7 +44,11 @@ void FixGroundOMP::ground_forces(bool setup)
     const int idelta = 1 + nlocal / nthreads;
     const int ifrom = tid * idelta;
     const int ito = (ifrom + idelta > nlocal) ? nlocal : ifrom + idelta;
-    ground_range(setup, ifrom, ito, sums_thr[tid]);
+    // summed on the thread's own stack and stored once: the threads' entries of sums_thr share
+    // cache lines, which per-contact updates would make the threads fight over
+    RangeSums mine;
+    ground_range(setup, ifrom, ito, mine);
+    sums_thr[tid] = mine;
   }
 
   RangeSums sums;

@@ -46,7 +46,9 @@ void PairBumperOMP::compute(int eflag, int vflag)
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
     ThrTally tally{this, thr};
-    loop(ifrom, ito, thr->get_f(), tally, sums_thr[tid]);
+    LoopSums mine;  // on the thread's own stack, stored once (the entries share cache lines)
+    loop(ifrom, ito, thr->get_f(), tally, mine);
+    sums_thr[tid] = mine;
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }
