@@ -32,6 +32,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
@@ -41,6 +42,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 using namespace LAMMPS_NS;
 using namespace CementKernel;
@@ -57,6 +59,30 @@ static const char cite_cement[] =
     " year =      {1997},\n"
     " note =      {HAL Id: hal-00491654}\n"
     "}\n\n";
+
+namespace {
+// a cement bond (slot m of owned atom i) whose partner this processor does not own: measured,
+// around the ring, by the processor that owns the partner (r stays 0 where none does)
+struct FarBond {
+  int i, m;
+  tagint partner;
+  double x[3], r;
+};
+
+void measure_far_bonds(int n, char *cbuf, void *ptr)
+{
+  auto *lmp = static_cast<LAMMPS *>(ptr);
+  auto *bonds = reinterpret_cast<FarBond *>(cbuf);
+  double **x = lmp->atom->x;
+  for (int e = 0; e < n; e++) {
+    const int j = lmp->atom->map(bonds[e].partner);
+    if (j < 0 || j >= lmp->atom->nlocal) continue;
+    double del[3] = {bonds[e].x[0] - x[j][0], bonds[e].x[1] - x[j][1], bonds[e].x[2] - x[j][2]};
+    CementCompat::minimum_image(lmp->domain, del);
+    bonds[e].r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+  }
+}
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -353,6 +379,7 @@ void BondCement::check_history()
 
 void BondCement::settings(int narg, char **arg)
 {
+  if (auto *hybrid = dynamic_cast<BondHybrid *>(force->bond)) check_hybrid_partners(hybrid, narg, arg);
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "mode") == 0) {
@@ -390,6 +417,35 @@ void BondCement::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
+   under bond_style hybrid every sub-style must keep broken bonds as type 0
+   (partial_flag), else BondHybrid::flags() stops with "Cannot hybridize
+   bond styles with different topology settings" at the end of its
+   settings(), before any init: the cement's own settings() is the last hook
+   before it. The sub-styles before the cement exist; those after it are
+   made for a moment from the rest of the command line (BondHybrid passes
+   each sub-style a pointer into that line)
+------------------------------------------------------------------------- */
+
+void BondCement::check_hybrid_partners(BondHybrid *hybrid, int narg, char **arg)
+{
+  std::string lacking;
+  for (int m = 0; m < hybrid->nstyles && lacking.empty(); m++)
+    if (!hybrid->styles[m]->partial_flag) lacking = hybrid->keywords[m];
+  const Input *in = lmp->input;
+  if (in->arg && arg >= in->arg && arg + narg <= in->arg + in->narg)
+    for (char **a = arg + narg; a < in->arg + in->narg && lacking.empty(); a++) {
+      if (!force->bond_map->count(*a) || utils::strmatch(*a, "^cement")) continue;
+      int sflag;
+      const std::unique_ptr<Bond> other(force->new_bond(*a, 1, sflag));
+      if (other && !other->partial_flag) lacking = *a;
+    }
+  if (!lacking.empty())
+    error->all(FLERR, "Bond cement: bond_style hybrid cannot mix the cement with {}, which does not "
+               "keep broken bonds as type 0 (partial_flag): for springs use bond_style viscoelastic "
+               "with gamma 0 (its k is twice harmonic's K)", lacking);
+}
+
+/* ----------------------------------------------------------------------
    bond_coeff T zones|nodes|file ... (CementCoeffs::parse)
 ------------------------------------------------------------------------- */
 
@@ -401,15 +457,10 @@ void BondCement::coeff(int narg, char **arg)
   int ilo, ihi;
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
   const CementLaw p = CementCoeffs(lmp).parse(narg, arg);
-
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++) {
+  for (int i = ilo; i <= ihi; i++) {    // utils::bounds() refuses an empty range
     law[i] = p;
     setflag[i] = 1;
-    count++;
   }
-  if (count == 0)
-    error->all(FLERR, "Bond cement: bond_coeff {}: no bond types", arg[0]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -443,6 +494,7 @@ void BondCement::init_style()
   init_history();
   prepare_fast_paths();
   check_break_distances();
+  if (update->whichflag == 2) breaks.start_minimize();
 }
 
 /* ----------------------------------------------------------------------
@@ -472,7 +524,7 @@ void BondCement::init_history()
     fix_bond_history->restored = false;
   }
   fix_bond_history->data.import();
-  fix_bond_history->data.check_history();
+  fix_bond_history->data.check_history(stateless);
 
   int anyset = 0;
   for (int i = 1; i <= atom->nbondtypes; i++)
@@ -509,32 +561,54 @@ void BondCement::prepare_fast_paths()
 }
 
 /* ----------------------------------------------------------------------
-   the largest rest length of each set law's bonds (captured, or their
-   length now), then every law's break distance r2: not absurd, and within
-   the ghost cutoff, so that no bond goes missing before it breaks
+   every intact cement bond's length now (a partner owned by another
+   processor is measured there): the largest rest length of each set law's
+   bonds (captured, or their length now) into r0_max, the longest bond
+   {length, ID, ID, type} into longest; this processor's
+------------------------------------------------------------------------- */
+
+void BondCement::measure_bonds(double *longest)
+{
+  for (double &r0 : r0_max) r0 = 0.0;
+  const auto take = [&](int i, int m, double r) {
+    const int type = atom->bond_type[i][m];
+    if (law[type].set) r0_max[type] = MAX(r0_max[type], rest_length(i, m, type, r));
+    if (r <= longest[0]) return;
+    longest[0] = r;
+    longest[1] = static_cast<double>(MIN(atom->tag[i], atom->bond_atom[i][m]));
+    longest[2] = static_cast<double>(MAX(atom->tag[i], atom->bond_atom[i][m]));
+    longest[3] = type;
+  };
+  double **x = atom->x;
+  std::vector<FarBond> far;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      const int type = atom->bond_type[i][m];
+      if (type <= 0 || !setflag[type]) continue;
+      const int j = atom->map(atom->bond_atom[i][m]);
+      if (j < 0 || j >= atom->nlocal) {
+        far.push_back({i, m, atom->bond_atom[i][m], {x[i][0], x[i][1], x[i][2]}, 0.0});
+        continue;
+      }
+      double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      CementCompat::minimum_image(domain, del);
+      take(i, m, sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]));
+    }
+  comm->ring(far.size(), sizeof(FarBond), far.data(), 0, measure_far_bonds, far.data(),
+             (void *) lmp);
+  for (const FarBond &b : far) take(b.i, b.m, b.r);
+}
+
+/* ----------------------------------------------------------------------
+   every law's break distance r2: not absurd, and within the ghost cutoff, so
+   that no bond goes missing before it breaks; then every bond's length
 ------------------------------------------------------------------------- */
 
 void BondCement::check_break_distances()
 {
   const int ntypes = atom->nbondtypes;
-  for (double &r0 : r0_max) r0 = 0.0;
-  if (fix_bond_history) {
-    double **x = atom->x;
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int m = 0; m < atom->num_bond[i]; m++) {
-        const int type = atom->bond_type[i][m];
-        if (type <= 0 || !setflag[type] || !law[type].set) continue;
-        double r = 0.0;
-        if (fix_bond_history->get_atom_value(i, m, 1) == 0.0) {    // not yet set
-          const int j = atom->map(atom->bond_atom[i][m]);
-          if (j < 0) continue;
-          double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-          CementCompat::minimum_image(domain, del);
-          r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
-        }
-        r0_max[type] = MAX(r0_max[type], rest_length(i, m, type, r));
-      }
-  }
+  double longest[4] = {0.0, 0.0, 0.0, 0.0};
+  measure_bonds(longest);
   MPI_Allreduce(MPI_IN_PLACE, r0_max.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
 
   // a break distance a thousand times the box is a mistake of units or of a value, and LAMMPS,
@@ -554,13 +628,27 @@ void BondCement::check_break_distances()
     }
   }
 
-  // a bond must not go missing before it breaks: its partner must stay within the ghost cutoff
+  // a bond must not go missing before it breaks: its partner must stay within the ghost cutoff.
+  // Beyond it, the partner is missing on the other processor (LAMMPS's "Bond atom missing in
+  // image check"), or on one processor in a periodic box the bond finds a wrong image of it
   if (comm->nprocs == 1 && !domain->xperiodic && !domain->yperiodic && !domain->zperiodic) return;
   const double cut = ghost_cutoff();
   if (r2max > cut)
     error->all(FLERR, "Bond cement: bond type {} breaks at r2 = {:.8g}, beyond the ghost atom "
                "cutoff {:.8g}: use 'comm_modify cutoff {:.8g}' (or larger)", tmax, r2max, cut,
                r2max + neighbor->skin);
+  if (update->whichflag == 0) return;    // the lengths at a run's set-up, not at write_data
+  struct {
+    double r;
+    int rank;
+  } mine{longest[0], comm->me}, all{0.0, 0};
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  if (all.r <= cut) return;
+  MPI_Bcast(longest, 4, MPI_DOUBLE, all.rank, world);
+  error->all(FLERR, "Bond cement: bond {:.0f}-{:.0f} (type {:.0f}) is {:.8g} long at the set-up, "
+             "beyond the ghost atom cutoff {:.8g} (its atoms would miss each other): use "
+             "'comm_modify cutoff {:.8g}' (or larger)", longest[1], longest[2], longest[3], longest[0], cut,
+             longest[0] + neighbor->skin);
 }
 
 /* ----------------------------------------------------------------------

@@ -193,6 +193,8 @@ class BondCement : public Bond {
   enum { NOT_A_BOND = 0, BONDED = 1, BROKEN = 2 };
   int rest_length_of(int i, int j, int type, double &r0);
   double ghost_cutoff();
+  void measure_bonds(double *longest);
+  void check_hybrid_partners(class BondHybrid *hybrid, int narg, char **arg);
 };
 
 }    // namespace LAMMPS_NS

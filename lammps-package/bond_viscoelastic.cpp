@@ -15,7 +15,7 @@
 
 #include "bond_viscoelastic.h"
 
-#include "cement_checks.h"
+#include "range_checks.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -176,9 +176,9 @@ void BondViscoelastic::validate(const std::string &who, double k_one, double r0_
   auto shown = [&](int m, double value) {
     return text ? std::string(text[m]) : fmt::format("{}", value);
   };
-  CementCheck::finite_nonnegative(error, FLERR, who, "k", k_one, shown(0, k_one));
-  CementCheck::finite_nonnegative(error, FLERR, who, "r0", r0_one, shown(1, r0_one));
-  CementCheck::finite_nonnegative(error, FLERR, who, "gamma", gamma_one, shown(2, gamma_one));
+  RangeCheck::finite_nonnegative(error, FLERR, who, "k", k_one, shown(0, k_one));
+  RangeCheck::finite_nonnegative(error, FLERR, who, "r0", r0_one, shown(1, r0_one));
+  RangeCheck::finite_nonnegative(error, FLERR, who, "gamma", gamma_one, shown(2, gamma_one));
 }
 
 /* ----------------------------------------------------------------------

@@ -207,6 +207,24 @@ void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
   records->add(row);
 }
 
+/* ---------------------------------------------------------------------- */
+
+void CementBreaks::start_minimize()
+{
+  nbroken_before_minimize = count[1] + count[2] + count[3] + count[4];
+}
+
+void CementBreaks::end_minimize()
+{
+  const double mine = count[1] + count[2] + count[3] + count[4] - nbroken_before_minimize;
+  double nbroken = 0.0;
+  MPI_Allreduce(&mine, &nbroken, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (nbroken > 0.0 && comm->me == 0)
+    error->warning(FLERR, "Bond cement: {:.0f} cement bonds broke during minimize, for ever, on no "
+                   "path the masses would take: minimize before the cement is set, or relax with "
+                   "a damped run", nbroken);
+}
+
 /* ----------------------------------------------------------------------
    the format (NCOUNTS + WITH_RECORDS), the counts, the number of records
    twice (n, -n-1: a corrupt count is told before it is used), the records

@@ -63,6 +63,11 @@ class CementBreaks : protected Pointers {
   // owned copies of lo and hi, counted and recorded once over all processors
   void break_bond(int lo, int hi, int type, int from_zone);
 
+  // the breaks of a minimization: counted from its init, warned about at its end (they are
+  // irreversible, but a minimization is no path the masses take)
+  void start_minimize();
+  void end_minimize();
+
   // The counts (summed over all processors) and the records not yet released (gathered) as the
   // values of a restart record: collective, the values on processor 0. Fix CEMENT_HISTORY
   // writes them (Bond::write_restart() runs on processor 0 only, which cannot sum them) and
@@ -79,6 +84,7 @@ class CementBreaks : protected Pointers {
   char *id_records;    // the user's store/local fix-ID
   int records_every;
   class FixCementBreakRecords *records;
+  double nbroken_before_minimize = 0.0;
   int special;
   char *id_dummy_special, *id_special;
   class FixUpdateSpecialBonds *fix_special;

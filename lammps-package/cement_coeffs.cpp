@@ -9,7 +9,7 @@
 
 #include "cement_coeffs.h"
 
-#include "cement_checks.h"
+#include "range_checks.h"
 #include "comm.h"
 #include "error.h"
 #include "potential_file_reader.h"
@@ -177,7 +177,7 @@ void CementCoeffs::parse_keywords(CementLaw &p, int narg, char **arg, int iarg,
       p.relative = (strcmp(val, "relative") == 0);
     } else if (key == "gamma") {
       p.gamma = utils::numeric(FLERR, val, false, lmp);
-      CementCheck::finite_nonnegative(error, FLERR, who, "gamma", p.gamma, val);
+      RangeCheck::finite_nonnegative(error, FLERR, who, "gamma", p.gamma, val);
     } else {
       error->all(FLERR, "{}: keyword {} is unknown or not allowed here (allowed: {}{}gamma)", who,
                  key, allow_r0 ? "r0, " : "", allow_widths ? "widths, " : "");
@@ -192,11 +192,11 @@ void CementCoeffs::check(const CementLaw &p, const std::string &who)
   const auto shown = [](double value) { return fmt::format("{}", value); };
   if (p.kind == CementLaw::ZONES) {
     const CementZones &z = p.zones;
-    CementCheck::finite_nonnegative(error, FLERR, who, "k1", z.k1, shown(z.k1));
-    CementCheck::finite_nonnegative(error, FLERR, who, "k2", z.k2, shown(z.k2));
-    CementCheck::finite_nonnegative(error, FLERR, who, "k3", z.k3, shown(z.k3));
-    CementCheck::finite_positive(error, FLERR, who, "z2", z.z2, shown(z.z2));
-    CementCheck::finite_nonnegative(error, FLERR, who, "z3", z.z3, shown(z.z3));
+    RangeCheck::finite_nonnegative(error, FLERR, who, "k1", z.k1, shown(z.k1));
+    RangeCheck::finite_nonnegative(error, FLERR, who, "k2", z.k2, shown(z.k2));
+    RangeCheck::finite_nonnegative(error, FLERR, who, "k3", z.k3, shown(z.k3));
+    RangeCheck::finite_positive(error, FLERR, who, "z2", z.z2, shown(z.z2));
+    RangeCheck::finite_nonnegative(error, FLERR, who, "z3", z.z3, shown(z.z3));
   } else if (p.kind == CementLaw::NODES) {
     if (p.nodes.n < 2 || p.nodes.n > CEMENT_MAX_NODES)
       error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", who, p.nodes.n,
@@ -217,7 +217,7 @@ void CementCoeffs::check(const CementLaw &p, const std::string &who)
     error->all(FLERR, "{}: set flag {} is out of range (must be 0 or 1)", who, p.set);
   if (!std::isfinite(p.r0) || p.r0 < 0.0)
     error->all(FLERR, "{}: r0 = {} is out of range (must be >= 0 or 'set')", who, p.r0);
-  CementCheck::finite_nonnegative(error, FLERR, who, "gamma", p.gamma, shown(p.gamma));
+  RangeCheck::finite_nonnegative(error, FLERR, who, "gamma", p.gamma, shown(p.gamma));
   if (!p.set && p.relative && p.r0 == 0.0)
     error->all(FLERR, "{}: r0 = 0 with relative widths gives zones of width 0 (the bond is born "
                "broken): give r0 > 0, r0 set, or absolute widths", who);

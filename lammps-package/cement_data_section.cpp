@@ -176,15 +176,19 @@ void CementDataSection::import()
 
 /* ---------------------------------------------------------------------- */
 
-void CementDataSection::check_history()
+void CementDataSection::check_history(int stateless)
 {
   std::string problem;
+  bigint nseparated = 0;
   for (int i = 0; i < atom->nlocal && problem.empty(); i++)
     for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
       const int type = atom->bond_type[i][m];
       if (type <= 0 || !history->setflag[type]) continue;
       const double r0 = history->get_atom_value(i, m, 0);
       const double state = history->get_atom_value(i, m, 1);
+      if (!stateless && state > CEMENT_SEPARATED &&
+          (force->newton_bond || atom->tag[i] < atom->bond_atom[i][m]))
+        nseparated++;
       if (!std::isfinite(r0) || r0 < 0.0 || !cement_state_valid(state))
         problem = fmt::format("Bond cement: the bond {}-{} (type {}) has rest length {} and state "
                               "{} in its history (expected r0 >= 0, state 0 to 4 or 11 to 14): "
@@ -192,6 +196,15 @@ void CementDataSection::check_history()
                               r0, state);
     }
   error_all_from_any(lmp, problem);
+
+  // a separated state comes from mode stateless (a data file's Cement Bonds sections): in mode
+  // irreversible such a bond breaks at its next evaluation if beyond r2, else it holds again
+  bigint nall = 0;
+  MPI_Allreduce(&nseparated, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall && comm->me == 0)
+    error->warning(FLERR, "Bond cement: {} bonds hold a separated state of mode stateless, read "
+                   "into mode irreversible: each breaks if beyond r2, else holds again; keep "
+                   "'mode stateless' to keep them separated", nall);
 }
 
 /* ----------------------------------------------------------------------

@@ -48,8 +48,9 @@ class CementDataSection : protected Pointers {
   // the rows of every section read by read_data, into the history (collective)
   void import();
   // every rest length and state the history holds is usable (collective): a corrupt restart
-  // file is an error naming the bond, not a crash
-  void check_history();
+  // file is an error naming the bond, not a crash; a separated state in mode irreversible
+  // (`stateless` 0) a warning
+  void check_history(int stateless);
 
  private:
   class FixBondHistory *history;

@@ -14,7 +14,7 @@
 
 #include "contact_friction.h"
 
-#include "cement_checks.h"
+#include "range_checks.h"
 #include "error.h"
 #include "lammps.h"
 #include "utils.h"
@@ -61,7 +61,7 @@ void CementContact::check_friction(Error *error, const std::string &who, double 
   const double value[NFRICTION] = {kt, gamma_t, mu_s, mu_d};
   auto shown = [&](int m) { return text ? text[m] : fmt::format("{}", value[m]); };
   for (int m = 0; m < NFRICTION; m++)
-    CementCheck::finite_nonnegative(error, FLERR, who, KEYWORDS[m], value[m], shown(m));
+    RangeCheck::finite_nonnegative(error, FLERR, who, KEYWORDS[m], value[m], shown(m));
   if (mu_d > mu_s)
     error->all(FLERR, "{}: mu_d = {} exceeds mu_s = {}: dynamic friction must not exceed static",
                who, shown(MU_D), shown(MU_S));

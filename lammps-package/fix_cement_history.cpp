@@ -15,6 +15,7 @@
 #include "comm.h"
 #include "error.h"
 #include "neighbor.h"
+#include "update.h"
 
 using namespace LAMMPS_NS;
 
@@ -77,6 +78,7 @@ void FixCementHistory::post_run()
 {
   update_wd_section();
   if (set_report) set_report->report("run");
+  if (breaks && update->whichflag == 2) breaks->end_minimize();
 }
 
 /* ----------------------------------------------------------------------

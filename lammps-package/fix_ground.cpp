@@ -18,7 +18,7 @@
 
 #include "fix_ground.h"
 
-#include "cement_checks.h"
+#include "range_checks.h"
 #include "contact_friction.h"
 #include "contact_ledger.h"
 
@@ -213,7 +213,7 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
 }
 
 /* ----------------------------------------------------------------------
-   the one range check of a number, with the package's message (cement_checks.h):
+   the one range check of a number, with the package's message (range_checks.h):
    finite and > 0 (strict) or >= 0; where = nullptr for the command, else the
    source of the value
 ------------------------------------------------------------------------- */
@@ -224,8 +224,8 @@ void FixGround::check_range(const char *name, double value, const char *text, bo
   const std::string who =
       where ? fmt::format("Fix ground {} ({})", id, where) : std::string("Fix ground");
   const std::string shown = text ? std::string(text) : fmt::format("{}", value);
-  if (strict) CementCheck::finite_positive(error, FLERR, who, name, value, shown);
-  else CementCheck::finite_nonnegative(error, FLERR, who, name, value, shown);
+  if (strict) RangeCheck::finite_positive(error, FLERR, who, name, value, shown);
+  else RangeCheck::finite_nonnegative(error, FLERR, who, name, value, shown);
 }
 
 /* ----------------------------------------------------------------------

@@ -18,7 +18,7 @@
 
 #include "bumper.h"
 #include "contact_ledger.h"
-#include "cement_checks.h"
+#include "range_checks.h"
 #include "cement_compat.h"
 #include "contact_friction.h"
 #include "hybrid_substyles.h"
@@ -310,10 +310,10 @@ void PairBumper::validate(const std::string &who, double k_one, double L_one, do
   auto shown = [&](int m, double value) {
     return text ? std::string(text[m]) : fmt::format("{}", value);
   };
-  CementCheck::finite_nonnegative(error, FLERR, who, "k", k_one, shown(0, k_one));
-  CementCheck::finite_positive(error, FLERR, who, "L", L_one, shown(1, L_one));
-  CementCheck::finite_nonnegative(error, FLERR, who, "gamma", gamma_one, shown(2, gamma_one));
-  CementCheck::finite_positive(error, FLERR, who, "cutoff", cut_one, shown(3, cut_one));
+  RangeCheck::finite_nonnegative(error, FLERR, who, "k", k_one, shown(0, k_one));
+  RangeCheck::finite_positive(error, FLERR, who, "L", L_one, shown(1, L_one));
+  RangeCheck::finite_nonnegative(error, FLERR, who, "gamma", gamma_one, shown(2, gamma_one));
+  RangeCheck::finite_positive(error, FLERR, who, "cutoff", cut_one, shown(3, cut_one));
   if (cut_one < L_one)
     error->all(FLERR,
                "{}: the cutoff {} is smaller than the threshold L = {}: the bumper would be cut "
@@ -334,7 +334,7 @@ void PairBumper::validate(const std::string &who, double k_one, double L_one, do
 void PairBumper::validate_cutoff(const std::string &who, double rc, const char *text)
 {
   const std::string shown = text ? std::string(text) : fmt::format("{}", rc);
-  CementCheck::finite_positive(error, FLERR, who, "cutoff Rc", rc, shown);
+  RangeCheck::finite_positive(error, FLERR, who, "cutoff Rc", rc, shown);
   if (rc > LENGTH_MAX)
     error->all(FLERR, "{}: cutoff Rc = {} is out of range (must be <= {:g}: its square overflows)",
                who, shown, LENGTH_MAX);

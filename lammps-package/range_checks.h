@@ -15,8 +15,8 @@
    FLERR, so that the error names the caller's line.
 ------------------------------------------------------------------------- */
 
-#ifndef LMP_CEMENT_CHECKS_H
-#define LMP_CEMENT_CHECKS_H
+#ifndef LMP_RANGE_CHECKS_H
+#define LMP_RANGE_CHECKS_H
 
 #include "error.h"
 
@@ -24,7 +24,7 @@
 #include <string>
 
 namespace LAMMPS_NS {
-namespace CementCheck {
+namespace RangeCheck {
 
   // "WHO: NAME = SHOWN is out of range (must be finite and >= 0)" unless value is
   inline void finite_nonnegative(Error *error, const char *file, int line, const std::string &who,
@@ -44,7 +44,7 @@ namespace CementCheck {
                  shown);
   }
 
-}    // namespace CementCheck
+}    // namespace RangeCheck
 }    // namespace LAMMPS_NS
 
 #endif
