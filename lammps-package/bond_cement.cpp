@@ -9,14 +9,7 @@
 
 /* ----------------------------------------------------------------------
    bond_style cement: the breakable, instant-set cement of Luciani & Godard
-   (AFIG 1997, section 5, Figure 10). A 4-zone piecewise-linear law (stop,
-   cohesion, anti-reassembly, free) or a general node law, force along the
-   bond, exact energy E(r) = integral_r^r2 F. Irreversible breaking sets the
-   bond type to 0 (as bond_style quartic does); a stateless mode keeps the
-   law a pure function of distance. With r0 = set, each bond takes its rest
-   length from its own length when first computed, kept per bond by LAMMPS's
-   FixBondHistory (as the BPM bond styles do), extended by fix CEMENT_HISTORY
-   to restart and data files. See doc/bond_cement.rst.
+   (AFIG 1997, section 5, Figure 10). See doc/bond_cement.rst.
 ------------------------------------------------------------------------- */
 
 #include "bond_cement.h"
@@ -549,7 +542,7 @@ void BondCement::prepare_fast_paths()
     nodes_dfast[i] = -HUGE_VAL;    // r - r0 < -inf never holds: no fast path
     if (!setflag[i]) continue;
     if (p.kind == CementLaw::ZONES) {
-      fast_form[i] = p.set ? FAST_SET_ZONES : FAST_ZONES;
+      fast_form[i] = FAST_ZONES;
     } else if (!p.set && !p.relative) {
       fast_form[i] = FAST_NODES;
       // tested on d = r - r0 itself (not r against r0 + d_fast, which rounds): d < d_fast, so
@@ -781,22 +774,15 @@ int BondCement::rest_length_of(int i, int j, int type, double &r0)
   r0 = law[type].r0;
   const int nall = atom->nlocal + atom->nghost;
   if (i < 0 || j < 0 || i >= nall || j >= nall || i == j) return NOT_A_BOND;
-
-  const tagint t[2] = {atom->tag[i], atom->tag[j]};
-  for (int k = 0; k < 2; k++) {
-    const int a = atom->map(t[k]);
-    if (a < 0 || a >= atom->nlocal) continue;
-    for (int m = 0; m < atom->num_bond[a]; m++) {
-      const int btype = atom->bond_type[a][m];
-      if (atom->bond_atom[a][m] != t[1 - k] || (btype != type && btype != 0)) continue;
-      if (btype == 0) return BROKEN;
-      double **x = atom->x;
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      r0 = rest_length(a, m, type, sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]));
-      return BONDED;
-    }
-  }
-  return NOT_A_BOND;
+  int found = NOT_A_BOND;
+  for_each_owned_copy(atom, i, j, type, [&](int a, int m, int) {
+    double **x = atom->x;
+    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    if (!found) r0 = rest_length(a, m, type, sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]));
+    found = BONDED;
+  });
+  if (!found) for_each_owned_copy(atom, i, j, 0, [&](int, int, int) { found = BROKEN; });
+  return found;
 }
 
 /* ----------------------------------------------------------------------
@@ -821,13 +807,10 @@ double BondCement::single(int type, double rsq, int i, int j, double &fforce)
   fforce = 0.0;
   if (r > 0.0 && (zone != ZONE_FREE || stateless)) {
     fforce = force_r / r;
-    if (p.gamma > 0.0 && zone != ZONE_FREE && found == BONDED) {
-      double **x = atom->x;
-      double **v = atom->v;
-      double dot = 0.0;
-      for (int d = 0; d < 3; d++) dot += (x[i][d] - x[j][d]) * (v[i][d] - v[j][d]);
-      fforce -= p.gamma * dot / rsq;
-    }
+    double **x = atom->x;
+    if (zone != ZONE_FREE && found == BONDED)
+      dashpot<1>(p.gamma, atom->v, i, j, atom->nlocal, x[i][0] - x[j][0], x[i][1] - x[j][1],
+                 x[i][2] - x[j][2], rsq, r, fforce);
   }
   svector[0] = r0;
   svector[1] = zone;

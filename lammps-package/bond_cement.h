@@ -63,11 +63,10 @@ class BondCement : public Bond {
   double dt_level;    // the ledger's timestep over update->dt (1, or the bonds' rRESPA level's)
 
   // The inner loop's view of each type's law, worked out at init (prepare_fast_paths()). A
-  // 4-zone law (fixed rest length or instant set) and a fixed node law in absolute widths have
-  // a fast path where the bond is in zone 1 or 2 and its force depends on r alone: r < r0 + z2
-  // for the 4-zone law (per bond: FastBond), r - r0 < nodes_dfast (the node law's bonded
-  // extension) for a node law; -inf for every other law, so that none of its bonds takes it.
-  enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_SET_ZONES = 2, FAST_NODES = 3 };
+  // 4-zone law and a fixed node law in absolute widths have a fast path where the bond is in
+  // zone 1 or 2 and its force depends on r alone: r < r0 + z2 for the 4-zone law (per bond:
+  // FastBond), r - r0 < nodes_dfast (-inf for every other law) for the node law.
+  enum { FAST_NONE = 0, FAST_ZONES = 1, FAST_NODES = 2 };
   std::vector<int> fast_form;
   std::vector<double> nodes_dfast;
   std::vector<int> nodes_kend;    // FAST_NODES: the first node at or beyond nodes_dfast
@@ -75,27 +74,19 @@ class BondCement : public Bond {
   std::vector<double> gamma_of;    // per type: law[type].gamma, 0 where unset (extract "gamma")
   int any_damped;
 
-  // What compute() writes besides the forces, per bond of the current bond list, all rebuilt
-  // with the list (refresh_bond_state(): a new neighbor->ncalls or list length; bond_style
-  // hybrid rebuilds its sub-lists at the same steps):
-  //  - bond_state: the bond's zone at its last evaluation (0: never), + SEPARATED in stateless
-  //    mode (kernels/cement_state.h), a cache of the history's state. Every change that must
-  //    outlive the list goes to the history too (apply()), but 1 <-> 2, which fix
-  //    CEMENT_HISTORY copies from this cache before atoms migrate or files are written.
-  //  - fast_bond: the 4-zone fast path's entry: the bond's rest length, its cohesion width
-  //    (relative widths scaled as cement_law_zones() scales them: the same bits), the slopes of
-  //    zones 1-2 negated (cement_force_near_rest() indexes them by the zone) and the bond's atoms,
-  //    so that the loop reads nothing else. z2 is -inf for a bond that must go through
-  //    law_general() (not a 4-zone law, never computed, not in zone 1 or 2 at its last look):
-  //    r < r0 + z2 never holds. law_general() keeps the entry up to date.
-  //  - watched: the fixed node-law bonds whose state is not 1 or 2 (never computed, zone 3,
-  //    separated), looked at again after the loop (check_watched()), since the node law's fast
-  //    path records no change of state.
-  //  - changes: what the loop found that must outlive it (a first evaluation, a stored change
-  //    of state, a break), made after the loop in list order (apply()): a threaded loop keeps
-  //    one list per thread and applies them in list order.
-  // The fast paths keep 1 <-> 2 up to date in bond_state, so that a break is counted under the
-  // zone the bond was in the step before.
+  // Per bond of the current bond list, rebuilt with it (refresh_bond_state(): a new
+  // neighbor->ncalls or list length; doc/CONTRIBUTING.md, "Surprises", on the fast path):
+  //  - bond_state: the zone at the last evaluation (0: never), + SEPARATED in stateless mode
+  //    (kernels/cement_state.h): a cache of the history's state. Every change but 1 <-> 2 goes
+  //    to the history too (apply()); fix CEMENT_HISTORY copies 1 <-> 2 before atoms migrate.
+  //  - fast_bond: all the 4-zone fast path reads: the rest length, the cohesion width (relative
+  //    widths scaled as cement_law_zones() does: the same bits), the slopes of zones 1-2 negated
+  //    (indexed by the zone) and the atoms. z2 = -inf sends a bond through law_general() (no
+  //    4-zone law, never computed, not in zone 1 or 2), which keeps the entry up to date.
+  //  - watched: fixed node-law bonds not in zone 1 or 2, looked at again after the loop
+  //    (check_watched()): the node law's fast path records no change of state.
+  //  - changes: what must outlive the loop (a first evaluation, a stored change of state, a
+  //    break), applied after it in list order (per thread in the OPENMP form).
   struct FastBond {
     double r0;
     double w[3];    // z2, -k1, -k2
@@ -117,10 +108,8 @@ class BondCement : public Bond {
   void refresh_fast_bonds();
   void fast_bond_entry(int n, int type, double r0, int state)
   {
-    const int fast = fast_form[type];
-    const bool zones = (fast == FAST_ZONES || fast == FAST_SET_ZONES) &&
-        static_cast<unsigned>(state - 1) <= 1u;
-    if (zones && fast == FAST_ZONES) r0 = law[type].r0;    // as fix adapt left it
+    const bool zones = fast_form[type] == FAST_ZONES && static_cast<unsigned>(state - 1) <= 1u;
+    if (zones && !law[type].set) r0 = law[type].r0;    // as fix adapt left it
     fast_bond[n].r0 = zones ? r0 : 0.0;
     fast_bond[n].w[0] = zones ? CementKernel::cement_law_zones(law[type], r0).z2 : -HUGE_VAL;
     fast_bond[n].w[CementKernel::ZONE_STOP] = zones ? -law[type].zones.k1 : 0.0;

@@ -37,10 +37,9 @@ class CementCoeffs : protected Pointers {
   // the line write_data writes for type `type` (its bond_coeff arguments, full precision)
   static std::string data_line(int type, const CementLaw &law);
 
-  // A law as values, in restart files and between processors (never struct bytes): the ints
-  // {kind, relative, set, N}, then the doubles {r0, gamma, k1, k2, k3, z2, z3, d_1, F_1, ...,
-  // d_32, F_32} (N = 0 for a zones law, unused node slots 0). read_restart() reads one on
-  // processor 0, sends it to all and checks it.
+  // A law as values, in restart files and between processors (never struct bytes; the layout:
+  // doc/bond_cement.rst, "Restart, data file info"). read_restart() reads one on processor 0,
+  // sends it to all and checks it.
   static void write_restart(FILE *fp, const CementLaw &law);
   CementLaw read_restart(FILE *fp, int type);
   void broadcast(CementLaw &law);    // from processor 0

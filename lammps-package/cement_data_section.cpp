@@ -229,13 +229,16 @@ bool CementDataSection::written_here(int i, int m)
 int CementDataSection::count_sections(bool relevant)
 {
   int nmax = 0;
+  bigint n = 0;
   if (relevant)
     for (int i = 0; i < atom->nlocal; i++) {
       int count = 0;
       for (int m = 0; m < atom->num_bond[i]; m++) count += written_here(i, m);
       nmax = MAX(nmax, count);
+      n += count;
     }
   MPI_Allreduce(&nmax, &max_bonds, 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   nsections = (max_bonds + BONDS_PER_SECTION - 1) / BONDS_PER_SECTION;
   return nsections;
 }
@@ -257,16 +260,10 @@ int CementDataSection::bonds_in_section(int mth) const
 
 void CementDataSection::size(int mth, int &nx, int &ny)
 {
-  if (mth == 0) {
-    if (nsections > MAX_SECTIONS)
-      error->all(FLERR, "Bond cement: an atom has {} cement bonds with a captured state, more than "
-                 "the {} the Cement Bonds sections can hold: use write_restart", max_bonds,
-                 MAX_SECTIONS * BONDS_PER_SECTION);
-    bigint n = 0;
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int m = 0; m < atom->num_bond[i]; m++) n += written_here(i, m);
-    MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  }
+  if (mth == 0 && nsections > MAX_SECTIONS)
+    error->all(FLERR, "Bond cement: an atom has {} cement bonds with a captured state, more than "
+               "the {} the Cement Bonds sections can hold: use write_restart", max_bonds,
+               MAX_SECTIONS * BONDS_PER_SECTION);
   ncol = 3 * bonds_in_section(mth);
   nx = atom->nlocal;
   ny = 1 + ncol;

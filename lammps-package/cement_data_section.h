@@ -16,13 +16,12 @@
 
 namespace LAMMPS_NS {
 
-// The "Cement Bonds" sections of a data file: the rest lengths and states of bond_style
-// cement's history, written through fix CEMENT_HISTORY's write_data_section_*() and read back.
-// Sections "Cement Bonds", "Cement Bonds 2", ...: one line per atom, "ID partner-ID r0 state
-// ..." with at most BONDS_PER_SECTION bonds (read_data reads lines of at most 255 characters),
-// each bond once, named by its partner's ID (slots do not survive a data file). read_data reads
-// each section into the array of a user's fix property/atom (d2_cement_bonds, d2_cement_bonds_2,
-// ...: doc/bond_cement.rst), which import() takes into the history at the next init, then clears.
+// The "Cement Bonds" sections of a data file (doc/bond_cement.rst, "Restart, data file info"):
+// the rest lengths and states of bond_style cement's history, written through fix
+// CEMENT_HISTORY's write_data_section_*(), one line per atom of at most BONDS_PER_SECTION bonds
+// (read_data reads lines of at most 255 characters), each bond once, named by its partner's ID.
+// read_data reads them into a user's fix property/atom arrays, which import() takes into the
+// history at the next init, then clears.
 class CementDataSection : protected Pointers {
  public:
   // 4 bonds of at most 48 characters (" partner r0 state": 20 + 25 + 3) after an ID of at most 20

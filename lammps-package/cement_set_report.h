@@ -16,17 +16,11 @@
 
 namespace LAMMPS_NS {
 
-// The paper's property P1 (setting the cement adds no force, section 5.1), checked by the
-// package at the moment each cement bond is first evaluated ("set"): the force of the cement
-// law itself there (0 for an instant-set law by construction; a fixed-r0 law may start
-// stretched or compressed), and the force the pair style exerts across the same two masses at
-// that moment (a cement pair inside a bumper threshold is pushed apart although the cement has
-// no force there: if the pair pushes harder than the cement can pull, the set does not hold and
-// the object blows itself apart; if not, the pair's force is only what it was before the set,
-// e.g. the weight a settled block rests on). bond_style cement calls
-// first_evaluation() wherever a bond is evaluated for the first time; fix CEMENT_HISTORY calls
-// report() after each set-up and at the end of each run (all processors), which prints one line
-// when bonds were set since the last report and a warning when a set will not hold.
+// The paper's property P1 (setting the cement adds no force, section 5.1), checked when each
+// cement bond is first evaluated ("set"): the cement's own force there, and the pair style's
+// across the same two masses, which may push them beyond the cement's reach (doc/bond_cement.rst,
+// "The set check"). bond_style cement calls first_evaluation(); fix CEMENT_HISTORY calls
+// report() after each set-up and at the end of each run.
 class CementSetReport : protected Pointers {
  public:
   CementSetReport(class LAMMPS *lmp) : Pointers(lmp) {}

@@ -23,12 +23,10 @@ FixStyle(CEMENT/BREAK/RECORDS,FixCementBreakRecords);
 namespace LAMMPS_NS {
 
 // The break records of bond_style cement (keyword store/local fix-ID N): one row per break,
-// step time id1 id2 x y z zone, offered as a local array for dump local every N steps. Made
-// by the bond style under the user's fix-ID (never by a user). Unlike fix STORE/LOCAL, which it
-// replaces, no record is lost: the rows released at step N are all those made since the
-// previous release, a dump local of this fix with another period is an error, and the rows
-// made since the last release are kept in restart files (by fix CEMENT_HISTORY, which exists
-// when restart data is handed out; this fix must exist earlier, for the dumps that name it).
+// step time id1 id2 x y z zone, a local array for dump local every N steps, made by the bond
+// style under the user's fix-ID. Unlike fix STORE/LOCAL no record is lost: each release holds
+// every row since the previous one, a dump of another period is an error, and unreleased rows
+// are kept in restart files by fix CEMENT_HISTORY (doc/bond_cement.rst, store/local).
 class FixCementBreakRecords : public Fix {
  public:
   static constexpr int NRECORD = 8;    // step time id1 id2 x y z zone

@@ -34,13 +34,10 @@ struct CementStateCache {
 };
 
 // The per-bond history of bond_style cement (rest length, state): LAMMPS's FixBondHistory,
-// made by BondCement::init_style() (never by a user), plus what FixBondHistory does not keep:
-//  - minimization: FixBondHistory has no min_post_neighbor(), so its bond store would never be
-//    made when minimize is the first run;
-//  - restart files: the breaks' counts and unreleased records (CementBreaks' restart values);
-//  - data files: the "Cement Bonds" sections (cement_data_section.h).
-// It also reports the set (cement_set_report.h) after each set-up and at the end of each run.
-// See doc/bond_cement.rst (Restart, data file info).
+// made by BondCement::init_style(), plus what it does not keep: minimization (its bond store
+// is made in post_neighbor() only), the breaks' counts and records in restart files, the
+// "Cement Bonds" data file sections (doc/bond_cement.rst, "Restart, data file info"). It also
+// reports the set after each set-up and at the end of each run.
 class FixCementHistory : public FixBondHistory {
  public:
   FixCementHistory(class LAMMPS *, int, char **);

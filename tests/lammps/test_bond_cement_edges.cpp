@@ -417,23 +417,33 @@ TEST_F(BondCementEdges, BreakRecordsAreNeverDropped)
 }
 
 // an intact bond whose partner leaves the ghost cutoff within one step (faster than the cement
-// can see it stretch) still stops the run with LAMMPS's error: only broken bonds are skipped.
+// can see it stretch: 19 m in the first step) still stops the run with LAMMPS's error: only
+// broken bonds are skipped. One already beyond it at a run's set-up (moved there by `set`) is
+// the cement's own error, naming the comm_modify cutoff it needs.
 // Run as `mpirun -np 2 lmp` (an error on one rank aborts both).
 TEST(BondCementEdgesTwoRanks, IntactBondBeyondTheGhostCutoffIsStillAnError)
 {
-  std::string s = "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
-                  "comm_modify cutoff 3.0\nprocessors 2 1 1\n"
-                  "region box block -2 30 -2 2 -2 2\n"
-                  "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"
-                  "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
-                  "bond_style cement\nbond_coeff 1 zones 500 500 500 1.0 0.2 0.02\n"
-                  "create_bonds single/bond 1 1 2\n"
-                  "velocity all set 0 0 0\n"
-                  "fix jump all move variable NULL NULL NULL NULL NULL NULL\n"
-                  "run 0 post no\nunfix jump\n"
-                  "set atom 2 x 20\nfix 1 all nve\nrun 5 post no\n";
+  const auto scene = [](const std::string &move) {
+    return "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+           "comm_modify cutoff 3.0\nprocessors 2 1 1\n"
+           "region box block -2 30 -2 2 -2 2\n"
+           "create_box 1 box bond/types 1 extra/bond/per/atom 1\nmass 1 1.0\n"
+           "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
+           "bond_style cement\nbond_coeff 1 zones 500 500 500 1.0 0.2 0.02\n"
+           "create_bonds single/bond 1 1 2\n"
+           "velocity all set 0 0 0\n"
+           "fix jump all move variable NULL NULL NULL NULL NULL NULL\n"
+           "run 0 post no\nunfix jump\n" +
+        move + "\nfix 1 all nve\nrun 5 post no\n";
+  };
   std::string out;
-  const int rc = run_lmp(s, out, "", 2);
+  int rc = run_lmp(scene("set atom 2 vx 1.9e9"), out, "", 2);
   EXPECT_NE(rc, 0) << out;
   EXPECT_THAT(out, HasSubstr("Bond atoms 1 2 missing")) << out;
+
+  rc = run_lmp(scene("set atom 2 x 20"), out, "", 2);
+  EXPECT_NE(rc, 0) << out;
+  EXPECT_THAT(out, HasSubstr("Bond cement: bond 1-2 (type 1) is 20 long at the set-up, beyond the "
+                             "ghost atom cutoff 3 (its atoms would miss each other): use "
+                             "'comm_modify cutoff 20.001'")) << out;
 }
