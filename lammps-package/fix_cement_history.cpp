@@ -91,11 +91,6 @@ void FixCementHistory::setup(int)
   if (set_report) set_report->report("set-up");
 }
 
-void FixCementHistory::min_setup(int vflag)
-{
-  setup(vflag);
-}
-
 /* ----------------------------------------------------------------------
    FixBondHistory's stored_flag, then the breaks' restart values (summed and
    gathered over all processors: Modify::write_restart() calls this on every

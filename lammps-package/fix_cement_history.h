@@ -47,7 +47,7 @@ class FixCementHistory : public FixBondHistory {
   void min_pre_exchange() override { pre_exchange(); }
   void min_post_neighbor() override { post_neighbor(); }
   void setup(int) override;
-  void min_setup(int) override;
+  void min_setup(int vflag) override { setup(vflag); }
   void post_run() override;
   void write_restart(FILE *) override;
   void restart(char *) override;

@@ -207,11 +207,6 @@ inline const char *cement_nodes_finalize(CementNodes &p)
   return nullptr;
 }
 
-inline double cement_nodes_break_extension(const CementNodes &p)
-{
-  return p.d[p.n - 1];
-}
-
 // Force and, if ENERGY, energy at extension d = r - r0; segment receives the index i of the
 // segment [d_i, d_i+1] (-1 below the first node, n-1 when broken). Needs a finalized law.
 // kend (optional): a node index with d < d_kend known to the caller, so that only the inner
@@ -352,7 +347,7 @@ inline double cement_law_break_distance(const CementLaw &p, double r0)
 {
   const double scale = p.relative ? r0 : 1.0;
   if (p.kind == CementLaw::ZONES) return r0 + scale * (p.zones.z2 + p.zones.z3);
-  return r0 + scale * cement_nodes_break_extension(p.nodes);
+  return r0 + scale * p.nodes.d[p.nodes.n - 1];    // the last node
 }
 
 // where a bond of law p and rest length r0 stops holding (the end of its cohesion zone) and its
