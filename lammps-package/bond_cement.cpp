@@ -18,6 +18,7 @@
 #include "cement_compat.h"
 #include "cement_state.h"
 #include "fix_cement_break_records.h"
+#include "range_checks.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -631,17 +632,15 @@ void BondCement::check_break_distances()
                "cutoff {:.8g}: use 'comm_modify cutoff {:.8g}' (or larger)", tmax, r2max, cut,
                r2max + neighbor->skin);
   if (update->whichflag == 0) return;    // the lengths at a run's set-up, not at write_data
-  struct {
-    double r;
-    int rank;
-  } mine{longest[0], comm->me}, all{0.0, 0};
-  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  if (all.r <= cut) return;
-  MPI_Bcast(longest, 4, MPI_DOUBLE, all.rank, world);
-  error->all(FLERR, "Bond cement: bond {:.0f}-{:.0f} (type {:.0f}) is {:.8g} long at the set-up, "
-             "beyond the ghost atom cutoff {:.8g} (its atoms would miss each other): use "
-             "'comm_modify cutoff {:.8g}' (or larger)", longest[1], longest[2], longest[3], longest[0], cut,
-             longest[0] + neighbor->skin);
+  double rmax = 0.0;
+  MPI_Allreduce(&longest[0], &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (rmax <= cut) return;
+  const std::string mine = (longest[0] < rmax) ? std::string() :
+      fmt::format("Bond cement: bond {:.0f}-{:.0f} (type {:.0f}) is {:.8g} long at the set-up, "
+                  "beyond the ghost atom cutoff {:.8g} (its atoms would miss each other): use "
+                  "'comm_modify cutoff {:.8g}' (or larger)", longest[1], longest[2], longest[3],
+                  rmax, cut, rmax + neighbor->skin);
+  RangeCheck::error_all_from_any(lmp, FLERR, mine);
 }
 
 /* ----------------------------------------------------------------------

@@ -315,13 +315,7 @@ void CementCoeffs::read_file_entry(CementLaw &p, const char *file, const char *e
       problem = fmt::format("Bond cement: entry {} not found in cement file {}", entry, file);
   }
 
-  int len = problem.size();
-  MPI_Bcast(&len, 1, MPI_INT, 0, world);
-  if (len > 0) {
-    problem.resize(len);
-    MPI_Bcast(&problem[0], len, MPI_CHAR, 0, world);
-    error->all(FLERR, problem);
-  }
+  RangeCheck::error_all_from_any(lmp, FLERR, problem);
   broadcast(p);
 }
 

@@ -10,6 +10,7 @@
 #include "cement_data_section.h"
 
 #include "cement_state.h"
+#include "range_checks.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -38,20 +39,6 @@ struct ImportContext {
   FixBondHistory *history;
   std::vector<std::vector<char>> *given;    // per owned atom and slot: set by some row
 };
-
-// a collective error with the message of the lowest processor that has one
-void error_all_from_any(LAMMPS *lmp, const std::string &mine)
-{
-  int me = lmp->comm->me, from, any = mine.empty() ? lmp->comm->nprocs : me;
-  MPI_Allreduce(&any, &from, 1, MPI_INT, MPI_MIN, lmp->world);
-  if (from == lmp->comm->nprocs) return;
-  std::string msg = mine;
-  int len = msg.size();
-  MPI_Bcast(&len, 1, MPI_INT, from, lmp->world);
-  msg.resize(len);
-  MPI_Bcast(&msg[0], len, MPI_CHAR, from, lmp->world);
-  lmp->error->all(FLERR, msg);
-}
 
 // Comm::ring callback: set the owned copies of each bond of the rows
 void import_callback(int n, char *cbuf, void *ptr)
@@ -143,7 +130,7 @@ void CementDataSection::import()
       }
   }
   if (arrays.empty()) return;
-  error_all_from_any(lmp, problem);
+  RangeCheck::error_all_from_any(lmp, FLERR, problem);
 
   std::vector<std::vector<char>> given(atom->nlocal);
   for (int i = 0; i < atom->nlocal; i++) given[i].assign(atom->num_bond[i], 0);
@@ -161,7 +148,7 @@ void CementDataSection::import()
                               twice ? " twice (each bond once: one row, at one of its atoms)"
                                     : ", which is not a cement bond here (the section must come "
                                       "from the data file of the bonds)");
-    error_all_from_any(lmp, problem);
+    RangeCheck::error_all_from_any(lmp, FLERR, problem);
   }
 
   bigint nmine = rows.size(), nimported;
@@ -195,7 +182,7 @@ void CementDataSection::check_history(int stateless)
                               "corrupt restart file?", atom->tag[i], atom->bond_atom[i][m], type,
                               r0, state);
     }
-  error_all_from_any(lmp, problem);
+  RangeCheck::error_all_from_any(lmp, FLERR, problem);
 
   // a separated state comes from mode stateless (a data file's Cement Bonds sections): in mode
   // irreversible such a bond breaks at its next evaluation if beyond r2, else it holds again
