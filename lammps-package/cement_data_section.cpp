@@ -10,6 +10,7 @@
 #include "cement_data_section.h"
 
 #include "cement_state.h"
+#include "range_checks.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -38,20 +39,6 @@ struct ImportContext {
   FixBondHistory *history;
   std::vector<std::vector<char>> *given;    // per owned atom and slot: set by some row
 };
-
-// a collective error with the message of the lowest processor that has one
-void error_all_from_any(LAMMPS *lmp, const std::string &mine)
-{
-  int me = lmp->comm->me, from, any = mine.empty() ? lmp->comm->nprocs : me;
-  MPI_Allreduce(&any, &from, 1, MPI_INT, MPI_MIN, lmp->world);
-  if (from == lmp->comm->nprocs) return;
-  std::string msg = mine;
-  int len = msg.size();
-  MPI_Bcast(&len, 1, MPI_INT, from, lmp->world);
-  msg.resize(len);
-  MPI_Bcast(&msg[0], len, MPI_CHAR, from, lmp->world);
-  lmp->error->all(FLERR, msg);
-}
 
 // Comm::ring callback: set the owned copies of each bond of the rows
 void import_callback(int n, char *cbuf, void *ptr)
@@ -143,7 +130,7 @@ void CementDataSection::import()
       }
   }
   if (arrays.empty()) return;
-  error_all_from_any(lmp, problem);
+  RangeCheck::error_all_from_any(lmp, FLERR, problem);
 
   std::vector<std::vector<char>> given(atom->nlocal);
   for (int i = 0; i < atom->nlocal; i++) given[i].assign(atom->num_bond[i], 0);
@@ -161,7 +148,7 @@ void CementDataSection::import()
                               twice ? " twice (each bond once: one row, at one of its atoms)"
                                     : ", which is not a cement bond here (the section must come "
                                       "from the data file of the bonds)");
-    error_all_from_any(lmp, problem);
+    RangeCheck::error_all_from_any(lmp, FLERR, problem);
   }
 
   bigint nmine = rows.size(), nimported;
@@ -176,22 +163,35 @@ void CementDataSection::import()
 
 /* ---------------------------------------------------------------------- */
 
-void CementDataSection::check_history()
+void CementDataSection::check_history(int stateless)
 {
   std::string problem;
+  bigint nseparated = 0;
   for (int i = 0; i < atom->nlocal && problem.empty(); i++)
     for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
       const int type = atom->bond_type[i][m];
       if (type <= 0 || !history->setflag[type]) continue;
       const double r0 = history->get_atom_value(i, m, 0);
       const double state = history->get_atom_value(i, m, 1);
+      if (!stateless && state > CEMENT_SEPARATED &&
+          (force->newton_bond || atom->tag[i] < atom->bond_atom[i][m]))
+        nseparated++;
       if (!std::isfinite(r0) || r0 < 0.0 || !cement_state_valid(state))
         problem = fmt::format("Bond cement: the bond {}-{} (type {}) has rest length {} and state "
                               "{} in its history (expected r0 >= 0, state 0 to 4 or 11 to 14): "
                               "corrupt restart file?", atom->tag[i], atom->bond_atom[i][m], type,
                               r0, state);
     }
-  error_all_from_any(lmp, problem);
+  RangeCheck::error_all_from_any(lmp, FLERR, problem);
+
+  // a separated state comes from mode stateless (a data file's Cement Bonds sections): in mode
+  // irreversible such a bond breaks at its next evaluation if beyond r2, else it holds again
+  bigint nall = 0;
+  MPI_Allreduce(&nseparated, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall && comm->me == 0)
+    error->warning(FLERR, "Bond cement: {} bonds hold a separated state of mode stateless, read "
+                   "into mode irreversible: each breaks if beyond r2, else holds again; keep "
+                   "'mode stateless' to keep them separated", nall);
 }
 
 /* ----------------------------------------------------------------------
@@ -216,13 +216,16 @@ bool CementDataSection::written_here(int i, int m)
 int CementDataSection::count_sections(bool relevant)
 {
   int nmax = 0;
+  bigint n = 0;
   if (relevant)
     for (int i = 0; i < atom->nlocal; i++) {
       int count = 0;
       for (int m = 0; m < atom->num_bond[i]; m++) count += written_here(i, m);
       nmax = MAX(nmax, count);
+      n += count;
     }
   MPI_Allreduce(&nmax, &max_bonds, 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   nsections = (max_bonds + BONDS_PER_SECTION - 1) / BONDS_PER_SECTION;
   return nsections;
 }
@@ -244,16 +247,10 @@ int CementDataSection::bonds_in_section(int mth) const
 
 void CementDataSection::size(int mth, int &nx, int &ny)
 {
-  if (mth == 0) {
-    if (nsections > MAX_SECTIONS)
-      error->all(FLERR, "Bond cement: an atom has {} cement bonds with a captured state, more than "
-                 "the {} the Cement Bonds sections can hold: use write_restart", max_bonds,
-                 MAX_SECTIONS * BONDS_PER_SECTION);
-    bigint n = 0;
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int m = 0; m < atom->num_bond[i]; m++) n += written_here(i, m);
-    MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  }
+  if (mth == 0 && nsections > MAX_SECTIONS)
+    error->all(FLERR, "Bond cement: an atom has {} cement bonds with a captured state, more than "
+               "the {} the Cement Bonds sections can hold: use write_restart", max_bonds,
+               MAX_SECTIONS * BONDS_PER_SECTION);
   ncol = 3 * bonds_in_section(mth);
   nx = atom->nlocal;
   ny = 1 + ncol;
