@@ -15,6 +15,7 @@
 
 #include "assembly.h"
 #include "build_types.h"
+#include "dry_check.h"
 #include "geometry.h"
 #include "network.h"
 #include "options.h"
@@ -106,6 +107,7 @@ DataFile read_data(const std::string &path)
 struct Coeffs {
   std::map<int, std::array<double, 3>> link;    // type -> k r0 gamma
   int cement_type = 0;
+  bool cement_type_given = false;
   double spacing = 0.0;
 };
 
@@ -123,7 +125,7 @@ Coeffs read_coeffs(const std::string &path)
     std::string s;
     while (w >> s) t.push_back(s);
     if (t.size() >= 4 && t[0] == "variable" && t[2] == "equal") {
-      if (t[1] == "cb_cement_type") c.cement_type = std::atoi(t[3].c_str());
+      if (t[1] == "cb_cement_type") c.cement_type = std::atoi(t[3].c_str()), c.cement_type_given = true;
       if (t[1] == "cb_spacing") c.spacing = std::atof(t[3].c_str());
     }
     if (t.size() >= 5 && t[0] == "bond_coeff") {
@@ -134,7 +136,8 @@ Coeffs read_coeffs(const std::string &path)
                                          std::atof(t[k + 2].c_str())};
     }
   }
-  if (c.link.empty() || c.cement_type == 0)
+  // cb_cement_type 0: atoms built with --cement-types 0, which hold no cement (a dry structure)
+  if (c.link.empty() || !c.cement_type_given)
     throw BuildError(path + ": no bond_coeff lines or cb_cement_type: a .coeffs file of cement-build is expected");
   return c;
 }
@@ -215,6 +218,8 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
   return report_errors(err, [&]() -> int {
     std::string data, coeffs, law_file, entry;
     double g = 9.81, speed = 0.0, imass = 0.0, dt = 0.0, bumper = 0.0;
+    double tilt = 0.0, bumper_k = 0.0, mu_s = 0.7;
+    bool dry_asked = false;
     std::set<std::string> given;
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string a = args[i];
@@ -222,7 +227,8 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       mark_given(given, a, a);
       if (a == "-h" || a == "--help") {
         out << "usage: cement-build check DATA --cement-file FILE --cement ENTRY [--coeffs FILE]\n"
-               "       [--gravity G] [--impact-speed V] [--impactor-mass M] [--dt DT] [--bumper L]\n\n"
+               "       [--gravity G] [--impact-speed V] [--impactor-mass M] [--dt DT] [--bumper L]\n"
+               "       cement-build check DATA --dry --bumper L [--bumper-k K] [--mu-s MU] [--tilt DEG]\n\n"
                "The scales of a scene written by cement-build (SI units), each with a verdict:\n"
                "  timestep     the velocity-Verlet limit of the links and cement (s), against --dt\n"
                "  wave speed   spacing x sqrt(k / m) of the softest of links and cement (m/s), against\n"
@@ -237,6 +243,15 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
                "  bumpers      --bumper L, the threshold of pair_style bumper between atoms (m): the pairs\n"
                "               of masses of different atoms closer than L that no cement bond joins, which\n"
                "               the bumpers push apart from the first step\n"
+               "  dry          a structure without cement, held by contact and friction (--dry, or atoms\n"
+               "               built with --cement-types 0; no cement law): rigid-block statics, each atom\n"
+               "               rigid, every pair of masses of different atoms closer than --bumper L + a/4\n"
+               "               and every mass within a/4 of the lowest (the ground) a contact that pushes\n"
+               "               only, within the friction cone --mu-s MU (0 to 10, default 0.7), under\n"
+               "               --gravity turned --tilt DEG about y towards +x (0 to 89.9, default 0): held\n"
+               "               if such forces balance every atom; the largest contact force against\n"
+               "               --bumper-k K (N/m, default the softest link's k) and L; the threshold\n"
+               "               against the gaps: a WARNING if it starts the scene pre-compressed\n"
                "Exit status 0 whatever the verdicts (they are on the VERDICT lines), 1 on bad input.\n";
         return 0;
       } else if (a == "--coeffs") coeffs = value();
@@ -247,17 +262,37 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       else if (a == "--impactor-mass") imass = number_in(a, value(), 0.0, 1e30, false, false, "kg");
       else if (a == "--dt") dt = number_in(a, value(), 0.0, 1e6, true, false, "s");
       else if (a == "--bumper") bumper = number_in(a, value(), 0.0, 1e6, true, false, "m");
+      else if (a == "--dry") dry_asked = true;
+      else if (a == "--tilt") tilt = number_in(a, value(), 0.0, 89.9, false, false, "degrees");
+      else if (a == "--bumper-k") bumper_k = number_in(a, value(), 0.0, 1e12, true, false, "N/m");
+      else if (a == "--mu-s") mu_s = number_in(a, value(), 0.0, 10.0, false, false);
       else if (a.size() > 1 && a[0] == '-') throw BuildError("unknown option '" + a + "' for check (see check --help)");
       else if (data.empty()) data = a;
       else throw BuildError("unexpected argument '" + a + "' (one data file only)");
     }
     if (data.empty()) throw BuildError("check needs a data file (see cement-build check --help)");
-    if (law_file.empty() || entry.empty())
-      throw BuildError("check needs the cement law: --cement-file FILE --cement ENTRY");
     if (coeffs.empty()) coeffs = data + ".coeffs";
     const DataFile d = read_data(data);
     const Coeffs c = read_coeffs(coeffs);
-    const Law law = read_law(law_file, entry);
+    int cement_bonds = 0;
+    for (const Bond &b : d.bonds) cement_bonds += c.cement_type > 0 && b.type == c.cement_type;
+    const bool dry = dry_asked || c.cement_type == 0;
+    if (dry && (!law_file.empty() || !entry.empty()))
+      throw BuildError("--cement-file and --cement do not apply to a dry structure (" +
+                       std::string(dry_asked ? "--dry" : "atoms built with --cement-types 0") + ": no cement)");
+    if (dry && cement_bonds > 0)
+      throw BuildError("--dry: " + data + " has " + std::to_string(cement_bonds) + " cement bonds (type " +
+                       std::to_string(c.cement_type) + "): check it with --cement-file FILE --cement ENTRY");
+    if (dry && bumper <= 0.0)
+      throw BuildError("a dry structure needs --bumper L, the bumper threshold between atoms (m)");
+    if (!dry) {
+      for (const char *o : {"--tilt", "--bumper-k", "--mu-s"})
+        if (given.count(o)) throw BuildError(std::string(o) + " is for a dry structure (--dry)");
+      if (law_file.empty() || entry.empty())
+        throw BuildError("check needs the cement law: --cement-file FILE --cement ENTRY (or --dry --bumper L for a "
+                         "structure without cement, held by friction)");
+    }
+    const Law law = dry ? Law() : read_law(law_file, entry);
     const int n = static_cast<int>(d.x.size());
     std::vector<double> m(n);
     for (int i = 0; i < n; ++i) {
@@ -292,7 +327,9 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
     r.dt_limit = CementKernel::verlet_dt_limit(w2);
     s << "masses " << n << " (" << *std::min_element(m.begin(), m.end()) << " to "
       << *std::max_element(m.begin(), m.end()) << " kg), links " << d.bonds.size() - ncement << ", cement bonds "
-      << ncement << " (law " << entry << " of " << law_file << ")\n";
+      << ncement;
+    if (dry) s << " (a dry structure)\n";
+    else s << " (law " << entry << " of " << law_file << ")\n";
     s << "timestep: stable below " << r.dt_limit << " s (links and cement, as fix dt/advisor)";
     if (dt > 0.0) {
       const bool ok = dt <= 0.5 * r.dt_limit;
@@ -347,7 +384,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       }
     }
     Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * ndof);
-    if (g > 0.0 && ndof > 0) {
+    if (!dry && g > 0.0 && ndof > 0) {
       Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * ndof);
       for (int i = 0; i < n; ++i)
         if (dof[i] >= 0) f[3 * dof[i] + 2] = -m[i] * g;
@@ -398,7 +435,23 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
         if (!changed) break;
       }
     }
-    if (!r.held) {
+    DryReport dr;
+    if (dry) {
+      // 3'. a dry structure: contacts that push and stick, never pull (dry_check.h)
+      DryStructure ds;
+      ds.x = d.x;
+      ds.m = m;
+      ds.mol = d.mol;
+      ds.spacing = a;
+      ds.gravity = g;
+      ds.tilt = tilt;
+      ds.threshold = bumper;
+      ds.k_contact = bumper_k > 0.0 ? bumper_k : kmin_link;
+      ds.mu_s = mu_s;
+      dr = dry_standing(ds);
+      r.held = dr.held;
+      r.verdicts_failed += print_dry_report(ds, dr, s);
+    } else if (!r.held) {
       r.verdicts_failed++;
       s << "standing: NOT HELD: the structure held at its foot (masses below z = " << zmin + 0.25 * a
         << " m) has a mechanism or a free part (an atom without cement, a piece not on the ground, or a joint whose "
@@ -449,7 +502,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
 
     // 4. bumpers: pairs of masses of different atoms within the threshold and not cemented are
     // pushed apart from the first step (a threshold longer than the gap across the joints)
-    if (bumper > 0.0) {
+    if (bumper > 0.0 && !dry) {
       std::set<std::pair<int, int>> cemented;
       for (const Bond &b : d.bonds)
         if (b.type == c.cement_type) cemented.insert({std::min(b.i, b.j), std::max(b.i, b.j)});
@@ -508,7 +561,12 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
     s << "SCALE dt_limit_s " << r.dt_limit << " wave_speed_m_s " << r.wave_speed << " impact_ratio " << r.impact_ratio
       << " max_compression_N " << r.max_compression << " compression_capacity_N " << r.compression_capacity
       << " crush_ratio " << r.max_crush << " max_tension_N " << r.max_tension << " strength_N " << r.strength << " max_link_strain "
-      << r.max_link_strain << " held " << (r.held ? 1 : 0) << " not_sound " << r.verdicts_failed << "\n";
+      << r.max_link_strain << " held " << (r.held ? 1 : 0) << " not_sound " << r.verdicts_failed;
+    if (dry)
+      s << " dry 1 contacts " << dr.contacts << " ground_contacts " << dr.ground_contacts << " max_friction "
+        << dr.max_friction << " max_contact_force_N " << dr.max_normal << " residual " << dr.residual << " sweeps " << dr.sweeps << " gap_min_m " << dr.gap_min << " gap_max_m "
+        << dr.gap_max << " precompressed " << dr.precompressed;
+    s << "\n";
     out << s.str();
     return 0;
   });
