@@ -1,0 +1,91 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+// Masonry validation, blocks (doc/validation.md): a block of point masses on a slowly tilting
+// table (inputs/validation_block_tilt.in) tips at tan(theta) = b/h when friction holds it and
+// slides at tan(theta) = mu_s when it does not, on fix ground and on a plate of masses; with
+// mu_d well below mu_s it lets go between atan(mu_d) and atan(mu_s). A block on a block
+// (inputs/validation_overhang.in) stands while its centre of mass is over the support; a
+// harmonic stack stands. The rigid-block predictions come from the scene's own geometry; the
+// tolerances are the measured departures (the block's rocking onto its edge, its elastic lean,
+// the tilt rate) with a margin, doc/validation.md.
+#include "cement_test.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace CementTest;
+
+namespace {
+
+constexpr double RAD = 180.0 / M_PI;
+
+struct Tilt {
+  double angle = -1, lifted = 0, slid = 0, lift = 0, slip = 0, b = 0, h = 0, tip_rigid = 0;
+};
+
+Tilt run_tilt(const std::string &tag, const std::string &presets)
+{
+  auto *lmp = run_input_scene("inputs/validation_block_tilt.in", tag, presets);
+  Tilt t;
+  t.angle = equal(lmp, "v_theta_end");
+  t.lifted = equal(lmp, "v_lifted");
+  t.slid = equal(lmp, "v_slid");
+  t.lift = equal(lmp, "v_lift");
+  t.slip = equal(lmp, "v_slip");
+  t.b = equal(lmp, "v_b");
+  t.h = equal(lmp, "v_h");
+  t.tip_rigid = equal(lmp, "v_tip_rigid");
+  delete lmp;
+  std::fprintf(stderr, "%s: let go at %.3f deg (lifted %.4g m, slid %.4g m); atan(b/h) %.3f, rigid %.3f\n",
+               tag.c_str(), t.angle, t.lifted, t.slid, std::atan(t.b / t.h) * RAD, t.tip_rigid);
+  return t;
+}
+
+}    // namespace
+
+// b/h = 0.5 (2 x 4 cells), mu_s 0.8: tips (measured 25.81 deg against atan(b/h) 26.67 and the
+// rigid block's 26.02 once rocked onto its edge; 25.71 at half the rate)
+TEST(ValidationBlocks, BlockOnATiltingGroundTipsAtAtanBOverH)
+{
+  const Tilt t = run_tilt("tilt_tip", "");
+  EXPECT_GT(t.lifted, t.lift) << "tipped";
+  EXPECT_LT(t.slid, t.slip) << "did not slide";
+  EXPECT_NEAR(t.angle, t.tip_rigid, 0.5);
+  EXPECT_NEAR(t.angle, std::atan(t.b / t.h) * RAD, 1.0);
+}
+
+// mu_s = mu_d = 0.3 < b/h: slides (measured 17.09 deg, 16.94 at half the rate, atan 0.3 = 16.70)
+TEST(ValidationBlocks, BlockOnATiltingGroundSlidesAtAtanMu)
+{
+  const Tilt t = run_tilt("tilt_slide", "variable mu_s index 0.3");
+  EXPECT_GT(t.slid, t.slip) << "slid";
+  EXPECT_LT(t.lifted, t.lift) << "did not tip";
+  EXPECT_NEAR(t.angle, std::atan(0.3) * RAD, 0.5);
+}
+
+// mu_s 0.3, mu_d 0.2: the first contacts to slip drop to mu_d and pass their load on: the block
+// lets go between atan(mu_d) = 11.31 and atan(mu_s) = 16.70 (measured 14.29)
+TEST(ValidationBlocks, SeveralContactsLetGoBetweenMuDAndMuS)
+{
+  const Tilt t = run_tilt("tilt_cascade", "variable mu_s index 0.3\nvariable mu_d index 0.2");
+  EXPECT_GT(t.slid, t.slip) << "slid";
+  EXPECT_GT(t.angle, std::atan(0.2) * RAD + 0.5);
+  EXPECT_LT(t.angle, std::atan(0.3) * RAD - 0.5);
+}
+
+// on a plate of masses held in place (bumpers with friction): tips as on the ground (measured
+// 25.89 deg)
+TEST(ValidationBlocks, BlockOnATiltingPlateOfMassesTips)
+{
+  const Tilt t = run_tilt("tilt_plate", "variable support index plate");
+  EXPECT_GT(t.lifted, t.lift) << "tipped";
+  EXPECT_NEAR(t.angle, t.tip_rigid, 0.5);
+}
