@@ -40,7 +40,7 @@ struct Body {
 // a contact: body b receives +impulse, body a (-1: the ground) -impulse, normal n from a to b
 struct Contact {
   int a, b;
-  Vec3 n, ra, rb;                            // normal; contact point from each body's centre
+  Vec3 n, ra, rb;                            // normal; each body's mass of the pair from its centre
   Eigen::Matrix3d w_inv;                     // inverse of the contact's compliance
   Vec3 impulse = Vec3::Zero();
 };
@@ -74,7 +74,9 @@ DryReport dry_standing(const DryStructure &s)
   DryReport r;
   const int n = static_cast<int>(s.x.size());
   const double a = s.spacing, L = s.threshold;
-  const double reach = L + 0.25 * a;
+  // a contact: a pair within the threshold, with a twentieth of a link length for the faces of
+  // relaxed atoms, which are not flat (the prestress bows them by ~1 % of a link length)
+  const double reach = L + 0.05 * a;
 
   // the atoms as rigid bodies
   std::map<int, int> body_of;
@@ -100,13 +102,15 @@ DryReport dry_standing(const DryStructure &s)
   }
   for (int i = 0; i < n; ++i) size = std::max(size, (s.x[i] - bodies[bi[i]].centre).norm());
 
-  // the contacts: pairs of masses of different atoms closer than L + a/4 (cells of that size),
-  // at their midpoint; and the masses within a/4 of the lowest on the ground
+  // the contacts: pairs of masses of different atoms closer than L + a/20 (cells of that size),
+  // and the masses within a/20 of the lowest on the ground. A bumper's force, friction included,
+  // acts on each mass of its pair (equal and opposite, not central when it has friction): each
+  // body's lever arm is its own mass's
   std::vector<Contact> c;
-  auto add_contact = [&](int ba, int bb, const Vec3 &nrm, const Vec3 &p) {
-    Contact k{ba, bb, nrm, Vec3::Zero(), p - bodies[bb].centre, Eigen::Matrix3d::Zero()};
+  auto add_contact = [&](int ba, int bb, const Vec3 &nrm, const Vec3 &pa, const Vec3 &pb) {
+    Contact k{ba, bb, nrm, Vec3::Zero(), pb - bodies[bb].centre, Eigen::Matrix3d::Zero()};
     Eigen::Matrix3d w = compliance(bodies[bb], k.rb);
-    if (ba >= 0) k.ra = p - bodies[ba].centre, w += compliance(bodies[ba], k.ra);
+    if (ba >= 0) k.ra = pa - bodies[ba].centre, w += compliance(bodies[ba], k.ra);
     k.w_inv = w.inverse();
     c.push_back(k);
   };
@@ -130,7 +134,7 @@ DryReport dry_standing(const DryStructure &s)
             const Vec3 d = s.x[j] - s.x[i];
             const double dist = d.norm();
             if (dist >= reach) continue;
-            add_contact(bi[i], bi[j], d / dist, 0.5 * (s.x[i] + s.x[j]));
+            add_contact(bi[i], bi[j], d / dist, s.x[i], s.x[j]);
             r.gap_min = std::min(r.gap_min, dist);
             r.gap_max = std::max(r.gap_max, dist);
             if (dist < L * (1.0 - 1e-9)) {
@@ -145,7 +149,7 @@ DryReport dry_standing(const DryStructure &s)
   double zmin = 1e300;
   for (const Vec3 &p : s.x) zmin = std::min(zmin, p[2]);
   for (int i = 0; i < n; ++i)
-    if (s.x[i][2] < zmin + 0.25 * a) add_contact(-1, bi[i], Vec3(0, 0, 1), s.x[i]), ++r.ground_contacts;
+    if (s.x[i][2] < zmin + 0.05 * a) add_contact(-1, bi[i], Vec3(0, 0, 1), s.x[i], s.x[i]), ++r.ground_contacts;
 
   // one step of unit length from rest under gravity (tilted about y), the contact impulses found
   // by projected Gauss-Seidel (each contact's impulse within its friction cone and pushing only,
@@ -219,7 +223,7 @@ int print_dry_report(const DryStructure &s, const DryReport &r, std::ostream &ou
   out << "standing, dry (no cement: held by contact and friction) under " << s.gravity << " m/s^2";
   if (s.tilt != 0.0) out << " tilted " << s.tilt << " degrees about y (towards +x)";
   out << ":\n  " << r.contacts << " contacts between atoms (pairs of masses closer than the threshold " << L
-      << " m + a/4), " << r.ground_contacts << " masses on the ground (within a/4 = " << 0.25 * a
+      << " m + a/20), " << r.ground_contacts << " masses on the ground (within a/20 = " << 0.05 * a
       << " m of the lowest); the atoms rigid, each contact pushing only, within mu_s " << s.mu_s << "\n";
   if (!r.held) {
     out << "  NOT HELD: " << r.not_held << "\n"

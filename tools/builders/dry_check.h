@@ -33,7 +33,7 @@ struct DryStructure {
   std::vector<Vec3> x;
   std::vector<double> m;
   std::vector<int> mol;          // one molecule ID per atom
-  double spacing = 0.02;         // m, link length: contacts and ground within a quarter of it
+  double spacing = 0.02;         // m, link length: contacts and ground within a twentieth of it
   double gravity = 9.81;         // m/s^2
   double tilt = 0.0;             // degrees: gravity turned about y towards +x (a tilted table)
   double threshold = 0.0;        // m, the bumper threshold L (force 0 beyond it)
@@ -42,8 +42,8 @@ struct DryStructure {
 };
 
 struct DryReport {
-  int contacts = 0;               // pairs of masses of different atoms closer than L + a/4
-  int ground_contacts = 0;        // masses within a/4 of the lowest
+  int contacts = 0;               // pairs of masses of different atoms closer than L + a/20
+  int ground_contacts = 0;        // masses within a/20 of the lowest
   double gap_min = 0.0, gap_max = 0.0;    // m, distances of those pairs (the gaps across the joints)
   int precompressed = 0;          // pairs closer than L: the bumpers push them from the first step
   double precompression_force = 0.0;      // N, the largest of those pushes, k (L - r)
