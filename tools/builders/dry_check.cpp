@@ -151,11 +151,12 @@ DryReport dry_standing(const DryStructure &s)
   for (int i = 0; i < n; ++i)
     if (s.x[i][2] < zmin + 0.05 * a) add_contact(-1, bi[i], Vec3(0, 0, 1), s.x[i], s.x[i]), ++r.ground_contacts;
 
-  // one step of unit length from rest under gravity (tilted about y), the contact impulses found
+  // one step of unit length from rest under gravity (tilted), the contact impulses found
   // by projected Gauss-Seidel (each contact's impulse within its friction cone and pushing only,
   // aiming at no relative velocity): the impulses are then forces, and what is left of the
   // velocities is the mechanism's
-  const Vec3 gdir(std::sin(s.tilt * DEG), 0.0, -std::cos(s.tilt * DEG));
+  const double lean = std::sin(s.tilt * DEG);
+  const Vec3 gdir(s.towards_y ? 0.0 : lean, s.towards_y ? lean : 0.0, -std::cos(s.tilt * DEG));
   const double v0 = s.gravity;    // the velocity after the step without contacts
   for (Body &b : bodies) b.v = s.gravity * gdir;
   double weight = 0.0;
@@ -181,8 +182,16 @@ DryReport dry_standing(const DryStructure &s)
     if (change < 1e-12 * weight) break;
   }
   // what moves: the fastest point of an atom (its centre's speed and its spin times its size)
-  for (const Body &b : bodies) r.residual = std::max(r.residual, (b.v.norm() + b.w.norm() * size) / v0);
+  std::vector<double> speed(bodies.size());
+  for (size_t k = 0; k < bodies.size(); ++k) {
+    speed[k] = (bodies[k].v.norm() + bodies[k].w.norm() * size) / v0;
+    r.residual = std::max(r.residual, speed[k]);
+  }
   r.held = r.residual < 1e-6;
+  // the atoms of the mechanism: those moving at a tenth of the fastest or more
+  if (!r.held)
+    for (const auto &bm : body_of)
+      if (speed[bm.second] >= 0.1 * r.residual) r.moving.push_back(bm.first);
   if (!r.held) {
     r.not_held = "no set of contact forces within the friction cones holds every atom: an atom tips, slides "
                  "or falls (the fastest point of an atom keeps " + number_text(r.residual) +
@@ -221,12 +230,14 @@ int print_dry_report(const DryStructure &s, const DryReport &r, std::ostream &ou
   const double a = s.spacing, L = s.threshold;
   int failed = 0;
   out << "standing, dry (no cement: held by contact and friction) under " << s.gravity << " m/s^2";
-  if (s.tilt != 0.0) out << " tilted " << s.tilt << " degrees about y (towards +x)";
+  if (s.tilt != 0.0) out << " tilted " << s.tilt << " degrees towards " << (s.towards_y ? "+y" : "+x");
   out << ":\n  " << r.contacts << " contacts between atoms (pairs of masses closer than the threshold " << L
       << " m + a/20), " << r.ground_contacts << " masses on the ground (within a/20 = " << 0.05 * a
       << " m of the lowest); the atoms rigid, each contact pushing only, within mu_s " << s.mu_s << "\n";
   if (!r.held) {
-    out << "  NOT HELD: " << r.not_held << "\n"
+    out << "  NOT HELD: " << r.not_held << "\n  the atoms that move (molecule IDs):";
+    for (int m : r.moving) out << " " << m;
+    out << "\n"
         << "VERDICT standing NOT SOUND: it falls under this load\n";
     ++failed;
   } else {

@@ -35,7 +35,8 @@ struct DryStructure {
   std::vector<int> mol;          // one molecule ID per atom
   double spacing = 0.02;         // m, link length: contacts and ground within a twentieth of it
   double gravity = 9.81;         // m/s^2
-  double tilt = 0.0;             // degrees: gravity turned about y towards +x (a tilted table)
+  double tilt = 0.0;             // degrees: gravity turned towards +x (or +y): a tilted table
+  bool towards_y = false;
   double threshold = 0.0;        // m, the bumper threshold L (force 0 beyond it)
   double k_contact = 0.0;        // N/m, the bumper's k: how far the largest contact force closes it
   double mu_s = 0.0;             // static friction of every contact
@@ -52,6 +53,7 @@ struct DryReport {
   std::string not_held;           // why not
   int sweeps = 0;                 // Gauss-Seidel sweeps over the contacts
   double residual = 0.0;          // fastest point of an atom after the step / the free fall's speed
+  std::vector<int> moving;        // not held: the molecule IDs of the atoms that move
   int active = 0, active_ground = 0;      // contacts that push
   int at_friction_limit = 0;      // of those, how many at mu_s
   double max_normal = 0.0;        // N, largest contact force

@@ -219,7 +219,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
     std::string data, coeffs, law_file, entry;
     double g = 9.81, speed = 0.0, imass = 0.0, dt = 0.0, bumper = 0.0;
     double tilt = 0.0, bumper_k = 0.0, mu_s = 0.7;
-    bool dry_asked = false;
+    bool dry_asked = false, towards_y = false;
     std::set<std::string> given;
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string a = args[i];
@@ -228,7 +228,8 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       if (a == "-h" || a == "--help") {
         out << "usage: cement-build check DATA --cement-file FILE --cement ENTRY [--coeffs FILE]\n"
                "       [--gravity G] [--impact-speed V] [--impactor-mass M] [--dt DT] [--bumper L]\n"
-               "       cement-build check DATA --dry --bumper L [--bumper-k K] [--mu-s MU] [--tilt DEG]\n\n"
+               "       cement-build check DATA --dry --bumper L [--bumper-k K] [--mu-s MU] [--tilt DEG]\n"
+               "       [--towards x|y]\n\n"
                "The scales of a scene written by cement-build (SI units), each with a verdict:\n"
                "  timestep     the velocity-Verlet limit of the links and cement (s), against --dt\n"
                "  wave speed   spacing x sqrt(k / m) of the softest of links and cement (m/s), against\n"
@@ -248,7 +249,8 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
                "               rigid, every pair of masses of different atoms closer than --bumper L + a/20\n"
                "               and every mass within a/20 of the lowest (the ground) a contact that pushes\n"
                "               only, within the friction cone --mu-s MU (0 to 10, default 0.7), under\n"
-               "               --gravity turned --tilt DEG about y towards +x (0 to 89.9, default 0): held\n"
+               "               --gravity turned --tilt DEG towards +x or +y (--towards, default x; 0 to\n"
+               "               89.9 degrees, default 0): held\n"
                "               if such forces balance every atom; the largest contact force against\n"
                "               --bumper-k K (N/m, default the softest link's k) and L; the threshold\n"
                "               against the gaps: a WARNING if it starts the scene pre-compressed\n"
@@ -264,6 +266,11 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       else if (a == "--bumper") bumper = number_in(a, value(), 0.0, 1e6, true, false, "m");
       else if (a == "--dry") dry_asked = true;
       else if (a == "--tilt") tilt = number_in(a, value(), 0.0, 89.9, false, false, "degrees");
+      else if (a == "--towards") {
+        const std::string v = value();
+        if (v != "x" && v != "y") throw BuildError("--towards must be 'x' or 'y', got '" + v + "'");
+        towards_y = v == "y";
+      }
       else if (a == "--bumper-k") bumper_k = number_in(a, value(), 0.0, 1e12, true, false, "N/m");
       else if (a == "--mu-s") mu_s = number_in(a, value(), 0.0, 10.0, false, false);
       else if (a.size() > 1 && a[0] == '-') throw BuildError("unknown option '" + a + "' for check (see check --help)");
@@ -286,7 +293,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
     if (dry && bumper <= 0.0)
       throw BuildError("a dry structure needs --bumper L, the bumper threshold between atoms (m)");
     if (!dry) {
-      for (const char *o : {"--tilt", "--bumper-k", "--mu-s"})
+      for (const char *o : {"--tilt", "--towards", "--bumper-k", "--mu-s"})
         if (given.count(o)) throw BuildError(std::string(o) + " is for a dry structure (--dry)");
       if (law_file.empty() || entry.empty())
         throw BuildError("check needs the cement law: --cement-file FILE --cement ENTRY (or --dry --bumper L for a "
@@ -445,6 +452,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       ds.spacing = a;
       ds.gravity = g;
       ds.tilt = tilt;
+      ds.towards_y = towards_y;
       ds.threshold = bumper;
       ds.k_contact = bumper_k > 0.0 ? bumper_k : kmin_link;
       ds.mu_s = mu_s;
