@@ -8,7 +8,9 @@
   tools/validation_blocks.py overhang [--lo 0.3] [--hi 0.7] [--tol 0.02] [-- -var ...]
       bisects the shift (fraction of the block's width b) of one block on another between a
       shift that stands (lo) and one that falls (hi), until they are closer than tol; prints
-      each OVERHANG line, then THRESHOLD shift_b (the middle) +- half the bracket.
+      each OVERHANG line, then THRESHOLD: the middle of the last bracket, as the shift asked
+      (of the built width) and as the centre of the top block beyond the base's centre (of the
+      relaxed width b: top_shift_b), with half the bracket.
   (after: source build/lammps.env; from any folder: the runs go to a temporary folder)
 
 Pure Python, no numpy.
@@ -52,10 +54,12 @@ def tilt(opts, extra):
 
 def overhang(opts, extra):
     lo, hi = opts.lo, opts.hi
+    measured = {}
     for shift, want in ((lo, "yes"), (hi, "no")):
         line, v = run_scene("inputs/validation_overhang.in", ["-var", "shift", "%.6f" % shift] + extra,
                             "OVERHANG")
         print(line, flush=True)
+        measured[shift] = float(v["top_shift_b"])
         if v["stands"] != want:
             sys.exit("validation_blocks.py: shift %g: stands %s, not %s: widen --lo/--hi" %
                      (shift, v["stands"], want))
@@ -64,11 +68,13 @@ def overhang(opts, extra):
         line, v = run_scene("inputs/validation_overhang.in", ["-var", "shift", "%.6f" % mid] + extra,
                             "OVERHANG")
         print(line, flush=True)
+        measured[mid] = float(v["top_shift_b"])
         if v["stands"] == "yes":
             lo = mid
         else:
             hi = mid
-    print("THRESHOLD shift_b %.4f half_bracket_b %.4f" % (0.5 * (lo + hi), 0.5 * (hi - lo)))
+    print("THRESHOLD shift %.4f top_shift_b %.4f half_bracket_b %.4f" %
+          (0.5 * (lo + hi), 0.5 * (measured[lo] + measured[hi]), 0.5 * (measured[hi] - measured[lo])))
 
 
 def main():
