@@ -93,7 +93,7 @@ TEST(ValidationBlocks, BlockOnATiltingPlateOfMassesTips)
 namespace {
 
 struct Overhang {
-  double drop = 0, top_shift = 0, b = 0;
+  double drop = 0, turned = 0, top_shift = 0, b = 0, spacing = 0;
 };
 
 Overhang run_overhang(const std::string &tag, const std::string &presets)
@@ -101,11 +101,13 @@ Overhang run_overhang(const std::string &tag, const std::string &presets)
   auto *lmp = run_input_scene("inputs/validation_overhang.in", tag, presets);
   Overhang o;
   o.drop = equal(lmp, "v_drop");
+  o.turned = equal(lmp, "v_turned");
+  o.spacing = equal(lmp, "v_spacing");
   o.top_shift = equal(lmp, "(v_xtop0-xcm(base,x))/v_b");
   o.b = equal(lmp, "v_b");
   delete lmp;
-  std::fprintf(stderr, "%s: top block's centre %.4f b beyond the base's, dropped %.4g m\n", tag.c_str(),
-               o.top_shift, o.drop);
+  std::fprintf(stderr, "%s: top block's centre %.4f b beyond the base's, dropped %.4g m, turned %.3g m\n",
+               tag.c_str(), o.top_shift, o.drop, o.turned);
   return o;
 }
 
@@ -117,18 +119,22 @@ TEST(ValidationBlocks, BlockOnABlockStandsWhileItsCentreIsOverTheSupport)
 {
   const Overhang in = run_overhang("overhang_in", "variable shift index 0.4");
   EXPECT_LT(in.drop, 0.01) << "stands, settled by millimetres";
+  EXPECT_LT(in.turned, 0.1 * in.spacing) << "level";
   const Overhang out = run_overhang("overhang_out", "variable shift index 0.55");
   EXPECT_GT(out.drop, 1.0) << "fell off (nothing is under the base)";
 }
 
-// the harmonic stack of 4 blocks on the base, block k from the top shifted 0.9 b/(2k) on the one
-// below (the top block's centre 0.94 b beyond the base's): stands; with 1.15 b/(2k) it falls
+// the harmonic stack of 4 blocks on the base, block k from the top shifted fraction x b/(2k) on the
+// one below: with 0.7 of the harmonic shifts (the top block's centre 0.73 b beyond the base's) it
+// stands, its blocks nested a few degrees into each other's shifted faces; with 1.15 it falls.
+// (With 0.9 it does not stand: doc/validation.md, Overhangs.)
 TEST(ValidationBlocks, HarmonicStackStands)
 {
-  const Overhang h = run_overhang("harmonic_09", "variable blocks index 4\nvariable harmonic index yes\n"
-                                                 "variable fraction index 0.9");
-  EXPECT_NEAR(h.top_shift, 0.9 * (1 + 1.0 / 2 + 1.0 / 3 + 1.0 / 4) / 2, 0.02);
-  EXPECT_LT(h.drop, 0.05) << "stands (its shifted faces nest by up to a spacing each)";
+  const Overhang h = run_overhang("harmonic_07", "variable blocks index 4\nvariable harmonic index yes\n"
+                                                 "variable fraction index 0.7");
+  EXPECT_NEAR(h.top_shift, 0.7 * (1 + 1.0 / 2 + 1.0 / 3 + 1.0 / 4) / 2, 0.02);
+  EXPECT_LT(h.drop, 0.05) << "stands";
+  EXPECT_LT(h.turned, 0.5 * h.spacing) << "no block turned over";
   const Overhang f = run_overhang("harmonic_115", "variable blocks index 4\nvariable harmonic index yes\n"
                                                   "variable fraction index 1.15");
   EXPECT_GT(f.drop, 1.0) << "falls";

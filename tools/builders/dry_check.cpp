@@ -15,7 +15,7 @@
 
 #include "options.h"
 
-#include <Eigen/Sparse>
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -97,7 +97,13 @@ DryReport dry_standing(const DryStructure &s)
   r.lightest_weight = 1e300;
   double size = 0.0;
   for (size_t k = 0; k < bodies.size(); ++k) {
-    bodies[k].inertia_inv = inertia[k].inverse();
+    // pseudo-inverse: an atom whose masses are on one line does not turn about that line
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia[k]);
+    const Eigen::Vector3d ev = eig.eigenvalues();
+    Eigen::Vector3d inv = Eigen::Vector3d::Zero();
+    for (int q = 0; q < 3; ++q)
+      if (ev[q] > 1e-12 * ev.maxCoeff()) inv[q] = 1.0 / ev[q];
+    bodies[k].inertia_inv = eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
     r.lightest_weight = std::min(r.lightest_weight, bodies[k].mass * s.gravity);
   }
   for (int i = 0; i < n; ++i) size = std::max(size, (s.x[i] - bodies[bi[i]].centre).norm());
