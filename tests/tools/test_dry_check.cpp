@@ -90,8 +90,7 @@ TEST_F(Dry, BlockOnATiltedTableTipsAtAtanBOverHOrSlidesAtAtanMu)
 }
 
 // the dry-stone wall of inputs/dry_stone_wall.in (24 Lego atoms, 1 cm contacts): held by friction
-// 0.7 (as it stands in LAMMPS), not on ice (where 16 of its blocks fall in LAMMPS: the studs'
-// inclined contacts push the blocks apart, doc/scenes.md)
+// 0.7 (as it stands in LAMMPS), not on ice (where 16 of its blocks fall in LAMMPS, doc/scenes.md)
 TEST_F(Dry, DryStoneWallStandsByFriction)
 {
   ASSERT_EQ(sh(cb + " wall --of lego --rows 4 --columns 6 --gap 0.01 --mass 0.001 --hybrid --quiet -o w.data"), 0) << out;
@@ -101,6 +100,14 @@ TEST_F(Dry, DryStoneWallStandsByFriction)
   EXPECT_NE(out.find("VERDICT contacts sound"), std::string::npos) << out;
   ASSERT_EQ(sh(cb + " check w.data --dry --bumper 0.01 --bumper-k 500 --mu-s 0"), 0) << out;
   EXPECT_FALSE(held()) << out;
+  // tilted out of its plane it topples as a whole about its foot (depth over height: atan 12
+  // degrees for its masses, 13.0 to 13.5 with the studs): held at 12.5, all 24 atoms move at 14
+  ASSERT_EQ(sh(cb + " check w.data --dry --bumper 0.01 --bumper-k 500 --mu-s 0.7 --tilt 12.5 --towards y"), 0) << out;
+  EXPECT_TRUE(held()) << out;
+  ASSERT_EQ(sh(cb + " check w.data --dry --bumper 0.01 --bumper-k 500 --mu-s 0.7 --tilt 14 --towards y"), 0) << out;
+  EXPECT_FALSE(held()) << out;
+  EXPECT_NE(out.find("the atoms that move (molecule IDs): 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 "
+                     "22 23 24\n"), std::string::npos) << out;
 }
 
 // a block on a block (4 cells wide), shifted along x: stands while its centre of mass is over the
