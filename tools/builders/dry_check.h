@@ -25,6 +25,7 @@
 #include "build_types.h"
 
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 namespace CementBuild {
@@ -63,7 +64,7 @@ struct DryReport {
 
 DryReport dry_standing(const DryStructure &s);
 
-// The report's lines and VERDICT lines (standing, friction, contacts, bumpers); the WARNING
+// The report's lines and VERDICT lines (standing, contacts, bumpers); the WARNING
 // line of a pre-compressing threshold. Returns how many verdicts are NOT SOUND.
 int print_dry_report(const DryStructure &s, const DryReport &r, std::ostream &out);
 
