@@ -78,6 +78,7 @@ struct AtomParams {
   int helix_masses = 100;     // N of the helix (paper Figure 9: 100)
   double wedge_angle = 20.0;  // wedge (voussoir): the angle of arch it fills, degrees (--angle)
   double wedge_gap = 0.002;   // wedge: clearance to the next voussoir at mid-thickness (m, --gap)
+  double wedge_thickness = 0.0;  // wedge: its radial thickness (m, --thickness); 0: NZ link lengths
 };
 
 }    // namespace CementBuild

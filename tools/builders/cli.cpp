@@ -85,6 +85,7 @@ Options (SI units; defaults in brackets; allowed ranges after them):
                         at most 1e6 masses (and the memory this machine has)
   --angle DEG           the angle of arch a wedge fills, degrees      [20]    0 to 90, 0 excluded
                         (two wedges turned by DEG about y are --gap apart at mid-thickness)
+  --thickness T         a wedge's radial thickness (NZ cells of T/NZ)  [NZ a]  above 0
   --masses N            masses of the helix                          [100]   5 to 450
   --blocks N            atoms in a column (column only)              [3]     1 to 1e6
   --rows R --columns C  atoms in a wall (wall only)                  [2 x 3] 1 to 1e6 each
@@ -195,6 +196,8 @@ Request parse(const std::vector<std::string> &args)
       q.atom.nz = integer_in("--cells NZ", args[++i], 1, kMaxCells);
     } else if (opt == "--angle")
       mark(opt), q.atom.wedge_angle = number_in(a, value(a), 0.0, 90.0, true, false, "degrees");
+    else if (opt == "--thickness")
+      mark(opt), q.atom.wedge_thickness = number_in(a, value(a), 0.0, kMaxPositive, true, false, "m");
     else if (opt == "--masses") mark(opt), q.atom.helix_masses = integer_in(a, value(a), kMinHelix, kMaxHelix);
     else if (opt == "--blocks") mark(opt), q.blocks = integer_in(a, value(a), 1, kMaxCopies);
     else if (opt == "--rows") mark(opt), q.wall.rows = integer_in(a, value(a), 1, kMaxCopies);
@@ -238,6 +241,7 @@ Request parse(const std::vector<std::string> &args)
       {"--cells", atom == "parallelepiped" || atom == "lego" || atom == "wedge",
        "parallelepiped, lego and wedge (also as a wall --of them)"},
       {"--angle", atom == "wedge", "wedge"},
+      {"--thickness", atom == "wedge", "wedge"},
       {"--masses", atom == "helix", "helix (also as a wall --of helix)"},
       {"--prestress", atom != "slat", "atoms with prestressed links: every atom but the slat"},
       {"--blocks", q.what == "column", "column"},

@@ -423,8 +423,8 @@ Atom make_helix(const AtomParams &p)
 Atom make_wedge(const AtomParams &p)
 {
   // The parallelepiped's cells bent round the arch centre (the origin): node (i, j, k) at angle
-  // phi_i = (i / nx - 1/2) theta_in from +z, radius R_k = R_in + k a, depth y = j a. Radial and
-  // depth edges keep the length a; tangential edges are chords 2 R_k sin(dphi / 2), one length
+  // phi_i = (i / nx - 1/2) theta_in from +z, radius R_k = R_in + k a_r, depth y = j a (a_r = a, or
+  // --thickness / nz). Radial edges have the length a_r, depth edges a; tangential edges are chords 2 R_k sin(dphi / 2), one length
   // (one bond type) per layer k; the 4 body diagonals of a cell layer share one length. R_mid is
   // chosen so that the chord at mid-thickness is a. theta_in is the wedge's --angle less the
   // clearance: two wedges turned by --angle about the y axis are --gap apart at mid-thickness.
@@ -443,13 +443,19 @@ Atom make_wedge(const AtomParams &p)
   if (!(theta_in > 0.0))
     throw BuildError("--gap is too large for a wedge of --angle " + std::to_string(p.wedge_angle) +
                      " degrees: nothing of the wedge is left");
-  const double r_in = r_mid - 0.5 * nz * a;
+  // the radial cells: --thickness / NZ each, or the link length a
+  const double ar = p.wedge_thickness > 0.0 ? p.wedge_thickness / nz : a;
+  const double r_in = r_mid - 0.5 * nz * ar;
   if (!(r_in > 0.0))
     throw BuildError("a wedge of --angle " + std::to_string(p.wedge_angle) + " degrees and " +
                      std::to_string(nz) + " radial cells would reach past its arch centre: "
                      "give a smaller --angle or fewer cells NZ");
   NetworkBuilder b(1e-6 * a);
-  const int edge = b.add_type("edge (radial, depth)", false);
+  // radial edges of the length a share the depth edges' type; of another length (--thickness)
+  // they have their own
+  const bool own_radial = std::abs(ar - a) > 1e-9 * a;
+  const int edge = b.add_type(own_radial ? "edge (depth)" : "edge (radial, depth)", false);
+  const int radial = own_radial ? b.add_type("edge (radial)", false) : edge;
   std::vector<int> chord(nz + 1), diag(nz);
   for (int k = 0; k <= nz; ++k) chord[k] = b.add_type("tangential edge, layer " + std::to_string(k), false);
   for (int k = 0; k < nz; ++k) diag[k] = b.add_type("body diagonal, layer " + std::to_string(k), true);
@@ -458,7 +464,7 @@ Atom make_wedge(const AtomParams &p)
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j <= ny; ++j)
       for (int i = 0; i <= nx; ++i) {
-        const double phi = (static_cast<double>(i) / nx - 0.5) * theta_in, r = r_in + k * a;
+        const double phi = (static_cast<double>(i) / nx - 0.5) * theta_in, r = r_in + k * ar;
         node[id(i, j, k)] = b.mass(Vec3(r * std::sin(phi), j * a, r * std::cos(phi)));
       }
   for (int k = 0; k <= nz; ++k)
@@ -466,7 +472,7 @@ Atom make_wedge(const AtomParams &p)
       for (int i = 0; i <= nx; ++i) {
         if (i < nx) b.link(node[id(i, j, k)], node[id(i + 1, j, k)], chord[k]);
         if (j < ny) b.link(node[id(i, j, k)], node[id(i, j + 1, k)], edge);
-        if (k < nz) b.link(node[id(i, j, k)], node[id(i, j, k + 1)], edge);
+        if (k < nz) b.link(node[id(i, j, k)], node[id(i, j, k + 1)], radial);
       }
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
@@ -480,7 +486,7 @@ Atom make_wedge(const AtomParams &p)
   set_link_coefficients(atom, p);
   atom.vars = {{"cb_wedge_angle", p.wedge_angle},
                {"cb_wedge_r_in", r_in},
-               {"cb_wedge_r_out", r_in + nz * a}};
+               {"cb_wedge_r_out", r_in + nz * ar}};
   return atom;
 }
 

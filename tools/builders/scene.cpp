@@ -36,7 +36,8 @@ std::string scene_format()
   return R"(Scene file (cement-build scene FILE -o OUT): one command per line, '#' starts a comment, SI units.
   set OPTION VALUE ...      defaults for the atom lines below it: --spacing, --k, --gamma,
                             --prestress, --cells NX NY NZ, --masses, --angle, --gap (clearance
-                            between atoms for repeat and wedges, m; 0.002), --mass
+                            between atoms for repeat and wedges, m; 0.002), --thickness
+                            (a wedge's radial thickness, m; NZ link lengths if not given), --mass
                             (--mass only before the first atom: one mass for every point mass)
   cement RMAX               write a cement bond between every two masses of different atoms
                             closer than RMAX (m); without it no cement bond is written (use
@@ -123,6 +124,7 @@ size_t read_options(const std::vector<std::string> &w, size_t k, AtomOptions &o,
     else if (opt == "--prestress") o.p.prestress = number_in(tag, value(), 0.0, 0.5, false, true);
     else if (opt == "--angle") o.p.wedge_angle = number_in(tag, value(), 0.0, 90.0, true, false, "degrees");
     else if (opt == "--gap") o.p.wedge_gap = number_in(tag, value(), 0.0, 1e6, false, false, "m");
+    else if (opt == "--thickness") o.p.wedge_thickness = number_in(tag, value(), 0.0, 1e6, true, false, "m");
     else if (opt == "--masses") o.p.helix_masses = integer_in(tag, value(), 5, 450);
     else if (opt == "--mass") {
       if (!mass_allowed)
@@ -136,8 +138,8 @@ size_t read_options(const std::vector<std::string> &w, size_t k, AtomOptions &o,
       k += 2;
     } else
       throw BuildError(le.where(field, opt) + ": unknown option '" + opt +
-                       "' (allowed: --spacing --k --gamma --prestress --cells --masses --angle --gap, "
-                       "and --mass on a set line)");
+                       "' (allowed: --spacing --k --gamma --prestress --cells --masses --angle --gap "
+                       "--thickness, and --mass on a set line)");
     o.given.insert(opt);
     k += 2;
   }
@@ -378,7 +380,7 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
     key.precision(17);
     key << L.kind << " " << o.p.spacing << " " << o.p.k << " " << o.p.gamma << " " << o.p.prestress << " "
         << o.p.nx << " " << o.p.ny << " " << o.p.nz << " " << o.p.helix_masses << " " << o.p.wedge_angle << " "
-        << o.p.wedge_gap;
+        << o.p.wedge_gap << " " << o.p.wedge_thickness;
     L.key = key.str();
     if (!atoms.count(L.key)) {
       Atom a;
@@ -454,20 +456,56 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
       sc.placed.push_back({L.number, mol, L.kind, c, L.copies});
     }
   }
-  // overlaps: two masses of different atoms closer than 2 % of the smallest link length (a tenth
-  // of the builder's default gap): atoms placed on top of each other, or touching with no gap
+  // overlaps: two masses of different atoms closer than the clearance rule allows, atoms placed
+  // on top of each other or touching with no gap. The rule: 2 % of the smallest link length (a
+  // tenth of the builder's default gap), or half the smaller --gap of the two atoms' lines if
+  // that is less (a scene asked for a small clearance: a dry arch), but never below 0.1 % of a
+  // link length. Half the gap, not the gap: a wedge's clearance is angular (the gap grows with
+  // the radius, so it is narrower at the intrados than --gap), and the prestress bends each
+  // relaxed face by about prestress x size / 20 (doc/builders.md, Wedges)
   {
+    std::vector<double> line_gap(mol + 1, 0.0);
+    {
+      int m = 0;
+      for (const Line &L : lines)
+        for (int c = 0; c < L.copies; ++c) line_gap[++m] = L.gap;
+    }
+    auto closest_allowed = [&](int mi, int mj) {
+      return std::min(0.02 * dmin, std::max(0.5 * std::min(line_gap[mi], line_gap[mj]), 1e-3 * dmin));
+    };
     Grid g{0.02 * dmin, {}};
     g.pairs(all.x, [&](int i, int j) {
       if (all.molecule[i] == all.molecule[j]) return;
+      const double r = (all.x[i] - all.x[j]).norm(), allowed = closest_allowed(all.molecule[i], all.molecule[j]);
+      if (r >= allowed) return;
       const Placement &A = sc.placed[all.molecule[i] - 1], &B = sc.placed[all.molecule[j] - 1];
       std::ostringstream s;
       s << name << ":" << B.line << ": " << this_atom(B) << " overlaps " << other_atom(A, B)
-        << ": masses " << (all.x[i] - all.x[j]).norm() << " m apart (less than 2 % of the link length "
-        << dmin << " m); leave a gap between the atoms (cement-build's walls leave 0.1 link length)"
-        << unit_hint(dmin);
+        << ": masses " << r << " m apart (less than " << allowed << " m: 2 % of the link length "
+        << dmin << " m, or half the --gap asked); leave a gap between the atoms (cement-build's walls "
+        << "leave 0.1 link length)" << unit_hint(dmin);
       throw BuildError(s.str());
     });
+  }
+  // the clearance as built: for each mass, the nearest mass of another atom within half a link
+  // length (its facing mass across a joint); the closest and the widest of those. A bumper
+  // threshold at or below the closest starts no pair compressed (cb_clearance_min, .coeffs)
+  double clear_min = 1e300, clear_max = 0.0;
+  {
+    std::vector<double> nearest(all.nmasses(), 1e300);
+    Grid g{0.5 * dmin, {}};
+    g.pairs(all.x, [&](int i, int j) {
+      if (all.molecule[i] == all.molecule[j]) return;
+      const double r = (all.x[i] - all.x[j]).norm();
+      nearest[i] = std::min(nearest[i], r);
+      nearest[j] = std::min(nearest[j], r);
+    });
+    for (double r : nearest)
+      if (r < 1e300) clear_min = std::min(clear_min, r), clear_max = std::max(clear_max, r);
+  }
+  if (clear_max > 0.0) {
+    all.vars.push_back({"cb_clearance_min", clear_min});
+    all.vars.push_back({"cb_clearance_max", clear_max});
   }
   // atoms inside each other: a mass with two masses of another atom within 0.9 link length is
   // between them (across a joint a mass has one, its facing mass; the next are a link length
@@ -538,6 +576,9 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
             << " (molecule " << m << ") has no cement bond: it stands free\n";
   } else
     rep << "no cement bond written (no 'cement' line or --cement: make them with create_bonds many)\n";
+  if (clear_max > 0.0)
+    rep << "clearance: facing masses of different atoms " << clear_min << " to " << clear_max
+        << " m apart (a bumper threshold above " << clear_min << " m starts pairs compressed)\n";
   sc.report = rep.str();
   return sc;
 }

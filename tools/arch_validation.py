@@ -1,0 +1,175 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
+"""The dry arch of inputs/validation_arch.in: one run, its hinges, and the bisection for the
+thinnest arch that stands (doc/validation_arch.md).
+
+  tools/arch_validation.py run --n 11 --t 0.12 [--keep DIR] [-- -var name value ...]
+      one run: its ARCH line, then the hinges (HINGE lines) found in its record
+  tools/arch_validation.py bisect --n 11 [--lo 0.08 --hi 0.14 --tol 0.001] [-- -var ...]
+      the thinnest t/R that stands, by bisection: one BISECT line per run, then
+      THRESHOLD n N stands T falls T'
+(after: source build/lammps.env; from the repository root or anywhere: the scene is found
+next to this script.)
+
+The hinges: from the record (arch.dump), the first frame at which the keystone has sunk by
+--at (0.2) of the thickness, or the last; at each joint, how far its intrados and its extrados
+masses have moved apart since the start. A joint that opened by at least a quarter of the widest
+opening is a hinge, on the side that stayed closed: a joint open at its intrados turns about its
+extrados. The springings are the voussoirs' contact with the ground: a foot whose intrados rose
+turns about its extrados.
+
+Pure Python (no numpy).
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE = os.path.join(REPO, "inputs", "validation_arch.in")
+
+
+def run(n, t, extra, keep=None):
+    """Runs the scene; returns (its ARCH line as a dict, its out folder)."""
+    lmp = os.environ.get("LMP")
+    if not lmp:
+        raise SystemExit("arch_validation.py: $LMP is not set (source build/lammps.env first)")
+    out = os.path.abspath(keep) if keep else tempfile.mkdtemp(prefix="arch_")
+    os.makedirs(out, exist_ok=True)
+    cmd = [lmp, "-in", SCENE, "-screen", "none", "-var", "n", str(n), "-var", "t_over_R", "%.6f" % t,
+           "-var", "out", out] + extra
+    p = subprocess.run(cmd, cwd=out, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    log = os.path.join(out, "log.lammps")
+    text = open(log).read() if os.path.exists(log) else p.stdout
+    for line in text.splitlines():
+        if line.startswith("ARCH "):
+            w = line.split()
+            return dict(zip(w[1::2], w[2::2])), out
+    raise SystemExit("arch_validation.py: no ARCH line from %s:\n%s" % (" ".join(cmd), text[-3000:]))
+
+
+def read_dump(path):
+    """Frames of arch.dump: list of (step, {id: (mol, x, z)})."""
+    frames = []
+    with open(path) as f:
+        lines = f.read().split("\n")
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: TIMESTEP"):
+            step = int(lines[k + 1])
+            natoms = int(lines[k + 3])
+            rows = {}
+            for line in lines[k + 9:k + 9 + natoms]:
+                i, mol, x, z = line.split()
+                rows[int(i)] = (int(mol), float(x), float(z))
+            frames.append((step, rows))
+            k += 9 + natoms
+        else:
+            k += 1
+    return frames
+
+
+def hinges(out, n, at=0.2):
+    """The hinges of the run in out: list of (angle from the crown in degrees, negative on the
+    left, 'intrados' or 'extrados'), and the frame's keystone drop over the thickness."""
+    frames = read_dump(os.path.join(out, "arch.dump"))
+    first = frames[0][1]
+    radius = {i: math.hypot(x, z) for i, (m, x, z) in first.items()}
+    ri, ro = min(radius.values()), max(radius.values())
+    t = ro - ri
+    key = (n + 1) // 2
+    kz0 = sum(z for m, x, z in first.values() if m == key)
+    nk = sum(1 for m, x, z in first.values() if m == key)
+    frame = frames[-1][1]
+    drop = 0.0
+    for _, rows in frames:
+        drop = (kz0 - sum(z for m, x, z in rows.values() if m == key)) / nk
+        frame = rows
+        if drop >= at * t:
+            break
+    deg = 180.0 / n
+    # the facing masses of each joint at the intrados and at the extrados (the same radius on
+    # both sides of the joint)
+    by_mol = {}
+    for i, (m, x, z) in first.items():
+        by_mol.setdefault(m, []).append(i)
+    tol = 1e-3 * t
+    openings = []
+    for j in range(1, n):
+        pairs = {"intrados": [], "extrados": []}
+        for a in by_mol[j]:
+            for b in by_mol[j + 1]:
+                d = math.hypot(first[a][1] - first[b][1], first[a][2] - first[b][2])
+                if d < 0.25 * t:
+                    side = "intrados" if radius[a] < ri + tol else ("extrados" if radius[a] > ro - tol else None)
+                    if side:
+                        pairs[side].append((a, b, d))
+        op = {}
+        for side, ps in pairs.items():
+            moved = [math.hypot(frame[a][1] - frame[b][1], frame[a][2] - frame[b][2]) - d for a, b, d in ps]
+            op[side] = sum(moved) / len(moved) if moved else 0.0
+        openings.append((-90.0 + j * deg, op))
+    # the springings: the rise of each foot's intrados and extrados masses off the ground
+    z0 = min(z for m, x, z in first.values())
+    for m, sign in ((1, -1), (n, 1)):
+        low = [i for i in by_mol[m] if first[i][2] < z0 + tol]
+        inner = [i for i in low if radius[i] < ri + tol]
+        outer = [i for i in low if radius[i] > ro - tol]
+        rise = lambda ids: sum(frame[i][2] - first[i][2] for i in ids) / max(1, len(ids))
+        openings.append((sign * 90.0, {"intrados": rise(inner), "extrados": rise(outer)}))
+    widest = max(max(op.values()) for _, op in openings)
+    found = []
+    for ang, op in sorted(openings):
+        side_open = max(op, key=op.get)
+        if op[side_open] >= 0.25 * widest and widest > 0:
+            found.append((ang, "extrados" if side_open == "intrados" else "intrados", op[side_open]))
+    return found, drop / t
+
+
+def main():
+    argv = sys.argv[1:]
+    extra = []
+    if "--" in argv:
+        extra = argv[argv.index("--") + 1:]
+        argv = argv[:argv.index("--")]
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("what", choices=["run", "bisect"])
+    ap.add_argument("--n", type=int, default=11)
+    ap.add_argument("--t", type=float, default=0.12, help="t/R of the run")
+    ap.add_argument("--lo", type=float, default=0.08, help="bisection: a t/R that falls")
+    ap.add_argument("--hi", type=float, default=0.14, help="bisection: a t/R that stands")
+    ap.add_argument("--tol", type=float, default=0.001, help="bisection: width of the final bracket")
+    ap.add_argument("--at", type=float, default=0.2, help="hinges: keystone drop / t of the frame")
+    ap.add_argument("--keep", help="run: the out folder (kept)")
+    a = ap.parse_args(argv)
+    if a.what == "run":
+        res, out = run(a.n, a.t, extra, a.keep)
+        print("ARCH " + " ".join("%s %s" % kv for kv in res.items()))
+        if res["outcome"] != "stands":
+            found, f = hinges(out, a.n, a.at)
+            for ang, side, op in found:
+                print("HINGE angle_deg %.2f side %s opening_m %.3e at_drop_over_t %.3f" % (ang, side, op, f))
+        return
+    lo, hi = a.lo, a.hi
+    for t, want in ((lo, False), (hi, True)):
+        res, _ = run(a.n, t, extra)
+        print("BISECT n %d t_over_R %s outcome %s crown_drop_over_t %s" % (a.n, res["t_over_R"], res["outcome"],
+                                                                         res["crown_drop_over_t"]), flush=True)
+        if (res["outcome"] == "stands") != want:
+            raise SystemExit("arch_validation.py: t/R %g does not %s: widen --lo/--hi" % (t, "stand" if want else "fall"))
+    while hi - lo > a.tol:
+        mid = 0.5 * (lo + hi)
+        res, _ = run(a.n, mid, extra)
+        print("BISECT n %d t_over_R %s outcome %s crown_drop_over_t %s" % (a.n, res["t_over_R"], res["outcome"],
+                                                                         res["crown_drop_over_t"]), flush=True)
+        if res["outcome"] == "stands":
+            hi = mid
+        else:
+            lo = mid
+    print("THRESHOLD n %d stands %.4f falls %.4f" % (a.n, hi, lo))
+
+
+if __name__ == "__main__":
+    main()
