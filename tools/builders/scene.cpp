@@ -462,7 +462,7 @@ Scene build_scene(const std::string &text, const std::string &name, double cemen
   // that is less (a scene asked for a small clearance: a dry arch), but never below 0.1 % of a
   // link length. Half the gap, not the gap: a wedge's clearance is angular (the gap grows with
   // the radius, so it is narrower at the intrados than --gap), and the prestress bends each
-  // relaxed face by about prestress x size / 20 (doc/builders.md, Wedges)
+  // relaxed face, by about half a link length times the prestress (doc/builders.md, Wedges)
   {
     std::vector<double> line_gap(mol + 1, 0.0);
     {
