@@ -268,3 +268,14 @@ set_tests_properties(setup.omp_scenes PROPERTIES TIMEOUT 900 PROCESSORS 2
 add_test(NAME setup.figure_pictures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/test_figure_pictures.sh)
 set_tests_properties(setup.figure_pictures PROPERTIES TIMEOUT 300
   ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}")
+# ---- masonry validation, part 2 (doc/validation_arch.md) ------------------------------------
+# tests/python/test_validation_arch.py: the thrust-line limit against the classical arch; the dry
+# arch of 11 voussoirs stands at t/R 0.13 and falls at 0.09 with the predicted hinges; the
+# cemented beam in three-point bending breaks first at mid-span on its tension face at beam
+# theory's load
+foreach(case limit arch beam)
+  add_test(NAME validation.arch_${case}
+    COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_validation_arch.py ${case})
+  set_tests_properties(validation.arch_${case} PROPERTIES TIMEOUT 300
+    ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

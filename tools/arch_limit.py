@@ -144,7 +144,16 @@ def minimum_thickness(n, model, nx, nz):
             hinges.append((math.degrees(phi), "extrados"))
         elif abs(s - ri) < tol and phi > 0:
             hinges.append((math.degrees(phi), "intrados"))
-    return t, h, hinges
+    # neighbouring joints that touch the same face at the limit (many voussoirs: the line grazes
+    # it over a few joints) are one hinge, at their mean angle
+    merged = []
+    for ang, side in hinges:
+        if merged and merged[-1][1] == side and ang - merged[-1][2] <= 2.5 * math.degrees(math.pi / n):
+            m = merged[-1]
+            merged[-1] = [m[0] + ang, side, ang, m[3] + 1]
+        else:
+            merged.append([ang, side, ang, 1])
+    return t, h, [(m[0] / m[3], m[1]) for m in merged]
 
 
 def main():

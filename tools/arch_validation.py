@@ -8,6 +8,9 @@ thinnest arch that stands (doc/validation_arch.md).
   tools/arch_validation.py bisect --n 11 [--lo 0.08 --hi 0.14 --tol 0.001] [-- -var ...]
       the thinnest t/R that stands, by bisection: one BISECT line per run, then
       THRESHOLD n N stands T falls T'
+  tools/arch_validation.py beam [--peak 1.0] [-- -var ...]
+      the cemented beam of inputs/validation_beam.in in three-point bending: where its first
+      cement bond broke and at what load, against beam theory (BEAMCHECK line)
 (after: source build/lammps.env; from the repository root or anywhere: the scene is found
 next to this script.)
 
@@ -23,12 +26,14 @@ Pure Python (no numpy).
 import argparse
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = os.path.join(REPO, "inputs", "validation_arch.in")
+BEAM = os.path.join(REPO, "inputs", "validation_beam.in")
 
 
 def run(n, t, extra, keep=None):
@@ -48,6 +53,63 @@ def run(n, t, extra, keep=None):
             w = line.split()
             return dict(zip(w[1::2], w[2::2])), out
     raise SystemExit("arch_validation.py: no ARCH line from %s:\n%s" % (" ".join(cmd), text[-3000:]))
+
+
+def beam(extra, peak, keep=None):
+    """Runs the beam; returns its BEAM line (dict), its first break (dict) and beam theory's
+    load at which the extreme layer of the mid-span joint reaches the cement's peak pull."""
+    lmp = os.environ.get("LMP")
+    if not lmp:
+        raise SystemExit("arch_validation.py: $LMP is not set (source build/lammps.env first)")
+    out = os.path.abspath(keep) if keep else tempfile.mkdtemp(prefix="beam_")
+    os.makedirs(out, exist_ok=True)
+    cmd = [lmp, "-in", BEAM, "-screen", "none", "-var", "out", out] + extra
+    subprocess.run(cmd, cwd=out, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    text = open(os.path.join(out, "log.lammps")).read()
+    res = None
+    for line in text.splitlines():
+        if line.startswith("BEAM "):
+            w = line.split()
+            res = {k: float(v) for k, v in zip(w[1::2], w[2::2])}
+    if res is None:
+        raise SystemExit("arch_validation.py: no BEAM line from %s:\n%s" % (" ".join(cmd), text[-3000:]))
+    first = None
+    with open(os.path.join(out, "breaks.dump")) as f:
+        for line in f:
+            w = line.split()
+            if len(w) == 8 and not line.startswith("ITEM"):
+                row = dict(zip(("step", "time", "id1", "id2", "x", "y", "z", "zone"), map(float, w)))
+                if first is None or row["time"] < first["time"]:
+                    first = row
+    # the section of the mid-span joint: cz + 1 layers of cy + 1 facing bonds each, a' apart; in
+    # its elastic state (stop and cohesion slopes equal, plane sections) a layer at d from the
+    # middle pulls F d / d_max, so M = (cy + 1) F sum(d^2) / d_max: the lever arm sum(d^2) / d_max
+    get = lambda name, default: next((float(extra[i + 2]) for i in range(len(extra) - 2)
+                                      if extra[i] == "-var" and extra[i + 1] == name), default)
+    cy, cz = int(get("cy", 1)), int(get("cz", 3))
+    a = (res["top_z_m"] - res["bottom_z_m"]) / cz
+    d = [(k - 0.5 * cz) * a for k in range(cz + 1)]
+    lever = sum(v * v for v in d) / max(d)
+    m_peak = (cy + 1) * peak * lever
+    p_pred = 4.0 * m_peak / res["span_m"]
+    rate = get("rate", 2.0)
+    # the layer of the first broken bond's masses, from their built heights (data file)
+    layer = None
+    if first:
+        z = {}
+        with open(os.path.join(out, "beam.data")) as f:
+            lines = f.read().split("\n")
+        k = next(i for i, line in enumerate(lines) if line.startswith("Atoms"))
+        for line in lines[k + 2:]:
+            w = line.split("#")[0].split()
+            if not w:
+                break
+            z[int(w[0])] = float(w[5])
+        layer = [round((z[int(first[i])] - res["bottom_z_m"]) / a) for i in ("id1", "id2")]
+    if not keep:
+        shutil.rmtree(out, ignore_errors=True)
+    return res, first, {"layer": layer, "layers": cz + 1, "spacing": a, "lever": lever, "m_peak": m_peak, "p_pred": p_pred,
+                        "p_first": rate * first["time"] if first else float("nan")}
 
 
 def read_dump(path):
@@ -135,7 +197,8 @@ def main():
         extra = argv[argv.index("--") + 1:]
         argv = argv[:argv.index("--")]
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=["run", "bisect"])
+    ap.add_argument("what", choices=["run", "bisect", "beam"])
+    ap.add_argument("--peak", type=float, default=1.0, help="beam: the cement's peak pull per bond (N)")
     ap.add_argument("--n", type=int, default=11)
     ap.add_argument("--t", type=float, default=0.12, help="t/R of the run")
     ap.add_argument("--lo", type=float, default=0.08, help="bisection: a t/R that falls")
@@ -147,21 +210,35 @@ def main():
     if a.what == "run":
         res, out = run(a.n, a.t, extra, a.keep)
         print("ARCH " + " ".join("%s %s" % kv for kv in res.items()))
-        if res["outcome"] != "stands":
+        if res["outcome"] != "stands" and os.path.exists(os.path.join(out, "arch.dump")):
             found, f = hinges(out, a.n, a.at)
             for ang, side, op in found:
                 print("HINGE angle_deg %.2f side %s opening_m %.3e at_drop_over_t %.3f" % (ang, side, op, f))
+        if not a.keep:
+            shutil.rmtree(out, ignore_errors=True)
+        return
+    if a.what == "beam":
+        res, first, th = beam(extra, a.peak, a.keep)
+        if first is None:
+            raise SystemExit("arch_validation.py: the beam did not break (raise -var t_max)")
+        print("BEAMCHECK span_m %.5f layers %d spacing_m %.5f lever_arm_m %.5f predicted_load_N %.4f "
+              "first_break_load_N %.4f ratio %.4f break_x_from_mid_m %.5f break_layers %d %d zone %d"
+              % (res["span_m"], th["layers"], th["spacing"], th["lever"], th["p_pred"], th["p_first"],
+                 th["p_first"] / th["p_pred"], first["x"] - res["mid_x_m"], th["layer"][0], th["layer"][1],
+                 first["zone"]))
         return
     lo, hi = a.lo, a.hi
     for t, want in ((lo, False), (hi, True)):
-        res, _ = run(a.n, t, extra)
+        res, out = run(a.n, t, extra)
+        shutil.rmtree(out, ignore_errors=True)
         print("BISECT n %d t_over_R %s outcome %s crown_drop_over_t %s" % (a.n, res["t_over_R"], res["outcome"],
                                                                          res["crown_drop_over_t"]), flush=True)
         if (res["outcome"] == "stands") != want:
             raise SystemExit("arch_validation.py: t/R %g does not %s: widen --lo/--hi" % (t, "stand" if want else "fall"))
     while hi - lo > a.tol:
         mid = 0.5 * (lo + hi)
-        res, _ = run(a.n, mid, extra)
+        res, out = run(a.n, mid, extra)
+        shutil.rmtree(out, ignore_errors=True)
         print("BISECT n %d t_over_R %s outcome %s crown_drop_over_t %s" % (a.n, res["t_over_R"], res["outcome"],
                                                                          res["crown_drop_over_t"]), flush=True)
         if res["outcome"] == "stands":
