@@ -3,8 +3,9 @@
 """The dry arch of inputs/validation_arch.in: one run, its hinges, and the bisection for the
 thinnest arch that stands (doc/validation_arch.md).
 
-  tools/arch_validation.py run --n 11 --t 0.12 [--keep DIR] [-- -var name value ...]
-      one run: its ARCH line, then the hinges (HINGE lines) found in its record
+  tools/arch_validation.py run --n 11 --t 0.12 [--keep DIR] [--picture PNG] [-- -var name value ...]
+      one run: its ARCH line, then the hinges (HINGE lines) found in its record; --picture: the
+      arch as built and at the hinges' frame, the hinges marked (matplotlib)
   tools/arch_validation.py bisect --n 11 [--lo 0.08 --hi 0.14 --tol 0.001] [-- -var ...]
       the thinnest t/R that stands, by bisection: one BISECT line per run, then
       THRESHOLD n N stands T falls T'
@@ -187,7 +188,32 @@ def hinges(out, n, at=0.2):
         side_open = max(op, key=op.get)
         if op[side_open] >= 0.25 * widest and widest > 0:
             found.append((ang, "extrados" if side_open == "intrados" else "intrados", op[side_open]))
-    return found, drop / t
+    return found, drop / t, frame
+
+
+def picture(out, n, found, frame, png):
+    """The arch as built (grey) and at the frame of the hinges (blue), the hinges in red."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    first = read_dump(os.path.join(out, "arch.dump"))[0][1]
+    radius = {i: math.hypot(x, z) for i, (m, x, z) in first.items()}
+    ri, ro = min(radius.values()), max(radius.values())
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for rows, colour in ((first, "0.75"), (frame, "tab:blue")):
+        for m in range(1, n + 1):
+            pts = [(x, z) for i, (mm, x, z) in rows.items() if mm == m]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], ".", color=colour, ms=3)
+    for ang, side, _ in found:
+        r = ri if side == "intrados" else ro
+        a = math.radians(ang)
+        ax.plot(r * math.sin(a), r * math.cos(a), "o", mfc="none", mec="tab:red", ms=12, mew=2)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    ax.set_title("%d voussoirs: built (grey), collapsing (blue), hinges (red)" % n)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
 
 
 def main():
@@ -206,12 +232,15 @@ def main():
     ap.add_argument("--tol", type=float, default=0.001, help="bisection: width of the final bracket")
     ap.add_argument("--at", type=float, default=0.2, help="hinges: keystone drop / t of the frame")
     ap.add_argument("--keep", help="run: the out folder (kept)")
+    ap.add_argument("--picture", help="run: write the collapse and its hinges to this PNG")
     a = ap.parse_args(argv)
     if a.what == "run":
         res, out = run(a.n, a.t, extra, a.keep)
         print("ARCH " + " ".join("%s %s" % kv for kv in res.items()))
         if res["outcome"] != "stands" and os.path.exists(os.path.join(out, "arch.dump")):
-            found, f = hinges(out, a.n, a.at)
+            found, f, frame = hinges(out, a.n, a.at)
+            if a.picture:
+                picture(out, a.n, found, frame, a.picture)
             for ang, side, op in found:
                 print("HINGE angle_deg %.2f side %s opening_m %.3e at_drop_over_t %.3f" % (ang, side, op, f))
         if not a.keep:

@@ -56,7 +56,7 @@ def case_arch():
           % (t_pred, res["crown_drop_over_t"]))
     res, out = arch_validation.run(n, 0.09, [])
     check(res["outcome"] == "falls", "t/R 0.09 falls: crown drop %s t" % res["crown_drop_over_t"])
-    found, at = arch_validation.hinges(out, n)
+    found, at, _ = arch_validation.hinges(out, n)
     shutil.rmtree(out, ignore_errors=True)
     print("measured hinges (degrees from the crown, side): %s" % [(round(f[0], 2), f[1]) for f in found])
     joint = 180.0 / n
