@@ -122,7 +122,7 @@ def best_margin(joints, ri, ro):
 
 def minimum_thickness(n, model, nx, nz):
     lo, hi = 0.01, 0.3
-    for _ in range(60):
+    for _ in range(36):    # 0.29 / 2^36: below 1e-11
         mid = 0.5 * (lo + hi)
         joints, ri, ro = half_arch(n, mid, model, nx, nz)
         if best_margin(joints, ri, ro)[0] >= 0.0:

@@ -31,7 +31,7 @@ def check(ok, what):
 
 def case_limit():
     # the continuous arch (many voussoirs): Milankovitch's 0.1075, rupture joint at 54.5 degrees
-    t, _, hinges = arch_limit.minimum_thickness(2001, "sector", 0, 0)
+    t, _, hinges = arch_limit.minimum_thickness(1001, "sector", 0, 0)
     check(abs(t - 0.1075) < 5e-4, "continuous arch: t/R %.5f, classical 0.1075" % t)
     haunch = [a for a, side in hinges if side == "intrados"]
     mid = sum(haunch) / len(haunch) if haunch else -1

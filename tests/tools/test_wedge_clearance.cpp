@@ -126,6 +126,9 @@ TEST(WedgeClearance, Thickness)
   const Atom b = make_wedge(p);
   EXPECT_NEAR(var(b, "cb_wedge_r_out") - var(b, "cb_wedge_r_in"), 0.04, 1e-12);
   EXPECT_EQ(b.types.size() + 1, a.types.size());
+  // radial cells thinner than 0.9 link length: two wedges side by side are not "inside" each other
+  EXPECT_EQ(error_of("set --angle 16 --cells 2 1 1 --gap 0.0001 --thickness 0.015\n"
+                     "wedge 0 0 0 rotate 0 1 0 -8\nwedge 0 0 0 rotate 0 1 0 8\n"), "no error");
   EXPECT_NE(error_of("wedge 0 0 0 --thickness 0\n").find("--thickness"), std::string::npos);
   EXPECT_NE(error_of("wedge 0 0 0 --thickness -1\n").find("--thickness"), std::string::npos);
 }

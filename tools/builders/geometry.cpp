@@ -482,7 +482,9 @@ Atom make_wedge(const AtomParams &p)
         b.link(node[id(i, j + 1, k)], node[id(i + 1, j, k + 1)], diag[k]);
         b.link(node[id(i + 1, j + 1, k)], node[id(i, j, k + 1)], diag[k]);
       }
-  Atom atom = b.finish("wedge", p.mass, a);
+  // its link length for the scene's closeness rules: the shorter of a and a_r (radial cells
+  // thinner than a would otherwise look like masses of one atom between those of the next)
+  Atom atom = b.finish("wedge", p.mass, std::min(a, ar));
   set_link_coefficients(atom, p);
   atom.vars = {{"cb_wedge_angle", p.wedge_angle},
                {"cb_wedge_r_in", r_in},
