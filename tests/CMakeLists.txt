@@ -272,10 +272,11 @@ set_tests_properties(setup.figure_pictures PROPERTIES TIMEOUT 300
 # tests/python/test_validation_arch.py: the thrust-line limit against the classical arch; the dry
 # arch of 11 voussoirs stands at t/R 0.13 and falls at 0.09 with the predicted hinges; the
 # cemented beam in three-point bending breaks first at mid-span on its tension face at beam
-# theory's load
+# theory's load (on 1 and 2 ranks)
 foreach(case limit arch beam)
   add_test(NAME validation.arch_${case}
     COMMAND ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_validation_arch.py ${case})
   set_tests_properties(validation.arch_${case} PROPERTIES TIMEOUT 300
     ENVIRONMENT "${CEMENT_TEST_ENV};LMP=${LMP_EXECUTABLE}" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+set_tests_properties(validation.arch_beam PROPERTIES PROCESSORS 2)

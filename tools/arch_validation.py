@@ -56,7 +56,7 @@ def run(n, t, extra, keep=None):
     raise SystemExit("arch_validation.py: no ARCH line from %s:\n%s" % (" ".join(cmd), text[-3000:]))
 
 
-def beam(extra, peak, keep=None):
+def beam(extra, peak, keep=None, nprocs=1):
     """Runs the beam; returns its BEAM line (dict), its first break (dict) and beam theory's
     load at which the extreme layer of the mid-span joint reaches the cement's peak pull."""
     lmp = os.environ.get("LMP")
@@ -64,7 +64,8 @@ def beam(extra, peak, keep=None):
         raise SystemExit("arch_validation.py: $LMP is not set (source build/lammps.env first)")
     out = os.path.abspath(keep) if keep else tempfile.mkdtemp(prefix="beam_")
     os.makedirs(out, exist_ok=True)
-    cmd = [lmp, "-in", BEAM, "-screen", "none", "-var", "out", out] + extra
+    cmd = ([] if nprocs == 1 else ["mpirun", "-np", str(nprocs)]) + [lmp, "-in", BEAM, "-screen", "none",
+                                                                       "-var", "out", out] + extra
     subprocess.run(cmd, cwd=out, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     text = open(os.path.join(out, "log.lammps")).read()
     res = None
@@ -80,7 +81,8 @@ def beam(extra, peak, keep=None):
             w = line.split()
             if len(w) == 8 and not line.startswith("ITEM"):
                 row = dict(zip(("step", "time", "id1", "id2", "x", "y", "z", "zone"), map(float, w)))
-                if first is None or row["time"] < first["time"]:
+                # the earliest; of those at the same step, the lowest atom ID (rank-independent)
+                if first is None or (row["time"], row["id1"]) < (first["time"], first["id1"]):
                     first = row
     # the section of the mid-span joint: cz + 1 layers of cy + 1 facing bonds each, a' apart; in
     # its elastic state (stop and cohesion slopes equal, plane sections) a layer at d from the
@@ -225,6 +227,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("what", choices=["run", "bisect", "beam"])
     ap.add_argument("--peak", type=float, default=1.0, help="beam: the cement's peak pull per bond (N)")
+    ap.add_argument("--np", type=int, default=1, help="beam: MPI ranks (mpirun -np)")
     ap.add_argument("--n", type=int, default=11)
     ap.add_argument("--t", type=float, default=0.12, help="t/R of the run")
     ap.add_argument("--lo", type=float, default=0.08, help="bisection: a t/R that falls")
@@ -247,7 +250,7 @@ def main():
             shutil.rmtree(out, ignore_errors=True)
         return
     if a.what == "beam":
-        res, first, th = beam(extra, a.peak, a.keep)
+        res, first, th = beam(extra, a.peak, a.keep, a.np)
         if first is None:
             raise SystemExit("arch_validation.py: the beam did not break (raise -var t_max)")
         print("BEAMCHECK span_m %.5f layers %d spacing_m %.5f lever_arm_m %.5f predicted_load_N %.4f "

@@ -7,7 +7,8 @@
   test_validation_arch.py arch    inputs/validation_arch.in, 11 voussoirs: t/R 0.13 stands,
                                   0.09 falls, with its hinges within a joint of the thrust line's
   test_validation_arch.py beam    inputs/validation_beam.in: the first cement bond to break is
-                                  at mid-span on the tension face, at beam theory's load
+                                  at mid-span on the tension face, at beam theory's load, the
+                                  same on 2 MPI ranks
 
 Needs $LMP (build/lammps.env) for arch and beam. Exit 0 = pass.
 """
@@ -84,6 +85,10 @@ def case_beam():
     # a little later, once softened to zero (measured 1.019)
     check(0.97 < ratio < 1.10, "first break at %.4f N, beam theory %.4f N (ratio %.4f)"
           % (th["p_first"], th["p_pred"], ratio))
+    # on 2 MPI ranks: the same first break (bond, step)
+    _, first2, th2 = arch_validation.beam([], 1.0, nprocs=2)
+    same = first2 is not None and all(first2[k] == first[k] for k in ("step", "id1", "id2"))
+    check(same, "2 ranks: the same first break (%s, on 1 rank %s)" % (first2, first))
 
 
 if __name__ == "__main__":
