@@ -9,7 +9,7 @@ thinnest arch that stands (doc/validation_arch.md).
   tools/arch_validation.py bisect --n 11 [--lo 0.08 --hi 0.14 --tol 0.001] [-- -var ...]
       the thinnest t/R that stands, by bisection: one BISECT line per run, then
       THRESHOLD n N stands T falls T'
-  tools/arch_validation.py beam [--peak 1.0] [-- -var ...]
+  tools/arch_validation.py beam [--peak 1.0] [--np 2] [--picture PNG] [-- -var ...]
       the cemented beam of inputs/validation_beam.in in three-point bending: where its first
       cement bond broke and at what load, against beam theory (BEAMCHECK line)
 (after: source build/lammps.env; from the repository root or anywhere: the scene is found
@@ -56,7 +56,48 @@ def run(n, t, extra, keep=None):
     raise SystemExit("arch_validation.py: no ARCH line from %s:\n%s" % (" ".join(cmd), text[-3000:]))
 
 
-def beam(extra, peak, keep=None, nprocs=1):
+def beam_picture(out, lines, k, first, res, png, scale=10.0):
+    """The beam as built (grey) and at its first break (blue, displacements times scale), the
+    first broken bond's middle in red, the supports and the load."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    x0 = {}
+    for line in lines[k + 2:]:
+        w = line.split("#")[0].split()
+        if not w:
+            break
+        x0[int(w[0])] = (float(w[3]), float(w[5]))
+    end = {}
+    with open(os.path.join(out, "end.dump")) as f:
+        rows = f.read().split("\n")
+    for line in rows[9:]:
+        w = line.split()
+        if len(w) == 3:
+            end[int(w[0])] = (float(w[1]), float(w[2]))
+    fig, ax = plt.subplots(figsize=(8, 2.8))
+    ax.plot([p[0] for p in x0.values()], [p[1] for p in x0.values()], ".", color="0.75", ms=4)
+    shown = [(x0[i][0] + scale * (end[i][0] - x0[i][0]), x0[i][1] + scale * (end[i][1] - x0[i][1]))
+             for i in end if i in x0]
+    ax.plot([p[0] for p in shown], [p[1] for p in shown], ".", color="tab:blue", ms=4)
+    i, j = int(first["id1"]), int(first["id2"])
+    bx = 0.5 * (x0[i][0] + x0[j][0]) + scale * (0.5 * (end[i][0] + end[j][0]) - 0.5 * (x0[i][0] + x0[j][0]))
+    bz = 0.5 * (x0[i][1] + x0[j][1]) + scale * (0.5 * (end[i][1] + end[j][1]) - 0.5 * (x0[i][1] + x0[j][1]))
+    ax.plot(bx, bz, "o", mfc="none", mec="tab:red", ms=12, mew=2)
+    xs = [p[0] for p in x0.values()]
+    ax.plot([min(xs), max(xs)], [res["bottom_z_m"] - 0.004] * 2, "^", color="k", ms=9)
+    ax.annotate("", xy=(res["mid_x_m"], res["top_z_m"] + 0.002), xytext=(res["mid_x_m"], res["top_z_m"] + 0.03),
+                arrowprops=dict(arrowstyle="->", lw=2))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    ax.set_title("first break at %.3f N: built (grey), at the break (blue, displacements x %g), the bond (red)"
+                 % (res["load_N"], scale), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
+def beam(extra, peak, keep=None, nprocs=1, picture=None):
     """Runs the beam; returns its BEAM line (dict), its first break (dict) and beam theory's
     load at which the extreme layer of the mid-span joint reaches the cement's peak pull."""
     lmp = os.environ.get("LMP")
@@ -109,6 +150,8 @@ def beam(extra, peak, keep=None, nprocs=1):
                 break
             z[int(w[0])] = float(w[5])
         layer = [round((z[int(first[i])] - res["bottom_z_m"]) / a) for i in ("id1", "id2")]
+        if picture:
+            beam_picture(out, lines, k, first, res, picture)
     if not keep:
         shutil.rmtree(out, ignore_errors=True)
     return res, first, {"layer": layer, "layers": cz + 1, "spacing": a, "lever": lever, "m_peak": m_peak, "p_pred": p_pred,
@@ -235,7 +278,8 @@ def main():
     ap.add_argument("--tol", type=float, default=0.001, help="bisection: width of the final bracket")
     ap.add_argument("--at", type=float, default=0.2, help="hinges: keystone drop / t of the frame")
     ap.add_argument("--keep", help="run: the out folder (kept)")
-    ap.add_argument("--picture", help="run: write the collapse and its hinges to this PNG")
+    ap.add_argument("--picture", help="run: write the collapse and its hinges to this PNG; beam: the beam "
+                                      "at its first break")
     a = ap.parse_args(argv)
     if a.what == "run":
         res, out = run(a.n, a.t, extra, a.keep)
@@ -250,7 +294,7 @@ def main():
             shutil.rmtree(out, ignore_errors=True)
         return
     if a.what == "beam":
-        res, first, th = beam(extra, a.peak, a.keep, a.np)
+        res, first, th = beam(extra, a.peak, a.keep, a.np, a.picture)
         if first is None:
             raise SystemExit("arch_validation.py: the beam did not break (raise -var t_max)")
         print("BEAMCHECK span_m %.5f layers %d spacing_m %.5f lever_arm_m %.5f predicted_load_N %.4f "
