@@ -55,6 +55,14 @@ class BondCement : public Bond {
 
   // the breaks' counts on this processor (CementBreaks::count, [1..6]), for compute cement/breaks
   const double *break_counts() const { return breaks.count; }
+  // the cohesive strength (largest pull, force units) of a bond of type `type` and rest length
+  // r0 (single()'s svector[0]), for compute cement/selfweight
+  double cohesive_strength(int type, double r0) const
+  {
+    double reach, strength;
+    CementKernel::cement_law_reach(law[type], r0, reach, strength);
+    return strength;
+  }
 
  protected:
   std::vector<CementLaw> law;    // per bond type

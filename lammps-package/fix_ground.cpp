@@ -906,5 +906,10 @@ void *FixGround::extract(const char *str, int &dim)
   if (strcmp(str, "kt") == 0) return (void *) &law.kt;
   if (strcmp(str, "gamma_n") == 0) return (void *) &law.gamma_n;
   if (strcmp(str, "gamma_t") == 0) return (void *) &law.gamma_t;
+  // the plane (compute cement/selfweight): its normal axis, coordinate and side; nullptr for
+  // the sphere
+  if (geometry == PLANE && strcmp(str, "plane_dim") == 0) return (void *) &this->dim;
+  if (geometry == PLANE && strcmp(str, "plane_coord") == 0) return (void *) &coord;
+  if (geometry == PLANE && strcmp(str, "plane_side_lo") == 0) return (void *) &side_lo;
   return nullptr;
 }
