@@ -75,17 +75,19 @@ size_t count_of(const std::string &out, const std::string &what)
 
 }    // namespace
 
-// a Lego wall of 3 rows x 4 columns settled, set, struck at (0.5, 0.7) of its face
+// a Lego wall of 4 rows x 8 columns (1,696 masses) settled, set, struck at (0.5, 0.7) of its
+// face by 0.5 kg at 1 m/s for 50 ms
 TEST(LargeWallScene, SettledSetStruckOnOneAndTwoRanks)
 {
-  double cement_bonds[2] = {0.0, 0.0};
+  double cement_bonds[2] = {0.0, 0.0}, broken[2] = {0.0, 0.0}, settled[2] = {0.0, 0.0};
   for (int np : {1, 2}) {
-    const std::string out =
-        scene(np, "-var rows 3 -var columns 4 -var t_strike 0.15 -var speed 2.0");
+    const std::string out = scene(np, "-var rows 4 -var columns 8 -var t_strike 0.05 -var near 0.15 "
+                                      "-var proj 0.5 -var speed 1");
     SCOPED_TRACE("np " + std::to_string(np));
     ASSERT_NE(out.find("SUMMARY "), std::string::npos) << out;
     // settled before the set: within settle_max, and it says so
-    EXPECT_GT(summary(out, "settled_s"), 0.0);
+    settled[np - 1] = summary(out, "settled_s");
+    EXPECT_GT(settled[np - 1], 0.0);
     EXPECT_EQ(out.find("did not settle"), std::string::npos) << out;
     // the set check (P1): bond_style cement's report, and no force changed by the set
     EXPECT_NE(out.find("Bond cement: set "), std::string::npos) << out;
@@ -98,7 +100,9 @@ TEST(LargeWallScene, SettledSetStruckOnOneAndTwoRanks)
     EXPECT_NE(out.find("Compute cement/selfweight: "), std::string::npos) << out;
     // the strike: the projectile hit, bonds broke, nearly all of them near the impact point
     EXPECT_EQ(summary_word(out, "projectile_hit"), "yes");
-    EXPECT_GT(summary(out, "broken_bonds"), 0.0);
+    broken[np - 1] = summary(out, "broken_bonds");
+    EXPECT_GT(broken[np - 1], 0.0);
+    // (within 0.15 m of the impact point, as the masses were at the release)
     EXPECT_GT(summary(out, "near_impact_fraction"), 0.9);
     EXPECT_GE(summary(out, "fragments"), 1.0);
     // the energy ledger closes (relative to the projectile's energy)
@@ -107,7 +111,11 @@ TEST(LargeWallScene, SettledSetStruckOnOneAndTwoRanks)
     // the ghost cutoff is set once for every phase: LAMMPS never adjusts it
     EXPECT_EQ(count_of(out, "Communication cutoff adjusted"), 0u) << out;
   }
+  // the same wall on 1 and 2 ranks: settled at the same time, the same cement, about the same
+  // breaks (the strike's trajectories part by rounding only)
+  EXPECT_EQ(settled[0], settled[1]);
   EXPECT_EQ(cement_bonds[0], cement_bonds[1]);
+  EXPECT_NEAR(broken[0], broken[1], 0.05 * broken[0]);
 }
 
 // the self-weight check on walls cemented as written (no settling: the weight comes on the
