@@ -439,6 +439,11 @@ void ComputeCementSelfweight::evaluate()
   MPI_Bcast(worst, 3, MPI_DOUBLE, best.rank, world);
   MPI_Bcast(worst_tags, 2, MPI_LMP_TAGINT, best.rank, world);
 
+  // nothing is kept between evaluations (a large wall's bonds would hold 80 bytes each)
+  std::vector<Link>().swap(links);
+  std::vector<double>().swap(diag);
+  std::vector<int>().swap(supported);
+
   vec[0] = counts[0];
   vec[1] = counts[1];
   vec[2] = (counts[2] > 0.0) ? worst[0] : 0.0;
