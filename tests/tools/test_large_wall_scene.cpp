@@ -118,6 +118,18 @@ TEST(LargeWallScene, SettledSetStruckOnOneAndTwoRanks)
   EXPECT_NEAR(broken[0], broken[1], 0.05 * broken[0]);
 }
 
+// fix balance during the strike (2 ranks, the cuts moved every 100 steps) changes nothing in the
+// outcome: the same breaks, fragments and ledger as without it
+TEST(LargeWallScene, FixBalanceChangesNothing)
+{
+  const std::string vars = "-var rows 4 -var columns 8 -var t_strike 0.05 -var near 0.15 -var proj 0.5 ";
+  const std::string plain = scene(2, vars);
+  const std::string balanced = scene(2, vars + "-var balance 100");
+  for (const char *key : {"broken_bonds", "fragments", "largest_kg", "cement_bonds", "near_impact_fraction"})
+    EXPECT_EQ(summary(plain, key), summary(balanced, key)) << key;
+  EXPECT_NEAR(summary(plain, "energy_error"), summary(balanced, "energy_error"), 1e-6);
+}
+
 // the self-weight check on walls cemented as written (no settling: the weight comes on the
 // cement at once, as the exact-geometry shortcut of inputs/scene_wall.in does): a low wall holds
 // (no warning, no break while it stands), a tall one does not (the warning, with its count,
