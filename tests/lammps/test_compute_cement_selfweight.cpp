@@ -106,3 +106,21 @@ TEST_F(ComputeCementSelfweight, SuddenLoadBreaksWhatTheStaticLoadDoesNot)
   commands("run 5000 post no");
   EXPECT_EQ(equal("c_nb"), 0.0);
 }
+
+// the same answer with newton_bond off, and on 2 ranks (ghost values by forward and reverse
+// communication): the tie at W / 2
+TEST(ComputeCementSelfweightRanks, SameOnOneAndTwoRanksNewtonOnAndOff)
+{
+  for (const char *newton : {"on", "off"})
+    for (int np : {1, 2}) {
+      std::string out;
+      const std::string input = std::string("newton on ") + newton + "\n" + truss(1.0) +
+          "print \"TIE ratio $(c_sw[3]:%.10g) fail $(c_sw) checked $(c_sw[4])\"\n";
+      ASSERT_EQ(run_lmp(input, out, "", np), 0) << out;
+      SCOPED_TRACE(std::string("newton_bond ") + newton + ", ranks " + std::to_string(np));
+      const size_t at = out.find("TIE ratio ");
+      ASSERT_NE(at, std::string::npos) << out;
+      EXPECT_NEAR(std::stod(out.substr(at + 10)), TIE_TENSION, 1e-6 * TIE_TENSION);
+      EXPECT_NE(out.find("fail 0 checked 3"), std::string::npos) << out;
+    }
+}
