@@ -42,7 +42,7 @@ static const char *const WHO = "Compute cement/selfweight";
 
 ComputeCementSelfweight::ComputeCementSelfweight(LAMMPS *_lmp, int narg, char **arg) :
     Compute(_lmp, narg, arg), ground_id(nullptr), ground(nullptr), support(-1.0), tol(1e-8),
-    maxiter(20000), dynamic_factor_given(0), dynamic_factor(2.0), report(1), cement(nullptr),
+    maxiter(20000), dynamic_factor(2.0), report(1), cement(nullptr),
     ground_n{0.0, 0.0, 0.0}, ground_kn(0.0), ground_kt(0.0), comm_buf(nullptr), vec{},
     evaluated_step(-1)
 {
@@ -71,7 +71,6 @@ ComputeCementSelfweight::ComputeCementSelfweight(LAMMPS *_lmp, int narg, char **
       dynamic_factor = utils::numeric(FLERR, value, false, lmp);
       if (!std::isfinite(dynamic_factor) || dynamic_factor < 1.0 || dynamic_factor > 2.0)
         error->all(FLERR, "{}: dynamic = {} is out of range (must be >= 1 and <= 2)", WHO, value);
-      dynamic_factor_given = 1;
     } else if (key == "report") {
       report = utils::logical(FLERR, value, false, lmp);
     } else {
@@ -86,7 +85,9 @@ ComputeCementSelfweight::ComputeCementSelfweight(LAMMPS *_lmp, int narg, char **
   scalar_flag = vector_flag = 1;
   size_vector = 8;
   extscalar = 1;
-  extvector = 0;
+  // the counts (1, 2, 4, 8) are sums over the processors, the rest intensive
+  extvector = -1;
+  extlist = new int[size_vector]{1, 1, 0, 1, 0, 0, 0, 1};
   vector = vec;
   comm_forward = 3;
   comm_reverse = 3;
@@ -97,6 +98,7 @@ ComputeCementSelfweight::ComputeCementSelfweight(LAMMPS *_lmp, int narg, char **
 ComputeCementSelfweight::~ComputeCementSelfweight()
 {
   delete[] ground_id;
+  delete[] extlist;
 }
 
 /* ---------------------------------------------------------------------- */

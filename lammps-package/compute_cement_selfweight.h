@@ -58,7 +58,6 @@ class ComputeCementSelfweight : public Compute {
   double support;           // masses within this distance of the plane rest on it
   double tol;               // relative residual of the solve
   int maxiter;              // iterations of one solve
-  int dynamic_factor_given;
   double dynamic_factor;    // the peak over the static load of a load applied suddenly
   int report;               // print the line (and the WARNING) at each evaluation
   class BondCement *cement;
