@@ -471,11 +471,16 @@ void ComputeCementSelfweight::evaluate()
     else if (residual > tol)
       error->warning(FLERR, "{}: the static solve stopped at residual {:.3g} after {} iterations "
                      "(tol {}): raise maxiter", WHO, residual, iterations, tol);
-    if (counts[0] > 0.0 || counts[1] > 0.0)
+    if (counts[0] > 0.0)
       error->warning(FLERR,
                      "{}: {} of {} cement bonds will not hold the static load ({} more not if it "
                      "comes on at once): the structure cannot carry its own weight", WHO,
                      counts[0], counts[2], counts[1]);
+    else if (counts[1] > 0.0)
+      error->warning(FLERR,
+                     "{}: {} of {} cement bonds will not hold the load if it comes on at once "
+                     "(x{}): the structure carries its own weight only if it is applied slowly",
+                     WHO, counts[1], counts[2], dynamic_factor);
   }
 }
 
