@@ -13,6 +13,8 @@
 
 #include "dry_check.h"
 
+#include "close_pairs.h"
+
 #include "options.h"
 
 #include <Eigen/Dense>
@@ -120,36 +122,18 @@ DryReport dry_standing(const DryStructure &s)
     k.w_inv = w.inverse();
     c.push_back(k);
   };
-  std::map<std::array<long long, 3>, std::vector<int>> cells;
-  auto cell = [&](const Vec3 &p) {
-    return std::array<long long, 3>{static_cast<long long>(std::floor(p[0] / reach)),
-                                    static_cast<long long>(std::floor(p[1] / reach)),
-                                    static_cast<long long>(std::floor(p[2] / reach))};
-  };
-  for (int i = 0; i < n; ++i) cells[cell(s.x[i])].push_back(i);
   r.gap_min = 1e300;
-  for (int i = 0; i < n; ++i) {
-    const auto ci = cell(s.x[i]);
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -1; dz <= 1; ++dz) {
-          const auto it = cells.find({ci[0] + dx, ci[1] + dy, ci[2] + dz});
-          if (it == cells.end()) continue;
-          for (int j : it->second) {
-            if (j <= i || s.mol[i] == s.mol[j]) continue;
-            const Vec3 d = s.x[j] - s.x[i];
-            const double dist = d.norm();
-            if (dist >= reach) continue;
-            add_contact(bi[i], bi[j], d / dist, s.x[i], s.x[j]);
-            r.gap_min = std::min(r.gap_min, dist);
-            r.gap_max = std::max(r.gap_max, dist);
-            if (dist < L * (1.0 - 1e-9)) {
-              ++r.precompressed;
-              r.precompression_force = std::max(r.precompression_force, s.k_contact * (L - dist));
-            }
-          }
-        }
-  }
+  for_each_close_pair(s.x, reach, [&](int i, int j, double dist) {
+    if (s.mol[i] == s.mol[j]) return;
+    const Vec3 d = s.x[j] - s.x[i];
+    add_contact(bi[i], bi[j], d / dist, s.x[i], s.x[j]);
+    r.gap_min = std::min(r.gap_min, dist);
+    r.gap_max = std::max(r.gap_max, dist);
+    if (dist < L * (1.0 - 1e-9)) {
+      ++r.precompressed;
+      r.precompression_force = std::max(r.precompression_force, s.k_contact * (L - dist));
+    }
+  });
   r.contacts = static_cast<int>(c.size());
   if (c.empty()) r.gap_min = 0.0;
   double zmin = 1e300;

@@ -15,6 +15,7 @@
 
 #include "assembly.h"
 #include "build_types.h"
+#include "close_pairs.h"
 #include "dry_check.h"
 #include "geometry.h"
 #include "network.h"
@@ -516,28 +517,9 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
         if (b.type == c.cement_type) cemented.insert({std::min(b.i, b.j), std::max(b.i, b.j)});
       long long pushed = 0;
       double closest = 1e300;
-      // cells of size L: the pairs closer than L are in neighbouring cells
-      std::map<std::array<long long, 3>, std::vector<int>> cells;
-      auto cell = [&](const Vec3 &p) {
-        return std::array<long long, 3>{static_cast<long long>(std::floor(p[0] / bumper)),
-                                        static_cast<long long>(std::floor(p[1] / bumper)),
-                                        static_cast<long long>(std::floor(p[2] / bumper))};
-      };
-      for (int i = 0; i < n; ++i) cells[cell(d.x[i])].push_back(i);
-      for (int i = 0; i < n; ++i) {
-        const auto ci = cell(d.x[i]);
-        for (long long dx = -1; dx <= 1; ++dx)
-          for (long long dy = -1; dy <= 1; ++dy)
-            for (long long dz = -1; dz <= 1; ++dz) {
-              const auto it = cells.find({ci[0] + dx, ci[1] + dy, ci[2] + dz});
-              if (it == cells.end()) continue;
-              for (int j : it->second) {
-                if (j <= i || d.mol[i] == d.mol[j]) continue;
-                const double r = (d.x[i] - d.x[j]).norm();
-                if (r < bumper && !cemented.count({i, j})) ++pushed, closest = std::min(closest, r);
-              }
-            }
-      }
+      for_each_close_pair(d.x, bumper, [&](int i, int j, double r) {
+        if (d.mol[i] != d.mol[j] && !cemented.count({i, j})) ++pushed, closest = std::min(closest, r);
+      });
       const bool ok = pushed == 0;
       r.verdicts_failed += !ok;
       s << "bumpers: threshold " << bumper << " m: " << pushed
