@@ -78,6 +78,8 @@ TEST(ScenesMistakes, ProjectileThatMissesIsNoted)
                                     kShortWall + "variable t_strike index 0.08\n");
   EXPECT_THAT(hit, Not(HasSubstr("NOTE: the projectile touched nothing")));
   EXPECT_THAT(hit, ::testing::ContainsRegex("SUMMARY scene fig14 .* projectile_hit yes"));
+  // the ghost cutoff set once covers every phase, create_bonds' widened skin included
+  EXPECT_THAT(hit, Not(HasSubstr("WARNING: Communication cutoff")));
 }
 
 TEST(ScenesMistakes, FallingMassThatMissesIsNoted)
