@@ -82,6 +82,9 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
   energy_global_flag = 1;
   restart_global = 1;
   restart_peratom = 1;
+  // atoms made after the fix (create_atoms, read_data add) start with an empty history: without
+  // it their rows are whatever memory->grow left there, and a restart file carries that
+  create_attribute = 1;
 
   // positive number (strict = require > 0) read from arg[iarg], named for the error message
   auto number = [&](int iarg, const char *name, bool strict) {
