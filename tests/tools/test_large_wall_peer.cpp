@@ -158,25 +158,32 @@ TEST(LargeWallPeer, BadInputIsAnError)
 }
 
 // the peer: bond and pair bpm/spring in place of cement and bumper on the same wall, struck as
-// the cement wall is: bonds break, nearly all near the impact, as many as BPM's own records
+// the cement wall is, on 1 and 2 ranks: bonds break, nearly all near the impact, as many as
+// BPM's own records
 TEST(LargeWallPeer, BpmPeerBreaksNearTheImpact)
 {
-  const std::string dir = fresh_dir();
-  const std::string out = scene(dir, 1, std::string(SMALL_WALL) + "-var peer bpm -var selfweight no");
-  ASSERT_NE(out.find("SUMMARY "), std::string::npos) << out;
-  EXPECT_NE(out.find("SUMMARY scene large_wall_scene peer bpm "), std::string::npos) << out;
-  // BPM's styles, not the cement's: no set report, no ledger
-  EXPECT_EQ(out.find("Bond cement: set "), std::string::npos) << out;
-  EXPECT_EQ(summary(out, "energy_error"), -1.0);
-  EXPECT_GT(summary(out, "cement_bonds"), 3000.0);
-  EXPECT_LT(summary(out, "p1_df"), 1e-9);
-  EXPECT_NE(out.find("projectile_hit yes"), std::string::npos) << out;
-  const double broken = summary(out, "broken_bonds");
-  EXPECT_GT(broken, 10.0);
-  EXPECT_GT(summary(out, "near_impact_fraction"), 0.9);
-  EXPECT_GE(summary(out, "fragments"), 1.0);
-  // BPM's own records (bond bpm/spring store/local): one per broken bond
-  EXPECT_EQ(static_cast<double>(entries(dir + "/large_wall_scene/breaks.dump")), broken);
-  std::string ignored;
-  run("rm -rf " + dir, ignored);
+  double broken[2] = {0.0, 0.0};
+  for (int np : {1, 2}) {
+    SCOPED_TRACE("np " + std::to_string(np));
+    const std::string dir = fresh_dir();
+    const std::string out = scene(dir, np, std::string(SMALL_WALL) + "-var peer bpm -var selfweight no");
+    ASSERT_NE(out.find("SUMMARY "), std::string::npos) << out;
+    EXPECT_NE(out.find("SUMMARY scene large_wall_scene peer bpm "), std::string::npos) << out;
+    // BPM's styles, not the cement's: no set report, no ledger
+    EXPECT_EQ(out.find("Bond cement: set "), std::string::npos) << out;
+    EXPECT_EQ(summary(out, "energy_error"), -1.0);
+    EXPECT_GT(summary(out, "cement_bonds"), 3000.0);
+    EXPECT_LT(summary(out, "p1_df"), 1e-9);
+    EXPECT_NE(out.find("projectile_hit yes"), std::string::npos) << out;
+    broken[np - 1] = summary(out, "broken_bonds");
+    EXPECT_GT(broken[np - 1], 10.0);
+    EXPECT_GT(summary(out, "near_impact_fraction"), 0.9);
+    EXPECT_GE(summary(out, "fragments"), 1.0);
+    // BPM's own records (bond bpm/spring store/local): one per broken bond
+    EXPECT_EQ(static_cast<double>(entries(dir + "/large_wall_scene/breaks.dump")), broken[np - 1]);
+    std::string ignored;
+    run("rm -rf " + dir, ignored);
+  }
+  // about the same breaks on 1 and 2 ranks (the trajectories part by rounding only)
+  EXPECT_NEAR(broken[0], broken[1], 0.05 * broken[0]);
 }
