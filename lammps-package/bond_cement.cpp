@@ -179,7 +179,7 @@ void BondCement::after_passes(double power)
   if (any_damped && update->whichflag == 1)
     ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
   for (const Change &c : changes) apply(c);
-  changes.clear();
+  release_changes(changes);
   if (!watched.empty()) check_watched();
 }
 
@@ -204,13 +204,17 @@ void BondCement::refresh_bond_state()
   int **bondlist = neighbor->bondlist;
   double **bondstore = fix_bond_history->bondstore;
   watched.clear();
+  size_t fresh = 0;    // never evaluated: each a change at its first evaluation
   for (int n = 0; n < nbondlist; n++) {
     const int state = static_cast<int>(bondstore[n][1]);
     bond_state[n] = static_cast<unsigned char>(state);
     const int type = bondlist[n][2];
+    if (type > 0 && !state) fresh++;
     if (type > 0 && fast_form[type] == FAST_NODES && !cement_state_near_rest(state))
       watched.push_back(n);
   }
+  // (one allocation for the set's changes: a growing vector holds two copies at once)
+  if (fresh > 4096) changes.reserve(changes.size() + fresh);
   state_cache.state = bond_state;
   state_cache.ncalls = neighbor->ncalls;
   state_cache.nbondlist = nbondlist;
@@ -245,15 +249,17 @@ void BondCement::refresh_fast_bonds()
 
 void BondCement::apply(const Change &c)
 {
-  if (!c.previous) set_report.first_evaluation(c.i1, c.i2, c.type, law[c.type], c.r0, c.r);
+  const int *bond = neighbor->bondlist[c.n];
+  const int i1 = bond[0], i2 = bond[1], type = bond[2];
+  if (!c.previous) set_report.first_evaluation(i1, i2, type, law[type], c.r0, c.r);
   if (!cement_state_stored(c.previous, c.state)) return;
-  const bool lower_first = atom->tag[c.i1] < atom->tag[c.i2];
-  const int lo = lower_first ? c.i1 : c.i2, hi = lower_first ? c.i2 : c.i1;
-  store_state(c.n, lo, hi, c.type, c.r0, c.state);
+  const bool lower_first = atom->tag[i1] < atom->tag[i2];
+  const int lo = lower_first ? i1 : i2, hi = lower_first ? i2 : i1;
+  store_state(c.n, lo, hi, type, c.r0, c.state);
   if (cement_state_breaks(c.state, stateless)) {
     neighbor->bondlist[c.n][2] = 0;
-    breaks.break_bond(lo, hi, c.type, cement_break_zone(c.previous));
-  } else if (fast_form[c.type] == FAST_NODES && cement_state_near_rest(c.previous) &&
+    breaks.break_bond(lo, hi, type, cement_break_zone(c.previous));
+  } else if (fast_form[type] == FAST_NODES && cement_state_near_rest(c.previous) &&
              !cement_state_near_rest(c.state)) {
     watched.push_back(c.n);
   }
@@ -289,7 +295,7 @@ void BondCement::check_watched()
     }
     const int state = (r - r0 < 0.0) ? ZONE_STOP : ZONE_COHESION;
     bond_state[n] = static_cast<unsigned char>(state);
-    apply({n, i1, i2, type, previous, state, r0, r});
+    apply({n, static_cast<unsigned char>(previous), static_cast<unsigned char>(state), r0, r});
   }
   watched.resize(kept);
 }

@@ -101,7 +101,8 @@ class BondCement : public Bond {
     int i1, i2;     // bondlist[n][0], [1]
   };
   struct Change {
-    int n, i1, i2, type, previous, state;
+    int n;    // in the bond list, whose entry gives the atoms and the type
+    unsigned char previous, state;
     double r0, r;
   };
   unsigned char *bond_state;
@@ -110,6 +111,13 @@ class BondCement : public Bond {
   int fast_bonds_stale;    // the coefficients changed since fast_bond was built
   std::vector<int> watched;
   std::vector<Change> changes;
+  // emptied after use; a batch as large as the set's (every bond's first evaluation) gives its
+  // memory back rather than keep it for steps that change a few bonds
+  static void release_changes(std::vector<Change> &v)
+  {
+    if (v.capacity() > 4096) std::vector<Change>().swap(v);
+    else v.clear();
+  }
   CementStateCache state_cache;    // bond_state and the list it was built for
 
   void refresh_bond_state();

@@ -192,7 +192,8 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
   bond_state[n] = static_cast<unsigned char>(state);
   fast_bond_entry(n, type, r0, state);    // its 4-zone fast path from now on, or none
   const bool stored = cement_state_stored(previous, state);
-  if (!previous || stored) found.push_back({n, i1, i2, type, previous, state, r0, r});
+  if (!previous || stored)
+    found.push_back({n, static_cast<unsigned char>(previous), static_cast<unsigned char>(state), r0, r});
   if (stored && cement_state_breaks(state, stateless)) {
     zone = -1;
     return 0.0;

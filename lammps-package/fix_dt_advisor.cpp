@@ -100,12 +100,7 @@ FixDtAdvisor::~FixDtAdvisor()
 {
   for (int i = 0; i < nfixes; i++) delete[] fix_ids[i];
   memory->sfree(fix_ids);
-  memory->destroy(diag);
-  memory->destroy(off);
-  memory->destroy(cdiag);
-  memory->destroy(coff);
-  memory->destroy(zvec);
-  memory->destroy(yvec);
+  release_work();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -190,13 +185,8 @@ double FixDtAdvisor::mass_of(int i) const
 void FixDtAdvisor::evaluate()
 {
   if (atom->nmax > nmax) {
+    release_work();
     nmax = atom->nmax;
-    memory->destroy(diag);
-    memory->destroy(off);
-    memory->destroy(cdiag);
-    memory->destroy(coff);
-    memory->destroy(zvec);
-    memory->destroy(yvec);
     memory->create(zvec, nmax, 3, "dt/advisor:zvec");
     memory->create(yvec, nmax, 3, "dt/advisor:yvec");
     memory->create(diag, nmax, "dt/advisor:diag");
@@ -249,6 +239,27 @@ void FixDtAdvisor::evaluate()
   zeta = CementKernel::damping_ratio(best.value, c_max);
   dt_limit = CementKernel::damped_verlet_dt_limit(best.value, c_max);
   last_eval = update->ntimestep;
+  release_work();
+}
+
+/* ----------------------------------------------------------------------
+   the per-atom sums and the dashpots live only while an evaluation runs: it
+   happens at each run's set-up or when f_ID is read, and kept between them
+   they weigh on a large wall's memory (doc/benchmarks.md, "Large walls:
+   where the memory goes")
+------------------------------------------------------------------------- */
+
+void FixDtAdvisor::release_work()
+{
+  nmax = 0;
+  memory->destroy(diag);
+  memory->destroy(off);
+  memory->destroy(cdiag);
+  memory->destroy(coff);
+  memory->destroy(zvec);
+  memory->destroy(yvec);
+  std::vector<DampingTerm>().swap(terms);
+  nbond_terms = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -379,22 +390,23 @@ void FixDtAdvisor::damping_terms()
   const int nlocal = atom->nlocal;
   double **x = atom->x;
   auto add = [&](int i, int j, double gamma, bool isotropic, bool to_i, bool to_j) {
-    DampingTerm t{};
-    t.i = i;
-    t.j = j;
-    t.gamma = gamma;
-    t.isotropic = isotropic;
-    t.to_i = to_i;
-    t.to_j = to_j;
     if (!isotropic) {
-      t.del[0] = x[i][0] - x[j][0];
-      t.del[1] = x[i][1] - x[j][1];
-      t.del[2] = x[i][2] - x[j][2];
-      t.rsq = t.del[0] * t.del[0] + t.del[1] * t.del[1] + t.del[2] * t.del[2];
-      if (!(t.rsq > 0.0)) return;    // no line: no force
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      if (!(dx * dx + dy * dy + dz * dz > 0.0)) return;    // no line: no force
     }
-    terms.push_back(t);
+    terms.push_back({i, j, gamma, isotropic, to_i, to_j});
   };
+  // room for the damped bonds and every pair of the list, in one allocation (a growing vector
+  // holds its old and new copies at once, at the peak of a large wall's memory)
+  size_t most = 0;
+  if (force->bond && atom->molecular)
+    for (int n = 0; n < neighbor->nbondlist; n++) {
+      const int type = neighbor->bondlist[n][2];
+      if (type > 0 && bond_gamma[type] > 0.0) most++;
+    }
+  if (force->pair && list)
+    for (int ii = 0; ii < list->inum; ii++) most += list->numneigh[list->ilist[ii]];
+  terms.reserve(most);
   if (force->bond && atom->molecular) {
     int **bondlist = neighbor->bondlist;
     const int newton_bond = force->newton_bond;
@@ -432,6 +444,7 @@ void FixDtAdvisor::damping_terms()
 void FixDtAdvisor::damping_product()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  double **x = atom->x;
   for (int i = 0; i < nall; i++) yvec[i][0] = yvec[i][1] = yvec[i][2] = 0.0;
   // the dashpots of the bonds, then of the pairs, as collected by damping_terms() (the same
   // operations in the same order as reading the lists at each product: the same result)
@@ -445,10 +458,11 @@ void FixDtAdvisor::damping_product()
       }
       return;
     }
-    const double dx = t.del[0], dy = t.del[1], dz = t.del[2];
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
     const double dot = dx * (zvec[i][0] - zvec[j][0]) + dy * (zvec[i][1] - zvec[j][1]) +
         dz * (zvec[i][2] - zvec[j][2]);
-    const double s = t.gamma * dot / t.rsq;
+    const double s = t.gamma * dot / rsq;
     if (t.to_i) {
       yvec[i][0] += s * dx;
       yvec[i][1] += s * dy;
@@ -844,6 +858,5 @@ void FixDtAdvisor::unpack_reverse_comm(int n, int *list_, double *buf)
 
 double FixDtAdvisor::memory_usage()
 {
-  return 10.0 * nmax * sizeof(double) + (bond_gamma.size() + pair_gamma.size()) * sizeof(double) +
-      terms.capacity() * sizeof(DampingTerm);
+  return (bond_gamma.size() + pair_gamma.size()) * sizeof(double);    // (the rest: release_work())
 }

@@ -79,16 +79,17 @@ class FixDtAdvisor : public Fix {
 
   void evaluate();
   // one dashpot of the damping matrix C: between atoms i and j (local or ghost), on i's side
-  // and/or j's, isotropic (gamma (z_i - z_j)) or along the line del = x_i - x_j
+  // and/or j's, isotropic (gamma (z_i - z_j)) or along the line x_i - x_j (read from atom->x at
+  // each product: the atoms do not move during an evaluation)
   struct DampingTerm {
     int i, j;
-    bool isotropic, to_i, to_j;
     double gamma;
-    double del[3], rsq;
+    bool isotropic, to_i, to_j;
   };
   std::vector<DampingTerm> terms;    // the bonds' (the first nbond_terms), then the pairs'
   size_t nbond_terms = 0;
   void damping_terms();
+  void release_work();
   void add_bonds();
   void add_pairs();
   void add_fixes();

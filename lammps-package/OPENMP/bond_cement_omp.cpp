@@ -58,9 +58,13 @@ void BondCementOMP::compute(int eflag, int vflag)
   // each thread's share of the list is contiguous and in order: thread by thread, its changes
   // are those of the list in list order
   double power = 0.0;
+  size_t total = changes.size();
+  for (int t = 0; t < nthreads; ++t) total += changes_thr[t].size();
+  changes.reserve(total);
   for (int t = 0; t < nthreads; ++t) {
     power += power_thr[t];
     changes.insert(changes.end(), changes_thr[t].begin(), changes_thr[t].end());
+    release_changes(changes_thr[t]);
   }
   after_passes(power);
   end_compute();
