@@ -93,7 +93,7 @@ TEST(ValidationBlocks, BlockOnATiltingPlateOfMassesTips)
 namespace {
 
 struct Overhang {
-  double drop = 0, turned = 0, top_shift = 0, b = 0, spacing = 0;
+  double drop = 0, turned = 0, top_shift = 0, settled = 0, b = 0, spacing = 0;
 };
 
 Overhang run_overhang(const std::string &tag, const std::string &presets)
@@ -104,10 +104,11 @@ Overhang run_overhang(const std::string &tag, const std::string &presets)
   o.turned = equal(lmp, "v_turned");
   o.spacing = equal(lmp, "v_spacing");
   o.top_shift = equal(lmp, "(v_xtop0-xcm(base,x))/v_b");
+  o.settled = equal(lmp, "v_settled");
   o.b = equal(lmp, "v_b");
   delete lmp;
-  std::fprintf(stderr, "%s: top block's centre %.4f b beyond the base's, dropped %.4g m, turned %.3g m\n",
-               tag.c_str(), o.top_shift, o.drop, o.turned);
+  std::fprintf(stderr, "%s: top block's centre %.4f b beyond the base's (%.4f b at the end), dropped %.4g m, "
+               "turned %.3g m\n", tag.c_str(), o.top_shift, o.settled, o.drop, o.turned);
   return o;
 }
 
@@ -137,5 +138,48 @@ TEST(ValidationBlocks, HarmonicStackStands)
   EXPECT_LT(h.turned, 0.5 * h.spacing) << "no block turned over";
   const Overhang f = run_overhang("harmonic_115", "variable blocks index 4\nvariable harmonic index yes\n"
                                                   "variable fraction index 1.15");
+  EXPECT_GT(f.drop, 1.0) << "falls";
+}
+
+namespace {
+
+// blocks of 9 x 2 x 1 cells with links and bumpers 16 times stiffer than the scene's defaults (the
+// timestep a quarter, the dampers 4 times: the same damping ratios); stiff enough that the slender
+// blocks do not bend visibly under an overhang (turned 0.6 degrees at 0.48 b, 3.9 with the defaults)
+const std::string stiff_nine = "variable nx index 9\nvariable k index 32000\nvariable bumper_k index 80000\n"
+                               "variable dt index 2.5e-5\nvariable link_gamma index 2\nvariable bumper_gamma index 4\n";
+
+}    // namespace
+
+// a block of 9 cells across (an odd number: its centre between two columns of masses) tips within
+// 2 % of the width of b/2 (bisection: stands at 0.5014 b, falls at 0.5076 b, with the default and
+// the 16 times stiffer links and bumpers alike; doc/validation.md). Its centre 0.48 b beyond the
+// base's it stands level; 0.52 b it falls off
+TEST(ValidationBlocks, BlockOfNineCellsTipsWithinTwoPercentOfHalfItsWidth)
+{
+  const Overhang in = run_overhang("overhang9_in", stiff_nine + "variable shift index 0.485");
+  EXPECT_NEAR(in.top_shift, 0.48, 0.002);
+  EXPECT_LT(in.drop, 0.01) << "stands, settled by millimetres";
+  EXPECT_LT(in.turned, 0.1 * in.spacing) << "level";
+  EXPECT_LT(in.settled, 0.5) << "its centre still over the support once at rest";
+  const Overhang out = run_overhang("overhang9_out", stiff_nine + "variable shift index 0.525");
+  EXPECT_NEAR(out.top_shift, 0.52, 0.002);
+  EXPECT_GT(out.drop, 1.0) << "fell off";
+}
+
+// the harmonic stack of 4 of those blocks: with 0.95 of the harmonic shifts (the top block's
+// centre 0.98 b beyond the base's) it stands; with 1.05 it falls. With the default stiffness the
+// slender blocks bend under the overhangs above them and it falls at 0.9 (4 times stiffer: at 0.95;
+// doc/validation.md, Overhangs)
+TEST(ValidationBlocks, HarmonicStackOfStiffBlocksStandsAt95PerCentOfItsShifts)
+{
+  const std::string stack = stiff_nine + "variable blocks index 4\nvariable harmonic index yes\n";
+  const double harmonic = (1 + 1.0 / 2 + 1.0 / 3 + 1.0 / 4) / 2;
+  const Overhang h = run_overhang("harmonic9_095", stack + "variable fraction index 0.95");
+  EXPECT_NEAR(h.top_shift, 0.95 * harmonic, 0.02);
+  EXPECT_LT(h.drop, 0.05) << "stands";
+  EXPECT_LT(h.turned, 0.5 * h.spacing) << "no block turned over";
+  const Overhang f = run_overhang("harmonic9_105", stack + "variable fraction index 1.05");
+  EXPECT_NEAR(f.top_shift, 1.05 * harmonic, 0.02);
   EXPECT_GT(f.drop, 1.0) << "falls";
 }
