@@ -20,7 +20,9 @@
       the relaxed width b) and lowered until its nearest pair of masses is at the bumper
       threshold L, then `cement-build check --dry` (rigid atoms, pairs within L + reach link
       lengths pushing only, within the friction cone mu_s); prints DRY shift held per shift,
-      then DRY_THRESHOLD: the last shift held before the first not held.
+      then DRY_THRESHOLD: the largest shift held, and how many shifts below it were not held
+      (a rigid block whose weight's line passes through its outermost contact is held or not by
+      rounding: a marginal equilibrium).
   (after: source build/lammps.env; from any folder: the runs go to a temporary folder)
 
 Pure Python, no numpy.
@@ -138,7 +140,7 @@ def overhang_dry(opts, extra):
         xb = sum(a[2] for a in base) / len(base)
         xt = sum(atoms[k][2] for k in top) / len(top)
         data = os.path.join(work, "placed.data")
-        last_held, threshold = None, None
+        verdicts = []
         n = int(round((opts.hi - opts.lo) / opts.step))
         for q in range(n + 1):
             shift = opts.lo + q * opts.step
@@ -171,12 +173,14 @@ def overhang_dry(opts, extra):
                 sys.exit("validation_blocks.py: %s failed:\n%s" % (" ".join(check), (c.stdout + c.stderr)[-3000:]))
             held = "VERDICT standing sound" in c.stdout
             print("DRY shift %.4f held %s" % (shift, "yes" if held else "no"), flush=True)
-            if held and threshold is None:
-                last_held = shift
-            elif not held and threshold is None and last_held is not None:
-                threshold = last_held
-        print("DRY_THRESHOLD shift_b %s reach_a %g (the pairs within L + %g link lengths count as contacts)" %
-              ("none" if threshold is None else "%.4f" % threshold, opts.reach, opts.reach))
+            verdicts.append((shift, held))
+        held_at = [q for q, h in enumerate(verdicts) if h[1]]
+        if not held_at:
+            print("DRY_THRESHOLD shift_b none (not held from --lo on)")
+            return
+        top = held_at[-1]
+        print("DRY_THRESHOLD shift_b %.4f not_held_below %d reach_a %g" %
+              (verdicts[top][0], sum(1 for q in range(top) if not verdicts[q][1]), opts.reach))
 
 
 def main():

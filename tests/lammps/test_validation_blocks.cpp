@@ -115,7 +115,8 @@ Overhang run_overhang(const std::string &tag, const std::string &presets)
 }    // namespace
 
 // a block on a block (4 x 2 x 1 cells) stands while its centre is over the support: shifted by
-// 0.4 b it stands, by 0.55 b it falls off (the bisection: 0.478 b, doc/validation.md)
+// 0.4 b it stands, by 0.55 b it falls off (the bisection: 0.430 b, 0.3 link lengths short of b/2
+// with an even number of cells; doc/validation.md)
 TEST(ValidationBlocks, BlockOnABlockStandsWhileItsCentreIsOverTheSupport)
 {
   const Overhang in = run_overhang("overhang_in", "variable shift index 0.4");
