@@ -22,6 +22,8 @@
 #include "gtest/gtest.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <unistd.h>
@@ -122,6 +124,34 @@ TEST_F(Dry, BlockOnABlockStandsWhileItsCentreIsOverTheSupport)
     ASSERT_EQ(sh(cb + " check " + name + ".data --dry --bumper 0.0095 --mu-s 0.8"), 0) << out;
     EXPECT_EQ(held(), f < 0.5) << "shift " << f << " b\n" << out;
   }
+}
+
+// the rigid-block prediction for the overhang scene's built blocks (tools/validation_blocks.py
+// overhang-dry: the relaxed blocks of inputs/validation_overhang.in, the top one lowered onto the
+// base at each shift; doc/validation.md, Overhangs). 9 x 2 x 1 cells, an odd number (the centre
+// between two columns of masses): held up to b/2, not beyond. 4 x 2 x 1, an even number (the
+// centre on a column, the outermost in contact within half a spacing of b/2): held beyond b/2,
+// the weight's line through that contact, until it leaves the friction cone (b/2 + 0.46 a)
+TEST_F(Dry, OverhangOfTheBuiltBlocks)
+{
+  const std::string cbdir = cb.substr(0, cb.find_last_of('/'));
+  const std::string tool = "LMP=" LMP_EXECUTABLE " PATH=" + cbdir + ":$PATH python3 " CEMENT_SOURCE_DIR
+                           "/tools/validation_blocks.py overhang-dry --step 0.01 ";
+  auto held_at = [&](double shift) {
+    char key[64];
+    std::snprintf(key, sizeof key, "DRY shift %.4f held ", shift);
+    const size_t at = out.find(key);
+    EXPECT_NE(at, std::string::npos) << key << "\n" << out;
+    return at != std::string::npos && out.compare(at + std::strlen(key), 3, "yes") == 0;
+  };
+  ASSERT_EQ(sh(tool + "--lo 0.48 --hi 0.51 -- -var nx 9"), 0) << out;
+  EXPECT_TRUE(held_at(0.48)) << out;
+  EXPECT_TRUE(held_at(0.50)) << out;
+  EXPECT_FALSE(held_at(0.51)) << out;
+  ASSERT_EQ(sh(tool + "--lo 0.55 --hi 0.65 -- -var nx 4"), 0) << out;
+  EXPECT_TRUE(held_at(0.55)) << out;
+  EXPECT_TRUE(held_at(0.60)) << out;
+  EXPECT_FALSE(held_at(0.63)) << out;
 }
 
 // the threshold against the gaps: two cubes stacked 2 mm apart; a threshold above the gap starts
