@@ -115,6 +115,9 @@ def scene_value(words, name, default):
 
 
 def overhang_dry(opts, extra):
+    if not (opts.step > 0 and opts.hi > opts.lo and opts.reach >= 0):
+        sys.exit("validation_blocks.py: overhang-dry needs --step > 0, --hi > --lo and --reach >= 0 "
+                 "(got %g, %g, %g, %g)" % (opts.step, opts.lo, opts.hi, opts.reach))
     lmp = os.environ.get("LMP")
     if not lmp:
         sys.exit("validation_blocks.py: LMP is not set: source build/lammps.env first")
