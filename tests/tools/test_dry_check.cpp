@@ -100,14 +100,38 @@ TEST_F(Dry, DryStoneWallStandsByFriction)
   EXPECT_NE(out.find("VERDICT contacts sound"), std::string::npos) << out;
   ASSERT_EQ(sh(cb + " check w.data --dry --bumper 0.01 --bumper-k 500 --mu-s 0"), 0) << out;
   EXPECT_FALSE(held()) << out;
-  // tilted out of its plane it topples as a whole about its foot (depth over height: atan 12
-  // degrees for its masses, 13.0 to 13.5 with the studs): held at 12.5, all 24 atoms move at 14
+  // tilted out of its plane it topples as a whole about its foot (depth over height: atan 11.3
+  // degrees, 13.0 to 13.5 with the couples of the bumpers' friction, below): held at 12.5, all 24
+  // atoms move at 14
   ASSERT_EQ(sh(cb + " check w.data --dry --bumper 0.01 --bumper-k 500 --mu-s 0.7 --tilt 12.5 --towards y"), 0) << out;
   EXPECT_TRUE(held()) << out;
   ASSERT_EQ(sh(cb + " check w.data --dry --bumper 0.01 --bumper-k 500 --mu-s 0.7 --tilt 14 --towards y"), 0) << out;
   EXPECT_FALSE(held()) << out;
   EXPECT_NE(out.find("the atoms that move (molecule IDs): 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 "
                      "22 23 24\n"), std::string::npos) << out;
+}
+
+// one column of that wall (4 atoms stacked), tilted out of its plane: with each contact's force at
+// the middle of its pair (classical rigid blocks) it topples as one body about its downhill foot,
+// at atan(lever / height of its centre of mass) = atan(0.0203 / 0.1018) = 11.27 degrees; with the
+// forces at the masses, as the bumpers act, the friction of each bed joint (the weight above it
+// times sin(theta)) acts 1 cm apart on the two atoms: a couple against the topple, which holds the
+// column to 13.0 (tan = 0.0203 x 4 / (0.1018 x 4 - 0.0097 x (3 + 2 + 1)): 13.2 degrees)
+TEST_F(Dry, ColumnTopplesAtItsFootOrIsHeldByTheBumpersCouples)
+{
+  ASSERT_EQ(sh(cb + " wall --of lego --rows 4 --columns 1 --gap 0.01 --mass 0.001 --hybrid --quiet -o c.data"), 0) << out;
+  const std::string check = cb + " check c.data --dry --bumper 0.01 --bumper-k 500 --mu-s 0.7 --towards y";
+  ASSERT_EQ(sh(check + " --contact-point middle --tilt 11.0"), 0) << out;
+  EXPECT_TRUE(held()) << out;
+  EXPECT_NE(out.find("at the middle of its pair"), std::string::npos) << out;
+  ASSERT_EQ(sh(check + " --contact-point middle --tilt 11.5"), 0) << out;
+  EXPECT_FALSE(held()) << out;
+  EXPECT_NE(out.find("the atoms that move (molecule IDs): 1 2 3 4\n"), std::string::npos) << out;
+  ASSERT_EQ(sh(check + " --tilt 13.0"), 0) << out;
+  EXPECT_TRUE(held()) << out;
+  EXPECT_NE(out.find("on each atom at its own mass"), std::string::npos) << out;
+  ASSERT_EQ(sh(check + " --contact-point masses --tilt 13.5"), 0) << out;
+  EXPECT_FALSE(held()) << out;
 }
 
 // a block on a block (4 cells wide), shifted along x: stands while its centre of mass is over the
@@ -155,6 +179,11 @@ TEST_F(Dry, RefusesMixedOptions)
   EXPECT_NE(out.find("a dry structure needs --bumper L"), std::string::npos) << out;
   EXPECT_EQ(sh(cb + " check d.data --dry --bumper 0.01 --tilt 90"), 1);
   EXPECT_NE(out.find("--tilt 90 is out of range (allowed range 0 to 89.9 degrees)"), std::string::npos) << out;
+  EXPECT_EQ(sh(cb + " check d.data --dry --bumper 0.01 --contact-point centre"), 1);
+  EXPECT_NE(out.find("--contact-point must be 'masses' or 'middle', got 'centre'"), std::string::npos) << out;
+  EXPECT_EQ(sh(cb + " check c.data --cement-file " CEMENT_SOURCE_DIR "/inputs/own/own.cement --cement mortar "
+                    "--contact-point middle"), 1);
+  EXPECT_NE(out.find("--contact-point is for a dry structure (--dry)"), std::string::npos) << out;
 }
 
 }    // namespace

@@ -113,7 +113,8 @@ DryReport dry_standing(const DryStructure &s)
   // the contacts: pairs of masses of different atoms closer than L + a/20 (cells of that size),
   // and the masses within a/20 of the lowest on the ground. A bumper's force, friction included,
   // acts on each mass of its pair (equal and opposite, not central when it has friction): each
-  // body's lever arm is its own mass's
+  // body's lever arm is its own mass's, and the friction makes a couple (the pair's length times
+  // its force); at_middle, both bodies take it at the pair's middle, as rigid blocks in contact
   std::vector<Contact> c;
   auto add_contact = [&](int ba, int bb, const Vec3 &nrm, const Vec3 &pa, const Vec3 &pb) {
     Contact k{ba, bb, nrm, Vec3::Zero(), pb - bodies[bb].centre, Eigen::Matrix3d::Zero()};
@@ -126,7 +127,8 @@ DryReport dry_standing(const DryStructure &s)
   for_each_close_pair(s.x, reach, [&](int i, int j, double dist) {
     if (s.mol[i] == s.mol[j]) return;
     const Vec3 d = s.x[j] - s.x[i];
-    add_contact(bi[i], bi[j], d / dist, s.x[i], s.x[j]);
+    if (s.at_middle) add_contact(bi[i], bi[j], d / dist, 0.5 * (s.x[i] + s.x[j]), 0.5 * (s.x[i] + s.x[j]));
+    else add_contact(bi[i], bi[j], d / dist, s.x[i], s.x[j]);
     r.gap_min = std::min(r.gap_min, dist);
     r.gap_max = std::max(r.gap_max, dist);
     if (dist < L * (1.0 - 1e-9)) {
@@ -223,7 +225,8 @@ int print_dry_report(const DryStructure &s, const DryReport &r, std::ostream &ou
   if (s.tilt != 0.0) out << " tilted " << s.tilt << " degrees towards " << (s.towards_y ? "+y" : "+x");
   out << ":\n  " << r.contacts << " contacts between atoms (pairs of masses closer than the threshold " << L
       << " m + a/20), " << r.ground_contacts << " masses on the ground (within a/20 = " << 0.05 * a
-      << " m of the lowest); the atoms rigid, each contact pushing only, within mu_s " << s.mu_s << "\n";
+      << " m of the lowest); the atoms rigid, each contact pushing only, within mu_s " << s.mu_s
+      << (s.at_middle ? ", at the middle of its pair" : ", on each atom at its own mass") << "\n";
   if (!r.held) {
     out << "  NOT HELD: " << r.not_held << "\n  the atoms that move (molecule IDs):";
     for (int m : r.moving) out << " " << m;

@@ -14,7 +14,10 @@
    ground (fix ground). Rigid-block statics: each atom a rigid body, every pair
    of masses of different atoms within the bumper threshold (and every mass on
    the ground) a point contact that pushes only, its force within the friction
-   cone mu_s. Held when such forces balance every atom's weight; found as the
+   cone mu_s, acting on each atom at that atom's mass of the pair (as the
+   bumper's: its friction, not along the pair, then makes a couple of the
+   pair's length times the force) or, at_middle, on both at the pair's middle
+   (the one contact point of classical rigid-block analysis). Held when such forces balance every atom's weight; found as the
    contact impulses of one step from rest under gravity (projected Gauss-Seidel,
    as in non-smooth contact dynamics): held when no atom moves after it.
 ------------------------------------------------------------------------- */
@@ -41,6 +44,8 @@ struct DryStructure {
   double threshold = 0.0;        // m, the bumper threshold L (force 0 beyond it)
   double k_contact = 0.0;        // N/m, the bumper's k: how far the largest contact force closes it
   double mu_s = 0.0;             // static friction of every contact
+  bool at_middle = false;        // each contact's force at the middle of its pair (a rigid-block
+                                 // contact), not at each of its masses as pair_style bumper's
 };
 
 struct DryReport {

@@ -220,7 +220,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
     std::string data, coeffs, law_file, entry;
     double g = 9.81, speed = 0.0, imass = 0.0, dt = 0.0, bumper = 0.0;
     double tilt = 0.0, bumper_k = 0.0, mu_s = 0.7;
-    bool dry_asked = false, towards_y = false;
+    bool dry_asked = false, towards_y = false, at_middle = false;
     std::set<std::string> given;
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string a = args[i];
@@ -230,7 +230,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
         out << "usage: cement-build check DATA --cement-file FILE --cement ENTRY [--coeffs FILE]\n"
                "       [--gravity G] [--impact-speed V] [--impactor-mass M] [--dt DT] [--bumper L]\n"
                "       cement-build check DATA --dry --bumper L [--bumper-k K] [--mu-s MU] [--tilt DEG]\n"
-               "       [--towards x|y]\n\n"
+               "       [--towards x|y] [--contact-point masses|middle]\n\n"
                "The scales of a scene written by cement-build (SI units), each with a verdict:\n"
                "  timestep     the velocity-Verlet limit of the links and cement (s), against --dt\n"
                "  wave speed   spacing x sqrt(k / m) of the softest of links and cement (m/s), against\n"
@@ -252,7 +252,11 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
                "               only, within the friction cone --mu-s MU (0 to 10, default 0.7), under\n"
                "               --gravity turned --tilt DEG towards +x or +y (--towards, default x; 0 to\n"
                "               89.9 degrees, default 0): held\n"
-               "               if such forces balance every atom; the largest contact force against\n"
+               "               if such forces balance every atom; each contact's force acts on each atom\n"
+               "               at its own mass of the pair (--contact-point masses, the default: as the\n"
+               "               bumpers act, their friction making a couple of the pair's length times\n"
+               "               the force) or on both at the pair's middle (middle: classical rigid blocks);\n"
+               "               the largest contact force against\n"
                "               --bumper-k K (N/m, default the softest link's k) and L; the threshold\n"
                "               against the gaps: a WARNING if it starts the scene pre-compressed\n"
                "Exit status 0 whatever the verdicts (they are on the VERDICT lines), 1 on bad input.\n";
@@ -271,6 +275,12 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
         const std::string v = value();
         if (v != "x" && v != "y") throw BuildError("--towards must be 'x' or 'y', got '" + v + "'");
         towards_y = v == "y";
+      }
+      else if (a == "--contact-point") {
+        const std::string v = value();
+        if (v != "masses" && v != "middle")
+          throw BuildError("--contact-point must be 'masses' or 'middle', got '" + v + "'");
+        at_middle = v == "middle";
       }
       else if (a == "--bumper-k") bumper_k = number_in(a, value(), 0.0, 1e12, true, false, "N/m");
       else if (a == "--mu-s") mu_s = number_in(a, value(), 0.0, 10.0, false, false);
@@ -294,7 +304,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
     if (dry && bumper <= 0.0)
       throw BuildError("a dry structure needs --bumper L, the bumper threshold between atoms (m)");
     if (!dry) {
-      for (const char *o : {"--tilt", "--towards", "--bumper-k", "--mu-s"})
+      for (const char *o : {"--tilt", "--towards", "--bumper-k", "--mu-s", "--contact-point"})
         if (given.count(o)) throw BuildError(std::string(o) + " is for a dry structure (--dry)");
       if (law_file.empty() || entry.empty())
         throw BuildError("check needs the cement law: --cement-file FILE --cement ENTRY (or --dry --bumper L for a "
@@ -457,6 +467,7 @@ int run_check(const std::vector<std::string> &args, std::ostream &out, std::ostr
       ds.threshold = bumper;
       ds.k_contact = bumper_k > 0.0 ? bumper_k : kmin_link;
       ds.mu_s = mu_s;
+      ds.at_middle = at_middle;
       dr = dry_standing(ds);
       r.held = dr.held;
       r.verdicts_failed += print_dry_report(ds, dr, s);
