@@ -127,7 +127,8 @@ DryReport dry_standing(const DryStructure &s)
   for_each_close_pair(s.x, reach, [&](int i, int j, double dist) {
     if (s.mol[i] == s.mol[j]) return;
     const Vec3 d = s.x[j] - s.x[i];
-    if (s.at_middle) add_contact(bi[i], bi[j], d / dist, 0.5 * (s.x[i] + s.x[j]), 0.5 * (s.x[i] + s.x[j]));
+    const Vec3 middle = 0.5 * (s.x[i] + s.x[j]);
+    if (s.at_middle) add_contact(bi[i], bi[j], d / dist, middle, middle);
     else add_contact(bi[i], bi[j], d / dist, s.x[i], s.x[j]);
     r.gap_min = std::min(r.gap_min, dist);
     r.gap_max = std::max(r.gap_max, dist);

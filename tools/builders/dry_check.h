@@ -17,9 +17,10 @@
    cone mu_s, acting on each atom at that atom's mass of the pair (as the
    bumper's: its friction, not along the pair, then makes a couple of the
    pair's length times the force) or, at_middle, on both at the pair's middle
-   (the one contact point of classical rigid-block analysis). Held when such forces balance every atom's weight; found as the
-   contact impulses of one step from rest under gravity (projected Gauss-Seidel,
-   as in non-smooth contact dynamics): held when no atom moves after it.
+   (the one contact point of classical rigid-block analysis). Held when such
+   forces balance every atom's weight; found as the contact impulses of one
+   step from rest under gravity (projected Gauss-Seidel, as in non-smooth
+   contact dynamics): held when no atom moves after it.
 ------------------------------------------------------------------------- */
 
 #ifndef CEMENT_BUILD_DRY_CHECK_H
