@@ -182,6 +182,25 @@ add_test(NAME docs.extractor
           ${PROJECT_BINARY_DIR})
 set_tests_properties(docs.extractor PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# ---- the KOKKOS forms (/kk) against the plain styles ----------------------------------------------
+# with the LAMMPS of tools/setup.sh --kokkos (build/lammps-intree-kokkos.env, never made by the two
+# README commands): setup.sh installs the package as it is now into that tree and rebuilds what
+# changed, then tests/kokkos/compare_kk.py runs a bar pulled apart with each plain style and its
+# /kk form (newton_bond on and off, 1 and 2 threads of the OpenMP back-end). Skipped (77) where
+# that build was never made; tools/check-gpu.sh runs them (label kokkos) with the CUDA back-end.
+# Against LAMMPS 4Jul2026 only (setup.sh's KOKKOS build is of that version).
+foreach(_kk_style viscoelastic cement)
+  if(NOT CEMENT_LAMMPS_VERSION EQUAL 20260704)
+    break()
+  endif()
+  add_test(NAME kokkos.${_kk_style} COMMAND sh -c
+    "[ -f ${PROJECT_BINARY_DIR}/lammps-intree-kokkos.env ] || { echo 'skipped: no KOKKOS build (tools/setup.sh --kokkos)'; exit 77; }; \
+     CEMENT_BUILD_DIR=${PROJECT_BINARY_DIR} exec ${PROJECT_SOURCE_DIR}/tools/setup.sh --kokkos -- \
+       ${CEMENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/kokkos/compare_kk.py ${PROJECT_BINARY_DIR} ${_kk_style}")
+  set_tests_properties(kokkos.${_kk_style} PROPERTIES LABELS kokkos TIMEOUT 3600 SKIP_RETURN_CODE 77
+    PROCESSORS 2 RESOURCE_LOCK kokkos_build)
+endforeach()
+
 # ---- benchmark smoke run ----------------------------------------------------------------
 # tools/run-benchmarks.sh --quick: the benchmark inputs run on tiny sizes and their logs are parsed
 # into a benchmarks page in the build folder. Fails only on a LAMMPS error or an unreadable log,

@@ -181,11 +181,15 @@ build_key() {
 # A variant (IN_TREE_VARIANT, e.g. kokkos) adds IN_TREE_FLAGS to the configuration, in a cache
 # folder and an env file (build/lammps-intree-<variant>.env, LMP_<VARIANT>) of its own.
 IN_TREE_LAYOUT="src/CEMENT src/OPENMP src/KOKKOS"
-IN_TREE_VARIANT="" IN_TREE_FLAGS=()
+# IN_TREE_RUN is a command prefix that configures, builds and runs that LAMMPS elsewhere (the sid
+# chroot: tools/sid-chroot.sh), IN_TREE_KEY what of it goes into the key; the env file's LMP_<VARIANT>
+# is then a wrapper, build/lmp-<variant>, that runs lmp there.
+IN_TREE_VARIANT="" IN_TREE_FLAGS=() IN_TREE_RUN=() IN_TREE_KEY=""
 build_in_tree() {
-  local key dir tree build e pkgs flags variant=$IN_TREE_VARIANT envfile envvar=LMP_INTREE
+  local key dir tree build e pkgs flags variant=$IN_TREE_VARIANT envfile envvar=LMP_INTREE lmp nice=() installed
   flags=("${LAMMPS_CMAKE_FLAGS[@]}" -D PKG_CEMENT=on "${IN_TREE_FLAGS[@]}")
-  key=$(build_key "${flags[@]}" "layout: $IN_TREE_LAYOUT")
+  key=$(build_key "${flags[@]}" "layout: $IN_TREE_LAYOUT" "$IN_TREE_KEY")
+  [ -z "$variant" ] || nice=(nice -n 10)  # (beside the other builds and runs of the machine)
   dir="$CACHE/intree${variant:+-$variant}-$LAMMPS_TAG-$key"
   envfile="$BUILD/lammps-intree${variant:+-$variant}.env"
   [ -z "$variant" ] || envvar="LMP_$(tr '[:lower:]' '[:upper:]' <<<"$variant")"
@@ -205,26 +209,36 @@ build_in_tree() {
     mv "$tree.partial" "$tree"
   fi
   bash "$REPO/tools/install-in-tree.sh" "$tree"
-  if [ ! -f "$build/.configured" ]; then
-    rm -rf "$build"
-    cmake -S "$tree/cmake" -B "$build" "${flags[@]}" >"$dir/configure.log" 2>&1 \
+  # LAMMPS's CMake finds the accelerated forms (foo_omp.h, foo_kokkos.h) when it configures: a file
+  # the package added or removed since then configures the kept build again
+  installed=$(cat "$tree"/src/*/.lammps-cement 2>/dev/null | sort | sha256sum | cut -c1-12)
+  [ -f "$build/.configured" ] || rm -rf "$build"
+  if [ "$(cat "$build/.configured" 2>/dev/null)" != "$installed" ]; then
+    "${IN_TREE_RUN[@]}" cmake -S "$tree/cmake" -B "$build" "${flags[@]}" >"$dir/configure.log" 2>&1 \
       || die "configuring LAMMPS with CEMENT${variant:+ ($variant)} failed, see $dir/configure.log"
-    touch "$build/.configured"
+    echo "$installed" >"$build/.configured"
   fi
   say "building LAMMPS '$version' with CEMENT in $build (the first time a whole LAMMPS, about 7 minutes on 2 cores; then what changed)"
-  if ! cmake --build "$build" -j "$JOBS" >"$dir/build.log" 2>&1; then
+  if ! "${IN_TREE_RUN[@]}" "${nice[@]}" cmake --build "$build" -j "$JOBS" >"$dir/build.log" 2>&1; then
     grep -E -A5 ': (error|fatal error):' "$dir/build.log" | head -n 60 >&2 || tail -n 40 "$dir/build.log" >&2
     die "building LAMMPS with CEMENT failed: see $dir/build.log"
   fi
-  pkgs=$("$build/lmp" -h 2>/dev/null | sed -n '/^Installed packages:/,/^List of/p')
+  lmp="$build/lmp"
+  if [ ${#IN_TREE_RUN[@]} -gt 0 ]; then
+    lmp="$BUILD/lmp-$variant"
+    printf '#!/bin/sh\n# written by tools/setup.sh --%s: runs the LAMMPS of %s where it was built\nexec %s "%s" "$@"\n' \
+      "$variant" "$build" "${IN_TREE_RUN[*]}" "$build/lmp" >"$lmp"
+    chmod +x "$lmp"
+  fi
+  pkgs=$(cd "$BUILD" && "$lmp" -h 2>/dev/null | sed -n '/^Installed packages:/,/^List of/p')
   grep -q -w CEMENT <<<"$pkgs" || die "the LAMMPS in $build lacks package CEMENT"
   [ "$variant" != kokkos ] || grep -q -w KOKKOS <<<"$pkgs" || die "the LAMMPS in $build lacks package KOKKOS"
   cat >"$envfile" <<EOF
 # written by tools/setup.sh --${variant:-in-tree}: LAMMPS with the CEMENT package in its tree (src/CEMENT)
 export LAMMPS_INTREE_SOURCE_DIR="$tree"
-export $envvar="$build/lmp"
+export $envvar="$lmp"
 EOF
-  say "ready: $envvar=$build/lmp (in $envfile)"
+  say "ready: $envvar=$lmp (in $envfile)"
   if [ $# -gt 0 ]; then "$@"; fi
 }
 
@@ -257,18 +271,68 @@ fetch_kokkos_source() {
     fetch_debian_source "$1"
 }
 
-# Sets KOKKOS_PREFIX: KOKKOS_DIR, or the cached build of Debian's Kokkos (built if missing).
+# ---- a Debian sid chroot, when the host cannot have a Kokkos (provide_kokkos) --------------------
+# Debian sid's binary packages libkokkos-dev/libkokkos5.2 (5.2.2-2: OpenMP back-end only, no
+# Serial) need a newer C library and libstdc++ than Debian 12's, so they are installed into a
+# minimal sid chroot in the cache (debootstrap from this machine's own Debian archive,
+# debian_uri), keyed by suite and package list, built once (.complete) under a lock; LAMMPS is
+# then configured, built and run inside it (tools/sid-chroot.sh), against KOKKOS_DIR=/usr there.
+SID_SUITE=sid
+SID_PACKAGES=(g++ cmake make python3-minimal libkokkos-dev libopenmpi-dev openmpi-bin libpng-dev libjpeg-dev zlib1g-dev pkg-config)  # (python3: LAMMPS's CMake requires it)
+provide_sid_chroot() {
+  local key dir uri lib a
+  key=$(printf '%s\n' "$SID_SUITE" "${SID_PACKAGES[@]}" | sha256sum | cut -c1-12)
+  dir="$CACHE/sid-chroot-$key"
+  SID_ROOT="$dir/root" SID_KEY=$key
+  mkdir -p "$dir"
+  exec 8>"$dir.lock"
+  flock -n 8 || { say "waiting for another clone's build of $dir (its lock)"; flock 8; }
+  if [ ! -f "$dir/.complete" ]; then
+    command -v debootstrap >/dev/null || DEB_PACKAGES=(debootstrap) ensure_packages
+    uri=$(debian_uri || true)
+    [ -n "$uri" ] || die "no Debian archive found in /etc/apt/sources*: cannot build the $SID_SUITE chroot for Kokkos.
+  Or use a Kokkos >= 5.1.0 installed with the OpenMP and Serial back-ends: KOKKOS_DIR=/its/prefix $0 --kokkos"
+    say "building a Debian $SID_SUITE chroot with libkokkos-dev into $dir (about 3 minutes, 1.4 GB; cached afterwards)"
+    rm -rf "$SID_ROOT"
+    nice -n 10 debootstrap --variant=minbase --include="$(IFS=,; echo "${SID_PACKAGES[*]}")" \
+        "$SID_SUITE" "$SID_ROOT" "$uri" >"$dir/debootstrap.log" 2>&1 \
+      || die "debootstrap of the $SID_SUITE chroot failed, see $dir/debootstrap.log"
+    # Debian's libkokkos-dev 5.2.2-2 has a packaging bug: its KokkosTargets-none.cmake names
+    # libkokkosalgorithms.a and libkokkossimd.a, which the package does not ship, so that
+    # find_package(Kokkos) fails. Empty archives in their place let it configure; LAMMPS uses
+    # neither library (Kokkos's algorithms and SIMD parts are header-only in this version).
+    lib=$(chroot "$SID_ROOT" gcc -print-multiarch)
+    for a in libkokkosalgorithms.a libkokkossimd.a; do
+      [ -e "$SID_ROOT/usr/lib/$lib/$a" ] || chroot "$SID_ROOT" ar rc "/usr/lib/$lib/$a"
+    done
+    touch "$dir/.complete"
+  fi
+  flock -u 8
+}
+
+# Sets KOKKOS_PREFIX: KOKKOS_DIR, or the cached build of Debian's Kokkos (built if missing), or,
+# when Debian's Kokkos source cannot be fetched, the sid chroot's Kokkos (SID_ROOT set; its
+# prefix /usr is a path inside the chroot). KOKKOS_SID_CHROOT=1 takes the chroot at once.
 provide_kokkos() {
   local ksrc key kdir cxx=()
   select_kokkos_backend
+  SID_ROOT=""
   if [ -n "${KOKKOS_DIR:-}" ]; then
     KOKKOS_PREFIX=$(cd "$KOKKOS_DIR" 2>/dev/null && pwd) || die "KOKKOS_DIR=$KOKKOS_DIR does not exist"
   else
     ksrc="$CACHE/src/kokkos-$KOKKOS_VERSION"
-    if [ ! -f "$ksrc/CMakeLists.txt" ]; then
-      mkdir -p "$CACHE/src"
-      rm -rf "$ksrc"
-      fetch_kokkos_source "$ksrc"
+    rm -f "$CACHE/kokkos-fetch.log"
+    if [ ! -f "$ksrc/CMakeLists.txt" ] && { [ "${KOKKOS_SID_CHROOT:-0}" = 1 ] \
+         || compgen -G "$CACHE/sid-chroot-*/.complete" >/dev/null \
+         || ! { mkdir -p "$CACHE/src" && rm -rf "$ksrc" && fetch_kokkos_source "$ksrc" 2>"$CACHE/kokkos-fetch.log"; }; }; then
+      [ ! -s "$CACHE/kokkos-fetch.log" ] \
+        || say "note: Debian's kokkos source could not be fetched ($CACHE/kokkos-fetch.log): $(grep -o 'Failed to fetch [^ ]*' "$CACHE/kokkos-fetch.log" | sed -n 1p)"
+      [ "${KOKKOS_BACKEND:-openmp}" = openmp ] \
+        || die "KOKKOS_BACKEND=$KOKKOS_BACKEND: the $SID_SUITE chroot's Kokkos has the OpenMP back-end only"
+      say "no Kokkos source for the host: using Debian $SID_SUITE's libkokkos-dev in a chroot"
+      provide_sid_chroot
+      KOKKOS_PREFIX=/usr
+      return 0
     fi
     [ -z "$KOKKOS_CXX_WRAPPER" ] || cxx=(-D "CMAKE_CXX_COMPILER=$ksrc/$KOKKOS_CXX_WRAPPER")
     # (build_key of Kokkos's source, version and configuration, not LAMMPS's)
@@ -336,8 +400,16 @@ main() {
   if [ "$kokkos" -eq 1 ]; then
     provide_kokkos
     IN_TREE_VARIANT=kokkos
+    # the packages the styles and their tests need (CEMENT needs BPM and MOLECULE; OPENMP for the
+    # /omp forms they are measured against): LAMMPS's KOKKOS package compiles a /kk form of every
+    # enabled package's styles, and the others would double the build for nothing
     IN_TREE_FLAGS=(-D PKG_KOKKOS=on -D EXTERNAL_KOKKOS=on -D "Kokkos_ROOT=$KOKKOS_PREFIX"
-      -D CMAKE_CXX_STANDARD=20 "${KOKKOS_LAMMPS_FLAGS[@]}")
+      -D CMAKE_CXX_STANDARD=20 "${KOKKOS_LAMMPS_FLAGS[@]}"
+      -D PKG_GRANULAR=off -D PKG_EXTRA-PAIR=off -D PKG_RIGID=off -D PKG_MC=off -D PKG_EXTRA-FIX=off)
+    if [ -n "$SID_ROOT" ]; then
+      IN_TREE_RUN=(bash "$REPO/tools/sid-chroot.sh" "$SID_ROOT")
+      IN_TREE_KEY="chroot $SID_KEY"
+    fi
   fi
   if [ "$in_tree" -eq 1 ]; then
     build_in_tree "$@"

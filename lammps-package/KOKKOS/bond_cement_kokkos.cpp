@@ -1,0 +1,465 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   bond_style cement/kk: bond_style cement on a Kokkos device, the loop of
+   bond_cement_impl.h one bond per work item. See doc/bond_cement.rst and
+   doc/accelerated.md.
+------------------------------------------------------------------------- */
+
+#include "bond_cement_kokkos.h"
+
+#include "cement_law.h"
+#include "cement_state.h"
+
+#include "atom_kokkos.h"
+#include "atom_masks.h"
+#include "error.h"
+#include "force.h"
+#include "kokkos.h"
+#include "memory_kokkos.h"
+#include "neighbor_kokkos.h"
+#include "suffix.h"
+#include "update.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace CementKernel;
+
+namespace {
+
+/* ----------------------------------------------------------------------
+   the loop body, BondCement::eval(), off_fast_path() and law_general() term
+   for term (the same kernels, in the same order: the same forces and
+   decisions bit for bit); the power of the dashpots is reduced in ecoul,
+   which a bond never tallies
+------------------------------------------------------------------------- */
+
+template <class DeviceType, int NEWTON_BOND, int EVFLAG, int DAMPED> struct BondCementKokkosLoop {
+  typedef DeviceType device_type;
+  typedef EV_FLOAT value_type;
+  typedef BondCementKokkos<DeviceType> Style;
+  typename Style::Views w;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int n) const
+  {
+    EV_FLOAT ev;
+    (*this)(n, ev);
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int n, EV_FLOAT &ev) const
+  {
+    w.change(n).found = 0;
+    const int i1 = w.fast(n).i1;
+    const int i2 = w.fast(n).i2;
+    const double delx = w.x(i1, 0) - w.x(i2, 0);
+    const double dely = w.x(i1, 1) - w.x(i2, 1);
+    const double delz = w.x(i1, 2) - w.x(i2, 2);
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double r = sqrt(rsq);
+
+    const double r0 = w.fast(n).r0;
+    const double z2 = w.fast(n).w[0];
+    if (!(r < r0 + z2)) {
+      off_fast_path(n, delx, dely, delz, rsq, r, ev);
+      return;
+    }
+    int zone;
+    double ebond = 0.0;
+    double force_r;
+    if (EVFLAG)
+      force_r = cement_force<EVFLAG>(cement_law_zones(w.law(w.bondlist(n, 2)), r0), r, ebond, zone);
+    else
+      force_r = cement_force_near_rest(r0, w.fast(n).w, r, zone);
+    w.state(n) = static_cast<unsigned char>(zone);
+
+    double fbond = (r > 0.0) ? force_r / r : 0.0;
+    if (DAMPED) ev.ecoul += dashpot(w.gamma(w.bondlist(n, 2)), i1, i2, delx, dely, delz, rsq, r, fbond);
+    add_forces(i1, i2, delx, dely, delz, fbond, ebond, ev);
+  }
+
+  KOKKOS_INLINE_FUNCTION void off_fast_path(int n, double delx, double dely, double delz,
+                                            double rsq, double r, EV_FLOAT &ev) const
+  {
+    const int type = w.bondlist(n, 2);
+    if (type <= 0) return;    // broken
+    const int i1 = w.bondlist(n, 0);
+    const int i2 = w.bondlist(n, 1);
+    const CementLaw &p = w.law(type);
+    double ebond = 0.0;
+    double force_r;
+    bool damped = true;
+    const double d = r - p.r0;
+    if (d < w.nodes_dfast(type)) {
+      int segment;
+      force_r = cement_nodes_force<EVFLAG>(p.nodes, d, ebond, segment, w.nodes_kend(type));
+      if (static_cast<unsigned>(w.state(n) - 1) <= 1u)
+        w.state(n) = (d < 0.0) ? ZONE_STOP : ZONE_COHESION;
+    } else {
+      int zone;
+      force_r = law_general(n, type, r, ebond, zone);
+      if (zone < 0) return;    // broken now
+      damped = (zone != ZONE_FREE);
+    }
+    double fbond = (r > 0.0) ? force_r / r : 0.0;
+    if (DAMPED && damped) ev.ecoul += dashpot(w.gamma(type), i1, i2, delx, dely, delz, rsq, r, fbond);
+    add_forces(i1, i2, delx, dely, delz, fbond, ebond, ev);
+  }
+
+  KOKKOS_INLINE_FUNCTION double law_general(int n, int type, double r, double &energy, int &zone) const
+  {
+    const CementLaw &p = w.law(type);
+    const int previous = w.state(n);
+    const double r0 = cement_rest_length(p, previous != 0, w.store(n, 0), r);
+    const double force_r = cement_law_force<EVFLAG>(p, r0, r, energy, zone);
+    const int state = cement_next_state(previous, zone, w.stateless);
+    w.state(n) = static_cast<unsigned char>(state);
+    fast_bond_entry(n, type, r0, state);
+    const bool stored = cement_state_stored(previous, state);
+    if (!previous || stored)
+      w.change(n) = {1, static_cast<unsigned char>(previous), static_cast<unsigned char>(state), r0, r};
+    if (stored && cement_state_breaks(state, w.stateless)) {
+      zone = -1;
+      return 0.0;
+    }
+    return force_r;
+  }
+
+  // BondCement::fast_bond_entry()
+  KOKKOS_INLINE_FUNCTION void fast_bond_entry(int n, int type, double r0, int state) const
+  {
+    const CementLaw &p = w.law(type);
+    const bool zones = w.fast_form(type) == 1 && static_cast<unsigned>(state - 1) <= 1u;
+    if (zones && !p.set) r0 = p.r0;
+    w.fast(n).r0 = zones ? r0 : 0.0;
+    w.fast(n).w[0] = zones ? cement_law_zones(p, r0).z2 : -HUGE_VAL;
+    w.fast(n).w[ZONE_STOP] = zones ? -p.zones.k1 : 0.0;
+    w.fast(n).w[ZONE_COHESION] = zones ? -p.zones.k2 : 0.0;
+  }
+
+  // BondCement::dashpot()
+  KOKKOS_INLINE_FUNCTION double dashpot(double gamma, int i1, int i2, double delx, double dely,
+                                        double delz, double rsq, double r, double &fbond) const
+  {
+    if (!(gamma > 0.0 && r > 0.0)) return 0.0;
+    const double dot = delx * (w.v(i1, 0) - w.v(i2, 0)) + dely * (w.v(i1, 1) - w.v(i2, 1)) +
+        delz * (w.v(i1, 2) - w.v(i2, 2));
+    fbond -= gamma * dot / rsq;
+    const double pdamp = gamma * dot * dot / rsq;
+    return (NEWTON_BOND || (i1 < w.nlocal && i2 < w.nlocal)) ? pdamp : 0.5 * pdamp;
+  }
+
+  // the forces on both atoms, and Bond::ev_tally()
+  KOKKOS_INLINE_FUNCTION void add_forces(int i1, int i2, double delx, double dely, double delz,
+                                         double fbond, double ebond, EV_FLOAT &ev) const
+  {
+    const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
+    if (NEWTON_BOND || i1 < w.nlocal) {
+      w.f(i1, 0) += fx;
+      w.f(i1, 1) += fy;
+      w.f(i1, 2) += fz;
+    }
+    if (NEWTON_BOND || i2 < w.nlocal) {
+      w.f(i2, 0) -= fx;
+      w.f(i2, 1) -= fy;
+      w.f(i2, 2) -= fz;
+    }
+    if (!EVFLAG) return;
+    if (w.eflag_either) {
+      if (w.eflag_global) {
+        if (NEWTON_BOND) ev.evdwl += ebond;
+        else {
+          if (i1 < w.nlocal) ev.evdwl += 0.5 * ebond;
+          if (i2 < w.nlocal) ev.evdwl += 0.5 * ebond;
+        }
+      }
+      if (w.eflag_atom) {
+        if (NEWTON_BOND || i1 < w.nlocal) w.eatom(i1) += 0.5 * ebond;
+        if (NEWTON_BOND || i2 < w.nlocal) w.eatom(i2) += 0.5 * ebond;
+      }
+    }
+    if (w.vflag_either) {
+      const double vt[6] = {delx * delx * fbond, dely * dely * fbond, delz * delz * fbond,
+                            delx * dely * fbond, delx * delz * fbond, dely * delz * fbond};
+      if (w.vflag_global) {
+        if (NEWTON_BOND) {
+          for (int k = 0; k < 6; k++) ev.v[k] += vt[k];
+        } else {
+          if (i1 < w.nlocal)
+            for (int k = 0; k < 6; k++) ev.v[k] += 0.5 * vt[k];
+          if (i2 < w.nlocal)
+            for (int k = 0; k < 6; k++) ev.v[k] += 0.5 * vt[k];
+        }
+      }
+      if (w.vflag_atom) {
+        if (NEWTON_BOND || i1 < w.nlocal)
+          for (int k = 0; k < 6; k++) w.vatom(i1, k) += 0.5 * vt[k];
+        if (NEWTON_BOND || i2 < w.nlocal)
+          for (int k = 0; k < 6; k++) w.vatom(i2, k) += 0.5 * vt[k];
+      }
+    }
+  }
+};
+
+/* ----------------------------------------------------------------------
+   the changes found, gathered in bond-list order: an exclusive scan of the
+   flags gives each its place
+------------------------------------------------------------------------- */
+
+template <class DeviceType> struct BondCementKokkosGather {
+  typedef DeviceType device_type;
+  typedef int value_type;
+  typedef BondCementKokkos<DeviceType> Style;
+  typename Style::template DeviceView<typename Style::DeviceChange *> change;
+  typename Style::template DeviceView<typename Style::Change *> found;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int n, int &offset, const bool final) const
+  {
+    const auto &c = change(n);
+    if (!c.found) return;
+    if (final) found(offset) = {n, c.previous, c.state, c.r0, c.r};
+    offset += 1;
+  }
+};
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+BondCementKokkos<DeviceType>::BondCementKokkos(LAMMPS *lmp) : BondCement(lmp)
+{
+  kokkosable = 1;
+  suffix_flag |= Suffix::KOKKOS;
+  atomKK = (AtomKokkos *) atom;
+  neighborKK = (NeighborKokkos *) neighbor;
+  execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
+  datamask_read = X_MASK | V_MASK | F_MASK | ENERGY_MASK | VIRIAL_MASK;
+  datamask_modify = F_MASK | ENERGY_MASK | VIRIAL_MASK;
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> BondCementKokkos<DeviceType>::~BondCementKokkos()
+{
+  memoryKK->destroy_kokkos(k_eatom, eatom);
+  memoryKK->destroy_kokkos(k_vatom, vatom);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
+{
+  ev_init(eflag_in, vflag_in, 0);
+
+  if (eflag_atom) {
+    if ((int) k_eatom.extent(0) < maxeatom) {
+      memoryKK->destroy_kokkos(k_eatom, eatom);
+      memoryKK->create_kokkos(k_eatom, eatom, maxeatom, "bond:eatom");
+    } else Kokkos::deep_copy(k_eatom.template view<DeviceType>(), 0.0);
+    views.eatom = k_eatom.template view<DeviceType>();
+  }
+  if (vflag_atom) {
+    if ((int) k_vatom.extent(0) < maxvatom) {
+      memoryKK->destroy_kokkos(k_vatom, vatom);
+      memoryKK->create_kokkos(k_vatom, vatom, maxvatom, "bond:vatom");
+    } else Kokkos::deep_copy(k_vatom.template view<DeviceType>(), 0.0);
+    views.vatom = k_vatom.template view<DeviceType>();
+  }
+
+  // the history, the state cache and the fast paths' entries, on the host (the cache is rebuilt
+  // from the history only after a new bond list)
+  neighborKK->k_bondlist.sync_host();
+  if (!begin_compute()) return;
+
+  const int nbondlist = neighbor->nbondlist;
+  views_to_device(nbondlist);
+  views.x = atomKK->k_x.template view<DeviceType>();
+  views.v = atomKK->k_v.template view<DeviceType>();
+  views.f = atomKK->k_f.template view<DeviceType>();
+  neighborKK->k_bondlist.template sync<DeviceType>();
+  views.bondlist = neighborKK->k_bondlist.template view<DeviceType>();
+  views.nlocal = atom->nlocal;
+  views.stateless = stateless;
+  views.eflag_either = eflag_either;
+  views.eflag_global = eflag_global;
+  views.eflag_atom = eflag_atom;
+  views.vflag_either = vflag_either;
+  views.vflag_global = vflag_global;
+  views.vflag_atom = vflag_atom;
+
+  double power;
+  const int nb = force->newton_bond;
+  if (evflag) {
+    if (nb) power = any_damped ? launch<1, 1, 1>(nbondlist) : launch<1, 1, 0>(nbondlist);
+    else power = any_damped ? launch<0, 1, 1>(nbondlist) : launch<0, 1, 0>(nbondlist);
+  } else {
+    if (nb) power = any_damped ? launch<1, 0, 1>(nbondlist) : launch<1, 0, 0>(nbondlist);
+    else power = any_damped ? launch<0, 0, 1>(nbondlist) : launch<0, 0, 0>(nbondlist);
+  }
+
+  if (eflag_atom) {
+    k_eatom.template modify<DeviceType>();
+    k_eatom.sync_host();
+  }
+  if (vflag_atom) {
+    k_vatom.template modify<DeviceType>();
+    k_vatom.sync_host();
+  }
+
+  // the changes to the host, in list order, and made there as the plain style makes them (the
+  // first evaluation of an instant-set bond checks its rest length first, as law_general() does)
+  const int nfound = gather_changes(nbondlist);
+  views_to_host(nbondlist);
+  bool any_break = false;
+  if (nfound > 0 || !watched.empty()) {
+    atomKK->sync(Host, X_MASK | TAG_MASK | BOND_MASK | SPECIAL_MASK);
+    for (const Change &c : changes) {
+      const int *bond = neighbor->bondlist[c.n];
+      if (!c.previous && law[bond[2]].set) check_set_rest_length(bond[0], bond[1], bond[2], c.r0);
+      any_break = any_break ||
+          (cement_state_stored(c.previous, c.state) && cement_state_breaks(c.state, stateless));
+    }
+  }
+  after_passes(power);
+  // a break set the bond's type to 0 in the bond list and in atom->bond_type, on the host (a
+  // watched node-law bond breaks in after_passes() too)
+  if (any_break || !watched.empty()) {
+    neighborKK->k_bondlist.modify_host();
+    atomKK->modified(Host, BOND_MASK);
+  }
+  end_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+double BondCementKokkos<DeviceType>::launch(int nbondlist)
+{
+  BondCementKokkosLoop<DeviceType, NEWTON_BOND, EVFLAG, DAMPED> loop{views};
+  typedef Kokkos::RangePolicy<DeviceType> Policy;
+  if (!EVFLAG && !DAMPED) {
+    Kokkos::parallel_for(Policy(0, nbondlist), loop);
+    return 0.0;
+  }
+  EV_FLOAT ev;
+  Kokkos::parallel_reduce(Policy(0, nbondlist), loop, ev);
+  if (EVFLAG) {
+    if (eflag_global) energy += static_cast<double>(ev.evdwl);
+    if (vflag_global)
+      for (int k = 0; k < 6; k++) virial[k] += static_cast<double>(ev.v[k]);
+  }
+  return static_cast<double>(ev.ecoul);
+}
+
+/* ----------------------------------------------------------------------
+   the per-type laws and the per-bond arrays where the loop finds them
+------------------------------------------------------------------------- */
+
+namespace {
+// an unmanaged device view of a host array (the memory is the host's), or a device copy of it
+template <bool ALIAS, class DeviceArray, class CopyArray, class T>
+void to_device(DeviceArray &device, CopyArray &copy, T *host, int n, const char *name)
+{
+  typedef typename CopyArray::non_const_value_type Value;
+  typedef Kokkos::View<Value *, Kokkos::LayoutRight, Kokkos::HostSpace,
+                       Kokkos::MemoryTraits<Kokkos::Unmanaged>>
+      Host;
+  if constexpr (ALIAS) {
+    device = DeviceArray(host, n);
+  } else {
+    if ((int) copy.extent(0) < n) copy = CopyArray(name, n + n / 4 + 1);
+    if (n > 0) Kokkos::deep_copy(Kokkos::subview(copy, std::make_pair(0, n)), Host(host, n));
+    device = copy;
+  }
+}
+}    // namespace
+
+template <class DeviceType> void BondCementKokkos<DeviceType>::views_to_device(int nbondlist)
+{
+  const int ntypes = atom->nbondtypes + 1;
+  if constexpr (HOST_ACCESSIBLE) {
+    views.law = DeviceView<const CementLaw *>(law.data(), ntypes);
+    views.fast_form = DeviceView<const int *>(fast_form.data(), ntypes);
+    views.nodes_kend = DeviceView<const int *>(nodes_kend.data(), ntypes);
+    views.nodes_dfast = DeviceView<const double *>(nodes_dfast.data(), ntypes);
+    views.gamma = DeviceView<const double *>(gamma_of.data(), ntypes);
+    views.state = DeviceView<unsigned char *>(bond_state, nbondlist);
+    views.fast = DeviceView<FastBond *>(fast_bond, nbondlist);
+    double *store = (nbondlist > 0) ? fix_bond_history->bondstore[0] : nullptr;
+    views.store = DeviceView<double **>(store, nbondlist, 2);
+  } else {
+    to_device<false>(views.law, d_law, law.data(), ntypes, "bond:law");
+    to_device<false>(views.fast_form, d_fast_form, fast_form.data(), ntypes, "bond:fast_form");
+    to_device<false>(views.nodes_kend, d_nodes_kend, nodes_kend.data(), ntypes, "bond:nodes_kend");
+    to_device<false>(views.nodes_dfast, d_nodes_dfast, nodes_dfast.data(), ntypes, "bond:nodes_dfast");
+    to_device<false>(views.gamma, d_gamma, gamma_of.data(), ntypes, "bond:gamma");
+    to_device<false>(views.state, d_state, bond_state, nbondlist, "bond:state");
+    to_device<false>(views.fast, d_fast, fast_bond, nbondlist, "bond:fast_bond");
+    if ((int) d_store.extent(0) < nbondlist) d_store = DeviceView<double **>("bond:store", nbondlist + nbondlist / 4 + 1, 2);
+    if (nbondlist > 0)
+      Kokkos::deep_copy(Kokkos::subview(d_store, std::make_pair(0, nbondlist), Kokkos::ALL),
+                        HostView<double **>(fix_bond_history->bondstore[0], nbondlist, 2));
+    views.store = d_store;
+  }
+  if ((int) d_change.extent(0) < nbondlist)
+    d_change = DeviceView<DeviceChange *>("bond:change", nbondlist + nbondlist / 4 + 1);
+  views.change = d_change;
+}
+
+/* ----------------------------------------------------------------------
+   what the loop changed in the per-bond arrays, back to the host's (a copy
+   only where the device has memory of its own)
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void BondCementKokkos<DeviceType>::views_to_host(int nbondlist)
+{
+  if constexpr (!HOST_ACCESSIBLE) {
+    if (nbondlist == 0) return;
+    Kokkos::deep_copy(HostView<unsigned char *>(bond_state, nbondlist),
+                      Kokkos::subview(d_state, std::make_pair(0, nbondlist)));
+    Kokkos::deep_copy(HostView<FastBond *>(fast_bond, nbondlist),
+                      Kokkos::subview(d_fast, std::make_pair(0, nbondlist)));
+  } else {
+    (void) nbondlist;
+    Kokkos::fence();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the changes the loop found, gathered on the device in list order, then
+   copied into `changes` (BondCement::after_passes() makes them); returns
+   their number
+------------------------------------------------------------------------- */
+
+template <class DeviceType> int BondCementKokkos<DeviceType>::gather_changes(int nbondlist)
+{
+  if (nbondlist == 0) return 0;
+  if ((int) d_found.extent(0) < nbondlist) d_found = DeviceView<Change *>("bond:found", nbondlist + nbondlist / 4 + 1);
+  BondCementKokkosGather<DeviceType> gather{d_change, d_found};
+  int nfound = 0;
+  Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, nbondlist), gather, nfound);
+  if (nfound == 0) return 0;
+  const size_t before = changes.size();
+  changes.resize(before + nfound);
+  Kokkos::deep_copy(HostView<Change *>(changes.data() + before, nfound),
+                    Kokkos::subview(d_found, std::make_pair(0, nfound)));
+  return nfound;
+}
+
+/* ---------------------------------------------------------------------- */
+
+namespace LAMMPS_NS {
+template class BondCementKokkos<LMPDeviceType>;
+#ifdef LMP_KOKKOS_GPU
+template class BondCementKokkos<LMPHostType>;
+#endif
+}    // namespace LAMMPS_NS

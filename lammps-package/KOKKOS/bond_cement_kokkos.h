@@ -1,0 +1,123 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(cement/kk,BondCementKokkos<LMPDeviceType>);
+BondStyle(cement/kk/device,BondCementKokkos<LMPDeviceType>);
+BondStyle(cement/kk/host,BondCementKokkos<LMPHostType>);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_CEMENT_KOKKOS_H
+#define LMP_BOND_CEMENT_KOKKOS_H
+
+#include "bond_cement.h"
+#include "kokkos_type.h"
+
+#include <type_traits>
+
+namespace LAMMPS_NS {
+
+// bond_style cement on a Kokkos device. The force loop and the laws' decisions run there, one
+// bond per work item (BondCementKokkosLoop): the per-bond state (zone), the fast-path entries and
+// the rest lengths are device views, and each bond's change that must outlive the loop (a first
+// evaluation, a stored change of state, a break) is written at its own index in a device view,
+// then gathered on the device in bond-list order (a scan). Only those changes go to the host,
+// where BondCement::apply() makes them in list order, as the plain style does: the history's
+// per-atom arrays (FixBondHistory), the topology (atom->bond_type), the special lists (BPM's
+// fix update/special/bonds), the set report and the break records are LAMMPS host structures,
+// which have no KOKKOS form.
+template <class DeviceType> class BondCementKokkos : public BondCement {
+ public:
+  typedef DeviceType device_type;
+  typedef ArrayTypes<DeviceType> AT;
+
+  BondCementKokkos(class LAMMPS *);
+  ~BondCementKokkos() override;
+  void compute(int, int) override;
+
+  // the kernels compute in double: the /kk form needs LAMMPS's default KOKKOS precision
+  static_assert(std::is_same<KK_FLOAT, double>::value && std::is_same<KK_ACC_FLOAT, double>::value,
+                "bond_style cement/kk needs KOKKOS in double precision (KOKKOS_PREC=double)");
+
+  // on a device that shares the host's memory (OpenMP, Serial) the device views alias the host's
+  // arrays; on another (a GPU) they are copies, made before the loop and read back after it
+  static constexpr bool HOST_ACCESSIBLE =
+      Kokkos::SpaceAccessibility<typename DeviceType::memory_space, Kokkos::HostSpace>::accessible;
+
+  template <class T>
+  using DeviceView = Kokkos::View<T, Kokkos::LayoutRight, typename KKDevice<DeviceType>::value>;
+  template <class T>
+  using HostView = Kokkos::View<T, Kokkos::LayoutRight, Kokkos::HostSpace,
+                                Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
+
+  using Change = BondCement::Change;        // (for the loop's functors)
+  using FastBond = BondCement::FastBond;
+
+  // a change the loop found, at its bond's index (BondCement::Change, with a flag)
+  struct DeviceChange {
+    int found;
+    unsigned char previous, state;
+    double r0, r;
+  };
+
+  // what the loop reads and writes (the functor, copied to the device)
+  struct Views {
+    typename AT::t_kkfloat_1d_3_lr_randomread x;
+    typename AT::t_kkfloat_1d_3_randomread v;
+    Kokkos::View<KK_ACC_FLOAT *[3], DAT::t_kkacc_1d_3::array_layout,
+                 typename KKDevice<DeviceType>::value, Kokkos::MemoryTraits<Kokkos::Atomic>>
+        f;
+    typename AT::t_int_2d_lr bondlist;
+    DeviceView<unsigned char *> state;
+    DeviceView<FastBond *> fast;
+    DeviceView<double **> store;    // the history's bondstore: rest length, state
+    DeviceView<DeviceChange *> change;
+    DeviceView<const CementLaw *> law;
+    DeviceView<const int *> fast_form, nodes_kend;
+    DeviceView<const double *> nodes_dfast, gamma;
+    Kokkos::View<KK_ACC_FLOAT *, Kokkos::LayoutRight, typename KKDevice<DeviceType>::value,
+                 Kokkos::MemoryTraits<Kokkos::Atomic>>
+        eatom;
+    Kokkos::View<KK_ACC_FLOAT *[6], LMPDeviceLayout, typename KKDevice<DeviceType>::value,
+                 Kokkos::MemoryTraits<Kokkos::Atomic>>
+        vatom;
+    int nlocal, stateless;
+    int eflag_either, eflag_global, eflag_atom, vflag_either, vflag_global, vflag_atom;
+  };
+
+ protected:
+  class NeighborKokkos *neighborKK;
+  Views views;
+
+  typedef typename KKDevice<DeviceType>::value KKDeviceType;
+  TransformView<KK_ACC_FLOAT *, double *, Kokkos::LayoutRight, KKDeviceType> k_eatom;
+  TransformView<KK_ACC_FLOAT *[6], double *[6], LMPDeviceLayout, KKDeviceType> k_vatom;
+
+  // the device copies (HOST_ACCESSIBLE false) of the per-bond and per-type arrays
+  DeviceView<unsigned char *> d_state;
+  DeviceView<FastBond *> d_fast;
+  DeviceView<double **> d_store;
+  DeviceView<DeviceChange *> d_change;
+  DeviceView<Change *> d_found;    // the changes gathered in list order
+  DeviceView<CementLaw *> d_law;
+  DeviceView<int *> d_fast_form, d_nodes_kend;
+  DeviceView<double *> d_nodes_dfast, d_gamma;
+
+  void views_to_device(int nbondlist);
+  void views_to_host(int nbondlist);
+  int gather_changes(int nbondlist);
+  template <int NEWTON_BOND, int EVFLAG, int DAMPED> double launch(int nbondlist);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,268 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   bond_style viscoelastic/kk: bond_style viscoelastic on a Kokkos device.
+   See doc/bond_viscoelastic.rst and doc/accelerated.md.
+------------------------------------------------------------------------- */
+
+#include "bond_viscoelastic_kokkos.h"
+
+#include "atom_kokkos.h"
+#include "atom_masks.h"
+#include "force.h"
+#include "kokkos.h"
+#include "memory_kokkos.h"
+#include "neighbor_kokkos.h"
+#include "suffix.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+BondViscoelasticKokkos<DeviceType>::BondViscoelasticKokkos(LAMMPS *lmp) : BondViscoelastic(lmp)
+{
+  kokkosable = 1;
+  suffix_flag |= Suffix::KOKKOS;
+  atomKK = (AtomKokkos *) atom;
+  neighborKK = (NeighborKokkos *) neighbor;
+  execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
+  datamask_read = X_MASK | V_MASK | F_MASK | ENERGY_MASK | VIRIAL_MASK;
+  datamask_modify = F_MASK | ENERGY_MASK | VIRIAL_MASK;
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> BondViscoelasticKokkos<DeviceType>::~BondViscoelasticKokkos()
+{
+  if (!copymode) {
+    memoryKK->destroy_kokkos(k_eatom, eatom);
+    memoryKK->destroy_kokkos(k_vatom, vatom);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the host's checks, then the coefficients to the device (after bond_coeff,
+   read_restart and every change of fix adapt: all reach init_style())
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void BondViscoelasticKokkos<DeviceType>::init_style()
+{
+  BondViscoelastic::init_style();
+
+  const int n = atom->nbondtypes;
+  if ((int) k_k.extent(0) != n + 1) {
+    k_k = DAT::tdual_kkfloat_1d("BondViscoelastic::k", n + 1);
+    k_r0 = DAT::tdual_kkfloat_1d("BondViscoelastic::r0", n + 1);
+    k_gamma = DAT::tdual_kkfloat_1d("BondViscoelastic::gamma", n + 1);
+    d_k = k_k.template view<DeviceType>();
+    d_r0 = k_r0.template view<DeviceType>();
+    d_gamma = k_gamma.template view<DeviceType>();
+  }
+  for (int i = 1; i <= n; i++) {
+    k_k.view_host()[i] = k[i];
+    k_r0.view_host()[i] = r0[i];
+    k_gamma.view_host()[i] = gamma[i];
+  }
+  k_k.modify_host();
+  k_r0.modify_host();
+  k_gamma.modify_host();
+  k_k.template sync<DeviceType>();
+  k_r0.template sync<DeviceType>();
+  k_gamma.template sync<DeviceType>();
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> void BondViscoelasticKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
+{
+  ev_init(eflag_in, vflag_in, 0);
+
+  if (eflag_atom) {
+    if ((int) k_eatom.extent(0) < maxeatom) {
+      memoryKK->destroy_kokkos(k_eatom, eatom);
+      memoryKK->create_kokkos(k_eatom, eatom, maxeatom, "bond:eatom");
+      d_eatom = k_eatom.template view<DeviceType>();
+    } else Kokkos::deep_copy(d_eatom, 0.0);
+  }
+  if (vflag_atom) {
+    if ((int) k_vatom.extent(0) < maxvatom) {
+      memoryKK->destroy_kokkos(k_vatom, vatom);
+      memoryKK->create_kokkos(k_vatom, vatom, maxvatom, "bond:vatom");
+      d_vatom = k_vatom.template view<DeviceType>();
+    } else Kokkos::deep_copy(d_vatom, 0.0);
+  }
+
+  // as the plain style: undamped links read no velocity
+  bool damped = false;
+  for (int t = 1; t <= atom->nbondtypes; ++t) damped = damped || (setflag[t] && gamma[t] != 0.0);
+
+  x = atomKK->k_x.template view<DeviceType>();
+  v = atomKK->k_v.template view<DeviceType>();
+  f = atomKK->k_f.template view<DeviceType>();
+  neighborKK->k_bondlist.template sync<DeviceType>();
+  bondlist = neighborKK->k_bondlist.template view<DeviceType>();
+  const int nbondlist = neighborKK->nbondlist;
+  nlocal = atom->nlocal;
+
+  copymode = 1;
+  double power;
+  const int nb = force->newton_bond;
+  if (evflag) {
+    if (nb) power = damped ? launch<1, 1, 1>(nbondlist) : launch<1, 1, 0>(nbondlist);
+    else power = damped ? launch<0, 1, 1>(nbondlist) : launch<0, 1, 0>(nbondlist);
+  } else {
+    if (nb) power = damped ? launch<1, 0, 1>(nbondlist) : launch<1, 0, 0>(nbondlist);
+    else power = damped ? launch<0, 0, 1>(nbondlist) : launch<0, 0, 0>(nbondlist);
+  }
+  copymode = 0;
+
+  if (eflag_atom) {
+    k_eatom.template modify<DeviceType>();
+    k_eatom.sync_host();
+  }
+  if (vflag_atom) {
+    k_vatom.template modify<DeviceType>();
+    k_vatom.sync_host();
+  }
+
+  if (update->whichflag == 1) ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
+}
+
+/* ----------------------------------------------------------------------
+   the loop over the bond list: a reduction when there is anything to sum
+   (tallies, or the dashpots' power), else a plain for; returns the power
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+double BondViscoelasticKokkos<DeviceType>::launch(int nbondlist)
+{
+  typedef Kokkos::RangePolicy<DeviceType, TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED>>
+      Policy;
+  if (!EVFLAG && !DAMPED) {
+    Kokkos::parallel_for(Policy(0, nbondlist), *this);
+    return 0.0;
+  }
+  EV_FLOAT ev;
+  Kokkos::parallel_reduce(Policy(0, nbondlist), *this, ev);
+  if (EVFLAG) {
+    if (eflag_global) energy += static_cast<double>(ev.evdwl);
+    if (vflag_global)
+      for (int n = 0; n < 6; n++) virial[n] += static_cast<double>(ev.v[n]);
+  }
+  return static_cast<double>(ev.ecoul);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::operator()(
+    TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED>, const int &n, EV_FLOAT &ev) const
+{
+  const int i1 = bondlist(n, 0), i2 = bondlist(n, 1), type = bondlist(n, 2);
+  const CementKernel::ViscoelasticLink law{d_k[type], d_r0[type], d_gamma[type]};
+  double dx[3], fi[3], ebond = 0.0;
+  for (int d = 0; d < 3; d++) dx[d] = x(i1, d) - x(i2, d);
+
+  // the plain style's link(): the same kernel calls, hence the same force bit for bit
+  if (DAMPED && law.gamma != 0.0) {
+    double dv[3], pdamp;
+    for (int d = 0; d < 3; d++) dv[d] = v(i1, d) - v(i2, d);
+    ebond = CementKernel::link_compute(law, dx, dv, fi, &pdamp);
+    // counted once over all processors, as the energy
+    if (NEWTON_BOND) ev.ecoul += pdamp;
+    else ev.ecoul += 0.5 * pdamp * ((i1 < nlocal) + (i2 < nlocal));
+  } else {
+    CementKernel::link_spring(law, dx, fi, EVFLAG ? &ebond : nullptr);
+  }
+
+  if (NEWTON_BOND || i1 < nlocal) {
+    f(i1, 0) += fi[0];
+    f(i1, 1) += fi[1];
+    f(i1, 2) += fi[2];
+  }
+  if (NEWTON_BOND || i2 < nlocal) {
+    f(i2, 0) -= fi[0];
+    f(i2, 1) -= fi[1];
+    f(i2, 2) -= fi[2];
+  }
+
+  if (EVFLAG) ev_tally_xyz<NEWTON_BOND>(ev, i1, i2, eflag_either ? ebond : 0.0, fi, dx);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::operator()(
+    TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED> tag, const int &n) const
+{
+  EV_FLOAT ev;
+  this->operator()(tag, n, ev);
+}
+
+/* ----------------------------------------------------------------------
+   Bond::ev_tally_xyz(), term for term
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int NEWTON_BOND>
+KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::ev_tally_xyz(
+    EV_FLOAT &ev, int i, int j, double ebond, const double fi[3], const double del[3]) const
+{
+  if (eflag_either) {
+    if (eflag_global) {
+      if (NEWTON_BOND) ev.evdwl += ebond;
+      else {
+        const double ebondhalf = 0.5 * ebond;
+        if (i < nlocal) ev.evdwl += ebondhalf;
+        if (j < nlocal) ev.evdwl += ebondhalf;
+      }
+    }
+    if (eflag_atom) {
+      const double ebondhalf = 0.5 * ebond;
+      if (NEWTON_BOND || i < nlocal) d_eatom[i] += ebondhalf;
+      if (NEWTON_BOND || j < nlocal) d_eatom[j] += ebondhalf;
+    }
+  }
+
+  if (vflag_either) {
+    const double vt[6] = {del[0] * fi[0], del[1] * fi[1], del[2] * fi[2],
+                          del[0] * fi[1], del[0] * fi[2], del[1] * fi[2]};
+    if (vflag_global) {
+      if (NEWTON_BOND) {
+        for (int n = 0; n < 6; n++) ev.v[n] += vt[n];
+      } else {
+        if (i < nlocal)
+          for (int n = 0; n < 6; n++) ev.v[n] += 0.5 * vt[n];
+        if (j < nlocal)
+          for (int n = 0; n < 6; n++) ev.v[n] += 0.5 * vt[n];
+      }
+    }
+    if (vflag_atom) {
+      if (NEWTON_BOND || i < nlocal)
+        for (int n = 0; n < 6; n++) d_vatom(i, n) += 0.5 * vt[n];
+      if (NEWTON_BOND || j < nlocal)
+        for (int n = 0; n < 6; n++) d_vatom(j, n) += 0.5 * vt[n];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+namespace LAMMPS_NS {
+template class BondViscoelasticKokkos<LMPDeviceType>;
+#ifdef LMP_KOKKOS_GPU
+template class BondViscoelasticKokkos<LMPHostType>;
+#endif
+}    // namespace LAMMPS_NS

@@ -1,0 +1,93 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(viscoelastic/kk,BondViscoelasticKokkos<LMPDeviceType>);
+BondStyle(viscoelastic/kk/device,BondViscoelasticKokkos<LMPDeviceType>);
+BondStyle(viscoelastic/kk/host,BondViscoelasticKokkos<LMPHostType>);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_VISCOELASTIC_KOKKOS_H
+#define LMP_BOND_VISCOELASTIC_KOKKOS_H
+
+#include "bond_viscoelastic.h"
+#include "kokkos_type.h"
+
+#include <type_traits>
+
+namespace LAMMPS_NS {
+
+template <int NEWTON_BOND, int EVFLAG, int DAMPED> struct TagBondViscoelasticCompute {};
+
+// bond_style viscoelastic on a Kokkos device, as LAMMPS's bond_style harmonic/kk: one bond per
+// work item, the forces added atomically, the energy, virial and the dashpots' power reduced.
+// The law is the plain style's (kernels/viscoelastic_link.h), so that a bond gives the same force
+// bit for bit; the coefficients are checked on the host (BondViscoelastic) and copied to the
+// device at every init (fix adapt changes them through reinit()).
+template <class DeviceType> class BondViscoelasticKokkos : public BondViscoelastic {
+ public:
+  typedef DeviceType device_type;
+  typedef ArrayTypes<DeviceType> AT;
+  // the reduction: EV_FLOAT's evdwl and v[] are the energy and virial; its ecoul, which a bond
+  // never tallies, carries the dashpots' power
+  typedef EV_FLOAT value_type;
+
+  BondViscoelasticKokkos(class LAMMPS *);
+  ~BondViscoelasticKokkos() override;
+  void compute(int, int) override;
+  void init_style() override;
+
+  template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+  KOKKOS_INLINE_FUNCTION void operator()(TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED>,
+                                         const int &, EV_FLOAT &) const;
+  template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+  KOKKOS_INLINE_FUNCTION void operator()(TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED>,
+                                         const int &) const;
+
+  // Bond::ev_tally_xyz() on the device: the isotropic damping of a zero-length link is not central
+  template <int NEWTON_BOND>
+  KOKKOS_INLINE_FUNCTION void ev_tally_xyz(EV_FLOAT &ev, int i, int j, double ebond,
+                                           const double fi[3], const double del[3]) const;
+
+ protected:
+  // the kernels compute in double: the /kk form needs LAMMPS's default KOKKOS precision
+  static_assert(std::is_same<KK_FLOAT, double>::value && std::is_same<KK_ACC_FLOAT, double>::value,
+                "bond_style viscoelastic/kk needs KOKKOS in double precision (KOKKOS_PREC=double)");
+
+  class NeighborKokkos *neighborKK;
+
+  typename AT::t_kkfloat_1d_3_lr_randomread x;
+  typename AT::t_kkfloat_1d_3_randomread v;
+  typename Kokkos::View<KK_ACC_FLOAT *[3], DAT::t_kkacc_1d_3::array_layout,
+                        typename KKDevice<DeviceType>::value, Kokkos::MemoryTraits<Kokkos::Atomic>>
+      f;
+  typename AT::t_int_2d_lr bondlist;
+
+  typedef typename KKDevice<DeviceType>::value KKDeviceType;
+  TransformView<KK_ACC_FLOAT *, double *, Kokkos::LayoutRight, KKDeviceType> k_eatom;
+  TransformView<KK_ACC_FLOAT *[6], double *[6], LMPDeviceLayout, KKDeviceType> k_vatom;
+  Kokkos::View<KK_ACC_FLOAT *, Kokkos::LayoutRight, KKDeviceType, Kokkos::MemoryTraits<Kokkos::Atomic>>
+      d_eatom;
+  Kokkos::View<KK_ACC_FLOAT *[6], LMPDeviceLayout, KKDeviceType, Kokkos::MemoryTraits<Kokkos::Atomic>>
+      d_vatom;
+
+  int nlocal;
+
+  DAT::tdual_kkfloat_1d k_k, k_r0, k_gamma;
+  typename AT::t_kkfloat_1d d_k, d_r0, d_gamma;
+
+  template <int NEWTON_BOND, int EVFLAG, int DAMPED> double launch(int nbondlist);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

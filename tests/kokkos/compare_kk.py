@@ -1,0 +1,228 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
+"""The /kk styles against the plain ones, with the LAMMPS of tools/setup.sh --kokkos.
+
+Usage: compare_kk.py BUILD STYLE [--threads 1,2] [--steps N] [--keep]
+
+BUILD is the plugin's build folder, where build/lammps-intree-kokkos.env (LMP_KOKKOS) is written by
+`tools/setup.sh --kokkos`; without it the test reports itself skipped (exit 77). STYLE is
+`viscoelastic` or `cement`. One scene, a 10 x 2 x 2 bar of unit masses pulled apart at its ends,
+runs in the same LAMMPS with the plain style and with `-k on t N -sf kk`, newton_bond on and off,
+N threads of the KOKKOS back-end (OpenMP; Debian's Kokkos has no Serial back-end, so "Serial" is
+OpenMP with 1 thread). Each run dumps every atom's force and the bond energy, pressure and
+dissipation ledger at every step; they must agree to 1e-12 of the step's largest force (energies:
+relative). For cement, the bar's middle breaks: the break records (step, atoms, zone) must be
+the same, row for row, over the whole pull, and the positions of the breaks agree to 1e-9.
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+SKIP = 77
+TOL = 1e-12
+
+VISCOELASTIC = """bond_style viscoelastic
+bond_coeff 1 500 1.0 0.5
+bond_coeff 2 200 0.0 0.2"""
+CEMENT = """bond_style cement store/local brk 1
+bond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative gamma 0.5
+bond_coeff 2 zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5"""
+
+
+def bar(newton, style, steps, out):
+    """The scene of tests/lammps/test_omp_styles.cpp's bar(): type 1 inside each half, type 2
+    across the middle, the ends pulled at 0.1 m/s, the inner masses displaced at random."""
+    s = [f"newton on {newton}", "units si", "atom_style bond", "atom_modify map array",
+         "boundary f f f", "comm_modify vel yes cutoff 2.0", "lattice sc 1.0",
+         "region box block -2 18 -2 4 -2 4",
+         "create_box 1 box bond/types 2 extra/bond/per/atom 6 extra/special/per/atom 12",
+         "mass 1 1.0", "pair_style zero 1.1", "pair_coeff * *", style,
+         "special_bonds lj/coul 0 1 1"]
+    for iz in range(2):
+        for iy in range(2):
+            for ix in range(10):
+                s.append(f"create_atoms 1 single {ix} {iy} {iz} units box")
+    s += ["region left block -0.1 4.5 -0.1 1.1 -0.1 1.1 units box",
+          "region right block 4.5 9.1 -0.1 1.1 -0.1 1.1 units box",
+          "group left region left", "group right region right",
+          "create_bonds many left left 1 0.99 1.01", "create_bonds many right right 1 0.99 1.01",
+          "create_bonds many left right 2 0.99 1.01",
+          "region e0 block -0.1 0.1 -0.1 1.1 -0.1 1.1 units box",
+          "region e1 block 8.9 9.1 -0.1 1.1 -0.1 1.1 units box",
+          "group e0 region e0", "group e1 region e1", "group inner subtract all e0 e1",
+          "displace_atoms inner random 0.01 0.01 0.01 1234 units box",
+          "fix m0 e0 move linear -0.1 0 0", "fix m1 e1 move linear 0.1 0 0",
+          "fix 1 inner nve", "timestep 1e-3",
+          "compute d all cement/dissipated",
+          "compute nb all cement/breaks" if "cement" in style else "variable nb equal 0",
+          "thermo_style custom step ebond press c_d " + ("c_nb" if "cement" in style else "v_nb"),
+          "thermo_modify format float %.17g", "thermo 1",
+          f"dump f all custom 1 {out}/forces.dump id fx fy fz",
+          "dump_modify f sort id format float %.17g"]
+    if "cement" in style:
+        s += [f"dump rec all local 1 {out}/breaks.dump f_brk[*]",
+              "dump_modify rec format float %.17g"]
+    s.append(f"run {steps} post no")
+    return "\n".join(s) + "\n"
+
+
+def read_forces(path):
+    """{step: {id: (fx, fy, fz)}}"""
+    steps, step, lines = {}, None, open(path).read().split("\n")
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            steps[step] = {}
+            i += 2
+        elif lines[i].startswith("ITEM: ATOMS"):
+            i += 1
+            while i < len(lines) and lines[i] and not lines[i].startswith("ITEM:"):
+                w = lines[i].split()
+                steps[step][int(w[0])] = tuple(float(x) for x in w[1:4])
+                i += 1
+        else:
+            i += 1
+    return steps
+
+
+def read_thermo(path):
+    """the rows of the run's thermo block: step ebond press c_d nb"""
+    rows, on = [], False
+    for line in open(path):
+        w = line.split()
+        if w[:2] == ["Step", "E_bond"]:
+            on = True
+            continue
+        if on:
+            try:
+                rows.append([float(x) for x in w])
+            except ValueError:
+                on = False
+    return rows
+
+
+def read_local(path):
+    """the rows of a dump local file"""
+    rows, lines = [], open(path).read().split("\n")
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: ENTRIES"):
+            i += 1
+            while i < len(lines) and lines[i] and not lines[i].startswith("ITEM:"):
+                rows.append([float(x) for x in lines[i].split()])
+                i += 1
+        else:
+            i += 1
+    return rows
+
+
+def run(lmp, args, work, text, env):
+    os.makedirs(work, exist_ok=True)
+    with open(os.path.join(work, "in.bar"), "w") as f:
+        f.write(text)
+    cmd = [lmp, "-nocite", "-log", "log.lammps", "-screen", "none", *args, "-in", "in.bar"]
+    r = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
+    if r.returncode != 0:
+        log = open(os.path.join(work, "log.lammps")).read() if os.path.exists(
+            os.path.join(work, "log.lammps")) else ""
+        sys.exit(f"FAIL: {' '.join(cmd)} in {work}: exit {r.returncode}\n{r.stdout}{r.stderr}"
+                 f"{log[-2000:]}")
+
+
+def compare(a, b, style, what):
+    """the largest relative differences of forces and thermo; failures as messages"""
+    fails = []
+    fa, fb = read_forces(os.path.join(a, "forces.dump")), read_forces(os.path.join(b, "forces.dump"))
+    if sorted(fa) != sorted(fb):
+        return [f"{what}: dumped steps differ"], 0.0, 0.0
+    worst_f = 0.0
+    for step in sorted(fa):
+        scale = max(max(abs(c) for c in f) for f in fa[step].values())
+        diff = max(max(abs(x - y) for x, y in zip(fa[step][i], fb[step][i])) for i in fa[step])
+        rel = diff / scale if scale > 0 else diff
+        worst_f = max(worst_f, rel)
+        if rel > TOL and len(fails) < 3:
+            fails.append(f"{what}: step {step}: forces differ by {rel:.3g} of the largest")
+    ta, tb = read_thermo(os.path.join(a, "log.lammps")), read_thermo(os.path.join(b, "log.lammps"))
+    if len(ta) != len(tb) or not ta:
+        return fails + [f"{what}: thermo rows {len(ta)} and {len(tb)}"], worst_f, 0.0
+    worst_e = 0.0
+    for ra, rb in zip(ta, tb):
+        for col, (x, y) in enumerate(zip(ra[1:], rb[1:]), start=1):
+            rel = abs(x - y) / max(abs(x), 1e-300) if x != y else 0.0
+            worst_e = max(worst_e, rel)
+            if rel > TOL and len(fails) < 6:
+                fails.append(f"{what}: step {ra[0]:.0f}: thermo column {col} {x!r} against {y!r}")
+    if style == "cement":
+        ba, bb = read_local(os.path.join(a, "breaks.dump")), read_local(os.path.join(b, "breaks.dump"))
+        if len(ba) < 4:
+            fails.append(f"{what}: only {len(ba)} breaks in the plain run (the middle must break)")
+        if len(ba) != len(bb):
+            fails.append(f"{what}: {len(ba)} breaks plain, {len(bb)} with /kk")
+        for k, (x, y) in enumerate(zip(ba, bb)):
+            for c in range(len(x)):
+                same = abs(x[c] - y[c]) <= 1e-9 if 4 <= c <= 6 else x[c] == y[c]
+                if not same:
+                    fails.append(f"{what}: break {k}, column {c}: {x[c]!r} against {y[c]!r}")
+        print(f"  {what}: {len(ba)} breaks, the same (steps {int(ba[0][0]) if ba else 0}"
+              f"..{int(ba[-1][0]) if ba else 0})")
+    return fails, worst_f, worst_e
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("build")
+    ap.add_argument("style", choices=["viscoelastic", "cement"])
+    ap.add_argument("--threads", default="1,2")
+    ap.add_argument("--steps", type=int, default=0, help="default: 300 (viscoelastic), 1500 (cement)")
+    ap.add_argument("--keep", action="store_true", help="keep the runs' folders")
+    o = ap.parse_args()
+    envfile = os.path.join(o.build, "lammps-intree-kokkos.env")
+    if not os.path.exists(envfile):
+        print(f"skipped: no {envfile} (made by tools/setup.sh --kokkos)")
+        return SKIP
+    lmp = None
+    for line in open(envfile):
+        if line.startswith("export LMP_KOKKOS="):
+            lmp = line.split("=", 1)[1].strip().strip('"')
+    if not lmp or not os.access(lmp, os.X_OK):
+        sys.exit(f"FAIL: {envfile} names no runnable LMP_KOKKOS")
+    steps = o.steps or (300 if o.style == "viscoelastic" else 1500)
+    style = VISCOELASTIC if o.style == "viscoelastic" else CEMENT
+    env = dict(os.environ, OMP_PROC_BIND="false")
+    env.pop("LAMMPS_PLUGIN_PATH", None)
+    # inside the build folder: the chroot of the KOKKOS build sees it at the same path
+    top = tempfile.mkdtemp(prefix="kk_compare_", dir=o.build)
+    fails = []
+    try:
+        for newton in ("on", "off"):
+            text = None
+            plain = os.path.join(top, f"plain_{newton}")
+            run(lmp, [], plain, text := bar(newton, style, steps, "."), env)
+            for n in (int(t) for t in o.threads.split(",")):
+                kk = os.path.join(top, f"kk_{newton}_{n}")
+                env["OMP_NUM_THREADS"] = str(n)
+                run(lmp, ["-k", "on", "t", str(n), "-sf", "kk"], kk, text, env)
+                what = f"{o.style}/kk, newton_bond {newton}, {n} thread{'s' if n > 1 else ''}"
+                f, wf, we = compare(plain, kk, o.style, what)
+                print(f"  {what}: {steps} steps, largest force difference {wf:.3g} of the step's "
+                      f"largest force, thermo {we:.3g} relative")
+                fails += f
+    finally:
+        if not o.keep:
+            shutil.rmtree(top, ignore_errors=True)
+        else:
+            print(f"  runs kept in {top}")
+    for f in fails:
+        print("FAIL: " + f)
+    if not fails:
+        print(f"{o.style}/kk: the same as {o.style} (forces to {TOL}, thermo, breaks)")
+    return 1 if fails else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
