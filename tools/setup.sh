@@ -15,6 +15,10 @@
 #                                of the two README commands. KOKKOS_BACKEND=openmp (default: the OpenMP
 #                                and Serial back-ends) or cuda (CUDA and Serial, tools/check-gpu.sh);
 #                                KOKKOS_DIR=/path/to/prefix uses a Kokkos installed there instead.
+#                                Where Debian's Kokkos source cannot be fetched, Debian sid's
+#                                libkokkos-dev in a sid chroot in the cache (provide_sid_chroot;
+#                                KOKKOS_SID_CHROOT=1 asks for it): LMP_KOKKOS is then
+#                                build/lmp-kokkos, which runs that LAMMPS in the chroot.
 #
 # Which LAMMPS: LAMMPS_CEMENT_LAMMPS=20260704 (LAMMPS 4Jul2026, the default) or 20250204 (4Feb2025,
 # Debian stable's). The plugin and tests are built into CEMENT_BUILD_DIR (default build/).

@@ -253,6 +253,21 @@ template <class DeviceType> BondCementKokkos<DeviceType>::~BondCementKokkos()
   memoryKK->destroy_kokkos(k_vatom, vatom);
 }
 
+/* ----------------------------------------------------------------------
+   not under bond_style hybrid: hybrid/kk gathers each sub-style's bonds in
+   no fixed order and leaves the host's bond list whole, while the history's
+   per-bond values (compressed to this style's bonds) follow the host's list
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void BondCementKokkos<DeviceType>::init_style()
+{
+  if (force->bond != this)
+    error->all(FLERR, "Bond cement: cement/kk cannot be a sub-style of bond_style {}: use "
+               "bond_style cement/kk alone, or the plain or /omp forms under hybrid",
+               force->bond_style);
+  BondCement::init_style();
+}
+
 /* ---------------------------------------------------------------------- */
 
 template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag_in, int vflag_in)

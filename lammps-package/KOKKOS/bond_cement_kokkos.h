@@ -42,6 +42,7 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   BondCementKokkos(class LAMMPS *);
   ~BondCementKokkos() override;
   void compute(int, int) override;
+  void init_style() override;
 
   // the kernels compute in double: the /kk form needs LAMMPS's default KOKKOS precision
   static_assert(std::is_same<KK_FLOAT, double>::value && std::is_same<KK_ACC_FLOAT, double>::value,

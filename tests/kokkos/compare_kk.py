@@ -30,6 +30,10 @@ bond_coeff 2 200 0.0 0.2"""
 CEMENT = """bond_style cement store/local brk 1
 bond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative gamma 0.5
 bond_coeff 2 zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5"""
+# refused by cement/kk (BondCementKokkos::init_style())
+CEMENT_HYBRID = """bond_style hybrid cement store/local brk 1 viscoelastic
+bond_coeff 1 viscoelastic 500 1.0 0.5
+bond_coeff 2 cement zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5"""
 
 
 def bar(newton, style, steps, out):
@@ -120,12 +124,18 @@ def read_local(path):
     return rows
 
 
-def run(lmp, args, work, text, env):
+def run(lmp, args, work, text, env, refused=None):
+    """runs LAMMPS on `text` in `work`; with `refused`, it must stop with that message"""
     os.makedirs(work, exist_ok=True)
     with open(os.path.join(work, "in.bar"), "w") as f:
         f.write(text)
     cmd = [lmp, "-nocite", "-log", "log.lammps", "-screen", "none", *args, "-in", "in.bar"]
     r = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
+    if refused is not None:
+        log = open(os.path.join(work, "log.lammps")).read()
+        if r.returncode == 0 or refused not in log:
+            return [f"{' '.join(cmd)} in {work}: exit {r.returncode}, no '{refused}' in its log"]
+        return []
     if r.returncode != 0:
         log = open(os.path.join(work, "log.lammps")).read() if os.path.exists(
             os.path.join(work, "log.lammps")) else ""
@@ -192,26 +202,38 @@ def main():
     if not lmp or not os.access(lmp, os.X_OK):
         sys.exit(f"FAIL: {envfile} names no runnable LMP_KOKKOS")
     steps = o.steps or (300 if o.style == "viscoelastic" else 1500)
-    style = VISCOELASTIC if o.style == "viscoelastic" else CEMENT
+    # (not under bond_style hybrid/kk: its sub-styles must all be /kk ones with viscoelastic's
+    # partial_flag, and of LAMMPS's only quartic/kk has it, which needs a pair style of its own)
+    styles = {"viscoelastic": [("", VISCOELASTIC)], "cement": [("", CEMENT)]}[o.style]
     env = dict(os.environ, OMP_PROC_BIND="false")
     env.pop("LAMMPS_PLUGIN_PATH", None)
     # inside the build folder: the chroot of the KOKKOS build sees it at the same path
     top = tempfile.mkdtemp(prefix="kk_compare_", dir=o.build)
     fails = []
     try:
-        for newton in ("on", "off"):
-            text = None
-            plain = os.path.join(top, f"plain_{newton}")
-            run(lmp, [], plain, text := bar(newton, style, steps, "."), env)
-            for n in (int(t) for t in o.threads.split(",")):
-                kk = os.path.join(top, f"kk_{newton}_{n}")
-                env["OMP_NUM_THREADS"] = str(n)
-                run(lmp, ["-k", "on", "t", str(n), "-sf", "kk"], kk, text, env)
-                what = f"{o.style}/kk, newton_bond {newton}, {n} thread{'s' if n > 1 else ''}"
-                f, wf, we = compare(plain, kk, o.style, what)
-                print(f"  {what}: {steps} steps, largest force difference {wf:.3g} of the step's "
-                      f"largest force, thermo {we:.3g} relative")
-                fails += f
+        for label, style in styles:
+            for newton in ("on", "off"):
+                tag = f"{newton}{label.strip(' ()')}"
+                plain = os.path.join(top, f"plain_{tag}")
+                text = bar(newton, style, steps, ".")
+                run(lmp, [], plain, text, env)
+                for n in (int(t) for t in o.threads.split(",")):
+                    kk = os.path.join(top, f"kk_{tag}_{n}")
+                    env["OMP_NUM_THREADS"] = str(n)
+                    run(lmp, ["-k", "on", "t", str(n), "-sf", "kk"], kk, text, env)
+                    what = (f"{o.style}/kk{label}, newton_bond {newton}, {n} thread"
+                            f"{'s' if n > 1 else ''}")
+                    f, wf, we = compare(plain, kk, o.style, what)
+                    print(f"  {what}: {steps} steps, largest force difference {wf:.3g} of the "
+                          f"step's largest force, thermo {we:.3g} relative")
+                    fails += f
+        if o.style == "cement":
+            env["OMP_NUM_THREADS"] = "1"
+            fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk"], os.path.join(top, "hybrid"),
+                         bar("on", CEMENT_HYBRID, 10, "."), env,
+                         refused="cement/kk cannot be a sub-style of bond_style hybrid")
+            if not fails:
+                print("  cement/kk under bond_style hybrid/kk: refused with its message")
     finally:
         if not o.keep:
             shutil.rmtree(top, ignore_errors=True)
