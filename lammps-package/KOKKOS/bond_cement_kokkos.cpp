@@ -56,7 +56,6 @@ template <class DeviceType, int NEWTON_BOND, int EVFLAG, int DAMPED> struct Bond
 
   KOKKOS_INLINE_FUNCTION void operator()(const int n, EV_FLOAT &ev) const
   {
-    w.change(n).found = 0;
     const int i1 = w.fast(n).i1;
     const int i2 = w.fast(n).i2;
     const double delx = w.x(i1, 0) - w.x(i2, 0);
@@ -123,8 +122,11 @@ template <class DeviceType, int NEWTON_BOND, int EVFLAG, int DAMPED> struct Bond
     w.state(n) = static_cast<unsigned char>(state);
     fast_bond_entry(n, type, r0, state);
     const bool stored = cement_state_stored(previous, state);
-    if (!previous || stored)
-      w.change(n) = {1, static_cast<unsigned char>(previous), static_cast<unsigned char>(state), r0, r};
+    if (!previous || stored) {
+      w.change(n) = {static_cast<unsigned char>(previous), static_cast<unsigned char>(state), r0, r};
+      w.flag(n) = 1;
+      Kokkos::atomic_inc(&w.nfound());
+    }
     if (stored && cement_state_breaks(state, w.stateless)) {
       zone = -1;
       return 0.0;
@@ -210,7 +212,7 @@ template <class DeviceType, int NEWTON_BOND, int EVFLAG, int DAMPED> struct Bond
 
 /* ----------------------------------------------------------------------
    the changes found, gathered in bond-list order: an exclusive scan of the
-   flags gives each its place
+   flags gives each its place (and clears the flags for the next step)
 ------------------------------------------------------------------------- */
 
 template <class DeviceType> struct BondCementKokkosGather {
@@ -218,13 +220,17 @@ template <class DeviceType> struct BondCementKokkosGather {
   typedef int value_type;
   typedef BondCementKokkos<DeviceType> Style;
   typename Style::template DeviceView<typename Style::DeviceChange *> change;
+  typename Style::template DeviceView<unsigned char *> flag;
   typename Style::template DeviceView<typename Style::Change *> found;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int n, int &offset, const bool final) const
   {
-    const auto &c = change(n);
-    if (!c.found) return;
-    if (final) found(offset) = {n, c.previous, c.state, c.r0, c.r};
+    if (!flag(n)) return;
+    if (final) {
+      const auto &c = change(n);
+      found(offset) = {n, c.previous, c.state, c.r0, c.r};
+      flag(n) = 0;
+    }
     offset += 1;
   }
 };
@@ -425,9 +431,14 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::views_to_device(i
                         HostView<double **>(fix_bond_history->bondstore[0], nbondlist, 2));
     views.store = d_store;
   }
-  if ((int) d_change.extent(0) < nbondlist)
+  if ((int) d_change.extent(0) < nbondlist) {
     d_change = DeviceView<DeviceChange *>("bond:change", nbondlist + nbondlist / 4 + 1);
+    d_flag = DeviceView<unsigned char *>("bond:change_flag", nbondlist + nbondlist / 4 + 1);
+  }
+  if (!d_nfound.data()) d_nfound = DeviceView<int>("bond:nfound");
   views.change = d_change;
+  views.flag = d_flag;
+  views.nfound = d_nfound;
 }
 
 /* ----------------------------------------------------------------------
@@ -458,11 +469,17 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::views_to_host(int
 template <class DeviceType> int BondCementKokkos<DeviceType>::gather_changes(int nbondlist)
 {
   if (nbondlist == 0) return 0;
-  if ((int) d_found.extent(0) < nbondlist) d_found = DeviceView<Change *>("bond:found", nbondlist + nbondlist / 4 + 1);
-  BondCementKokkosGather<DeviceType> gather{d_change, d_found};
+  // (most steps change nothing: then no pass over the flags)
   int nfound = 0;
-  Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, nbondlist), gather, nfound);
+  Kokkos::deep_copy(nfound, d_nfound);
   if (nfound == 0) return 0;
+  Kokkos::deep_copy(d_nfound, 0);
+  if ((int) d_found.extent(0) < nfound) d_found = DeviceView<Change *>("bond:found", nfound + nfound / 4 + 1);
+  BondCementKokkosGather<DeviceType> gather{d_change, d_flag, d_found};
+  int gathered = 0;
+  Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, nbondlist), gather, gathered);
+  if (gathered != nfound)
+    error->one(FLERR, "Bond cement: cement/kk gathered {} changes of the {} its loop counted", gathered, nfound);
   const size_t before = changes.size();
   changes.resize(before + nfound);
   Kokkos::deep_copy(HostView<Change *>(changes.data() + before, nfound),

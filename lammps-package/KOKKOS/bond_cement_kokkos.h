@@ -62,9 +62,8 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   using Change = BondCement::Change;        // (for the loop's functors)
   using FastBond = BondCement::FastBond;
 
-  // a change the loop found, at its bond's index (BondCement::Change, with a flag)
+  // a change the loop found, at its bond's index (BondCement::Change without the index)
   struct DeviceChange {
-    int found;
     unsigned char previous, state;
     double r0, r;
   };
@@ -81,6 +80,8 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
     DeviceView<FastBond *> fast;
     DeviceView<double **> store;    // the history's bondstore: rest length, state
     DeviceView<DeviceChange *> change;
+    DeviceView<unsigned char *> flag;    // 1 where change() holds this step's change
+    DeviceView<int> nfound;              // how many
     DeviceView<const CementLaw *> law;
     DeviceView<const int *> fast_form, nodes_kend;
     DeviceView<const double *> nodes_dfast, gamma;
@@ -107,6 +108,8 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   DeviceView<FastBond *> d_fast;
   DeviceView<double **> d_store;
   DeviceView<DeviceChange *> d_change;
+  DeviceView<unsigned char *> d_flag;    // all 0 between steps
+  DeviceView<int> d_nfound;
   DeviceView<Change *> d_found;    // the changes gathered in list order
   DeviceView<CementLaw *> d_law;
   DeviceView<int *> d_fast_form, d_nodes_kend;
