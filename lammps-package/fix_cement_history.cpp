@@ -54,6 +54,7 @@ int FixCementHistory::setmask()
 
 void FixCementHistory::pre_exchange()
 {
+  if (prepare_bondlist) prepare_bondlist(prepare_bondlist_arg);
   const CementStateCache *c = state_cache;
   if (!c || !c->state || !c->full_list || !bondstore || c->ncalls != neighbor->ncalls ||
       c->nbondlist != neighbor->nbondlist)

@@ -46,6 +46,16 @@ class FixCementHistory : public FixBondHistory {
   void pre_exchange() override;
   void min_pre_exchange() override { pre_exchange(); }
   void min_post_neighbor() override { post_neighbor(); }
+  // set by a bond style whose bond list is built elsewhere (cement/kk: LAMMPS's KOKKOS topology
+  // build can leave the host's row pointers neighbor->bondlist unset), run before the history
+  // reads them (post_neighbor, pre_exchange)
+  void (*prepare_bondlist)(void *) = nullptr;
+  void *prepare_bondlist_arg = nullptr;
+  void post_neighbor() override
+  {
+    if (prepare_bondlist) prepare_bondlist(prepare_bondlist_arg);
+    FixBondHistory::post_neighbor();
+  }
   void setup(int) override;
   void min_setup(int vflag) override { setup(vflag); }
   void post_run() override;

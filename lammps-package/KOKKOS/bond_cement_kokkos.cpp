@@ -255,6 +255,7 @@ BondCementKokkos<DeviceType>::BondCementKokkos(LAMMPS *lmp) : BondCement(lmp)
 
 template <class DeviceType> BondCementKokkos<DeviceType>::~BondCementKokkos()
 {
+  if (fix_bond_history && !history_deleted) fix_bond_history->prepare_bondlist = nullptr;
   memoryKK->destroy_kokkos(k_eatom, eatom);
   memoryKK->destroy_kokkos(k_vatom, vatom);
 }
@@ -272,6 +273,27 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::init_style()
                "bond_style cement/kk alone, or the plain or /omp forms under hybrid",
                force->bond_style);
   BondCement::init_style();
+  if (fix_bond_history) {
+    fix_bond_history->prepare_bondlist = &host_bondlist_of;
+    fix_bond_history->prepare_bondlist_arg = this;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> void BondCementKokkos<DeviceType>::host_bondlist()
+{
+  auto &k_bondlist = neighborKK->k_bondlist;
+  k_bondlist.sync_host();
+  auto h_bondlist = k_bondlist.view_host();
+  const int n = h_bondlist.extent(0);
+  if (n == 0) return;
+  if (neighbor->bondlist && neighbor->bondlist[0] == &h_bondlist(0, 0) &&
+      (n == 1 || neighbor->bondlist[n - 1] == &h_bondlist(n - 1, 0)))
+    return;
+  // (LAMMPS memory, as memoryKK->create_kokkos() makes it: the topology build may grow it)
+  neighbor->bondlist = (int **) memory->srealloc(neighbor->bondlist, sizeof(int *) * n, "neigh:bondlist");
+  for (int i = 0; i < n; i++) neighbor->bondlist[i] = &h_bondlist(i, 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -297,7 +319,7 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
 
   // the history, the state cache and the fast paths' entries, on the host (the cache is rebuilt
   // from the history only after a new bond list)
-  neighborKK->k_bondlist.sync_host();
+  host_bondlist();
   if (!begin_compute()) return;
 
   const int nbondlist = neighbor->nbondlist;

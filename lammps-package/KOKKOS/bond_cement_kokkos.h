@@ -115,6 +115,10 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   DeviceView<int *> d_fast_form, d_nodes_kend;
   DeviceView<double *> d_nodes_dfast, d_gamma;
 
+  // neighbor->bondlist: the host's row pointers into neighborKK->k_bondlist, which LAMMPS's
+  // KOKKOS topology build can leave unset; FixBondHistory and this style's host part read them
+  void host_bondlist();
+  static void host_bondlist_of(void *style) { static_cast<BondCementKokkos *>(style)->host_bondlist(); }
   void views_to_device(int nbondlist);
   void views_to_host(int nbondlist);
   int gather_changes(int nbondlist);

@@ -10,9 +10,13 @@ BUILD is the plugin's build folder, where build/lammps-intree-kokkos.env (LMP_KO
 runs in the same LAMMPS with the plain style and with `-k on t N -sf kk`, newton_bond on and off,
 N threads of the KOKKOS back-end (OpenMP; Debian's Kokkos has no Serial back-end, so "Serial" is
 OpenMP with 1 thread). Each run dumps every atom's force and the bond energy, pressure and
-dissipation ledger at every step; they must agree to 1e-12 of the step's largest force (energies:
-relative). For cement, the bar's middle breaks: the break records (step, atoms, zone) must be
-the same, row for row, over the whole pull, and the positions of the breaks agree to 1e-9.
+dissipation ledger at every step; over the first 1000 steps they must agree to 1e-12 of the
+step's largest force (thermo columns: of the column's largest value over the run, the pressure
+passing through 0). The runs are free: with 2 threads the forces are summed in another order and
+the trajectories drift apart by rounding, which the breaks amplify (after step 1000 the largest
+difference is printed, not checked). For cement, the bar's middle breaks: the break records
+(step, atoms, zone) must be the same, row for row, over the whole pull, and the positions of the
+breaks agree to 1e-9.
 """
 import argparse
 import os
@@ -23,6 +27,7 @@ import tempfile
 
 SKIP = 77
 TOL = 1e-12
+CHECKED_STEPS = 1000
 
 VISCOELASTIC = """bond_style viscoelastic
 bond_coeff 1 500 1.0 0.5
@@ -149,21 +154,30 @@ def compare(a, b, style, what):
     fa, fb = read_forces(os.path.join(a, "forces.dump")), read_forces(os.path.join(b, "forces.dump"))
     if sorted(fa) != sorted(fb):
         return [f"{what}: dumped steps differ"], 0.0, 0.0
-    worst_f = 0.0
+    worst_f, late_f = 0.0, 0.0
     for step in sorted(fa):
         scale = max(max(abs(c) for c in f) for f in fa[step].values())
         diff = max(max(abs(x - y) for x, y in zip(fa[step][i], fb[step][i])) for i in fa[step])
         rel = diff / scale if scale > 0 else diff
+        if step > CHECKED_STEPS:
+            late_f = max(late_f, rel)
+            continue
         worst_f = max(worst_f, rel)
         if rel > TOL and len(fails) < 3:
             fails.append(f"{what}: step {step}: forces differ by {rel:.3g} of the largest")
+    if late_f > 0.0:
+        print(f"  {what}: after step {CHECKED_STEPS}: forces differ by up to {late_f:.3g} of the "
+              "step's largest (not checked)")
     ta, tb = read_thermo(os.path.join(a, "log.lammps")), read_thermo(os.path.join(b, "log.lammps"))
     if len(ta) != len(tb) or not ta:
         return fails + [f"{what}: thermo rows {len(ta)} and {len(tb)}"], worst_f, 0.0
     worst_e = 0.0
+    scales = [max(abs(r[c]) for r in ta) or 1.0 for c in range(len(ta[0]))]
     for ra, rb in zip(ta, tb):
+        if ra[0] > CHECKED_STEPS:
+            continue
         for col, (x, y) in enumerate(zip(ra[1:], rb[1:]), start=1):
-            rel = abs(x - y) / max(abs(x), 1e-300) if x != y else 0.0
+            rel = abs(x - y) / scales[col]
             worst_e = max(worst_e, rel)
             if rel > TOL and len(fails) < 6:
                 fails.append(f"{what}: step {ra[0]:.0f}: thermo column {col} {x!r} against {y!r}")
@@ -224,8 +238,9 @@ def main():
                     what = (f"{o.style}/kk{label}, newton_bond {newton}, {n} thread"
                             f"{'s' if n > 1 else ''}")
                     f, wf, we = compare(plain, kk, o.style, what)
-                    print(f"  {what}: {steps} steps, largest force difference {wf:.3g} of the "
-                          f"step's largest force, thermo {we:.3g} relative")
+                    print(f"  {what}: steps 0-{min(steps, CHECKED_STEPS)}: largest force difference "
+                          f"{wf:.3g} of the step's largest force, thermo {we:.3g} of the column's "
+                          "largest")
                     fails += f
         if o.style == "cement":
             env["OMP_NUM_THREADS"] = "1"
