@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
+# The /kk bond styles on KOKKOS's OpenMP back-end against the /omp ones (doc/accelerated.md,
+# "KOKKOS"): the same LAMMPS (tools/setup.sh --kokkos, LMP_KOKKOS), the same scene
+# (tools/bench/bonds.in), N threads each, run in turn REPS times; prints the Bond section of each
+# run's timing breakdown and the ratio /kk over /omp of each pair of neighbouring runs. The two
+# forms run in separate runs: under KOKKOS (-k on) the plain and /omp cement styles cannot run in
+# this LAMMPS (its FixBondHistory reads a host bond list KOKKOS leaves unset), so the /omp runs are
+# plain LAMMPS runs (-sf omp) of the same binary. LAMMPS's own bond_style harmonic (harmonic/omp
+# against harmonic/kk) is the reference: what KOKKOS's atomic force additions cost on this CPU.
+#   tools/bench/kokkos_vs_omp.sh [N_LATTICE [STEPS [REPS [THREADS]]]]     (defaults 28 200 3 2)
+set -euo pipefail
+REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+BUILD=${CEMENT_BUILD_DIR:-$REPO/build}
+# shellcheck source=/dev/null
+source "$BUILD/lammps-intree-kokkos.env"
+n=${1:-28} steps=${2:-200} reps=${3:-3} t=${4:-2}
+work=$(mktemp -d -p "$BUILD" kk_bench_XXXXXX)
+trap 'rm -rf "$work"' EXIT
+cp "$REPO/tools/bench/bonds.in" "$work/"
+cd "$work"
+bond_time() { sed -n 's/^Bond *| *[^ ]* *| *\([^ ]*\) .*/\1/p' "$1" | sed -n 1p; }
+export OMP_NUM_THREADS=$t OMP_PROC_BIND=false
+echo "n $n ($((3 * n * n * n)) bonds), $steps steps, $t threads; Bond section (s):"
+for style in harmonic cement_set viscoelastic_damped; do
+  omp=${style}_omp kk=${style}_kk
+  [ "$style" != harmonic ] || omp=harmonic kk=harmonic    # (the suffix names it)
+  for ((r = 1; r <= reps; r++)); do
+    "$LMP_KOKKOS" -nocite -sf omp -pk omp "$t" -log omp.log -screen none -in bonds.in \
+      -var n "$n" -var steps "$steps" -var reps 1 -var styles "$omp" 2>/dev/null
+    "$LMP_KOKKOS" -nocite -k on t "$t" -sf kk -log kk.log -screen none -in bonds.in \
+      -var n "$n" -var steps "$steps" -var reps 1 -var styles "$kk" 2>/dev/null
+    a=$(bond_time omp.log) b=$(bond_time kk.log)
+    echo "$style: omp $a kk $b ratio $(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.3f", b / a }')"
+  done
+done
