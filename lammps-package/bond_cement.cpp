@@ -467,6 +467,10 @@ void BondCement::coeff(int narg, char **arg)
 
 void BondCement::init_style()
 {
+  // under KOKKOS the host's bond list (neighbor->bondlist), which the history reads, is left unset
+  if (lmp->kokkos && !kokkosable)
+    error->all(FLERR, "Bond cement: {} cannot run with KOKKOS on (-k on): use bond_style cement/kk "
+               "(-sf kk)", force->bond_style);
   // with rRESPA the bonds act, and dissipate, at their own level's timestep
   dt_level = 1.0;
   if (update->whichflag == 1 && utils::strmatch(update->integrate_style, "^respa")) {

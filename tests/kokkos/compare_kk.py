@@ -247,8 +247,13 @@ def main():
             fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk"], os.path.join(top, "hybrid"),
                          bar("on", CEMENT_HYBRID, 10, "."), env,
                          refused="cement/kk cannot be a sub-style of bond_style hybrid")
+            # the plain style with KOKKOS on (its history would read an unset host bond list)
+            fails += run(lmp, ["-k", "on", "t", "1"], os.path.join(top, "plain_under_kokkos"),
+                         bar("on", CEMENT, 10, ".").replace("atom_style bond", "atom_style bond/kk"),
+                         env, refused="cannot run with KOKKOS on (-k on): use bond_style cement/kk")
             if not fails:
-                print("  cement/kk under bond_style hybrid/kk: refused with its message")
+                print("  cement/kk under bond_style hybrid/kk, and bond_style cement with KOKKOS on: "
+                      "refused with their messages")
     finally:
         if not o.keep:
             shutil.rmtree(top, ignore_errors=True)
