@@ -192,7 +192,7 @@ IN_TREE_VARIANT="" IN_TREE_FLAGS=() IN_TREE_RUN=() IN_TREE_KEY=""
 build_in_tree() {
   local key dir tree build e pkgs flags variant=$IN_TREE_VARIANT envfile envvar=LMP_INTREE lmp nice=() installed
   flags=("${LAMMPS_CMAKE_FLAGS[@]}" -D PKG_CEMENT=on "${IN_TREE_FLAGS[@]}")
-  key=$(build_key "${flags[@]}" "layout: $IN_TREE_LAYOUT" "$IN_TREE_KEY")
+  key=$(build_key "${flags[@]}" "layout: $IN_TREE_LAYOUT" ${IN_TREE_KEY:+"$IN_TREE_KEY"})
   [ -z "$variant" ] || nice=(nice -n 10)  # (beside the other builds and runs of the machine)
   dir="$CACHE/intree${variant:+-$variant}-$LAMMPS_TAG-$key"
   envfile="$BUILD/lammps-intree${variant:+-$variant}.env"
