@@ -186,12 +186,16 @@ def overhang_dry(opts, extra):
               (verdicts[top][0], sum(1 for q in range(top) if not verdicts[q][1]), opts.reach))
 
 
-def main():
-    argv = sys.argv[1:]
-    extra = []
+def split_scene_args(argv):
+    """The script's own options, and what follows '--' (passed on to LAMMPS)."""
     if "--" in argv:
         k = argv.index("--")
-        argv, extra = argv[:k], argv[k + 1:]
+        return argv[:k], argv[k + 1:]
+    return argv, []
+
+
+def main():
+    argv, extra = split_scene_args(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="what", required=True)
     t = sub.add_parser("tilt")

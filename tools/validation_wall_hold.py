@@ -16,7 +16,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from validation_blocks import run_scene    # noqa: E402
+from validation_blocks import run_scene, split_scene_args    # noqa: E402
 
 
 def stands(angle, opts, extra):
@@ -28,11 +28,7 @@ def stands(angle, opts, extra):
 
 
 def main():
-    argv = sys.argv[1:]
-    extra = []
-    if "--" in argv:
-        k = argv.index("--")
-        argv, extra = argv[:k], argv[k + 1:]
+    argv, extra = split_scene_args(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--lo", type=float, default=10.8)
     ap.add_argument("--hi", type=float, default=12.4)
