@@ -259,7 +259,6 @@ void FixDtAdvisor::release_work()
   memory->destroy(zvec);
   memory->destroy(yvec);
   std::vector<DampingTerm>().swap(terms);
-  nbond_terms = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -375,68 +374,43 @@ double FixDtAdvisor::damping_rate()
 }
 
 /* ----------------------------------------------------------------------
-   the dashpots of C, collected once per evaluation for the power iteration's
-   products (reading the bond and pair lists again at each of up to
-   300 products took 12 % of the Lego wall's instructions, at each run's
-   set-up): the bonds once each (newton_bond: on either side, then summed to
-   the owners), then the pairs of the full list (each local atom its own
-   side); a dashpot along its line keeps its separation and squared length
+   the pairs' dashpots of C, collected once per evaluation for the power
+   iteration's products (reading the pair list again at each of up to 300
+   products, with its special bits and cutoffs, costs more than the product
+   itself): the pairs of the full list, each local atom its own side. The
+   bonds' dashpots are read from the bond list at each product: a list of
+   them would hold 24 bytes a bond at the peak of a large wall's memory
+   (doc/benchmarks.md, "Large walls: where the memory goes").
 ------------------------------------------------------------------------- */
 
 void FixDtAdvisor::damping_terms()
 {
   terms.clear();
-  nbond_terms = 0;
-  const int nlocal = atom->nlocal;
+  if (!force->pair || !list) return;
   double **x = atom->x;
-  auto add = [&](int i, int j, double gamma, bool isotropic, bool to_i, bool to_j) {
-    if (!isotropic) {
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      if (!(dx * dx + dy * dy + dz * dz > 0.0)) return;    // no line: no force
-    }
-    terms.push_back({i, j, gamma, isotropic, to_i, to_j});
-  };
-  // room for the damped bonds and every pair of the list, in one allocation (a growing vector
-  // holds its old and new copies at once, at the peak of a large wall's memory)
+  // room for every pair of the list, in one allocation (a growing vector holds its old and new
+  // copies at once)
   size_t most = 0;
-  if (force->bond && atom->molecular)
-    for (int n = 0; n < neighbor->nbondlist; n++) {
-      const int type = neighbor->bondlist[n][2];
-      if (type > 0 && bond_gamma[type] > 0.0) most++;
-    }
-  if (force->pair && list)
-    for (int ii = 0; ii < list->inum; ii++) most += list->numneigh[list->ilist[ii]];
+  for (int ii = 0; ii < list->inum; ii++) most += list->numneigh[list->ilist[ii]];
   terms.reserve(most);
-  if (force->bond && atom->molecular) {
-    int **bondlist = neighbor->bondlist;
-    const int newton_bond = force->newton_bond;
-    for (int n = 0; n < neighbor->nbondlist; n++) {
-      const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
-      if (type <= 0 || !(bond_gamma[type] > 0.0)) continue;
-      add(i1, i2, bond_gamma[type], bond_isotropic[type] != 0, newton_bond || i1 < nlocal,
-          newton_bond || i2 < nlocal);
-    }
-  }
-  nbond_terms = terms.size();
-  if (force->pair && list) {
-    const int np1 = atom->ntypes + 1;
-    int *type = atom->type;
-    double *special_lj = force->special_lj;
-    double **cutsq = force->pair->cutsq;
-    for (int ii = 0; ii < list->inum; ii++) {
-      const int i = list->ilist[ii];
-      const int *jlist = list->firstneigh[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        int j = jlist[jj];
-        const double factor_lj = special_lj[(j >> SBBITS) & 3];
-        j &= NEIGHMASK;
-        const int itype = type[i], jtype = type[j];
-        const double gamma = factor_lj * pair_gamma[static_cast<size_t>(itype) * np1 + jtype];
-        if (!(gamma > 0.0)) continue;
-        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        if (dx * dx + dy * dy + dz * dz >= cutsq[itype][jtype]) continue;
-        add(i, j, gamma, false, true, false);
-      }
+  const int np1 = atom->ntypes + 1;
+  int *type = atom->type;
+  double *special_lj = force->special_lj;
+  double **cutsq = force->pair->cutsq;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      int j = jlist[jj];
+      const double factor_lj = special_lj[(j >> SBBITS) & 3];
+      j &= NEIGHMASK;
+      const int itype = type[i], jtype = type[j];
+      const double gamma = factor_lj * pair_gamma[static_cast<size_t>(itype) * np1 + jtype];
+      if (!(gamma > 0.0)) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsq[itype][jtype] || !(rsq > 0.0)) continue;    // (no line: no force)
+      terms.push_back({i, j, gamma, false, true, false});
     }
   }
 }
@@ -446,40 +420,47 @@ void FixDtAdvisor::damping_product()
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   double **x = atom->x;
   for (int i = 0; i < nall; i++) yvec[i][0] = yvec[i][1] = yvec[i][2] = 0.0;
-  // the dashpots of the bonds, then of the pairs, as collected by damping_terms() (the same
-  // operations in the same order as reading the lists at each product: the same result)
-  auto apply = [&](const DampingTerm &t) {
-    const int i = t.i, j = t.j;
-    if (t.isotropic) {
+  // one dashpot: isotropic, or along the line x_i - x_j (none where the atoms coincide)
+  auto apply = [&](int i, int j, double gamma, bool isotropic, bool to_i, bool to_j) {
+    if (isotropic) {
       for (int d = 0; d < 3; d++) {
-        const double s = t.gamma * (zvec[i][d] - zvec[j][d]);
-        if (t.to_i) yvec[i][d] += s;
-        if (t.to_j) yvec[j][d] -= s;
+        const double s = gamma * (zvec[i][d] - zvec[j][d]);
+        if (to_i) yvec[i][d] += s;
+        if (to_j) yvec[j][d] -= s;
       }
       return;
     }
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double rsq = dx * dx + dy * dy + dz * dz;
+    if (!(rsq > 0.0)) return;
     const double dot = dx * (zvec[i][0] - zvec[j][0]) + dy * (zvec[i][1] - zvec[j][1]) +
         dz * (zvec[i][2] - zvec[j][2]);
-    const double s = t.gamma * dot / rsq;
-    if (t.to_i) {
+    const double s = gamma * dot / rsq;
+    if (to_i) {
       yvec[i][0] += s * dx;
       yvec[i][1] += s * dy;
       yvec[i][2] += s * dz;
     }
-    if (t.to_j) {
+    if (to_j) {
       yvec[j][0] -= s * dx;
       yvec[j][1] -= s * dy;
       yvec[j][2] -= s * dz;
     }
   };
-  for (size_t n = 0; n < nbond_terms; n++) apply(terms[n]);
+  // the bonds once each (newton_bond: on either side, then summed to the owners), then the pairs
   if (force->bond && atom->molecular) {
+    int **bondlist = neighbor->bondlist;
+    const int newton_bond = force->newton_bond;
+    for (int n = 0; n < neighbor->nbondlist; n++) {
+      const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
+      if (type <= 0 || !(bond_gamma[type] > 0.0)) continue;
+      apply(i1, i2, bond_gamma[type], bond_isotropic[type] != 0, newton_bond || i1 < nlocal,
+            newton_bond || i2 < nlocal);
+    }
     comm_mode = 1;
-    if (force->newton_bond) comm->reverse_comm(this);
+    if (newton_bond) comm->reverse_comm(this);
   }
-  for (size_t n = nbond_terms; n < terms.size(); n++) apply(terms[n]);
+  for (const DampingTerm &t : terms) apply(t.i, t.j, t.gamma, t.isotropic, t.to_i, t.to_j);
   // the grounds: their larger dashpot on each of their atoms, in every direction
   for (int f = 0; f < nfixes; f++) {
     auto *ifix = modify->get_fix_by_id(fix_ids[f]);

@@ -86,8 +86,7 @@ class FixDtAdvisor : public Fix {
     double gamma;
     bool isotropic, to_i, to_j;
   };
-  std::vector<DampingTerm> terms;    // the bonds' (the first nbond_terms), then the pairs'
-  size_t nbond_terms = 0;
+  std::vector<DampingTerm> terms;    // the pairs' (the bonds' are read from the bond list)
   void damping_terms();
   void release_work();
   void add_bonds();

@@ -183,14 +183,22 @@ std::string coeff_file_text(const Atom &a, const WriteOptions &w)
   for (const LinkType &t : a.types) longest = std::max({longest, t.built, t.r0});
   s << "variable cb_max_length equal " << num(longest)
     << "    # longest link (the ghost cutoff must reach it)\n";
-  std::vector<int> degree(a.nmasses(), 0);
+  // a link is listed once, first atom first: LAMMPS stores it there under newton_bond on, on
+  // both atoms under newton_bond off
+  std::vector<int> degree(a.nmasses(), 0), first(a.nmasses(), 0);
   for (const Link &l : a.links) {
     ++degree[l.i];
     ++degree[l.j];
+    ++first[l.i];
   }
-  s << "variable cb_max_links equal "
-    << (degree.empty() ? 0 : *std::max_element(degree.begin(), degree.end()))
-    << "    # most links at one mass (for extra/bond/per/atom, extra/special/per/atom)\n";
+  auto most = [](const std::vector<int> &v) {
+    return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+  };
+  s << "variable cb_max_links equal " << most(degree)
+    << "    # most links at one mass (for extra/special/per/atom; extra/bond/per/atom under "
+       "newton_bond off)\n";
+  s << "variable cb_max_owned equal " << most(first)
+    << "    # most links stored at one mass under newton_bond on (for extra/bond/per/atom)\n";
   s << "variable cb_prestress equal " << num(network_energy(a, positions(a)))
     << "    # elastic energy at rest\n";
   s << "variable cb_molecules equal " << nmolecules(a) << "\n";
