@@ -19,22 +19,23 @@ BondStyle(cement,BondCement);
 #include "bond.h"
 
 #include "cement_breaks.h"
-#include "cement_coeffs.h"
-#include "cement_set_report.h"
+#include "cement_law.h"
 #include "dissipation_ledger.h"
 #include "fix_cement_history.h"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
-// The breakable, instant-set cement of Luciani & Godard (1997), section 5 and Figure 10. The
-// laws are CementLaw and its functions (kernels/cement_law.h), a bond's states
-// kernels/cement_state.h; this class is the force loop with its fast paths and the per-bond
-// state cache. It uses, one way: cement_coeffs (bond_coeff, the one check, restart values),
-// cement_breaks (what a break does), cement_set_report (what the set adds) and fix
-// CEMENT_HISTORY (the per-bond rest length and state, with the data file sections).
+using CementKernel::CementLaw;    // one bond type's law (kernels/cement_law.h)
+
+// The breakable, instant-set cement of Luciani & Godard (1997), section 5 and Figure 10: the
+// laws (kernels/cement_law.h) read and checked, the force loop with its fast paths and the
+// per-bond state cache (kernels/cement_state.h). It uses, one way: cement_breaks (what a break
+// does) and fix CEMENT_HISTORY (the per-bond rest length and state, the data file sections, the
+// set report).
 class BondCement : public Bond {
  public:
   BondCement(class LAMMPS *);
@@ -53,10 +54,9 @@ class BondCement : public Bond {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  // the breaks' counts on this processor (CementBreaks::count, [1..6]), for compute cement/breaks
+  // for compute cement/breaks: this processor's counts (CementBreaks::count, [1..6])
   const double *break_counts() const { return breaks.count; }
-  // the cohesive strength (largest pull, force units) of a bond of type `type` and rest length
-  // r0 (single()'s svector[0]), for compute cement/selfweight
+  // for compute cement/selfweight: the largest pull of a bond of this type and rest length r0
   double cohesive_strength(int type, double r0) const
   {
     double reach, strength;
@@ -132,9 +132,8 @@ class BondCement : public Bond {
     fast_bond[n].w[CementKernel::ZONE_COHESION] = zones ? -law[type].zones.k2 : 0.0;
   }
 
-  // Where a pass of the loop over a range of the bond list puts what it finds: the forces (f),
-  // the changes that outlive the loop (in list order), the dashpots' power; and its tallies
-  // (tally(): the plain style's Bond::ev_tally(), or one thread's in the OPENMP form)
+  // Where a pass of the loop over a range of the bond list puts the forces, the changes (in list
+  // order), the dashpots' power and its tallies (Bond::ev_tally(), or a thread's in OPENMP)
   struct PassOut {
     double **f;
     std::vector<Change> *changes;
@@ -148,11 +147,10 @@ class BondCement : public Bond {
       bond->ev_tally(i1, i2, nlocal, newton, ebond, fbond, dx, dy, dz);
     }
   };
-  // the loop over bonds nfrom..nto-1 (bond_cement_impl.h), then what follows every pass (the
-  // ledger, the changes in list order, the watched bonds)
+  // compute(): begin_compute(), run_pass() over (parts of) the list (bond_cement_impl.h),
+  // after_passes() (the ledger, the changes in list order, the watched bonds), end_compute()
   template <class Pass> void run_pass(int nfrom, int nto, Pass &pass);
   void after_passes(double power);
-  // what every step does around the loop (compute())
   bool begin_compute();
   void end_compute();
   int compressed;    // this step's history is compressed to this style's bonds (hybrid)
@@ -168,8 +166,8 @@ class BondCement : public Bond {
   void check_watched();
   void store_state(int n, int lo, int hi, int type, double r0, int state);
 
-  // the dashpot (gamma > 0) along bond i1-i2: its force over r added to fbond; returns its
-  // power, counted once over all processors as the energy is
+  // the dashpot along bond i1-i2: its force over r added to fbond; returns its power, counted
+  // once over all processors as the energy is
   template <int NEWTON_BOND>
   static double dashpot(double gamma, double **v, int i1, int i2, int nlocal, double delx,
                         double dely, double delz, double rsq, double r, double &fbond)
@@ -200,6 +198,20 @@ class BondCement : public Bond {
   double ghost_cutoff();
   void measure_bonds(double *longest);
   void check_hybrid_partners(class BondHybrid *hybrid, int narg, char **arg);
+
+  // the laws, read from bond_coeff lines (zones, nodes or a named entry of a cement file) and
+  // restart files, checked by check_law() however they came: `who` begins its messages
+  CementLaw parse_law(int narg, char **arg);
+  void parse_rest_length(CementLaw &, const std::string &who, const char *value);
+  void parse_law_keywords(CementLaw &, int narg, char **arg, int iarg, const std::string &who,
+                          bool allow_r0, bool allow_widths);
+  void read_file_entry(CementLaw &, const char *file, const char *entry);
+  void check_law(const CementLaw &, const std::string &who);
+  static std::string data_line(int type, const CementLaw &);    // its bond_coeff arguments
+  // a law as values (never struct bytes; doc/bond_cement.rst, "Restart, data file info")
+  static void write_law(FILE *, const CementLaw &);
+  CementLaw read_law(FILE *, int type);
+  void broadcast_law(CementLaw &);    // from processor 0
 };
 
 }    // namespace LAMMPS_NS

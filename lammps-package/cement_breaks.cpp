@@ -123,8 +123,8 @@ void CementBreaks::add_record_fix()
 }
 
 /* ----------------------------------------------------------------------
-   the fixes the breaks need, and a check that a user's unfix did not
-   remove them since they were made (their pointers would be left dangling)
+   the fixes the breaks need, made or found, and a check that a user's unfix
+   did not remove them since they were made (their pointers would dangle)
 ------------------------------------------------------------------------- */
 
 void CementBreaks::init()
@@ -172,12 +172,10 @@ void CementBreaks::init_special_update()
 }
 
 /* ----------------------------------------------------------------------
-   break the bond lo-hi for ever: type 0 in the owned copies on this
-   processor (as bond_style quartic does; with the style's partial_flag,
-   LAMMPS's neighbor lists skip type-0 bonds before they look for the
-   partner). Counted and recorded once over all processors: at the copy of
-   the atom with the lower ID (newton_bond off: both atoms hold the bond) or
-   at the only copy (newton_bond on)
+   break the bond lo-hi (tag[lo] < tag[hi]) for ever: type 0 in the owned
+   copies on this processor (as bond_style quartic; see partial_flag in
+   BondCement()). Counted and recorded once over all processors: at the
+   copy of the lower-ID atom (newton_bond off) or at the only copy
 ------------------------------------------------------------------------- */
 
 void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
@@ -207,7 +205,9 @@ void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
   records->add(row);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   breaks in a minimization are irreversible, but on no path the masses take
+------------------------------------------------------------------------- */
 
 void CementBreaks::start_minimize()
 {

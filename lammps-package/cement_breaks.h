@@ -53,18 +53,10 @@ class CementBreaks : protected Pointers {
   void set_special_update(int flag);
   void write_restart_settings(FILE *);
   void read_restart_settings(FILE *);
-
-  // the fixes they need, made or found, and still there (a user's unfix is an error)
   void init();
-  // once the box exists: the record fix (so that it exists for dumps defined before the run)
-  void add_record_fix();
-
-  // bond lo-hi (tag[lo] < tag[hi]) of this type breaks, from zone `from_zone`: type 0 in the
-  // owned copies of lo and hi, counted and recorded once over all processors
-  void break_bond(int lo, int hi, int type, int from_zone);
-
-  // the breaks of a minimization: counted from its init, warned about at its end (they are
-  // irreversible, but a minimization is no path the masses take)
+  void add_record_fix();    // once the box exists (for the dumps defined before the run)
+  void break_bond(int lo, int hi, int type, int from_zone);    // tag[lo] < tag[hi]
+  // the breaks of a minimization: counted from its init, warned about at its end
   void start_minimize();
   void end_minimize();
 

@@ -21,7 +21,6 @@
 #include <string>
 
 using namespace LAMMPS_NS;
-using namespace FixConst;
 
 namespace {
 // Dump keeps the field names of a dump local (e.g. "f_brk[1]") protected; a derived class may
@@ -51,13 +50,6 @@ FixCementBreakRecords::FixCementBreakRecords(LAMMPS *_lmp, int narg, char **arg)
   size_local_rows = 0;
   local_freq = nevery_release;
   array_local = nullptr;
-}
-
-/* ---------------------------------------------------------------------- */
-
-int FixCementBreakRecords::setmask()
-{
-  return END_OF_STEP;
 }
 
 /* ----------------------------------------------------------------------
@@ -117,23 +109,6 @@ void FixCementBreakRecords::release()
   rows.resize(size_local_rows);
   for (int r = 0; r < size_local_rows; r++) rows[r] = &released[(size_t) r * NRECORD];
   array_local = rows.empty() ? nullptr : rows.data();
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixCementBreakRecords::add(const double *row)
-{
-  pending.insert(pending.end(), row, row + NRECORD);
-}
-
-/* ----------------------------------------------------------------------
-   rows read back from a restart file (by fix CEMENT_HISTORY, which keeps
-   them there), released with the next ones
-------------------------------------------------------------------------- */
-
-void FixCementBreakRecords::restore(const std::vector<double> &rows_back)
-{
-  pending.insert(pending.begin(), rows_back.begin(), rows_back.end());
 }
 
 /* ---------------------------------------------------------------------- */

@@ -33,16 +33,20 @@ class FixCementBreakRecords : public Fix {
   static const char *const column_names[NRECORD];
 
   FixCementBreakRecords(class LAMMPS *, int, char **);
-  int setmask() override;
+  int setmask() override { return FixConst::END_OF_STEP; }
   void init() override;
   void end_of_step() override;
   double memory_usage() override;
 
-  void add(const double *row);
+  void add(const double *row) { pending.insert(pending.end(), row, row + NRECORD); }
   int every() const { return nevery_release; }
-  // the rows made since the last release (fix CEMENT_HISTORY keeps them in restart files)
+  // the rows made since the last release, which fix CEMENT_HISTORY keeps in restart files and
+  // gives back (restore(): released with the next ones)
   const std::vector<double> &unreleased() const { return pending; }
-  void restore(const std::vector<double> &rows);
+  void restore(const std::vector<double> &v)
+  {
+    pending.insert(pending.begin(), v.begin(), v.end());
+  }
 
  private:
   int nevery_release;

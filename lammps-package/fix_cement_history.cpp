@@ -9,38 +9,32 @@
 
 #include "fix_cement_history.h"
 
-#include "cement_set_report.h"
+#include "cement_state.h"
+#include "range_checks.h"
 
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "update.h"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 using namespace LAMMPS_NS;
+using namespace CementKernel;
 
 /* ---------------------------------------------------------------------- */
 
 FixCementHistory::FixCementHistory(LAMMPS *_lmp, int narg, char **arg) :
     FixBondHistory(_lmp, narg, arg), breaks(nullptr), set_report(nullptr), state_cache(nullptr),
-    data_relevant(0), deleted_flag(nullptr), data(_lmp, this), restored(false)
+    data_relevant(0), deleted_flag(nullptr), restored(false)
 {
   setflag = nullptr;    // set by the bond style (FixBondHistory leaves it unset)
   wd_section = 0;    // until some cement bond has a state worth writing
-}
-
-/* ---------------------------------------------------------------------- */
-
-FixCementHistory::~FixCementHistory()
-{
-  if (deleted_flag) *deleted_flag = 1;
-}
-
-/* ---------------------------------------------------------------------- */
-
-int FixCementHistory::setmask()
-{
-  return FixBondHistory::setmask() | FixConst::MIN_PRE_EXCHANGE | FixConst::MIN_POST_NEIGHBOR;
 }
 
 /* ----------------------------------------------------------------------
@@ -127,10 +121,467 @@ void FixCementHistory::restart(char *buf)
   restored = true;
 }
 
+/* ----------------------------------------------------------------------
+   the Cement Bonds sections (see the header)
+------------------------------------------------------------------------- */
+
+std::string FixCementHistory::section_name(int m)
+{
+  return m == 0 ? std::string("Cement Bonds") : fmt::format("Cement Bonds {}", m + 1);
+}
+
+std::string FixCementHistory::array_name(int m)
+{
+  return m == 0 ? std::string("cement_bonds") : fmt::format("cement_bonds_{}", m + 1);
+}
+
+namespace {
+struct ImportedBond {
+  tagint id[2];    // the atom of the row, the partner
+  double r0, state;
+  int section;     // the section (0-based) the row came from
+  int found;       // some processor holds a cement bond id[0]-id[1]
+  int twice;       // ... and was given it already by another row
+};
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   Comm::ring callback of import_data_sections(): set the owned copies of
+   each bond of the rows; `given` marks the slots set by some row
+------------------------------------------------------------------------- */
+
+void FixCementHistory::import_rows(int n, char *cbuf, void *ptr)
+{
+  auto *fix = static_cast<FixCementHistory *>(ptr);
+  Atom *atom = fix->atom;
+  auto *rows = (ImportedBond *) cbuf;
+  for (int e = 0; e < n; e++)
+    for (int k = 0; k < 2; k++) {
+      const int a = atom->map(rows[e].id[k]);
+      if (a < 0 || a >= atom->nlocal) continue;
+      for (int m = 0; m < atom->num_bond[a]; m++) {
+        const int type = atom->bond_type[a][m];
+        if (atom->bond_atom[a][m] != rows[e].id[1 - k] || type <= 0 || !fix->setflag[type])
+          continue;
+        char &given = fix->given[a][m];
+        if (given) rows[e].twice = 1;
+        given = 1;
+        fix->update_atom_value(a, m, 0, rows[e].r0);
+        fix->update_atom_value(a, m, 1, rows[e].state);
+        rows[e].found = 1;
+        break;
+      }
+    }
+}
+
+/* ----------------------------------------------------------------------
+   A row names its bonds by the two atom IDs, not by slot: slots are not
+   kept by a data file, and with newton_bond off only one copy of a bond was
+   written. So every processor passes its rows around the ring (Comm::ring,
+   as Special does) and each sets the copies of the bonds it owns. A bond
+   named twice (two rows, or both atoms' rows) is an error. The arrays are
+   then cleared, so that a later init imports nothing
+------------------------------------------------------------------------- */
+
+void FixCementHistory::import_data_sections()
+{
+  std::vector<ImportedBond> rows;
+  std::vector<std::pair<double **, int>> arrays;
+  std::string problem;
+
+  // every section's array that was defined (a recipe that skipped one still imports the others;
+  // the bonds of a missing section keep no rest length, which the log line's count shows)
+  for (int m = 0; m < MAX_SECTIONS; m++) {
+    int flag, cols;
+    const int index = atom->find_custom(array_name(m).c_str(), flag, cols);
+    if (index < 0) continue;
+    if (flag != 1 || cols == 0 || cols % 3 != 0)
+      error->all(FLERR, "Bond cement: the per-atom property {} (section {}) must be an array of 3 "
+                 "floating-point values per bond (doc: Restart, data file info); found {}",
+                 array_name(m), section_name(m),
+                 cols == 0 ? std::string("a vector") : flag != 1 ? std::string("an integer array")
+                                                     : fmt::format("an array of {} values", cols));
+    double **data = atom->darray[index];
+    arrays.emplace_back(data, cols);
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int c = 0; c < cols; c += 3) {
+        const double partner = data[i][c], r0 = data[i][c + 1], state = data[i][c + 2];
+        if (partner == 0.0 && r0 == 0.0 && state == 0.0) continue;    // padding
+        if (partner >= 1.0 && partner <= atom->map_tag_max && partner == std::floor(partner) &&
+            std::isfinite(r0) && r0 >= 0.0 && state != 0.0 && cement_state_valid(state)) {
+          rows.push_back({{atom->tag[i], static_cast<tagint>(partner)}, r0, state, m, 0, 0});
+        } else if (problem.empty()) {
+          problem = fmt::format("Bond cement: bad entry in section {} ({}) of atom {}: partner {} "
+                                "r0 {} state {} (expected an atom ID, r0 finite and >= 0, state 1 "
+                                "to 4 or 11 to 14)", section_name(m), array_name(m),
+                                atom->tag[i], partner, r0, state);
+        }
+      }
+  }
+  if (arrays.empty()) return;
+  RangeCheck::error_all_from_any(lmp, FLERR, problem);
+
+  given.assign(atom->nlocal, {});
+  for (int i = 0; i < atom->nlocal; i++) given[i].assign(atom->num_bond[i], 0);
+  comm->ring(rows.size(), sizeof(ImportedBond), rows.data(), 0, import_rows, rows.data(),
+             (void *) this);
+  std::vector<std::vector<char>>().swap(given);
+
+  // a bond that is not a cement bond here, then (seen by the processor owning it as the second
+  // row went by, brought back by the ring) a bond named twice
+  for (const bool twice : {false, true}) {
+    for (const auto &row : rows)
+      if (problem.empty() && (twice ? row.twice : !row.found))
+        problem = fmt::format("Bond cement: section {} names the bond {}-{}{}",
+                              section_name(row.section), row.id[0], row.id[1],
+                              twice ? " twice (each bond once: one row, at one of its atoms)"
+                                    : ", which is not a cement bond here (the section must come "
+                                      "from the data file of the bonds)");
+    RangeCheck::error_all_from_any(lmp, FLERR, problem);
+  }
+
+  bigint nmine = rows.size(), nimported;
+  MPI_Allreduce(&nmine, &nimported, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0 && nimported > 0)
+    utils::logmesg(lmp, "Bond cement: took the rest lengths and states of {} bonds from {} "
+                   "section(s) Cement Bonds\n", nimported, arrays.size());
+  for (auto &a : arrays)
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int c = 0; c < a.second; c++) a.first[i][c] = 0.0;
+}
+
 /* ---------------------------------------------------------------------- */
+
+void FixCementHistory::check_states(int stateless)
+{
+  std::string problem;
+  bigint nseparated = 0;
+  for (int i = 0; i < atom->nlocal && problem.empty(); i++)
+    for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
+      const int type = atom->bond_type[i][m];
+      if (type <= 0 || !setflag[type]) continue;
+      const double r0 = get_atom_value(i, m, 0);
+      const double state = get_atom_value(i, m, 1);
+      if (!stateless && state > CEMENT_SEPARATED &&
+          (force->newton_bond || atom->tag[i] < atom->bond_atom[i][m]))
+        nseparated++;
+      if (!std::isfinite(r0) || r0 < 0.0 || !cement_state_valid(state))
+        problem = fmt::format("Bond cement: the bond {}-{} (type {}) has rest length {} and state "
+                              "{} in its history (expected r0 >= 0, state 0 to 4 or 11 to 14): "
+                              "corrupt restart file?", atom->tag[i], atom->bond_atom[i][m], type,
+                              r0, state);
+    }
+  RangeCheck::error_all_from_any(lmp, FLERR, problem);
+
+  // a separated state comes from mode stateless (a data file's Cement Bonds sections): in mode
+  // irreversible such a bond breaks at its next evaluation if beyond r2, else it holds again
+  bigint nall = 0;
+  MPI_Allreduce(&nseparated, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall && comm->me == 0)
+    error->warning(FLERR, "Bond cement: {} bonds hold a separated state of mode stateless, read "
+                   "into mode irreversible: each breaks if beyond r2, else holds again; keep "
+                   "'mode stateless' to keep them separated", nall);
+}
+
+/* ----------------------------------------------------------------------
+   bond i's slot m goes to the sections: a cement bond (type > 0; broken
+   bonds are not written to data files) that has been computed (state != 0),
+   once per bond: at its only copy (newton_bond on) or the lower-ID atom's
+------------------------------------------------------------------------- */
+
+bool FixCementHistory::written_here(int i, int m)
+{
+  const int type = atom->bond_type[i][m];
+  if (type <= 0 || !setflag || !setflag[type]) return false;
+  if (!force->newton_bond && atom->bond_atom[i][m] < atom->tag[i]) return false;
+  return get_atom_value(i, m, 1) != 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   called at every init (the bond style's) and after every run (for
+   write_data noinit)
+------------------------------------------------------------------------- */
+
+void FixCementHistory::update_wd_section()
+{
+  int nmax = 0;
+  bigint n = 0;
+  if (data_relevant)
+    for (int i = 0; i < atom->nlocal; i++) {
+      int count = 0;
+      for (int m = 0; m < atom->num_bond[i]; m++) count += written_here(i, m);
+      nmax = MAX(nmax, count);
+      n += count;
+    }
+  MPI_Allreduce(&nmax, &max_bonds, 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  wd_section = (max_bonds + BONDS_PER_SECTION - 1) / BONDS_PER_SECTION;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCementHistory::bonds_in_section(int mth) const
+{
+  // property/atom needs a column at least
+  return MAX(1, MIN(BONDS_PER_SECTION, max_bonds - mth * BONDS_PER_SECTION));
+}
+
+/* ----------------------------------------------------------------------
+   section mth: one row per owned atom, ID then 3 values per bond (partner
+   ID, rest length, state) for the atom's bonds mth*B to mth*B + B - 1
+   (B = BONDS_PER_SECTION) of those written, padded with zeros (partner 0:
+   none). Collective
+------------------------------------------------------------------------- */
 
 void FixCementHistory::write_data_section_size(int mth, int &nx, int &ny)
 {
   if (mth == 0) pre_exchange();    // the zones 1 <-> 2 of the bond style's cache into the history
-  data.size(mth, nx, ny);
+  if (mth == 0 && wd_section > MAX_SECTIONS)
+    error->all(FLERR, "Bond cement: an atom has {} cement bonds with a captured state, more than "
+               "the {} the Cement Bonds sections can hold: use write_restart", max_bonds,
+               MAX_SECTIONS * BONDS_PER_SECTION);
+  ncol = 3 * bonds_in_section(mth);
+  nx = atom->nlocal;
+  ny = 1 + ncol;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCementHistory::write_data_section_pack(int mth, double **buf)
+{
+  const int first = mth * BONDS_PER_SECTION;
+  const int last = first + bonds_in_section(mth);
+  for (int i = 0; i < atom->nlocal; i++) {
+    buf[i][0] = ubuf(atom->tag[i]).d;
+    int col = 1, k = 0;
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (!written_here(i, m)) continue;
+      if (k >= first && k < last) {
+        buf[i][col++] = ubuf(atom->bond_atom[i][m]).d;
+        buf[i][col++] = get_atom_value(i, m, 0);
+        buf[i][col++] = get_atom_value(i, m, 1);
+      }
+      k++;
+    }
+    for (; col <= ncol; col++) buf[i][col] = (col % 3 == 1) ? ubuf((tagint) 0).d : 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   only called by proc 0; the recipe goes into the log (with the first
+   section) and, as each section's comment (which read_data ignores), into
+   the file itself
+------------------------------------------------------------------------- */
+
+void FixCementHistory::write_data_section_keyword(int mth, FILE *fp)
+{
+  utils::print(fp, "\n{} # ID then partner-ID r0 state per bond; read with fix ID all "
+                   "property/atom d2_{} {} writedata no\n\n",
+               section_name(mth), array_name(mth), ncol);
+  if (mth != 0) return;
+  std::string fixes, keywords;
+  for (int m = 0; m < wd_section; m++) {
+    fixes += fmt::format("  fix {} all property/atom d2_{} {} writedata no\n", array_name(m),
+                         array_name(m), 3 * bonds_in_section(m));
+    keywords += fmt::format(" fix {} NULL \"{}\"", array_name(m), section_name(m));
+  }
+  utils::logmesg(lmp, "Bond cement: wrote the rest lengths and states of {} cement bonds to {} "
+                 "section(s) 'Cement Bonds'. To read them back, before read_data:\n{}  read_data "
+                 "FILE{}\n", nwritten, wd_section, fixes, keywords);
+}
+
+/* ----------------------------------------------------------------------
+   full precision ({} is the shortest exact form); only called by proc 0
+------------------------------------------------------------------------- */
+
+void FixCementHistory::write_data_section(int, FILE *fp, int n, double **buf, int)
+{
+  for (int i = 0; i < n; i++) {
+    std::string line = fmt::format("{}", (tagint) ubuf(buf[i][0]).i);
+    for (int col = 1; col <= ncol; col += 3)
+      line += fmt::format(" {} {} {}", (tagint) ubuf(buf[i][col]).i, buf[i][col + 1],
+                          static_cast<int>(buf[i][col + 2]));
+    utils::print(fp, line + "\n");
+  }
+}
+
+namespace {
+// LAMMPS's own pair exclusions (neigh_modify exclude type/group/molecule), as NPair::exclusion()
+bool excluded(const Neighbor *neighbor, const Atom *atom, int i, int j)
+{
+  if (!neighbor->exclude) return false;
+  const int itype = atom->type[i], jtype = atom->type[j];
+  const int *mask = atom->mask;
+  if (neighbor->nex_type && neighbor->ex_type[itype][jtype]) return true;
+  for (int m = 0; m < neighbor->nex_group; m++) {
+    if ((mask[i] & neighbor->ex1_bit[m]) && (mask[j] & neighbor->ex2_bit[m])) return true;
+    if ((mask[i] & neighbor->ex2_bit[m]) && (mask[j] & neighbor->ex1_bit[m])) return true;
+  }
+  const tagint *molecule = atom->molecule;
+  for (int m = 0; m < neighbor->nex_mol && molecule; m++) {
+    if (!(mask[i] & neighbor->ex_mol_bit[m]) || !(mask[j] & neighbor->ex_mol_bit[m])) continue;
+    if (neighbor->ex_mol_intra[m] ? molecule[i] == molecule[j] : molecule[i] != molecule[j])
+      return true;
+  }
+  return false;
+}
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   the pair style's force across i1-i2 at distance r (positive = repulsive)
+   as the pair sees a bonded 1-2 pair (special_bonds lj weight), 0 if the
+   pair style has no single() or excludes the pair; threshold: the pair's
+   reach for these types (pair_style bumper's L, else its cutoff)
+------------------------------------------------------------------------- */
+
+double CementSetReport::pair_force(int i1, int i2, double r, double &threshold) const
+{
+  threshold = 0.0;
+  Pair *pair = force->pair;
+  if (!pair || !pair->single_enable || !pair->cutsq) return 0.0;
+  const int itype = atom->type[i1], jtype = atom->type[i2];
+  const double rsq = r * r;
+  if (rsq >= pair->cutsq[itype][jtype]) return 0.0;
+  const double factor_lj = force->special_lj[1];
+  if (factor_lj == 0.0 || excluded(neighbor, atom, i1, i2)) return 0.0;
+  int dim = -1;
+  auto **threshold_of = static_cast<double **>(pair->extract("L", dim));
+  threshold = (threshold_of && dim == 2) ? threshold_of[itype][jtype]
+                                         : std::sqrt(pair->cutsq[itype][jtype]);
+  double fforce = 0.0;
+  pair->single(i1, i2, itype, jtype, rsq, force->special_coul[1], factor_lj, fforce);
+  return fforce * r;
+}
+
+/* ----------------------------------------------------------------------
+   the pair's force across i1-i2 if they were at distance r: pair_style
+   bumper's elastic law k (L - r) (its extract("k"), extract("L")); for
+   another pair style, its force now (single() takes the distance from the
+   positions), `fnow`
+------------------------------------------------------------------------- */
+
+double CementSetReport::pair_force_at(int i1, int i2, double r, double fnow) const
+{
+  Pair *pair = force->pair;
+  int dimk = -1, diml = -1;
+  auto **k = static_cast<double **>(pair->extract("k", dimk));
+  auto **L = static_cast<double **>(pair->extract("L", diml));
+  if (!k || !L || dimk != 2 || diml != 2) return fnow;
+  const int itype = atom->type[i1], jtype = atom->type[i2];
+  return force->special_lj[1] * k[itype][jtype] * std::max(0.0, L[itype][jtype] - r);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementSetReport::first_evaluation(int i1, int i2, int type, const CementLaw &law,
+                                       double r0, double r)
+{
+  // with newton_bond off a bond between two processors is on both lists: counted where the atom
+  // of the lower ID is owned (as the break records)
+  const tagint *tag = atom->tag;
+  const int lo = (tag[i1] < tag[i2]) ? i1 : i2;
+  const bool counted = force->newton_bond || lo < atom->nlocal;
+  double energy;
+  int zone;
+  const double fcement = cement_law_force(law, r0, r, energy, zone);
+  if (counted) nset += 1.0;
+  fcement_max = std::max(fcement_max, std::fabs(fcement));
+
+  double threshold;
+  const double fpair = pair_force(i1, i2, r, threshold);
+  if (fpair == 0.0) return;
+  if (counted) npushed += 1.0;
+
+  // will the set hold? The pair, released at rest at the set, carries the two masses beyond the
+  // cement's reach (the end of its cohesion zone, where the cement stops pulling) if the work of
+  // the pair's push minus the cement's pull stays positive all the way from r0 to the reach
+  // (other forces and the masses' inertia aside): it will not hold. In an object the waves of
+  // the set gather the energy of several pairs: a pair whose push does more than half that work
+  // is at risk (doc/bond_cement.rst, The set check). Sampled on 64 intervals: exact for the
+  // bumper's and the 4-zone law's straight pieces up to the sampling of their kinks.
+  double reach, strength;
+  cement_law_reach(law, r0, reach, strength);
+  const double fmid = pair_force_at(i1, i2, 0.5 * (r0 + reach), fpair);
+  int status = HOLDS;
+  if (fpair > 0.0 && reach > r0) {
+    constexpr int NSAMPLE = 64;
+    const double dr = (reach - r0) / NSAMPLE;
+    double push = 0.0, pull = 0.0, push_prev = fpair, pull_prev = 0.0;
+    bool always_ahead = true;    // the push's work ahead of the pull's all the way
+    for (int k = 1; k <= NSAMPLE; k++) {
+      const double rk = r0 + dr * k;
+      const double pk = pair_force_at(i1, i2, rk, fpair);
+      const double ck = -cement_law_force(law, r0, rk, energy, zone);
+      push += 0.5 * (push_prev + pk) * dr;
+      pull += 0.5 * (pull_prev + ck) * dr;
+      push_prev = pk;
+      pull_prev = ck;
+      if (push <= pull) always_ahead = false;
+    }
+    if (always_ahead) status = FAILS_TWO_BODY;
+    else if (push > 0.5 * pull) status = AT_RISK;
+  }
+  if (status == FAILS_TWO_BODY && counted) nfailing += 1.0;
+  if (status == AT_RISK && counted) natrisk += 1.0;
+  // the pair named in the warning: the hardest pushed of the worst status
+  const bool worse = status > worst[FAILS] ||
+      (status == worst[FAILS] && std::fabs(fpair) > std::fabs(worst[FPAIR]));
+  if (!worse) return;
+  worst[FPAIR] = fpair;
+  worst[TAG1] = static_cast<double>(std::min(tag[i1], tag[i2]));
+  worst[TAG2] = static_cast<double>(std::max(tag[i1], tag[i2]));
+  worst[TYPE] = type;
+  worst[R] = r;
+  worst[R0] = r0;
+  worst[REACH] = reach;
+  worst[STRENGTH] = strength;
+  worst[THRESHOLD] = threshold;
+  worst[FMID] = fmid;
+  worst[FAILS] = status;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CementSetReport::report(const char *when)
+{
+  double mine[4] = {nset, npushed, nfailing, natrisk}, all[4];
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  double fmax = 0.0;
+  MPI_Allreduce(&fcement_max, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  // the pair to name: the worst failing one over all processors, else the hardest pushed
+  struct {
+    double key;
+    int rank;
+  } in{2.0 * worst[FAILS] + std::fabs(worst[FPAIR]) / (1.0 + std::fabs(worst[FPAIR])), comm->me},
+      out{0.0, 0};    // (by status, then by the force, in [0, 1))
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  double w[NWORST];
+  std::copy(worst, worst + NWORST, w);
+  MPI_Bcast(w, NWORST, MPI_DOUBLE, out.rank, world);
+
+  nset = npushed = nfailing = natrisk = fcement_max = 0.0;
+  std::fill(worst, worst + NWORST, 0.0);
+  if (all[0] == 0.0) return;    // nothing set since the last report: keep the last figures
+  last[0] = all[0];
+  last[1] = fmax;
+  last[2] = all[1];
+  last[3] = w[FPAIR];
+  last[4] = all[2];
+  last[5] = all[3];
+
+  if (comm->me != 0) return;
+  utils::logmesg(lmp, "Bond cement: set {:.0f} bonds at the {}; largest cement force at the set "
+                 "{:.6g} (force units); {:.0f} cement pairs inside the pair style's reach (largest "
+                 "pair force {:.6g}), {:.0f} of them will not hold, {:.0f} more at risk\n",
+                 all[0], when, fmax, all[1], w[FPAIR], all[2], all[3]);
+  // at risk only: no warning (a settled pair carrying the weight above it is pushed as hard,
+  // and the set adds nothing to that)
+  if (all[2] == 0.0) return;
+  error->warning(FLERR, "Bond cement: {:.0f} cement pairs set inside the pair style's reach will "
+                 "not hold: from rest, the pair pushes them beyond the cement's cohesion zone. "
+                 "E.g. bond {:.0f}-{:.0f} (type {:.0f}) set at r = {:.6g}: pair force {:.6g} there "
+                 "and {:.6g} in the middle of the cohesion zone, pair threshold {:.6g}, against "
+                 "the cement's strength {:.6g} and reach r1 = {:.6g} (doc: The set check)",
+                 all[2], w[TAG1], w[TAG2], w[TYPE], w[R], w[FPAIR], w[FMID], w[THRESHOLD],
+                 w[STRENGTH], w[REACH]);
 }

@@ -19,7 +19,10 @@ FixStyle(CEMENT_HISTORY,FixCementHistory);
 #include "fix_bond_history.h"
 
 #include "cement_breaks.h"
-#include "cement_data_section.h"
+#include "cement_law.h"
+
+#include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -33,6 +36,42 @@ struct CementStateCache {
   int full_list = 0;     // 0 under bond_style hybrid (the cache indexes the sub-style's list)
 };
 
+// The paper's property P1 (setting the cement adds no force, section 5.1), checked when each
+// cement bond is first evaluated ("set"): the cement's own force there, and the pair style's
+// across the same two masses, which may push them beyond the cement's reach (doc/bond_cement.rst,
+// "The set check"). bond_style cement calls first_evaluation(); fix CEMENT_HISTORY calls
+// report() after each set-up and at the end of each run.
+class CementSetReport : protected Pointers {
+ public:
+  CementSetReport(class LAMMPS *lmp) : Pointers(lmp) {}
+
+  // bond i1-i2 (local or ghost indices) of `type` and law `law`, evaluated for the first time at
+  // distance r with rest length r0
+  void first_evaluation(int i1, int i2, int type, const CementKernel::CementLaw &law, double r0,
+                        double r);
+
+  // all processors: the line about the bonds set since the last report, then start again
+  void report(const char *when);
+
+  // the last report's figures, over all processors (also for the tests: extract("set_check"))
+  // [0] bonds set, [1] largest |cement force| at the set, [2] cement pairs a pair style pushes
+  // across at the set, [3] largest such pair force (positive = repulsive), [4] how many of those
+  // will not hold (released at rest, the pair pushes them beyond the cement's reach), [5] how
+  // many more are at risk (the push does more than half the work the cement's pull can take)
+  double last[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+
+ private:
+  double nset = 0.0, fcement_max = 0.0, npushed = 0.0, nfailing = 0.0, natrisk = 0.0;
+  enum { HOLDS = 0, AT_RISK = 1, FAILS_TWO_BODY = 2 };
+  // the pair pushed hardest on this processor: force, tags, type, r, r0, reach, strength,
+  // threshold, the pair force in the middle of the cohesion zone (where the cement pulls
+  // hardest); the worst over all processors is named in the warning
+  enum { FPAIR, TAG1, TAG2, TYPE, R, R0, REACH, STRENGTH, THRESHOLD, FMID, FAILS, NWORST };
+  double worst[NWORST] = {0.0};
+  double pair_force(int i1, int i2, double r, double &threshold) const;
+  double pair_force_at(int i1, int i2, double r, double fnow) const;
+};
+
 // The per-bond history of bond_style cement (rest length, state): LAMMPS's FixBondHistory,
 // made by BondCement::init_style(), plus what it does not keep: minimization (its bond store
 // is made in post_neighbor() only), the breaks' counts and records in restart files, the
@@ -41,8 +80,14 @@ struct CementStateCache {
 class FixCementHistory : public FixBondHistory {
  public:
   FixCementHistory(class LAMMPS *, int, char **);
-  ~FixCementHistory() override;
-  int setmask() override;
+  ~FixCementHistory() override
+  {
+    if (deleted_flag) *deleted_flag = 1;
+  }
+  int setmask() override
+  {
+    return FixBondHistory::setmask() | FixConst::MIN_PRE_EXCHANGE | FixConst::MIN_POST_NEIGHBOR;
+  }
   void pre_exchange() override;
   void min_pre_exchange() override { pre_exchange(); }
   void min_post_neighbor() override { post_neighbor(); }
@@ -62,12 +107,9 @@ class FixCementHistory : public FixBondHistory {
   void write_restart(FILE *) override;
   void restart(char *) override;
   void write_data_section_size(int, int &, int &) override;
-  void write_data_section_pack(int mth, double **buf) override { data.pack(mth, buf); }
-  void write_data_section_keyword(int mth, FILE *fp) override { data.keyword(mth, fp); }
-  void write_data_section(int, FILE *fp, int n, double **buf, int) override
-  {
-    data.write(fp, n, buf);
-  }
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
 
   // set by the bond style: its breaks and set report, its state cache, whether states matter
   // in a data file (some type sets its rest length, or stateless mode), and a flag this fix
@@ -77,12 +119,35 @@ class FixCementHistory : public FixBondHistory {
   const CementStateCache *state_cache;
   int data_relevant;
   int *deleted_flag;
-  void update_wd_section() { wd_section = data.count_sections(data_relevant); }
-
-  CementDataSection data;
   // what the restart file held for the breaks, until the bond style takes it (restored)
   bool restored;
   CementBreaks::Saved saved;
+
+  // The "Cement Bonds" sections of a data file (doc/bond_cement.rst, "Restart, data file info"):
+  // one line per atom of at most BONDS_PER_SECTION bonds (read_data reads lines of at most 255
+  // characters: 4 bonds of " partner r0 state", 20 + 25 + 3, after an ID of 20), each bond once,
+  // named by its partner's ID. read_data reads them into a user's fix property/atom arrays,
+  // which import_data_sections() takes into the history at the next init, then clears.
+  static constexpr int BONDS_PER_SECTION = 4;
+  static constexpr int MAX_SECTIONS = 64;    // 256 bonds per atom: far more than LAMMPS allows
+  static std::string section_name(int m);    // section m (0-based) and its per-atom array
+  static std::string array_name(int m);
+  // the sections write_data is to write: as many as the atom with the most bonds worth writing
+  // needs (a bond computed at least once, if data_relevant), 0 if none. Collective
+  void update_wd_section();
+  void import_data_sections();
+  // every rest length and state held is usable (collective): a corrupt restart file is an error
+  // naming the bond, not a crash; a separated state in mode irreversible a warning
+  void check_states(int stateless);
+
+ private:
+  int max_bonds = 0;     // bonds written for the atom with the most
+  int ncol = 0;          // values per atom in the current section: 3 per bond
+  bigint nwritten = 0;   // bonds written
+  std::vector<std::vector<char>> given;    // import: per owned atom and slot, set by some row
+  bool written_here(int i, int m);
+  int bonds_in_section(int mth) const;
+  static void import_rows(int, char *, void *);
 };
 
 }    // namespace LAMMPS_NS

@@ -104,20 +104,11 @@ struct CementZonesPrepared {
   double e2 = 0.0, e3 = 0.0;              // energies of the whole cohesion / anti-reassembly tents
 };
 
+// (r2 as cement_break_distance(): the same rounding)
 inline CementZonesPrepared cement_prepare(const CementZones &p)
 {
-  CementZonesPrepared q;
-  q.r0 = p.r0;
-  q.r1 = p.r0 + p.z2;
-  q.r2 = q.r1 + p.z3;    // as cement_break_distance(): the same rounding
-  q.z2 = p.z2;
-  q.z3 = p.z3;
-  q.k1 = p.k1;
-  q.k2 = p.k2;
-  q.k3 = p.k3;
-  q.e2 = -0.25 * p.k2 * p.z2 * p.z2;
-  q.e3 = 0.25 * p.k3 * p.z3 * p.z3;
-  return q;
+  return {p.r0, p.r0 + p.z2, p.r0 + p.z2 + p.z3, p.z2, p.z3, p.k1, p.k2, p.k3,
+          -0.25 * p.k2 * p.z2 * p.z2, 0.25 * p.k3 * p.z3 * p.z3};
 }
 
 // Zones 1 and 2 (a cemented bond vibrating about its rest length, the common case), from the

@@ -34,12 +34,6 @@ inline bool cement_state_near_rest(int state)
   return state == ZONE_STOP || state == ZONE_COHESION;
 }
 
-// the zone of a state (a separated bond's zone; 0: never evaluated)
-inline int cement_state_zone(int state)
-{
-  return state > CEMENT_SEPARATED ? state - CEMENT_SEPARATED : state;
-}
-
 // a value a history may hold: 0 (never evaluated), 1-4, 11-14
 inline bool cement_state_valid(double state)
 {
@@ -73,7 +67,7 @@ inline bool cement_state_breaks(int state, bool stateless)
 // irreversible mode counts as its zone); a bond never evaluated before was made beyond r2: 4
 inline int cement_break_zone(int previous)
 {
-  const int z = cement_state_zone(previous);
+  const int z = previous > CEMENT_SEPARATED ? previous - CEMENT_SEPARATED : previous;
   return (z >= ZONE_STOP && z <= ZONE_FREE) ? z : ZONE_FREE;
 }
 
