@@ -230,11 +230,6 @@ bool BondCement::begin_compute()
   return true;
 }
 
-void BondCement::end_compute()
-{
-  if (compressed) fix_bond_history->uncompress_history();
-}
-
 /* ----------------------------------------------------------------------
    after the loop: the dissipation ledger, once per step of the dynamics
    (not in a minimization); what the loop found that outlives it, in list

@@ -152,7 +152,10 @@ class BondCement : public Bond {
   template <class Pass> void run_pass(int nfrom, int nto, Pass &pass);
   void after_passes(double power);
   bool begin_compute();
-  void end_compute();
+  void end_compute()
+  {
+    if (compressed) fix_bond_history->uncompress_history();
+  }
   int compressed;    // this step's history is compressed to this style's bonds (hybrid)
   template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
   void eval(int nfrom, int nto, Pass &pass);

@@ -209,11 +209,6 @@ void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
    breaks in a minimization are irreversible, but on no path the masses take
 ------------------------------------------------------------------------- */
 
-void CementBreaks::start_minimize()
-{
-  nbroken_before_minimize = count[1] + count[2] + count[3] + count[4];
-}
-
 void CementBreaks::end_minimize()
 {
   const double mine = count[1] + count[2] + count[3] + count[4] - nbroken_before_minimize;

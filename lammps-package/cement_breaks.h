@@ -57,7 +57,7 @@ class CementBreaks : protected Pointers {
   void add_record_fix();    // once the box exists (for the dumps defined before the run)
   void break_bond(int lo, int hi, int type, int from_zone);    // tag[lo] < tag[hi]
   // the breaks of a minimization: counted from its init, warned about at its end
-  void start_minimize();
+  void start_minimize() { nbroken_before_minimize = count[1] + count[2] + count[3] + count[4]; }
   void end_minimize();
 
   // The counts (summed over all processors) and the records not yet released (gathered) as the

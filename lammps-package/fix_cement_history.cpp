@@ -77,16 +77,6 @@ void FixCementHistory::post_run()
 }
 
 /* ----------------------------------------------------------------------
-   the set report: the bonds set by the set-up's force computation,
-   reported after it (all processors)
-------------------------------------------------------------------------- */
-
-void FixCementHistory::setup(int)
-{
-  if (set_report) set_report->report("set-up");
-}
-
-/* ----------------------------------------------------------------------
    FixBondHistory's stored_flag, then the breaks' restart values (summed and
    gathered over all processors: Modify::write_restart() calls this on every
    processor, Bond::write_restart() runs on processor 0 only)
@@ -316,14 +306,6 @@ void FixCementHistory::update_wd_section()
   MPI_Allreduce(&nmax, &max_bonds, 1, MPI_INT, MPI_MAX, world);
   MPI_Allreduce(&n, &nwritten, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   wd_section = (max_bonds + BONDS_PER_SECTION - 1) / BONDS_PER_SECTION;
-}
-
-/* ---------------------------------------------------------------------- */
-
-int FixCementHistory::bonds_in_section(int mth) const
-{
-  // property/atom needs a column at least
-  return MAX(1, MIN(BONDS_PER_SECTION, max_bonds - mth * BONDS_PER_SECTION));
 }
 
 /* ----------------------------------------------------------------------

@@ -101,7 +101,11 @@ class FixCementHistory : public FixBondHistory {
     if (prepare_bondlist) prepare_bondlist(prepare_bondlist_arg);
     FixBondHistory::post_neighbor();
   }
-  void setup(int) override;
+  // the set report: the bonds set by the set-up's force computation, reported after it
+  void setup(int) override
+  {
+    if (set_report) set_report->report("set-up");
+  }
   void min_setup(int vflag) override { setup(vflag); }
   void post_run() override;
   void write_restart(FILE *) override;
@@ -146,7 +150,10 @@ class FixCementHistory : public FixBondHistory {
   bigint nwritten = 0;   // bonds written
   std::vector<std::vector<char>> given;    // import: per owned atom and slot, set by some row
   bool written_here(int i, int m);
-  int bonds_in_section(int mth) const;
+  int bonds_in_section(int mth) const    // property/atom needs a column at least
+  {
+    return MAX(1, MIN(BONDS_PER_SECTION, max_bonds - mth * BONDS_PER_SECTION));
+  }
   static void import_rows(int, char *, void *);
 };
 
