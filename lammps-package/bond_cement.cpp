@@ -1192,7 +1192,7 @@ void *BondCement::extract(const char *str, int &dim)
   dim = 1;
   // per bond type: the damping along the bond while bonded (for fix dt/advisor)
   if (strcmp(str, "gamma") == 0) return (void *) gamma_of.data();
-  // the last set report's figures (cement_set_report.h)
+  // the last set report's figures (CementSetReport::last, fix_cement_history.h)
   if (strcmp(str, "set_check") == 0) return (void *) set_report.last;
   return nullptr;
 }
