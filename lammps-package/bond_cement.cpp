@@ -17,7 +17,6 @@
 
 #include "cement_compat.h"
 #include "cement_state.h"
-#include "fix_cement_break_records.h"
 #include "range_checks.h"
 
 #include "atom.h"
