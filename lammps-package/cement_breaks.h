@@ -53,19 +53,11 @@ class CementBreaks : protected Pointers {
   void set_special_update(int flag);
   void write_restart_settings(FILE *);
   void read_restart_settings(FILE *);
-
-  // the fixes they need, made or found, and still there (a user's unfix is an error)
   void init();
-  // once the box exists: the record fix (so that it exists for dumps defined before the run)
-  void add_record_fix();
-
-  // bond lo-hi (tag[lo] < tag[hi]) of this type breaks, from zone `from_zone`: type 0 in the
-  // owned copies of lo and hi, counted and recorded once over all processors
-  void break_bond(int lo, int hi, int type, int from_zone);
-
-  // the breaks of a minimization: counted from its init, warned about at its end (they are
-  // irreversible, but a minimization is no path the masses take)
-  void start_minimize();
+  void add_record_fix();    // once the box exists (for the dumps defined before the run)
+  void break_bond(int lo, int hi, int type, int from_zone);    // tag[lo] < tag[hi]
+  // the breaks of a minimization: counted from its init, warned about at its end
+  void start_minimize() { nbroken_before_minimize = count[1] + count[2] + count[3] + count[4]; }
   void end_minimize();
 
   // The counts (summed over all processors) and the records not yet released (gathered) as the
