@@ -185,11 +185,12 @@ set_tests_properties(docs.extractor PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # ---- the KOKKOS forms (/kk) against the plain styles ----------------------------------------------
 # with the LAMMPS of tools/setup.sh --kokkos (build/lammps-intree-kokkos.env, never made by the two
 # README commands): setup.sh installs the package as it is now into that tree and rebuilds what
-# changed, then tests/kokkos/compare_kk.py runs a bar pulled apart with each plain style and its
-# /kk form (newton_bond on and off, 1 and 2 threads of the OpenMP back-end). Skipped (77) where
+# changed, then tests/kokkos/compare_kk.py runs a bar pulled apart with each plain bond style and its
+# /kk form, a block of pressed masses with pair_style bumper and bumper/kk (newton on and off, 1
+# and 2 threads of the OpenMP back-end). Skipped (77) where
 # that build was never made; tools/check-gpu.sh runs them (label kokkos) with the CUDA back-end.
 # Against LAMMPS 4Jul2026 only (setup.sh's KOKKOS build is of that version).
-foreach(_kk_style viscoelastic cement)
+foreach(_kk_style viscoelastic cement bumper)
   if(NOT CEMENT_LAMMPS_VERSION EQUAL 20260704)
     break()
   endif()
@@ -200,6 +201,11 @@ foreach(_kk_style viscoelastic cement)
   set_tests_properties(kokkos.${_kk_style} PROPERTIES LABELS kokkos TIMEOUT 3600 SKIP_RETURN_CODE 77
     PROCESSORS 2 RESOURCE_LOCK kokkos_build)
 endforeach()
+# the kernel functions the /kk styles call, compiled as CUDA device code by nvcc (compile only, no
+# GPU needed; skipped where there is no nvcc)
+add_test(NAME cuda.kernels_nvcc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cuda/check_kernels_nvcc.sh
+  ${CMAKE_CURRENT_BINARY_DIR}/cuda)
+set_tests_properties(cuda.kernels_nvcc PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # ---- benchmark smoke run ----------------------------------------------------------------
 # tools/run-benchmarks.sh --quick: the benchmark inputs run on tiny sizes and their logs are parsed

@@ -25,6 +25,7 @@
 #define CEMENT_KERNEL_BUMPER_H
 
 #include "ground_contact.h"
+#include "kernel_function.h"
 
 #include <cmath>
 #include <limits>
@@ -38,7 +39,7 @@ struct Bumper {
 };
 
 // Elastic energy at distance r.
-inline double bumper_energy(const Bumper &p, double r)
+CEMENT_KERNEL_FUNCTION double bumper_energy(const Bumper &p, double r)
 {
   if (r >= p.L) return 0.0;
   const double d = p.L - r;
@@ -46,7 +47,7 @@ inline double bumper_energy(const Bumper &p, double r)
 }
 
 // The elastic and damped force before the clamp (may be negative).
-inline double bumper_force_unclamped(const Bumper &p, double r, double vn)
+CEMENT_KERNEL_FUNCTION double bumper_force_unclamped(const Bumper &p, double r, double vn)
 {
   if (r >= p.L) return 0.0;
   return p.k * (p.L - r) - p.gamma * vn;
@@ -54,7 +55,7 @@ inline double bumper_force_unclamped(const Bumper &p, double r, double vn)
 
 // Scalar force along the line of centres (positive = repulsive) at distance r with normal
 // speed vn (positive = separating); never negative.
-inline double bumper_force(const Bumper &p, double r, double vn)
+CEMENT_KERNEL_FUNCTION double bumper_force(const Bumper &p, double r, double vn)
 {
   const double f = bumper_force_unclamped(p, r, vn);
   return f > 0.0 ? f : 0.0;
@@ -85,7 +86,7 @@ inline double bumper_compute(const Bumper &p, const double dx[3], const double d
 // while the bumper pushes; once the clamp holds the force at 0 (separating faster than
 // k (L - r) / gamma) the elastic energy left, k (L - r) v_n per unit time, is lost instead --
 // not gamma v_n^2, which would count more than the force ever took.
-inline double bumper_pair(const Bumper &p, double rsq, double dxdv, double &fpair,
+CEMENT_KERNEL_FUNCTION double bumper_pair(const Bumper &p, double rsq, double dxdv, double &fpair,
                           double *pdamp = nullptr)
 {
   const double r = std::sqrt(rsq);
@@ -105,7 +106,7 @@ inline double bumper_pair(const Bumper &p, double rsq, double dxdv, double &fpai
 // The undamped law (gamma = 0) for a pair style's inner loop: what bumper_pair() gives with
 // dxdv = 0, in fewer operations (no normal speed, one division), as harmonic/cut does it. The
 // caller has checked rsq < L^2; the clamp guards the rounding at r = L, r = 0 gives no force.
-inline double bumper_pair_elastic(double k, double L, double rsq, double &fpair)
+CEMENT_KERNEL_FUNCTION double bumper_pair_elastic(double k, double L, double rsq, double &fpair)
 {
   const double r = std::sqrt(rsq);
   const double d = L - r;

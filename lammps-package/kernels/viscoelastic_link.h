@@ -23,6 +23,8 @@
 #ifndef CEMENT_KERNEL_VISCOELASTIC_LINK_H
 #define CEMENT_KERNEL_VISCOELASTIC_LINK_H
 
+#include "kernel_function.h"
+
 #include <cmath>
 
 namespace CementKernel {
@@ -34,7 +36,7 @@ struct ViscoelasticLink {
 };
 
 // Elastic energy at distance r.
-inline double link_energy(const ViscoelasticLink &p, double r)
+CEMENT_KERNEL_FUNCTION double link_energy(const ViscoelasticLink &p, double r)
 {
   const double dr = r - p.r0;
   return 0.5 * p.k * dr * dr;
@@ -42,7 +44,7 @@ inline double link_energy(const ViscoelasticLink &p, double r)
 
 // Scalar force along the link at distance r, with radial speed vr = dv . u
 // (positive = repulsive, i.e. pushing i away from j).
-inline double link_force(const ViscoelasticLink &p, double r, double vr)
+CEMENT_KERNEL_FUNCTION double link_force(const ViscoelasticLink &p, double r, double vr)
 {
   return -p.k * (r - p.r0) - p.gamma * vr;
 }
@@ -52,7 +54,7 @@ inline double link_force(const ViscoelasticLink &p, double r, double vr)
 // direction is undefined at r = 0 and the force is 0 there (as bond_style harmonic does).
 // pdamp (optional) receives the power the dashpot takes out of the pair, -F_damp,i . dv >= 0:
 // gamma |dv|^2 for r0 = 0 (isotropic), gamma (dv . u)^2 along the link for r0 > 0.
-inline double link_compute(const ViscoelasticLink &p, const double dx[3], const double dv[3],
+CEMENT_KERNEL_FUNCTION double link_compute(const ViscoelasticLink &p, const double dx[3], const double dv[3],
                            double fi[3], double *pdamp = nullptr)
 {
   const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
@@ -82,7 +84,7 @@ inline double link_compute(const ViscoelasticLink &p, const double dx[3], const 
 // bonds (the column: 1023 links, 135 cement bonds). Bit for bit the force and energy of
 // link_compute() with gamma = 0 (the same operations in the same order: (-k (r - r0)) / r as a
 // product with 1 / r), so that a scene gives the same trajectory on either path (tested).
-inline void link_spring(const ViscoelasticLink &p, const double dx[3], double fi[3],
+CEMENT_KERNEL_FUNCTION void link_spring(const ViscoelasticLink &p, const double dx[3], double fi[3],
                         double *energy = nullptr)
 {
   const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];

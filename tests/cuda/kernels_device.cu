@@ -1,0 +1,48 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   The kernel functions the /kk styles call on a Kokkos device, compiled
+   as CUDA device code (tests/cuda/check_kernels_nvcc.sh: compiled, not
+   run; no GPU needed): each is called from a __global__ function, so that
+   nvcc refuses the file if one of them, or anything it calls, lacks its
+   __host__ __device__ mark (kernels/kernel_function.h).
+------------------------------------------------------------------------- */
+
+#include "bumper.h"
+#include "viscoelastic_link.h"
+
+using namespace CementKernel;
+
+// pair_style bumper/kk (KOKKOS/pair_bumper_kokkos.cpp)
+__global__ void bumper_kernels(const double *in, double *out)
+{
+  const Bumper p{in[0], in[1], in[2]};
+  double fpair = 0.0, pdamp = 0.0;
+  out[0] = bumper_pair(p, in[3], in[4], fpair, &pdamp);
+  out[1] = fpair;
+  out[2] = pdamp;
+  out[3] = bumper_pair_elastic(p.k, p.L, in[3], fpair);
+  out[4] = fpair;
+  out[5] = bumper_energy(p, in[5]) + bumper_force(p, in[5], in[4]) +
+      bumper_force_unclamped(p, in[5], in[4]);
+}
+
+// bond_style viscoelastic/kk (KOKKOS/bond_viscoelastic_kokkos.cpp)
+__global__ void viscoelastic_kernels(const double *in, double *out)
+{
+  const ViscoelasticLink p{in[0], in[1], in[2]};
+  const double dx[3] = {in[3], in[4], in[5]}, dv[3] = {in[6], in[7], in[8]};
+  double fi[3], pdamp = 0.0, energy = 0.0;
+  out[0] = link_compute(p, dx, dv, fi, &pdamp);
+  out[1] = fi[0] + fi[1] + fi[2] + pdamp;
+  link_spring(p, dx, fi, &energy);
+  out[2] = fi[0] + fi[1] + fi[2] + energy;
+  out[3] = link_energy(p, in[9]) + link_force(p, in[9], in[10]);
+}
