@@ -42,7 +42,8 @@ namespace {
    which a bond never tallies
 ------------------------------------------------------------------------- */
 
-template <class DeviceType, int NEWTON_BOND, int EVFLAG, int DAMPED> struct BondCementKokkosLoop {
+template <class DeviceType, int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED>
+struct BondCementKokkosLoop {
   typedef DeviceType device_type;
   typedef EV_FLOAT value_type;
   typedef BondCementKokkos<DeviceType> Style;
@@ -162,16 +163,19 @@ template <class DeviceType, int NEWTON_BOND, int EVFLAG, int DAMPED> struct Bond
   KOKKOS_INLINE_FUNCTION void add_forces(int i1, int i2, double delx, double dely, double delz,
                                          double fbond, double ebond, EV_FLOAT &ev) const
   {
+    auto v_f = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(w.dup_f),
+                                 decltype(w.ndup_f)>::get(w.dup_f, w.ndup_f);
+    auto a_f = v_f.template access<AtomicDup_v<NEIGHFLAG, DeviceType>>();
     const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
     if (NEWTON_BOND || i1 < w.nlocal) {
-      w.f(i1, 0) += fx;
-      w.f(i1, 1) += fy;
-      w.f(i1, 2) += fz;
+      a_f(i1, 0) += fx;
+      a_f(i1, 1) += fy;
+      a_f(i1, 2) += fz;
     }
     if (NEWTON_BOND || i2 < w.nlocal) {
-      w.f(i2, 0) -= fx;
-      w.f(i2, 1) -= fy;
-      w.f(i2, 2) -= fz;
+      a_f(i2, 0) -= fx;
+      a_f(i2, 1) -= fy;
+      a_f(i2, 2) -= fz;
     }
     if (!EVFLAG) return;
     if (w.eflag_either) {
@@ -338,14 +342,21 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
   views.vflag_global = vflag_global;
   views.vflag_atom = vflag_atom;
 
-  double power;
-  const int nb = force->newton_bond;
-  if (evflag) {
-    if (nb) power = any_damped ? launch<1, 1, 1>(nbondlist) : launch<1, 1, 0>(nbondlist);
-    else power = any_damped ? launch<0, 1, 1>(nbondlist) : launch<0, 1, 0>(nbondlist);
-  } else {
-    if (nb) power = any_damped ? launch<1, 0, 1>(nbondlist) : launch<1, 0, 0>(nbondlist);
-    else power = any_damped ? launch<0, 0, 1>(nbondlist) : launch<0, 0, 0>(nbondlist);
+  // a bond list is not a neighbour list, but its forces need the same care: HALF (one thread)
+  // adds them directly, HALFTHREAD into a copy per thread (OpenMP) or atomically (a GPU)
+  const int neighflag = (lmp->kokkos->neighflag == HALF) ? HALF : HALFTHREAD;
+  const bool need_dup = (neighflag == HALFTHREAD) &&
+      std::is_same_v<NeedDup_v<HALFTHREAD, DeviceType>, KKScatterDuplicated>;
+  if (need_dup)
+    views.dup_f = Kokkos::Experimental::create_scatter_view<KKScatterSum, KKScatterDuplicated>(views.f);
+  else
+    views.ndup_f =
+        Kokkos::Experimental::create_scatter_view<KKScatterSum, KKScatterNonDuplicated>(views.f);
+  const double power = (neighflag == HALF) ? launch_newton<HALF>(nbondlist)
+                                           : launch_newton<HALFTHREAD>(nbondlist);
+  if (need_dup) {
+    Kokkos::Experimental::contribute(views.f, views.dup_f);
+    views.dup_f = {};
   }
 
   if (eflag_atom) {
@@ -384,10 +395,24 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
 /* ---------------------------------------------------------------------- */
 
 template <class DeviceType>
-template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+template <int NEIGHFLAG>
+double BondCementKokkos<DeviceType>::launch_newton(int nbondlist)
+{
+  if (evflag) {
+    if (force->newton_bond)
+      return any_damped ? launch<NEIGHFLAG, 1, 1, 1>(nbondlist) : launch<NEIGHFLAG, 1, 1, 0>(nbondlist);
+    return any_damped ? launch<NEIGHFLAG, 0, 1, 1>(nbondlist) : launch<NEIGHFLAG, 0, 1, 0>(nbondlist);
+  }
+  if (force->newton_bond)
+    return any_damped ? launch<NEIGHFLAG, 1, 0, 1>(nbondlist) : launch<NEIGHFLAG, 1, 0, 0>(nbondlist);
+  return any_damped ? launch<NEIGHFLAG, 0, 0, 1>(nbondlist) : launch<NEIGHFLAG, 0, 0, 0>(nbondlist);
+}
+
+template <class DeviceType>
+template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED>
 double BondCementKokkos<DeviceType>::launch(int nbondlist)
 {
-  BondCementKokkosLoop<DeviceType, NEWTON_BOND, EVFLAG, DAMPED> loop{views};
+  BondCementKokkosLoop<DeviceType, NEIGHFLAG, NEWTON_BOND, EVFLAG, DAMPED> loop{views};
   typedef Kokkos::RangePolicy<DeviceType> Policy;
   if (!EVFLAG && !DAMPED) {
     Kokkos::parallel_for(Policy(0, nbondlist), loop);

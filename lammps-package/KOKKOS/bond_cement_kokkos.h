@@ -72,9 +72,16 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   struct Views {
     typename AT::t_kkfloat_1d_3_lr_randomread x;
     typename AT::t_kkfloat_1d_3_randomread v;
-    Kokkos::View<KK_ACC_FLOAT *[3], DAT::t_kkacc_1d_3::array_layout,
-                 typename KKDevice<DeviceType>::value, Kokkos::MemoryTraits<Kokkos::Atomic>>
-        f;
+    // the forces, through a scatter view as LAMMPS's KOKKOS pair styles add them: one copy per
+    // thread on the OpenMP back-end with several threads (dup_f, summed after the loop), atomic
+    // additions on a GPU and plain ones on one thread (ndup_f)
+    typename AT::t_kkacc_1d_3 f;
+    KKScatterView<KK_ACC_FLOAT *[3], typename DAT::t_kkacc_1d_3::array_layout,
+                  typename KKDevice<DeviceType>::value, KKScatterSum, KKScatterDuplicated>
+        dup_f;
+    KKScatterView<KK_ACC_FLOAT *[3], typename DAT::t_kkacc_1d_3::array_layout,
+                  typename KKDevice<DeviceType>::value, KKScatterSum, KKScatterNonDuplicated>
+        ndup_f;
     typename AT::t_int_2d_lr bondlist;
     DeviceView<unsigned char *> state;
     DeviceView<FastBond *> fast;
@@ -122,7 +129,8 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   void views_to_device(int nbondlist);
   void views_to_host(int nbondlist);
   int gather_changes(int nbondlist);
-  template <int NEWTON_BOND, int EVFLAG, int DAMPED> double launch(int nbondlist);
+  template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED> double launch(int nbondlist);
+  template <int NEIGHFLAG> double launch_newton(int nbondlist);
 };
 
 }    // namespace LAMMPS_NS

@@ -28,7 +28,8 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 template <class DeviceType>
-BondViscoelasticKokkos<DeviceType>::BondViscoelasticKokkos(LAMMPS *lmp) : BondViscoelastic(lmp)
+BondViscoelasticKokkos<DeviceType>::BondViscoelasticKokkos(LAMMPS *lmp) :
+    BondViscoelastic(lmp), neighflag(HALF), need_dup(0)
 {
   kokkosable = 1;
   suffix_flag |= Suffix::KOKKOS;
@@ -113,17 +114,20 @@ template <class DeviceType> void BondViscoelasticKokkos<DeviceType>::compute(int
   const int nbondlist = neighborKK->nbondlist;
   nlocal = atom->nlocal;
 
+  // a bond list is not a neighbour list, but its forces need the same care: HALF (one thread)
+  // adds them directly, HALFTHREAD into a copy per thread (OpenMP) or atomically (a GPU)
+  neighflag = (lmp->kokkos->neighflag == HALF) ? HALF : HALFTHREAD;
+  need_dup = (neighflag == HALFTHREAD) &&
+      std::is_same_v<NeedDup_v<HALFTHREAD, DeviceType>, KKScatterDuplicated>;
+  if (need_dup) dup_f = Kokkos::Experimental::create_scatter_view<KKScatterSum, KKScatterDuplicated>(f);
+  else ndup_f = Kokkos::Experimental::create_scatter_view<KKScatterSum, KKScatterNonDuplicated>(f);
+
   copymode = 1;
-  double power;
-  const int nb = force->newton_bond;
-  if (evflag) {
-    if (nb) power = damped ? launch<1, 1, 1>(nbondlist) : launch<1, 1, 0>(nbondlist);
-    else power = damped ? launch<0, 1, 1>(nbondlist) : launch<0, 1, 0>(nbondlist);
-  } else {
-    if (nb) power = damped ? launch<1, 0, 1>(nbondlist) : launch<1, 0, 0>(nbondlist);
-    else power = damped ? launch<0, 0, 1>(nbondlist) : launch<0, 0, 0>(nbondlist);
-  }
+  const double power = (neighflag == HALF) ? launch_newton<HALF>(nbondlist, damped)
+                                           : launch_newton<HALFTHREAD>(nbondlist, damped);
+  if (need_dup) Kokkos::Experimental::contribute(f, dup_f);
   copymode = 0;
+  if (need_dup) dup_f = {};
 
   if (eflag_atom) {
     k_eatom.template modify<DeviceType>();
@@ -143,10 +147,25 @@ template <class DeviceType> void BondViscoelasticKokkos<DeviceType>::compute(int
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
-template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+template <int NEIGHFLAG>
+double BondViscoelasticKokkos<DeviceType>::launch_newton(int nbondlist, bool damped)
+{
+  if (evflag) {
+    if (force->newton_bond)
+      return damped ? launch<NEIGHFLAG, 1, 1, 1>(nbondlist) : launch<NEIGHFLAG, 1, 1, 0>(nbondlist);
+    return damped ? launch<NEIGHFLAG, 0, 1, 1>(nbondlist) : launch<NEIGHFLAG, 0, 1, 0>(nbondlist);
+  }
+  if (force->newton_bond)
+    return damped ? launch<NEIGHFLAG, 1, 0, 1>(nbondlist) : launch<NEIGHFLAG, 1, 0, 0>(nbondlist);
+  return damped ? launch<NEIGHFLAG, 0, 0, 1>(nbondlist) : launch<NEIGHFLAG, 0, 0, 0>(nbondlist);
+}
+
+template <class DeviceType>
+template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED>
 double BondViscoelasticKokkos<DeviceType>::launch(int nbondlist)
 {
-  typedef Kokkos::RangePolicy<DeviceType, TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED>>
+  typedef Kokkos::RangePolicy<DeviceType,
+                              TagBondViscoelasticCompute<NEIGHFLAG, NEWTON_BOND, EVFLAG, DAMPED>>
       Policy;
   if (!EVFLAG && !DAMPED) {
     Kokkos::parallel_for(Policy(0, nbondlist), *this);
@@ -165,10 +184,14 @@ double BondViscoelasticKokkos<DeviceType>::launch(int nbondlist)
 /* ---------------------------------------------------------------------- */
 
 template <class DeviceType>
-template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED>
 KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::operator()(
-    TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED>, const int &n, EV_FLOAT &ev) const
+    TagBondViscoelasticCompute<NEIGHFLAG, NEWTON_BOND, EVFLAG, DAMPED>, const int &n,
+    EV_FLOAT &ev) const
 {
+  auto v_f = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(dup_f),
+                               decltype(ndup_f)>::get(dup_f, ndup_f);
+  auto a_f = v_f.template access<AtomicDup_v<NEIGHFLAG, DeviceType>>();
   const int i1 = bondlist(n, 0), i2 = bondlist(n, 1), type = bondlist(n, 2);
   const CementKernel::ViscoelasticLink law{d_k[type], d_r0[type], d_gamma[type]};
   double dx[3], fi[3], ebond = 0.0;
@@ -187,14 +210,14 @@ KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::operator()(
   }
 
   if (NEWTON_BOND || i1 < nlocal) {
-    f(i1, 0) += fi[0];
-    f(i1, 1) += fi[1];
-    f(i1, 2) += fi[2];
+    a_f(i1, 0) += fi[0];
+    a_f(i1, 1) += fi[1];
+    a_f(i1, 2) += fi[2];
   }
   if (NEWTON_BOND || i2 < nlocal) {
-    f(i2, 0) -= fi[0];
-    f(i2, 1) -= fi[1];
-    f(i2, 2) -= fi[2];
+    a_f(i2, 0) -= fi[0];
+    a_f(i2, 1) -= fi[1];
+    a_f(i2, 2) -= fi[2];
   }
 
   if (EVFLAG) ev_tally_xyz<NEWTON_BOND>(ev, i1, i2, eflag_either ? ebond : 0.0, fi, dx);
@@ -203,9 +226,9 @@ KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::operator()(
 /* ---------------------------------------------------------------------- */
 
 template <class DeviceType>
-template <int NEWTON_BOND, int EVFLAG, int DAMPED>
+template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED>
 KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::operator()(
-    TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED> tag, const int &n) const
+    TagBondViscoelasticCompute<NEIGHFLAG, NEWTON_BOND, EVFLAG, DAMPED> tag, const int &n) const
 {
   EV_FLOAT ev;
   this->operator()(tag, n, ev);

@@ -25,10 +25,14 @@ BondStyle(viscoelastic/kk/host,BondViscoelasticKokkos<LMPHostType>);
 
 namespace LAMMPS_NS {
 
-template <int NEWTON_BOND, int EVFLAG, int DAMPED> struct TagBondViscoelasticCompute {};
+template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED> struct TagBondViscoelasticCompute {};
 
 // bond_style viscoelastic on a Kokkos device, as LAMMPS's bond_style harmonic/kk: one bond per
-// work item, the forces added atomically, the energy, virial and the dashpots' power reduced.
+// work item, the energy, virial and the dashpots' power reduced; the forces added as LAMMPS's
+// KOKKOS pair styles add them (a scatter view): into one copy of the force array per thread on
+// the OpenMP back-end with more than one thread (summed after the loop), atomically on a GPU,
+// directly on one thread (harmonic/kk adds them atomically everywhere, which costs it a factor 4
+// to 7 against harmonic/omp on a CPU: doc/accelerated.md).
 // The law is the plain style's (kernels/viscoelastic_link.h), so that a bond gives the same force
 // bit for bit; the coefficients are checked on the host (BondViscoelastic) and copied to the
 // device at every init (fix adapt changes them through reinit()).
@@ -45,12 +49,13 @@ template <class DeviceType> class BondViscoelasticKokkos : public BondViscoelast
   void compute(int, int) override;
   void init_style() override;
 
-  template <int NEWTON_BOND, int EVFLAG, int DAMPED>
-  KOKKOS_INLINE_FUNCTION void operator()(TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED>,
-                                         const int &, EV_FLOAT &) const;
-  template <int NEWTON_BOND, int EVFLAG, int DAMPED>
-  KOKKOS_INLINE_FUNCTION void operator()(TagBondViscoelasticCompute<NEWTON_BOND, EVFLAG, DAMPED>,
-                                         const int &) const;
+  template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED>
+  KOKKOS_INLINE_FUNCTION void
+  operator()(TagBondViscoelasticCompute<NEIGHFLAG, NEWTON_BOND, EVFLAG, DAMPED>, const int &,
+             EV_FLOAT &) const;
+  template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED>
+  KOKKOS_INLINE_FUNCTION void
+  operator()(TagBondViscoelasticCompute<NEIGHFLAG, NEWTON_BOND, EVFLAG, DAMPED>, const int &) const;
 
   // Bond::ev_tally_xyz() on the device: the isotropic damping of a zero-length link is not central
   template <int NEWTON_BOND>
@@ -66,12 +71,19 @@ template <class DeviceType> class BondViscoelasticKokkos : public BondViscoelast
 
   typename AT::t_kkfloat_1d_3_lr_randomread x;
   typename AT::t_kkfloat_1d_3_randomread v;
-  typename Kokkos::View<KK_ACC_FLOAT *[3], DAT::t_kkacc_1d_3::array_layout,
-                        typename KKDevice<DeviceType>::value, Kokkos::MemoryTraits<Kokkos::Atomic>>
-      f;
+  typename AT::t_kkacc_1d_3 f;
   typename AT::t_int_2d_lr bondlist;
 
   typedef typename KKDevice<DeviceType>::value KKDeviceType;
+  // the forces' scatter view: duplicated (OpenMP, several threads) or not (one thread: plain
+  // additions; a GPU: atomic ones)
+  int neighflag, need_dup;
+  KKScatterView<KK_ACC_FLOAT *[3], typename DAT::t_kkacc_1d_3::array_layout, KKDeviceType,
+                KKScatterSum, KKScatterDuplicated>
+      dup_f;
+  KKScatterView<KK_ACC_FLOAT *[3], typename DAT::t_kkacc_1d_3::array_layout, KKDeviceType,
+                KKScatterSum, KKScatterNonDuplicated>
+      ndup_f;
   TransformView<KK_ACC_FLOAT *, double *, Kokkos::LayoutRight, KKDeviceType> k_eatom;
   TransformView<KK_ACC_FLOAT *[6], double *[6], LMPDeviceLayout, KKDeviceType> k_vatom;
   Kokkos::View<KK_ACC_FLOAT *, Kokkos::LayoutRight, KKDeviceType, Kokkos::MemoryTraits<Kokkos::Atomic>>
@@ -84,7 +96,8 @@ template <class DeviceType> class BondViscoelasticKokkos : public BondViscoelast
   DAT::tdual_kkfloat_1d k_k, k_r0, k_gamma;
   typename AT::t_kkfloat_1d d_k, d_r0, d_gamma;
 
-  template <int NEWTON_BOND, int EVFLAG, int DAMPED> double launch(int nbondlist);
+  template <int NEIGHFLAG, int NEWTON_BOND, int EVFLAG, int DAMPED> double launch(int nbondlist);
+  template <int NEIGHFLAG> double launch_newton(int nbondlist, bool damped);
 };
 
 }    // namespace LAMMPS_NS

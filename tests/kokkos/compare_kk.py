@@ -6,17 +6,21 @@ Usage: compare_kk.py BUILD STYLE [--threads 1,2] [--steps N] [--keep]
 
 BUILD is the plugin's build folder, where build/lammps-intree-kokkos.env (LMP_KOKKOS) is written by
 `tools/setup.sh --kokkos`; without it the test reports itself skipped (exit 77). STYLE is
-`viscoelastic` or `cement`. One scene, a 10 x 2 x 2 bar of unit masses pulled apart at its ends,
-runs in the same LAMMPS with the plain style and with `-k on t N -sf kk`, newton_bond on and off,
+`viscoelastic`, `cement` or `bumper`. One scene, for the bonds a 10 x 2 x 2 bar of unit masses
+pulled apart at its ends, for the bumpers a periodic 6 x 6 x 6 block of unit masses pressed
+together (each mass within the threshold of its six neighbours, two types, damped and undamped
+type pairs, a bonded corner whose pairs special_bonds masks), runs in the same LAMMPS with the
+plain style and with `-k on t N -sf kk`, newton (bond or pair) on and off,
 N threads of the KOKKOS back-end (OpenMP; Debian's Kokkos has no Serial back-end, so "Serial" is
 OpenMP with 1 thread). Each run dumps every atom's force and the bond energy, pressure and
-dissipation ledger at every step; over the first 1000 steps they must agree to 1e-12 of the
+dissipation ledger (compute cement/dissipated, the pair styles' part too) at every step; over the first 1000 steps they must agree to 1e-12 of the
 step's largest force (thermo columns: of the column's largest value over the run, the pressure
 passing through 0). The runs are free: with 2 threads the forces are summed in another order and
 the trajectories drift apart by rounding, which the breaks amplify (after step 1000 the largest
 difference is printed, not checked). For cement, the bar's middle breaks: the break records
 (step, atoms, zone) must be the same, row for row, over the whole pull, and the positions of the
-breaks agree to 1e-9.
+breaks agree to 1e-9. For bumper, the refusals of bumper/kk (friction, a full neighbour list)
+are checked too.
 """
 import argparse
 import os
@@ -35,6 +39,12 @@ bond_coeff 2 200 0.0 0.2"""
 CEMENT = """bond_style cement store/local brk 1
 bond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative gamma 0.5
 bond_coeff 2 zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5"""
+BUMPER = """pair_style bumper 1.2
+pair_coeff 1 1 500 1.05 0.5
+pair_coeff 2 2 300 1.1 0.0
+pair_coeff 1 2 400 1.08 0.2"""
+# refused by bumper/kk (PairBumperKokkos::init_style())
+BUMPER_FRICTION = BUMPER + " kt 300 mu_s 0.5 mu_d 0.4"
 # refused by cement/kk (BondCementKokkos::init_style())
 CEMENT_HYBRID = """bond_style hybrid cement store/local brk 1 viscoelastic
 bond_coeff 1 viscoelastic 500 1.0 0.5
@@ -78,6 +88,32 @@ def bar(newton, style, steps, out):
     return "\n".join(s) + "\n"
 
 
+def block(newton, style, steps, out):
+    """Masses on a unit cubic lattice in a periodic box, bumpers of threshold 1.05-1.1: each
+    pushes its six neighbours; type 2 in one half, a bonded corner of type 1 (its bonded pairs'
+    bumpers masked by special_bonds), displaced and moving at random (loop geom: the same
+    velocities whatever the order of the atoms)."""
+    s = [f"newton {newton}", "units si", "atom_style bond", "atom_modify map array",
+         "boundary p p p", "comm_modify vel yes", "lattice sc 1.0",
+         "region box block 0 6 0 6 0 6",
+         "create_box 2 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 12",
+         "create_atoms 1 box", "region half block 3 6 INF INF INF INF",
+         "set region half type 2", "mass * 1.0", style,
+         "bond_style viscoelastic", "bond_coeff 1 500 1.0 0.5",
+         "special_bonds lj/coul 0 1 1",
+         "region corner block -0.1 2.1 -0.1 2.1 -0.1 2.1 units box", "group corner region corner",
+         "create_bonds many corner corner 1 0.99 1.01",
+         "displace_atoms all random 0.02 0.02 0.02 1234 units box",
+         "velocity all create 1e20 4928 loop geom",
+         "fix 1 all nve", "timestep 1e-3", "neighbor 0.3 bin",
+         "compute d all cement/dissipated",
+         "thermo_style custom step epair ebond press c_d c_d[3]",
+         "thermo_modify format float %.17g", "thermo 1",
+         f"dump f all custom 1 {out}/forces.dump id fx fy fz",
+         "dump_modify f sort id format float %.17g", f"run {steps} post no"]
+    return "\n".join(s) + "\n"
+
+
 def read_forces(path):
     """{step: {id: (fx, fy, fz)}}"""
     steps, step, lines = {}, None, open(path).read().split("\n")
@@ -99,11 +135,12 @@ def read_forces(path):
 
 
 def read_thermo(path):
-    """the rows of the run's thermo block: step ebond press c_d nb"""
+    """the rows of the run's thermo block: step ebond press c_d nb (bonds), step epair ebond
+    press c_d c_d[3] (bumpers)"""
     rows, on = [], False
     for line in open(path):
         w = line.split()
-        if w[:2] == ["Step", "E_bond"]:
+        if w[:1] == ["Step"]:
             on = True
             continue
         if on:
@@ -200,9 +237,10 @@ def compare(a, b, style, what):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build")
-    ap.add_argument("style", choices=["viscoelastic", "cement"])
+    ap.add_argument("style", choices=["viscoelastic", "cement", "bumper"])
     ap.add_argument("--threads", default="1,2")
-    ap.add_argument("--steps", type=int, default=0, help="default: 300 (viscoelastic), 1500 (cement)")
+    ap.add_argument("--steps", type=int, default=0,
+                    help="default: 300 (viscoelastic), 1500 (cement), 1000 (bumper)")
     ap.add_argument("--keep", action="store_true", help="keep the runs' folders")
     o = ap.parse_args()
     envfile = os.path.join(o.build, "lammps-intree-kokkos.env")
@@ -215,10 +253,12 @@ def main():
             lmp = line.split("=", 1)[1].strip().strip('"')
     if not lmp or not os.access(lmp, os.X_OK):
         sys.exit(f"FAIL: {envfile} names no runnable LMP_KOKKOS")
-    steps = o.steps or (300 if o.style == "viscoelastic" else 1500)
+    steps = o.steps or {"viscoelastic": 300, "cement": 1500, "bumper": 1000}[o.style]
     # (not under bond_style hybrid/kk: its sub-styles must all be /kk ones with viscoelastic's
     # partial_flag, and of LAMMPS's only quartic/kk has it, which needs a pair style of its own)
-    styles = {"viscoelastic": [("", VISCOELASTIC)], "cement": [("", CEMENT)]}[o.style]
+    styles = {"viscoelastic": [("", VISCOELASTIC)], "cement": [("", CEMENT)],
+              "bumper": [("", BUMPER)]}[o.style]
+    scene = block if o.style == "bumper" else bar
     env = dict(os.environ, OMP_PROC_BIND="false")
     env.pop("LAMMPS_PLUGIN_PATH", None)
     # inside the build folder: the chroot of the KOKKOS build sees it at the same path
@@ -229,13 +269,14 @@ def main():
             for newton in ("on", "off"):
                 tag = f"{newton}{label.strip(' ()')}"
                 plain = os.path.join(top, f"plain_{tag}")
-                text = bar(newton, style, steps, ".")
+                text = scene(newton, style, steps, ".")
                 run(lmp, [], plain, text, env)
                 for n in (int(t) for t in o.threads.split(",")):
                     kk = os.path.join(top, f"kk_{tag}_{n}")
                     env["OMP_NUM_THREADS"] = str(n)
                     run(lmp, ["-k", "on", "t", str(n), "-sf", "kk"], kk, text, env)
-                    what = (f"{o.style}/kk{label}, newton_bond {newton}, {n} thread"
+                    what = (f"{o.style}/kk{label}, newton{'' if o.style == 'bumper' else '_bond'} "
+                            f"{newton}, {n} thread"
                             f"{'s' if n > 1 else ''}")
                     f, wf, we = compare(plain, kk, o.style, what)
                     print(f"  {what}: steps 0-{min(steps, CHECKED_STEPS)}: largest force difference "
@@ -254,6 +295,18 @@ def main():
             if not fails:
                 print("  cement/kk under bond_style hybrid/kk, and bond_style cement with KOKKOS on: "
                       "refused with their messages")
+        if o.style == "bumper":
+            env["OMP_NUM_THREADS"] = "1"
+            fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk"], os.path.join(top, "friction"),
+                         block("on", BUMPER_FRICTION, 10, "."), env,
+                         refused="Pair style bumper/kk: friction (mu_s > 0) is not available")
+            fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk", "-pk", "kokkos", "neigh", "full",
+                               "newton", "off"],
+                         os.path.join(top, "full"), block("off", BUMPER, 10, "."), env,
+                         refused="Pair style bumper/kk needs a half neighbour list")
+            if not fails:
+                print("  bumper/kk with friction, and with a full neighbour list: refused with "
+                      "their messages")
     finally:
         if not o.keep:
             shutil.rmtree(top, ignore_errors=True)
