@@ -25,11 +25,13 @@
 #ifndef CEMENT_KERNEL_CONTACT_LEDGER_H
 #define CEMENT_KERNEL_CONTACT_LEDGER_H
 
+#include "kernel_function.h"
+
 namespace CementKernel {
 
 // f_before, e_before: the force on the mass and the elastic energy at the step before; f, e:
 // at this step; v: the velocity the force was made with (relative, for a pair); dt: the step
-inline double contact_step_dissipation(const double f_before[3], const double f[3],
+CEMENT_KERNEL_FUNCTION double contact_step_dissipation(const double f_before[3], const double f[3],
                                        const double v[3], double e_before, double e, double dt)
 {
   const double work = 0.5 * dt *

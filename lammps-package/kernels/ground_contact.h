@@ -51,6 +51,8 @@
 #ifndef CEMENT_KERNEL_GROUND_CONTACT_H
 #define CEMENT_KERNEL_GROUND_CONTACT_H
 
+#include "kernel_function.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -80,7 +82,13 @@ struct GroundForce {
   int state = GROUND_FREE;           // state after this call
 };
 
-inline double dot3(const double a[3], const double b[3])
+// max(0, a) as std::max(0.0, a) gives it (a NaN gives 0), callable on a device (std::max is not)
+CEMENT_KERNEL_FUNCTION double max0(double a)
+{
+  return (0.0 < a) ? a : 0.0;
+}
+
+CEMENT_KERNEL_FUNCTION double dot3(const double a[3], const double b[3])
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -91,7 +99,7 @@ inline double dot3(const double a[3], const double b[3])
 // reaches that (its total overshoots the load by 13 % critically damped, 100 % undamped); only a
 // mass set moving while held does, until its spring passes the limit a step or two later, and
 // the cut keeps it from being braked much harder than a slip would brake it.
-inline double held_dashpot(const GroundContact &p, double fn, const double s[3],
+CEMENT_KERNEL_FUNCTION double held_dashpot(const GroundContact &p, double fn, const double s[3],
                            const double vt[3], double ft[3])
 {
   const double lim = 2.0 * p.mu_s * fn;
@@ -103,7 +111,7 @@ inline double held_dashpot(const GroundContact &p, double fn, const double s[3],
     fd[d] = -p.gamma_t * vt[d];
   }
   const double a2 = dot3(fd, fd), b = dot3(fs, fd), c = dot3(fs, fs) - lim * lim;
-  const double a = (-b + std::sqrt(std::max(0.0, b * b - a2 * c))) / a2;
+  const double a = (-b + std::sqrt(max0(b * b - a2 * c))) / a2;
   for (int d = 0; d < 3; ++d) ft[d] = fs[d] + a * fd[d];
   return a;
 }
@@ -114,7 +122,7 @@ inline double held_dashpot(const GroundContact &p, double fn, const double s[3],
 // without advancing it, in the stored state. ft_prev (optional): the tangential force of the
 // step before (0 if there was no contact), for the slider's dissipation. Returns the state
 // (GROUND_FREE when not in contact).
-inline int ground_contact(const GroundContact &p, double delta, const double n[3],
+CEMENT_KERNEL_FUNCTION int ground_contact(const GroundContact &p, double delta, const double n[3],
                           const double v[3], double dt, bool update, double xi[3], int &state,
                           GroundForce &out, const double *ft_prev = nullptr)
 {
@@ -218,19 +226,19 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
       for (int d = 0; d < 3; ++d) u[d] = -p.kt * s[d] / fspring;
     if (update && p.kt > 0.0) {
       const double along = -dot3(s, u);
-      const double lambda = std::max(0.0, along - cap / p.kt);
+      const double lambda = max0(along - cap / p.kt);
       for (int d = 0; d < 3; ++d) s[d] += lambda * u[d];
       // the anchor is driven by the reaction -Ft of the force on the mass: the slider's force
       // along its motion, Ft . u, goes from that of the step before to cap
       const double f_before = ft_prev ? dot3(ft_prev, u) : cap;
       out.slip = lambda;
-      out.slip_work = 0.5 * lambda * (std::max(0.0, f_before) + cap);
+      out.slip_work = 0.5 * lambda * (max0(f_before) + cap);
     }
     for (int d = 0; d < 3; ++d) ft[d] = cap * u[d];
     // the dashpot's share of the force, cap u + kt s, takes power -(cap u + kt s) . vt
     double fd[3];
     for (int d = 0; d < 3; ++d) fd[d] = ft[d] + p.kt * s[d];
-    out.pdamp += std::max(0.0, -dot3(fd, vt));
+    out.pdamp += max0(-dot3(fd, vt));
   } else {
     newstate = GROUND_STICK;
     out.pdamp += held_dashpot(p, fn, s, vt, ft) * p.gamma_t * dot3(vt, vt);
@@ -251,7 +259,7 @@ inline int ground_contact(const GroundContact &p, double delta, const double n[3
 
 // Penetration and outward normal of a plane ground across dimension dim at coord:
 // side_lo = true: the ground fills x[dim] < coord.
-inline double ground_plane(const double x[3], int dim, double coord, bool side_lo, double n[3])
+CEMENT_KERNEL_FUNCTION double ground_plane(const double x[3], int dim, double coord, bool side_lo, double n[3])
 {
   n[0] = n[1] = n[2] = 0.0;
   n[dim] = side_lo ? 1.0 : -1.0;
@@ -261,7 +269,7 @@ inline double ground_plane(const double x[3], int dim, double coord, bool side_l
 // Penetration and normal of the paper's hollow sphere (centre c, radius R): a mass farther
 // than R from c is in contact; the normal points back to the centre. At the centre itself
 // (never in contact for R > 0) the normal is arbitrary.
-inline double ground_sphere(const double x[3], const double c[3], double radius, double n[3])
+CEMENT_KERNEL_FUNCTION double ground_sphere(const double x[3], const double c[3], double radius, double n[3])
 {
   double d[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
   const double r = std::sqrt(dot3(d, d));

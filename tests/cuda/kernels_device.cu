@@ -16,6 +16,8 @@
 ------------------------------------------------------------------------- */
 
 #include "bumper.h"
+#include "contact_ledger.h"
+#include "ground_contact.h"
 #include "viscoelastic_link.h"
 
 using namespace CementKernel;
@@ -45,4 +47,26 @@ __global__ void viscoelastic_kernels(const double *in, double *out)
   link_spring(p, dx, fi, &energy);
   out[2] = fi[0] + fi[1] + fi[2] + energy;
   out[3] = link_energy(p, in[9]) + link_force(p, in[9], in[10]);
+}
+
+// fix ground/kk (KOKKOS/fix_ground_kokkos.cpp)
+__global__ void ground_kernels(const double *in, double *out)
+{
+  GroundContact law;
+  law.kn = in[0];
+  law.gamma_n = in[1];
+  law.kt = in[2];
+  law.gamma_t = in[3];
+  law.mu_s = in[4];
+  law.mu_d = in[5];
+  const double x[3] = {in[6], in[7], in[8]}, v[3] = {in[9], in[10], in[11]};
+  const double c[3] = {0.0, 0.0, 0.0};
+  double n[3], xi[3] = {in[12], in[13], in[14]}, ft_prev[3] = {in[15], in[16], in[17]};
+  int state = static_cast<int>(in[18]);
+  double delta = ground_plane(x, 2, 0.0, true, n);
+  delta += ground_sphere(x, c, in[19], n);
+  GroundForce gf;
+  out[0] = ground_contact(law, delta, n, v, in[20], true, xi, state, gf, ft_prev);
+  out[1] = contact_step_dissipation(ft_prev, gf.f, v, in[21], gf.energy, in[20]);
+  out[2] = gf.slip_work + xi[0] + xi[1] + xi[2] + state;
 }

@@ -43,6 +43,10 @@ BUMPER = """pair_style bumper 1.2
 pair_coeff 1 1 500 1.05 0.5
 pair_coeff 2 2 300 1.1 0.0
 pair_coeff 1 2 400 1.08 0.2"""
+GROUND = ("fix floor all ground plane z 0 kn 1e5 gamma_n 632.45553203367592 kt 1e5 "
+          "gamma_t 632.45553203367592 mu_s 0.6 mu_d 0.5")
+# refused by ground/kk (FixGroundKokkos's constructor)
+GROUND_FOUNDATION = GROUND + " foundation a 1e5 1e5 0.001 0.002"
 # refused by bumper/kk (PairBumperKokkos::init_style())
 BUMPER_FRICTION = BUMPER + " kt 300 mu_s 0.5 mu_d 0.4"
 # refused by cement/kk (BondCementKokkos::init_style())
@@ -108,6 +112,35 @@ def block(newton, style, steps, out):
          "fix 1 all nve", "timestep 1e-3", "neighbor 0.3 bin",
          "compute d all cement/dissipated",
          "thermo_style custom step epair ebond press c_d c_d[3]",
+         "thermo_modify format float %.17g", "thermo 1",
+         f"dump f all custom 1 {out}/forces.dump id fx fy fz",
+         "dump_modify f sort id format float %.17g", f"run {steps} post no"]
+    return "\n".join(s) + "\n"
+
+
+def slope(newton, style, steps, out):
+    """Point masses on a plane ground under a gravity tilted across x, the three groups of
+    inputs/ground_slope_stick_slip.in (slopes below, near and beyond the static friction angle),
+    dropped from heights up to 2 mm or pressed 0.1 mm into the ground, launched at random in x
+    and y: they touch down, bounce, stick, slide and stop. The box is periodic in x and y, the
+    atoms are sorted every 50 steps (the history moves with them: copy_arrays)."""
+    s = [f"newton {newton}", "units si", "atom_style atomic", "atom_modify map array sort 50 0.5",
+         "boundary p p f", "region box block 0 6 0 6 -0.5 1", "create_box 3 box", "mass * 1.0",
+         "pair_style zero 0.5", "pair_coeff * *", "lattice sc 1.0",
+         "region grid block 0 6 0 6 0 0.5 units box", "create_atoms 1 region grid",
+         "set type 1 type/fraction 2 0.4 111", "set type 1 type/fraction 3 0.5 222",
+         "variable dz atom 0.001*(id%3)-0.0001*(id%2)", "set group all z v_dz",
+         "velocity all create 1e22 4928 loop geom", "velocity all set NULL NULL 0.0",
+         "group a type 1", "group b type 2", "group c type 3",
+         "variable t1 equal atan(0.5*0.6)", "variable t2 equal atan(0.95*0.6)",
+         "variable t3 equal atan(1.3*0.6)",
+         "fix ga a gravity 9.81 vector $(sin(v_t1)) 0 $(-cos(v_t1))",
+         "fix gb b gravity 9.81 vector $(sin(v_t2)) 0 $(-cos(v_t2))",
+         "fix gc c gravity 9.81 vector $(sin(v_t3)) 0 $(-cos(v_t3))",
+         style, "fix 1 all nve", "timestep 1e-4",
+         "compute d all cement/dissipated",
+         "thermo_style custom step f_floor[1] f_floor[2] f_floor[3] f_floor[4] f_floor[5] "
+         "f_floor[6] f_floor c_d c_d[4]",
          "thermo_modify format float %.17g", "thermo 1",
          f"dump f all custom 1 {out}/forces.dump id fx fy fz",
          "dump_modify f sort id format float %.17g", f"run {steps} post no"]
@@ -237,10 +270,10 @@ def compare(a, b, style, what):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build")
-    ap.add_argument("style", choices=["viscoelastic", "cement", "bumper"])
+    ap.add_argument("style", choices=["viscoelastic", "cement", "bumper", "ground"])
     ap.add_argument("--threads", default="1,2")
     ap.add_argument("--steps", type=int, default=0,
-                    help="default: 300 (viscoelastic), 1500 (cement), 1000 (bumper)")
+                    help="default: 300 (viscoelastic), 1500 (cement), 1000 (bumper, ground)")
     ap.add_argument("--keep", action="store_true", help="keep the runs' folders")
     o = ap.parse_args()
     envfile = os.path.join(o.build, "lammps-intree-kokkos.env")
@@ -253,12 +286,12 @@ def main():
             lmp = line.split("=", 1)[1].strip().strip('"')
     if not lmp or not os.access(lmp, os.X_OK):
         sys.exit(f"FAIL: {envfile} names no runnable LMP_KOKKOS")
-    steps = o.steps or {"viscoelastic": 300, "cement": 1500, "bumper": 1000}[o.style]
+    steps = o.steps or {"viscoelastic": 300, "cement": 1500, "bumper": 1000, "ground": 1000}[o.style]
     # (not under bond_style hybrid/kk: its sub-styles must all be /kk ones with viscoelastic's
     # partial_flag, and of LAMMPS's only quartic/kk has it, which needs a pair style of its own)
     styles = {"viscoelastic": [("", VISCOELASTIC)], "cement": [("", CEMENT)],
-              "bumper": [("", BUMPER)]}[o.style]
-    scene = block if o.style == "bumper" else bar
+              "bumper": [("", BUMPER)], "ground": [("", GROUND)]}[o.style]
+    scene = {"bumper": block, "ground": slope}.get(o.style, bar)
     env = dict(os.environ, OMP_PROC_BIND="false")
     env.pop("LAMMPS_PLUGIN_PATH", None)
     # inside the build folder: the chroot of the KOKKOS build sees it at the same path
@@ -275,7 +308,7 @@ def main():
                     kk = os.path.join(top, f"kk_{tag}_{n}")
                     env["OMP_NUM_THREADS"] = str(n)
                     run(lmp, ["-k", "on", "t", str(n), "-sf", "kk"], kk, text, env)
-                    what = (f"{o.style}/kk{label}, newton{'' if o.style == 'bumper' else '_bond'} "
+                    what = (f"{o.style}/kk{label}, newton{'_bond' if scene is bar else ''} "
                             f"{newton}, {n} thread"
                             f"{'s' if n > 1 else ''}")
                     f, wf, we = compare(plain, kk, o.style, what)
@@ -307,6 +340,13 @@ def main():
             if not fails:
                 print("  bumper/kk with friction, and with a full neighbour list: refused with "
                       "their messages")
+        if o.style == "ground":
+            env["OMP_NUM_THREADS"] = "1"
+            fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk"], os.path.join(top, "foundation"),
+                         slope("on", GROUND_FOUNDATION, 10, "."), env,
+                         refused="Fix ground/kk: the foundation keyword is not available")
+            if not fails:
+                print("  ground/kk with a foundation: refused with its message")
     finally:
         if not o.keep:
             shutil.rmtree(top, ignore_errors=True)

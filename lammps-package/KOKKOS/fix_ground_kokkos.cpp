@@ -1,0 +1,222 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   fix ground/kk: fix ground (without foundations) on a Kokkos device.
+   See doc/fix_ground.rst and doc/accelerated.md.
+------------------------------------------------------------------------- */
+
+#include "fix_ground_kokkos.h"
+
+#include "contact_ledger.h"
+#include "ground_contact.h"
+
+#include "atom_kokkos.h"
+#include "atom_masks.h"
+#include "error.h"
+#include "memory_kokkos.h"
+
+using namespace LAMMPS_NS;
+using namespace CementKernel;
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+FixGroundKokkos<DeviceType>::FixGroundKokkos(LAMMPS *lmp, int narg, char **arg) :
+    FixGround(lmp, narg, arg), setup_kk(0)
+{
+  if (foundation_flag)
+    error->all(FLERR, "Fix ground/kk: the foundation keyword is not available on KOKKOS (its "
+               "cement law is not on the device):\nuse fix ground or ground/omp in a run without "
+               "-sf kk");
+  kokkosable = 1;
+  atomKK = (AtomKokkos *) atom;
+  execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
+  datamask_read = X_MASK | V_MASK | F_MASK | MASK_MASK;
+  datamask_modify = F_MASK;
+
+  // the plain constructor's history (all zero: no foundations) into the DualView
+  double **plain = hist;
+  hist = nullptr;
+  grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int k = 0; k < NHIST; ++k) k_hist.view_host()(i, k) = plain[i][k];
+  k_hist.modify_host();
+  memory->destroy(plain);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> FixGroundKokkos<DeviceType>::~FixGroundKokkos()
+{
+  if (copymode) return;
+  memoryKK->destroy_kokkos(k_hist, hist);
+  hist = nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   the plain fix's checks read the history on the host
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void FixGroundKokkos<DeviceType>::init()
+{
+  k_hist.sync_host();
+  FixGround::init();
+}
+
+/* ----------------------------------------------------------------------
+   the contact and friction forces of a step (or a set-up), on the device
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool setup)
+{
+  atomKK->sync(execution_space, datamask_read);
+  k_hist.template sync<DeviceType>();
+  x = atomKK->k_x.template view<DeviceType>();
+  v = atomKK->k_v.template view<DeviceType>();
+  f = atomKK->k_f.template view<DeviceType>();
+  mask = atomKK->k_mask.template view<DeviceType>();
+  d_hist = k_hist.template view<DeviceType>();
+  setup_kk = setup ? 1 : 0;
+
+  Sums sums;
+  copymode = 1;
+  Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, TagFixGroundKokkos>(0, atom->nlocal),
+                          *this, sums);
+  copymode = 0;
+  atomKK->modified(execution_space, datamask_modify);
+  k_hist.template modify<DeviceType>();
+
+  RangeSums range;
+  for (int m = 0; m < 6; ++m) range.step[m] = sums.step[m];
+  range.fric = sums.fric;
+  range.damp = sums.damp;
+  book(range);
+}
+
+/* ----------------------------------------------------------------------
+   one atom: FixGround::ground_range() term for term, without foundations
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGroundKokkos,
+                                                                    const int &i, Sums &s) const
+{
+  if (!(mask[i] & groupbit)) return;
+  double *h = &d_hist(i, 0);
+  const double xi[3] = {x(i, 0), x(i, 1), x(i, 2)};
+  // the plain fix's skips: on a plane, the stored state, contact force and energy all +0.0 and
+  // the mass above the ground; anywhere, above the ground now and at the last step
+  if (geometry == PLANE) {
+    bool zero = true;
+    for (int k = STATE; k <= EPREV; ++k) zero = zero && h[k] == 0.0 && !Kokkos::signbit(h[k]);
+    if (zero) {
+      const double d = side_lo ? coord - xi[dim] : xi[dim] - coord;
+      if (!(d > 0.0)) return;
+    }
+  }
+  double n[3];
+  const double delta = (geometry == PLANE) ? ground_plane(xi, dim, coord, side_lo, n)
+                                           : ground_sphere(xi, center, radius, n);
+  if (!(delta > 0.0) && h[STATE] == GROUND_FREE && h[EPREV] == 0.0 && h[FC0] == 0.0 &&
+      h[FC1] == 0.0 && h[FC2] == 0.0)
+    return;
+
+  const double vi[3] = {v(i, 0), v(i, 1), v(i, 2)};
+  int state = static_cast<int>(h[STATE]);
+  GroundForce gf;
+  ground_contact(law, delta, n, vi, dt_ground, !setup_kk, &h[XI0], state, gf, &h[FT0]);
+  if (!setup_kk) h[STATE] = state;
+
+  if (gf.state != GROUND_FREE) {
+    s.step[0] += 1.0;
+    if (gf.state == GROUND_STICK) s.step[1] += 1.0;
+    s.step[2] += gf.fn;
+    s.step[3] += gf.ft;
+  }
+  for (int d = 0; d < 3; ++d) f(i, d) += gf.f[d];
+  s.step[4] += gf.energy;
+
+  if (!setup_kk) {
+    const double dtotal =
+        contact_step_dissipation(&h[FC0], gf.f, vi, h[EPREV], gf.energy, dt_ground);
+    s.fric += gf.slip_work;
+    s.damp += dtotal - gf.slip_work;
+  }
+  h[FC0] = gf.f[0];
+  h[FC1] = gf.f[1];
+  h[FC2] = gf.f[2];
+  h[EPREV] = gf.energy;
+  h[FT0] = gf.ft_vec[0];
+  h[FT1] = gf.ft_vec[1];
+  h[FT2] = gf.ft_vec[2];
+}
+
+/* ----------------------------------------------------------------------
+   the per-atom history: a DualView whose host side is `hist`; the plain
+   fix's code reads and writes it on the host
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void FixGroundKokkos<DeviceType>::grow_arrays(int nmax)
+{
+  k_hist.sync_host();
+  memoryKK->grow_kokkos(k_hist, hist, nmax, NHIST, "fix_ground:hist");
+  d_hist = k_hist.template view<DeviceType>();
+  k_hist.modify_host();
+}
+
+template <class DeviceType> void FixGroundKokkos<DeviceType>::copy_arrays(int i, int j, int delflag)
+{
+  k_hist.sync_host();
+  FixGround::copy_arrays(i, j, delflag);
+  k_hist.modify_host();
+}
+
+template <class DeviceType> void FixGroundKokkos<DeviceType>::set_arrays(int i)
+{
+  k_hist.sync_host();
+  FixGround::set_arrays(i);
+  k_hist.modify_host();
+}
+
+template <class DeviceType> int FixGroundKokkos<DeviceType>::pack_exchange(int i, double *buf)
+{
+  k_hist.sync_host();
+  return FixGround::pack_exchange(i, buf);
+}
+
+template <class DeviceType> int FixGroundKokkos<DeviceType>::unpack_exchange(int nlocal, double *buf)
+{
+  k_hist.sync_host();
+  const int m = FixGround::unpack_exchange(nlocal, buf);
+  k_hist.modify_host();
+  return m;
+}
+
+template <class DeviceType> int FixGroundKokkos<DeviceType>::pack_restart(int i, double *buf)
+{
+  k_hist.sync_host();
+  return FixGround::pack_restart(i, buf);
+}
+
+template <class DeviceType> void FixGroundKokkos<DeviceType>::unpack_restart(int nlocal, int nth)
+{
+  k_hist.sync_host();
+  FixGround::unpack_restart(nlocal, nth);
+  k_hist.modify_host();
+}
+
+/* ---------------------------------------------------------------------- */
+
+namespace LAMMPS_NS {
+template class FixGroundKokkos<LMPDeviceType>;
+#ifdef LMP_KOKKOS_GPU
+template class FixGroundKokkos<LMPHostType>;
+#endif
+}    // namespace LAMMPS_NS

@@ -1,0 +1,90 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(ground/kk,FixGroundKokkos<LMPDeviceType>);
+FixStyle(ground/kk/device,FixGroundKokkos<LMPDeviceType>);
+FixStyle(ground/kk/host,FixGroundKokkos<LMPHostType>);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_GROUND_KOKKOS_H
+#define LMP_FIX_GROUND_KOKKOS_H
+
+#include "fix_ground.h"
+#include "kokkos_type.h"
+
+#include <type_traits>
+
+namespace LAMMPS_NS {
+
+struct TagFixGroundKokkos {};
+
+// fix ground on a Kokkos device, as LAMMPS's KOKKOS fixes with per-atom arrays (fix
+// spring/self/kk): one atom per work item, its contact force and history written by that item
+// alone, the step's sums and the ledgers reduced. The law is the plain fix's
+// (kernels/ground_contact.h, kernels/contact_ledger.h), so that an atom gets the same force bit
+// for bit. The per-atom history is a DualView whose host side is the plain fix's `hist`: the
+// plain fix's exchange, sort (copy_arrays) and restart code moves it with the atoms, on the host,
+// each marked as a change there. The foundations (the cement to the ground) are not on the device:
+// refused.
+template <class DeviceType> class FixGroundKokkos : public FixGround {
+ public:
+  typedef DeviceType device_type;
+  typedef ArrayTypes<DeviceType> AT;
+
+  // what the loop adds up: this step's sums (FixGround::step_local), what the contacts dissipated
+  // by friction and by their dashpots
+  struct Sums {
+    double step[6], fric, damp;
+    KOKKOS_INLINE_FUNCTION Sums() : step{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, fric(0.0), damp(0.0) {}
+    KOKKOS_INLINE_FUNCTION Sums &operator+=(const Sums &o)
+    {
+      for (int m = 0; m < 6; ++m) step[m] += o.step[m];
+      fric += o.fric;
+      damp += o.damp;
+      return *this;
+    }
+  };
+  typedef Sums value_type;
+
+  FixGroundKokkos(class LAMMPS *, int, char **);
+  ~FixGroundKokkos() override;
+  void init() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+
+  KOKKOS_INLINE_FUNCTION void operator()(TagFixGroundKokkos, const int &, Sums &) const;
+
+ protected:
+  // the kernels compute in double: the /kk form needs LAMMPS's default KOKKOS precision
+  static_assert(std::is_same<KK_FLOAT, double>::value && std::is_same<KK_ACC_FLOAT, double>::value,
+                "fix ground/kk needs KOKKOS in double precision (KOKKOS_PREC=double)");
+
+  void ground_forces(bool setup) override;
+
+  typename AT::t_kkfloat_1d_3_lr_randomread x;
+  typename AT::t_kkfloat_1d_3_randomread v;
+  typename AT::t_kkacc_1d_3 f;
+  typename AT::t_int_1d_randomread mask;
+  DAT::tdual_kkfloat_2d_lr k_hist;
+  typename AT::t_kkfloat_2d_lr d_hist;
+  int setup_kk;    // the set-up of a run or a minimization: the history is not advanced
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
