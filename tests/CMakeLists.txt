@@ -186,11 +186,12 @@ set_tests_properties(docs.extractor PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # with the LAMMPS of tools/setup.sh --kokkos (build/lammps-intree-kokkos.env, never made by the two
 # README commands): setup.sh installs the package as it is now into that tree and rebuilds what
 # changed, then tests/kokkos/compare_kk.py runs a bar pulled apart with each plain bond style and its
-# /kk form, a block of pressed masses with pair_style bumper and bumper/kk (newton on and off, 1
+# /kk form, a block of pressed masses with pair_style bumper and bumper/kk, masses sliding and
+# sticking on a slope with fix ground and ground/kk (newton on and off, 1
 # and 2 threads of the OpenMP back-end). Skipped (77) where
 # that build was never made; tools/check-gpu.sh runs them (label kokkos) with the CUDA back-end.
 # Against LAMMPS 4Jul2026 only (setup.sh's KOKKOS build is of that version).
-foreach(_kk_style viscoelastic cement bumper)
+foreach(_kk_style viscoelastic cement bumper ground)
   if(NOT CEMENT_LAMMPS_VERSION EQUAL 20260704)
     break()
   endif()

@@ -8,6 +8,8 @@
 # this LAMMPS (its FixBondHistory reads a host bond list KOKKOS leaves unset), so the /omp runs are
 # plain LAMMPS runs (-sf omp) of the same binary. LAMMPS's own bond_style harmonic (harmonic/omp
 # against harmonic/kk) is the reference: what KOKKOS's atomic force additions cost on this CPU.
+# Then pair_style bumper against LAMMPS's harmonic/cut (the same linear repulsion; Pair section)
+# and fix ground (Modify section), on the lattices of tools/bench/contacts.in.
 #   tools/bench/kokkos_vs_omp.sh [N_LATTICE [STEPS [REPS [THREADS]]]]     (defaults 28 200 3 2)
 set -euo pipefail
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -17,9 +19,11 @@ source "$BUILD/lammps-intree-kokkos.env"
 n=${1:-28} steps=${2:-200} reps=${3:-3} t=${4:-2}
 work=$(mktemp -d -p "$BUILD" kk_bench_XXXXXX)
 trap 'rm -rf "$work"' EXIT
-cp "$REPO/tools/bench/bonds.in" "$work/"
+cp "$REPO/tools/bench/bonds.in" "$REPO/tools/bench/contacts.in" "$work/"
 cd "$work"
-bond_time() { sed -n 's/^Bond *| *[^ ]* *| *\([^ ]*\) .*/\1/p' "$1" | sed -n 1p; }
+# the time of a section (Bond, Pair, Modify) in a log's timing breakdown
+section_time() { sed -n "s/^$2 *| *[^ ]* *| *\([^ ]*\) .*/\1/p" "$1" | sed -n 1p; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b / a }'; }
 export OMP_NUM_THREADS=$t OMP_PROC_BIND=false
 echo "n $n ($((3 * n * n * n)) bonds), $steps steps, $t threads; Bond section (s):"
 for style in harmonic cement_set viscoelastic_damped; do
@@ -30,7 +34,20 @@ for style in harmonic cement_set viscoelastic_damped; do
       -var n "$n" -var steps "$steps" -var reps 1 -var styles "$omp" 2>/dev/null
     "$LMP_KOKKOS" -nocite -k on t "$t" -sf kk -log kk.log -screen none -in bonds.in \
       -var n "$n" -var steps "$steps" -var reps 1 -var styles "$kk" 2>/dev/null
-    a=$(bond_time omp.log) b=$(bond_time kk.log)
-    echo "$style: omp $a kk $b ratio $(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.3f", b / a }')"
+    a=$(section_time omp.log Bond) b=$(section_time kk.log Bond)
+    echo "$style: omp $a kk $b ratio $(ratio "$a" "$b")"
+  done
+done
+echo "pair_style bumper and fix ground (tools/bench/contacts.in, n $n), $steps steps, $t threads:"
+for contact in harmonic_cut bumper ground; do
+  section=Pair
+  [ "$contact" != ground ] || section=Modify
+  for ((r = 1; r <= reps; r++)); do
+    "$LMP_KOKKOS" -nocite -sf omp -pk omp "$t" -log omp.log -screen none -in contacts.in \
+      -var n "$n" -var steps "$steps" -var contact "$contact" 2>/dev/null
+    "$LMP_KOKKOS" -nocite -k on t "$t" -sf kk -log kk.log -screen none -in contacts.in \
+      -var n "$n" -var steps "$steps" -var contact "$contact" 2>/dev/null
+    a=$(section_time omp.log $section) b=$(section_time kk.log $section)
+    echo "$contact ($section): omp $a kk $b ratio $(ratio "$a" "$b")"
   done
 done
