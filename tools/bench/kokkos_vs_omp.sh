@@ -8,7 +8,7 @@
 # this LAMMPS (its FixBondHistory reads a host bond list KOKKOS leaves unset), so the /omp runs are
 # plain LAMMPS runs (-sf omp) of the same binary. LAMMPS's own bond_style harmonic (harmonic/omp
 # against harmonic/kk) is the reference: what KOKKOS's atomic force additions cost on this CPU.
-# Then pair_style bumper against LAMMPS's harmonic/cut (the same linear repulsion; Pair section)
+# Then pair_style bumper against LAMMPS's pair_style soft on the same pairs (Pair section)
 # and fix ground (Modify section), on the lattices of tools/bench/contacts.in.
 #   tools/bench/kokkos_vs_omp.sh [N_LATTICE [STEPS [REPS [THREADS]]]]     (defaults 28 200 3 2)
 set -euo pipefail
@@ -39,7 +39,7 @@ for style in harmonic cement_set viscoelastic_damped; do
   done
 done
 echo "pair_style bumper and fix ground (tools/bench/contacts.in, n $n), $steps steps, $t threads:"
-for contact in harmonic_cut bumper ground; do
+for contact in soft bumper ground; do
   section=Pair
   [ "$contact" != ground ] || section=Modify
   for ((r = 1; r <= reps; r++)); do
