@@ -307,7 +307,9 @@ def main():
                 for n in (int(t) for t in o.threads.split(",")):
                     kk = os.path.join(top, f"kk_{tag}_{n}")
                     env["OMP_NUM_THREADS"] = str(n)
-                    run(lmp, ["-k", "on", "t", str(n), "-sf", "kk"], kk, text, env)
+                    # (bumper/kk needs a half list: the default on a CPU, not on a GPU)
+                    half = ["-pk", "kokkos", "neigh", "half"] if o.style == "bumper" else []
+                    run(lmp, ["-k", "on", "t", str(n), "-sf", "kk", *half], kk, text, env)
                     what = (f"{o.style}/kk{label}, newton{'_bond' if scene is bar else ''} "
                             f"{newton}, {n} thread"
                             f"{'s' if n > 1 else ''}")
