@@ -1,0 +1,72 @@
+/* ----------------------------------------------------------------------
+   CEMENT package for LAMMPS (lammps-cement)
+   Copyright (C) 2026 The lammps-cement developers
+
+   This software is distributed under the GNU General Public License,
+   version 2, as LAMMPS is: see the LICENSE file in the top-level folder.
+   It comes WITHOUT ANY WARRANTY; see that licence for details.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   The kernel functions the /kk styles call on a Kokkos device, compiled
+   as CUDA device code (tests/cuda/check_kernels_nvcc.sh: compiled, not
+   run; no GPU needed): each is called from a __global__ function, so that
+   nvcc refuses the file if one of them, or anything it calls, lacks its
+   __host__ __device__ mark (kernels/kernel_function.h).
+------------------------------------------------------------------------- */
+
+#include "bumper.h"
+#include "contact_ledger.h"
+#include "ground_contact.h"
+#include "viscoelastic_link.h"
+
+using namespace CementKernel;
+
+// pair_style bumper/kk (KOKKOS/pair_bumper_kokkos.cpp)
+__global__ void bumper_kernels(const double *in, double *out)
+{
+  const Bumper p{in[0], in[1], in[2]};
+  double fpair = 0.0, pdamp = 0.0;
+  out[0] = bumper_pair(p, in[3], in[4], fpair, &pdamp);
+  out[1] = fpair;
+  out[2] = pdamp;
+  out[3] = bumper_pair_elastic(p.k, p.L, in[3], fpair);
+  out[4] = fpair;
+  out[5] = bumper_energy(p, in[5]) + bumper_force(p, in[5], in[4]) +
+      bumper_force_unclamped(p, in[5], in[4]);
+}
+
+// bond_style viscoelastic/kk (KOKKOS/bond_viscoelastic_kokkos.cpp)
+__global__ void viscoelastic_kernels(const double *in, double *out)
+{
+  const ViscoelasticLink p{in[0], in[1], in[2]};
+  const double dx[3] = {in[3], in[4], in[5]}, dv[3] = {in[6], in[7], in[8]};
+  double fi[3], pdamp = 0.0, energy = 0.0;
+  out[0] = link_compute(p, dx, dv, fi, &pdamp);
+  out[1] = fi[0] + fi[1] + fi[2] + pdamp;
+  link_spring(p, dx, fi, &energy);
+  out[2] = fi[0] + fi[1] + fi[2] + energy;
+  out[3] = link_energy(p, in[9]) + link_force(p, in[9], in[10]);
+}
+
+// fix ground/kk (KOKKOS/fix_ground_kokkos.cpp)
+__global__ void ground_kernels(const double *in, double *out)
+{
+  GroundContact law;
+  law.kn = in[0];
+  law.gamma_n = in[1];
+  law.kt = in[2];
+  law.gamma_t = in[3];
+  law.mu_s = in[4];
+  law.mu_d = in[5];
+  const double x[3] = {in[6], in[7], in[8]}, v[3] = {in[9], in[10], in[11]};
+  const double c[3] = {0.0, 0.0, 0.0};
+  double n[3], xi[3] = {in[12], in[13], in[14]}, ft_prev[3] = {in[15], in[16], in[17]};
+  int state = static_cast<int>(in[18]);
+  double delta = ground_plane(x, 2, 0.0, true, n);
+  delta += ground_sphere(x, c, in[19], n);
+  GroundForce gf;
+  out[0] = ground_contact(law, delta, n, v, in[20], true, xi, state, gf, ft_prev);
+  out[1] = contact_step_dissipation(ft_prev, gf.f, v, in[21], gf.energy, in[20]);
+  out[2] = gf.slip_work + xi[0] + xi[1] + xi[2] + state;
+}
