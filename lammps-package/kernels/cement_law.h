@@ -37,6 +37,8 @@
 #ifndef CEMENT_KERNEL_CEMENT_LAW_H
 #define CEMENT_KERNEL_CEMENT_LAW_H
 
+#include "kernel_function.h"
+
 #include <cmath>
 
 namespace CementKernel {
@@ -86,7 +88,7 @@ inline int cement_zone(const CementZones &p, double r)
 }
 
 // area under a symmetric tent of width w and slope k, from its start to s (0 <= s <= w)
-inline double tent_area(double k, double w, double s)
+CEMENT_KERNEL_FUNCTION double tent_area(double k, double w, double s)
 {
   const double h = 0.5 * w;
   if (s <= h) return 0.5 * k * s * s;
@@ -105,7 +107,7 @@ struct CementZonesPrepared {
 };
 
 // (r2 as cement_break_distance(): the same rounding)
-inline CementZonesPrepared cement_prepare(const CementZones &p)
+CEMENT_KERNEL_FUNCTION CementZonesPrepared cement_prepare(const CementZones &p)
 {
   return {p.r0, p.r0 + p.z2, p.r0 + p.z2 + p.z3, p.z2, p.z3, p.k1, p.k2, p.k3,
           -0.25 * p.k2 * p.z2 * p.z2, 0.25 * p.k3 * p.z3 * p.z3};
@@ -120,7 +122,7 @@ inline CementZonesPrepared cement_prepare(const CementZones &p)
 // F = -k min(s, t), k = k1 for s < 0 (there min(s, t) = s) and k2 for s >= 0: the slope is a
 // load indexed by the zone. F is -k1 s, -k2 s or -k2 t, exactly as the two-branch form (but for
 // the sign of a zero force).
-inline double cement_force_near_rest(double r0, const double w[3], double r, int &zone)
+CEMENT_KERNEL_FUNCTION double cement_force_near_rest(double r0, const double w[3], double r, int &zone)
 {
   const double s = r - r0;
   const double t = w[0] - s;
@@ -133,7 +135,7 @@ inline double cement_force_near_rest(double r0, const double w[3], double r, int
 // Zones 1 and 2 as cement_force_near_rest() (the inner loop of bond_style cement calls it with
 // the bond's own copy of r0, z2 and the slopes: the same bits).
 template <bool ENERGY>
-inline double cement_force(const CementZonesPrepared &q, double r, double &energy, int &zone)
+CEMENT_KERNEL_FUNCTION double cement_force(const CementZonesPrepared &q, double r, double &energy, int &zone)
 {
   if (r < q.r1) {
     const double w[3] = {q.z2, -q.k1, -q.k2};
@@ -203,7 +205,7 @@ inline const char *cement_nodes_finalize(CementNodes &p)
 // kend (optional): a node index with d < d_kend known to the caller, so that only the inner
 // nodes before it need counting (bond_style cement's fast path: d below the bonded extension).
 template <bool ENERGY = true>
-inline double cement_nodes_force(const CementNodes &p, double d, double &energy, int &segment,
+CEMENT_KERNEL_FUNCTION double cement_nodes_force(const CementNodes &p, double d, double &energy, int &segment,
                                  int kend = CEMENT_MAX_NODES)
 {
   const int last = p.n - 1;
@@ -252,7 +254,7 @@ inline double cement_nodes_bonded_extension(const CementNodes &p)
 
 // The zone (1..4) of an extension for a node law: 1 below the rest length, 4 at or beyond the
 // last node, 3 where the force repels beyond the rest length, 2 elsewhere.
-inline int cement_nodes_zone(double d, double force, const CementNodes &p)
+CEMENT_KERNEL_FUNCTION int cement_nodes_zone(double d, double force, const CementNodes &p)
 {
   if (d >= p.d[p.n - 1]) return ZONE_FREE;
   if (d < 0.0) return ZONE_STOP;
@@ -294,14 +296,14 @@ struct CementLaw {
 
 // The rest length of a bond of law p whose length is r now: the law's, or for an instant-set
 // law the one captured at its first evaluation (if it has been evaluated), else r.
-inline double cement_rest_length(const CementLaw &p, bool captured, double r0_captured, double r)
+CEMENT_KERNEL_FUNCTION double cement_rest_length(const CementLaw &p, bool captured, double r0_captured, double r)
 {
   if (!p.set) return p.r0;
   return captured ? r0_captured : r;
 }
 
 // the 4-zone law of p at rest length r0 (relative widths scaled), prepared
-inline CementZonesPrepared cement_law_zones(const CementLaw &p, double r0)
+CEMENT_KERNEL_FUNCTION CementZonesPrepared cement_law_zones(const CementLaw &p, double r0)
 {
   CementZones z = p.zones;
   z.r0 = r0;
@@ -315,7 +317,7 @@ inline CementZonesPrepared cement_law_zones(const CementLaw &p, double r0)
 // Force (positive = repulsive) and, if ENERGY, energy of law p at distance r and rest length
 // r0; zone receives the zone of r. Node laws need cement_nodes_finalize() first.
 template <bool ENERGY = true>
-inline double cement_law_force(const CementLaw &p, double r0, double r, double &energy, int &zone)
+CEMENT_KERNEL_FUNCTION double cement_law_force(const CementLaw &p, double r0, double r, double &energy, int &zone)
 {
   if (p.kind == CementLaw::ZONES)
     return cement_force<ENERGY>(cement_law_zones(p, r0), r, energy, zone);

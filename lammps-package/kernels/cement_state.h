@@ -29,7 +29,7 @@ namespace CementKernel {
 
 constexpr int CEMENT_SEPARATED = 10;    // added to the zone of a separated bond (stateless)
 
-inline bool cement_state_near_rest(int state)
+CEMENT_KERNEL_FUNCTION bool cement_state_near_rest(int state)
 {
   return state == ZONE_STOP || state == ZONE_COHESION;
 }
@@ -43,7 +43,7 @@ inline bool cement_state_valid(double state)
 }
 
 // the state of a bond found in `zone` whose state was `previous`
-inline int cement_next_state(int previous, int zone, bool stateless)
+CEMENT_KERNEL_FUNCTION int cement_next_state(int previous, int zone, bool stateless)
 {
   if (stateless &&
       (zone == ZONE_FREE || (zone == ZONE_ANTIREASSEMBLY && previous > CEMENT_SEPARATED)))
@@ -52,13 +52,13 @@ inline int cement_next_state(int previous, int zone, bool stateless)
 }
 
 // whether the change previous -> state must go to the history (all but 1 <-> 2 and no change)
-inline bool cement_state_stored(int previous, int state)
+CEMENT_KERNEL_FUNCTION bool cement_state_stored(int previous, int state)
 {
   return state != previous && !(cement_state_near_rest(state) && cement_state_near_rest(previous));
 }
 
 // whether a bond in `state` breaks now
-inline bool cement_state_breaks(int state, bool stateless)
+CEMENT_KERNEL_FUNCTION bool cement_state_breaks(int state, bool stateless)
 {
   return !stateless && state == ZONE_FREE;
 }

@@ -16,6 +16,7 @@
 ------------------------------------------------------------------------- */
 
 #include "bumper.h"
+#include "cement_state.h"
 #include "contact_ledger.h"
 #include "ground_contact.h"
 #include "viscoelastic_link.h"
@@ -69,4 +70,32 @@ __global__ void ground_kernels(const double *in, double *out)
   out[0] = ground_contact(law, delta, n, v, in[20], true, xi, state, gf, ft_prev);
   out[1] = contact_step_dissipation(ft_prev, gf.f, v, in[21], gf.energy, in[20]);
   out[2] = gf.slip_work + xi[0] + xi[1] + xi[2] + state;
+}
+
+// bond_style cement/kk (KOKKOS/bond_cement_kokkos.cpp): the fast path, the 4-zone and node
+// laws, the state machine
+__global__ void cement_kernels(const double *in, double *out)
+{
+  CementLaw law;
+  law.set = 1;
+  law.relative = 1;
+  law.zones.k1 = in[0];
+  law.zones.k2 = in[1];
+  law.zones.k3 = in[2];
+  law.zones.z2 = in[3];
+  law.zones.z3 = in[4];
+  const double r0 = cement_rest_length(law, true, in[5], in[6]);
+  int zone = 0, segment = 0;
+  double energy = 0.0;
+  const double w[3] = {in[3], -in[0], -in[1]};
+  out[0] = cement_force_near_rest(r0, w, in[6], zone);
+  out[1] = cement_force<true>(cement_law_zones(law, r0), in[6], energy, zone) + energy;
+  out[2] = cement_law_force<false>(law, r0, in[6], energy, zone);
+  law.kind = CementLaw::NODES;
+  law.nodes.n = 2;
+  out[3] = cement_law_force<true>(law, r0, in[6], energy, zone) + energy +
+      cement_nodes_force<false>(law.nodes, in[7], energy, segment, 1) + segment;
+  const int state = cement_next_state(static_cast<int>(in[8]), zone, in[9] > 0.0);
+  out[4] = state + cement_state_stored(static_cast<int>(in[8]), state) +
+      cement_state_breaks(state, false) + cement_state_near_rest(state);
 }
