@@ -24,10 +24,10 @@ out=${OUT:-/tmp/large_wall_ranks}
 mkdir -p "$out"
 cd "$out"
 scene=$root/inputs/large_wall_scene.in
-base="-var rows 10 -var columns $c -var frames 0 -var selfweight no"
-[ -f "w$c.restart" ] || $LMP -log none -in "$scene" $base -var settle_max 0.05 -var t_strike 0.001 \
+base=(-var rows 10 -var columns "$c" -var frames 0 -var selfweight no)
+[ -f "w$c.restart" ] || "$LMP" -log none -in "$scene" "${base[@]}" -var settle_max 0.05 -var t_strike 0.001 \
   -var restart "$out/w$c.restart" -var name "w$c" > "w$c.out" 2>&1
-C="$base -var t_strike $ts -var resume $out/w$c.restart"
+C=("${base[@]}" -var t_strike "$ts" -var resume "$out/w$c.restart")
 sp=
 trap '[ -n "$sp" ] && kill $sp 2>/dev/null || true' EXIT
 raise() {
@@ -38,15 +38,15 @@ raise() {
 one() {   # name, huge pages (0/1), mode
   local name=$1 tun="" mode=$3
   [ "$2" = 1 ] && tun="glibc.malloc.hugetlb=1"
-  local run=(-log none -in "$scene" $C -var name "$name")
+  local run=(-log none -in "$scene" "${C[@]}" -var name "$name")
   case $mode in
-    r1|r1n) GLIBC_TUNABLES=$tun mpirun -np 1 --cpu-set 0 --bind-to core -x GLIBC_TUNABLES $LMP "${run[@]}" > "$name.out" 2>&1 &
+    r1|r1n) GLIBC_TUNABLES=$tun mpirun -np 1 --cpu-set 0 --bind-to core -x GLIBC_TUNABLES "$LMP" "${run[@]}" > "$name.out" 2>&1 &
        raise "$name"
        if [ "$mode" = r1 ]; then chrt -f 10 taskset -c 1 sh -c 'while :; do :; done' > /dev/null 2>&1 & sp=$!; fi
        wait %1; [ -z "$sp" ] || kill "$sp"; sp= ;;
-    r2) GLIBC_TUNABLES=$tun mpirun -np 2 --bind-to core -x GLIBC_TUNABLES $LMP "${run[@]}" > "$name.out" 2>&1 &
+    r2) GLIBC_TUNABLES=$tun mpirun -np 2 --bind-to core -x GLIBC_TUNABLES "$LMP" "${run[@]}" > "$name.out" 2>&1 &
        raise "$name"; wait %1 ;;
-    t2) GLIBC_TUNABLES=$tun mpirun -np 1 --bind-to none -x GLIBC_TUNABLES -x OMP_NUM_THREADS=2 $LMP -sf omp -pk omp 2 "${run[@]}" > "$name.out" 2>&1 &
+    t2) GLIBC_TUNABLES=$tun mpirun -np 1 --bind-to none -x GLIBC_TUNABLES -x OMP_NUM_THREADS=2 "$LMP" -sf omp -pk omp 2 "${run[@]}" > "$name.out" 2>&1 &
        raise "$name"; wait %1 ;;
     *) echo "unknown mode $mode (r1, r1n, r2, t2)" >&2; exit 2 ;;
   esac
