@@ -318,37 +318,33 @@ def main():
                           f"{wf:.3g} of the step's largest force, thermo {we:.3g} of the column's "
                           "largest")
                     fails += f
-        if o.style == "cement":
-            env["OMP_NUM_THREADS"] = "1"
-            fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk"], os.path.join(top, "hybrid"),
-                         bar("on", CEMENT_HYBRID, 10, "."), env,
-                         refused="cement/kk cannot be a sub-style of bond_style hybrid")
-            # the plain style with KOKKOS on (its history would read an unset host bond list)
-            fails += run(lmp, ["-k", "on", "t", "1"], os.path.join(top, "plain_under_kokkos"),
-                         bar("on", CEMENT, 10, ".").replace("atom_style bond", "atom_style bond/kk"),
-                         env, refused="cannot run with KOKKOS on (-k on): use bond_style cement/kk")
-            if not fails:
-                print("  cement/kk under bond_style hybrid/kk, and bond_style cement with KOKKOS on: "
-                      "refused with their messages")
-        if o.style == "bumper":
-            env["OMP_NUM_THREADS"] = "1"
-            fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk"], os.path.join(top, "friction"),
-                         block("on", BUMPER_FRICTION, 10, "."), env,
-                         refused="Pair style bumper/kk: friction (mu_s > 0) is not available")
-            fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk", "-pk", "kokkos", "neigh", "full",
-                               "newton", "off"],
-                         os.path.join(top, "full"), block("off", BUMPER, 10, "."), env,
-                         refused="Pair style bumper/kk needs a half neighbour list")
-            if not fails:
-                print("  bumper/kk with friction, and with a full neighbour list: refused with "
-                      "their messages")
-        if o.style == "ground":
-            env["OMP_NUM_THREADS"] = "1"
-            fails += run(lmp, ["-k", "on", "t", "1", "-sf", "kk"], os.path.join(top, "foundation"),
-                         slope("on", GROUND_FOUNDATION, 10, "."), env,
-                         refused="Fix ground/kk: the foundation keyword is not available")
-            if not fails:
-                print("  ground/kk with a foundation: refused with its message")
+        # what each /kk style must refuse, on one thread: (case, LAMMPS's arguments, the input,
+        # the message that must stop it)
+        kk1 = ["-k", "on", "t", "1", "-sf", "kk"]
+        refusals = {
+            "cement": [
+                ("cement/kk under bond_style hybrid/kk", kk1, bar("on", CEMENT_HYBRID, 10, "."),
+                 "cement/kk cannot be a sub-style of bond_style hybrid"),
+                # the plain style with KOKKOS on (its history would read an unset host bond list)
+                ("bond_style cement with KOKKOS on", ["-k", "on", "t", "1"],
+                 bar("on", CEMENT, 10, ".").replace("atom_style bond", "atom_style bond/kk"),
+                 "cannot run with KOKKOS on (-k on): use bond_style cement/kk")],
+            "bumper": [
+                ("bumper/kk with friction", kk1, block("on", BUMPER_FRICTION, 10, "."),
+                 "Pair style bumper/kk: friction (mu_s > 0) is not available"),
+                ("bumper/kk with a full neighbour list",
+                 kk1 + ["-pk", "kokkos", "neigh", "full", "newton", "off"],
+                 block("off", BUMPER, 10, "."), "Pair style bumper/kk needs a half neighbour list")],
+            "ground": [
+                ("ground/kk with a foundation", kk1, slope("on", GROUND_FOUNDATION, 10, "."),
+                 "Fix ground/kk: the foundation keyword is not available")],
+        }.get(o.style, [])
+        env["OMP_NUM_THREADS"] = "1"
+        for k, (case, args, text, message) in enumerate(refusals):
+            f = run(lmp, args, os.path.join(top, f"refused_{k}"), text, env, refused=message)
+            if not f:
+                print(f"  {case}: refused with its message")
+            fails += f
     finally:
         if not o.keep:
             shutil.rmtree(top, ignore_errors=True)
