@@ -410,7 +410,7 @@ void FixDtAdvisor::damping_terms()
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cutsq[itype][jtype] || !(rsq > 0.0)) continue;    // (no line: no force)
-      terms.push_back({i, j, gamma, false, true, false});
+      terms.push_back({i, j, gamma});
     }
   }
 }
@@ -460,7 +460,7 @@ void FixDtAdvisor::damping_product()
     comm_mode = 1;
     if (newton_bond) comm->reverse_comm(this);
   }
-  for (const DampingTerm &t : terms) apply(t.i, t.j, t.gamma, t.isotropic, t.to_i, t.to_j);
+  for (const DampingTerm &t : terms) apply(t.i, t.j, t.gamma, false, true, false);
   // the grounds: their larger dashpot on each of their atoms, in every direction
   for (int f = 0; f < nfixes; f++) {
     auto *ifix = modify->get_fix_by_id(fix_ids[f]);

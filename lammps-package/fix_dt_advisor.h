@@ -78,15 +78,14 @@ class FixDtAdvisor : public Fix {
   void report_nonfinite();
 
   void evaluate();
-  // one dashpot of the damping matrix C: between atoms i and j (local or ghost), on i's side
-  // and/or j's, isotropic (gamma (z_i - z_j)) or along the line x_i - x_j (read from atom->x at
-  // each product: the atoms do not move during an evaluation)
+  // one pair's dashpot of the damping matrix C: between local atom i and atom j (local or
+  // ghost), on i's side only (the full list), along the line x_i - x_j (read from atom->x at each
+  // product: the atoms do not move during an evaluation); the bonds' are read from the bond list
   struct DampingTerm {
     int i, j;
     double gamma;
-    bool isotropic, to_i, to_j;
   };
-  std::vector<DampingTerm> terms;    // the pairs' (the bonds' are read from the bond list)
+  std::vector<DampingTerm> terms;
   void damping_terms();
   void release_work();
   void add_bonds();
