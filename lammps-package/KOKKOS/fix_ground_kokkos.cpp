@@ -8,7 +8,7 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   fix ground/kk: fix ground (without foundations) on a Kokkos device.
+   fix ground/kk: fix ground on a Kokkos device.
    See doc/fix_ground.rst and doc/accelerated.md.
 ------------------------------------------------------------------------- */
 
@@ -19,7 +19,8 @@
 
 #include "atom_kokkos.h"
 #include "atom_masks.h"
-#include "error.h"
+#include "domain.h"
+#include "domain_kokkos.h"
 #include "memory_kokkos.h"
 
 using namespace LAMMPS_NS;
@@ -31,17 +32,13 @@ template <class DeviceType>
 FixGroundKokkos<DeviceType>::FixGroundKokkos(LAMMPS *lmp, int narg, char **arg) :
     FixGround(lmp, narg, arg), setup_kk(0)
 {
-  if (foundation_flag)
-    error->all(FLERR, "Fix ground/kk: the foundation keyword is not available on KOKKOS (its "
-               "cement law is not on the device):\nuse fix ground or ground/omp in a run without "
-               "-sf kk");
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
-  datamask_read = X_MASK | V_MASK | F_MASK | MASK_MASK;
+  datamask_read = X_MASK | V_MASK | F_MASK | MASK_MASK | IMAGE_MASK;
   datamask_modify = F_MASK;
 
-  // the plain constructor's history (all zero: no foundations) into the DualView
+  // the plain constructor's history (zero, but the foundations' anchors) into the DualView
   double **plain = hist;
   hist = nullptr;
   grow_arrays(atom->nmax);
@@ -71,7 +68,8 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::init()
 }
 
 /* ----------------------------------------------------------------------
-   the contact and friction forces of a step (or a set-up), on the device
+   the contact, friction and foundation forces of a step (or a set-up), on
+   the device
 ------------------------------------------------------------------------- */
 
 template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool setup)
@@ -82,6 +80,11 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool
   v = atomKK->k_v.template view<DeviceType>();
   f = atomKK->k_f.template view<DeviceType>();
   mask = atomKK->k_mask.template view<DeviceType>();
+  image = atomKK->k_image.template view<DeviceType>();
+  prd = Few<double, 3>(domain->prd);
+  box_h = Few<double, 6>(domain->h);
+  triclinic = domain->triclinic;
+  found_law = cement_prepare(cement);
   d_hist = k_hist.template view<DeviceType>();
   setup_kk = setup ? 1 : 0;
 
@@ -97,11 +100,12 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool
   for (int m = 0; m < 6; ++m) range.step[m] = sums.step[m];
   range.fric = sums.fric;
   range.damp = sums.damp;
+  range.nbroken = sums.nbroken;
   book(range);
 }
 
 /* ----------------------------------------------------------------------
-   one atom: FixGround::ground_range() term for term, without foundations
+   one atom: FixGround::ground_range() term for term
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
@@ -113,7 +117,8 @@ KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGround
   const double xi[3] = {x(i, 0), x(i, 1), x(i, 2)};
   // the plain fix's skips: on a plane, the stored state, contact force and energy all +0.0 and
   // the mass above the ground; anywhere, above the ground now and at the last step
-  if (geometry == PLANE) {
+  const bool holding = h[FOUND] == FOUND_HOLD;
+  if (geometry == PLANE && !holding) {
     bool zero = true;
     for (int k = STATE; k <= EPREV; ++k) zero = zero && h[k] == 0.0 && !Kokkos::signbit(h[k]);
     if (zero) {
@@ -124,7 +129,7 @@ KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGround
   double n[3];
   const double delta = (geometry == PLANE) ? ground_plane(xi, dim, coord, side_lo, n)
                                            : ground_sphere(xi, center, radius, n);
-  if (!(delta > 0.0) && h[STATE] == GROUND_FREE && h[EPREV] == 0.0 && h[FC0] == 0.0 &&
+  if (!(delta > 0.0) && h[STATE] == GROUND_FREE && !holding && h[EPREV] == 0.0 && h[FC0] == 0.0 &&
       h[FC1] == 0.0 && h[FC2] == 0.0)
     return;
 
@@ -140,19 +145,38 @@ KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGround
     s.step[2] += gf.fn;
     s.step[3] += gf.ft;
   }
-  for (int d = 0; d < 3; ++d) f(i, d) += gf.f[d];
-  s.step[4] += gf.energy;
+  double fc[3] = {gf.f[0], gf.f[1], gf.f[2]};
+  double energy = gf.energy;
+  if (holding) {
+    const Few<double, 3> xu = DomainKokkos::unmap(prd, box_h, triclinic, Few<double, 3>(xi), image(i));
+    const double dx[3] = {xu[0] - h[AN0], xu[1] - h[AN1], xu[2] - h[AN2]};
+    const double r = sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+    double ecem;
+    int zone;
+    const double fr = cement_force<true>(found_law, r, ecem, zone);
+    if (zone == ZONE_FREE) {
+      h[FOUND] = FOUND_BROKEN;    // for ever
+      s.nbroken += 1.0;
+    } else {
+      if (r > 0.0)
+        for (int d = 0; d < 3; ++d) fc[d] += fr * dx[d] / r;
+      energy += ecem;
+      s.step[5] += 1.0;
+    }
+  }
+
+  for (int d = 0; d < 3; ++d) f(i, d) += fc[d];
+  s.step[4] += energy;
 
   if (!setup_kk) {
-    const double dtotal =
-        contact_step_dissipation(&h[FC0], gf.f, vi, h[EPREV], gf.energy, dt_ground);
+    const double dtotal = contact_step_dissipation(&h[FC0], fc, vi, h[EPREV], energy, dt_ground);
     s.fric += gf.slip_work;
     s.damp += dtotal - gf.slip_work;
   }
-  h[FC0] = gf.f[0];
-  h[FC1] = gf.f[1];
-  h[FC2] = gf.f[2];
-  h[EPREV] = gf.energy;
+  h[FC0] = fc[0];
+  h[FC1] = fc[1];
+  h[FC2] = fc[2];
+  h[EPREV] = energy;
   h[FT0] = gf.ft_vec[0];
   h[FT1] = gf.ft_vec[1];
   h[FT2] = gf.ft_vec[2];

@@ -19,6 +19,7 @@ FixStyle(ground/kk/host,FixGroundKokkos<LMPHostType>);
 #define LMP_FIX_GROUND_KOKKOS_H
 
 #include "fix_ground.h"
+#include "kokkos_few.h"
 #include "kokkos_type.h"
 
 #include <type_traits>
@@ -28,28 +29,31 @@ namespace LAMMPS_NS {
 struct TagFixGroundKokkos {};
 
 // fix ground on a Kokkos device, as LAMMPS's KOKKOS fixes with per-atom arrays (fix
-// spring/self/kk): one atom per work item, its contact force and history written by that item
-// alone, the step's sums and the ledgers reduced. The law is the plain fix's
-// (kernels/ground_contact.h, kernels/contact_ledger.h), so that an atom gets the same force bit
-// for bit. The per-atom history is a DualView whose host side is the plain fix's `hist`: the
-// plain fix's exchange, sort (copy_arrays) and restart code moves it with the atoms, on the host,
-// each marked as a change there. The foundations (the cement to the ground) are not on the device:
-// refused.
+// spring/self/kk): one atom per work item, its contact and foundation force and history written
+// by that item alone, the step's sums and the ledgers reduced. The laws are the plain fix's
+// (kernels/ground_contact.h, kernels/cement_law.h, kernels/contact_ledger.h), so that an atom
+// gets the same force bit for bit. The per-atom history is a DualView whose host side is the
+// plain fix's `hist`: the plain fix's exchange, sort (copy_arrays), restart and foundation checks
+// read and move it on the host, each marked as a change there.
 template <class DeviceType> class FixGroundKokkos : public FixGround {
  public:
   typedef DeviceType device_type;
   typedef ArrayTypes<DeviceType> AT;
 
   // what the loop adds up: this step's sums (FixGround::step_local), what the contacts dissipated
-  // by friction and by their dashpots
+  // by friction and by their dashpots, the foundations that broke
   struct Sums {
-    double step[6], fric, damp;
-    KOKKOS_INLINE_FUNCTION Sums() : step{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, fric(0.0), damp(0.0) {}
+    double step[6], fric, damp, nbroken;
+    KOKKOS_INLINE_FUNCTION Sums() :
+        step{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, fric(0.0), damp(0.0), nbroken(0.0)
+    {
+    }
     KOKKOS_INLINE_FUNCTION Sums &operator+=(const Sums &o)
     {
       for (int m = 0; m < 6; ++m) step[m] += o.step[m];
       fric += o.fric;
       damp += o.damp;
+      nbroken += o.nbroken;
       return *this;
     }
   };
@@ -79,6 +83,11 @@ template <class DeviceType> class FixGroundKokkos : public FixGround {
   typename AT::t_kkfloat_1d_3_randomread v;
   typename AT::t_kkacc_1d_3 f;
   typename AT::t_int_1d_randomread mask;
+  typename AT::t_imageint_1d image;
+  Few<double, 3> prd;      // the box, to unmap a foundation's atom (Domain::unmap())
+  Few<double, 6> box_h;
+  int triclinic;
+  CementKernel::CementZonesPrepared found_law;    // the foundations' cement law
   DAT::tdual_kkfloat_2d_lr k_hist;
   typename AT::t_kkfloat_2d_lr d_hist;
   int setup_kk;    // the set-up of a run or a minimization: the history is not advanced

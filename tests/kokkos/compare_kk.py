@@ -45,7 +45,7 @@ pair_coeff 2 2 300 1.1 0.0
 pair_coeff 1 2 400 1.08 0.2"""
 GROUND = ("fix floor all ground plane z 0 kn 1e5 gamma_n 632.45553203367592 kt 1e5 "
           "gamma_t 632.45553203367592 mu_s 0.6 mu_d 0.5")
-# refused by ground/kk (FixGroundKokkos's constructor)
+# the masses of group a cemented to the ground where they start (breaking as they slide away)
 GROUND_FOUNDATION = GROUND + " foundation a 1e5 1e5 0.001 0.002"
 # refused by bumper/kk (PairBumperKokkos::init_style())
 BUMPER_FRICTION = BUMPER + " kt 300 mu_s 0.5 mu_d 0.4"
@@ -140,7 +140,7 @@ def slope(newton, style, steps, out):
          style, "fix 1 all nve", "timestep 1e-4",
          "compute d all cement/dissipated",
          "thermo_style custom step f_floor[1] f_floor[2] f_floor[3] f_floor[4] f_floor[5] "
-         "f_floor[6] f_floor c_d c_d[4]",
+         "f_floor[6] f_floor[7] f_floor[8] f_floor c_d c_d[4]",
          "thermo_modify format float %.17g", "thermo 1",
          f"dump f all custom 1 {out}/forces.dump id fx fy fz",
          "dump_modify f sort id format float %.17g", f"run {steps} post no"]
@@ -290,7 +290,8 @@ def main():
     # (not under bond_style hybrid/kk: its sub-styles must all be /kk ones with viscoelastic's
     # partial_flag, and of LAMMPS's only quartic/kk has it, which needs a pair style of its own)
     styles = {"viscoelastic": [("", VISCOELASTIC)], "cement": [("", CEMENT)],
-              "bumper": [("", BUMPER)], "ground": [("", GROUND)]}[o.style]
+              "bumper": [("", BUMPER)],
+              "ground": [("", GROUND), (" (foundations)", GROUND_FOUNDATION)]}[o.style]
     scene = {"bumper": block, "ground": slope}.get(o.style, bar)
     env = dict(os.environ, OMP_PROC_BIND="false")
     env.pop("LAMMPS_PLUGIN_PATH", None)
@@ -304,6 +305,15 @@ def main():
                 plain = os.path.join(top, f"plain_{tag}")
                 text = scene(newton, style, steps, ".")
                 run(lmp, [], plain, text, env)
+                if label == " (foundations)":
+                    # the path must be taken: foundations holding at the start, some breaking
+                    rows = read_thermo(os.path.join(plain, "log.lammps"))
+                    held, broken = rows[0][8], rows[-1][7]
+                    print(f"  plain ground{label}, newton {newton}: {held:.0f} foundations holding "
+                          f"at step {rows[0][0]:.0f}, {broken:.0f} broken by step {rows[-1][0]:.0f}")
+                    if not (held > 0 and 0 < broken):
+                        fails.append(f"ground{label}: {held} holding, {broken} broken: the scene "
+                                     "does not exercise the foundations")
                 for n in (int(t) for t in o.threads.split(",")):
                     kk = os.path.join(top, f"kk_{tag}_{n}")
                     env["OMP_NUM_THREADS"] = str(n)
@@ -335,9 +345,6 @@ def main():
                 ("bumper/kk with a full neighbour list",
                  kk1 + ["-pk", "kokkos", "neigh", "full", "newton", "off"],
                  block("off", BUMPER, 10, "."), "Pair style bumper/kk needs a half neighbour list")],
-            "ground": [
-                ("ground/kk with a foundation", kk1, slope("on", GROUND_FOUNDATION, 10, "."),
-                 "Fix ground/kk: the foundation keyword is not available")],
         }.get(o.style, [])
         env["OMP_NUM_THREADS"] = "1"
         for k, (case, args, text, message) in enumerate(refusals):
