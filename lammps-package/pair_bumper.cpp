@@ -43,10 +43,6 @@ using CementKernel::Bumper;
 using CementKernel::GroundContact;
 using CementKernel::GroundForce;
 
-// the fix that keeps the friction history: one frictional bumper style per run (its ID must be
-// the same in the run that reads a restart file as in the one that wrote it)
-static const char HISTORY_ID[] = "NEIGH_HISTORY_BUMPER";
-
 /* ---------------------------------------------------------------------- */
 
 PairBumper::PairBumper(LAMMPS *_lmp) :

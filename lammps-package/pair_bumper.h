@@ -50,6 +50,9 @@ class PairBumper : public Pair {
   // the pair): the tangential spring, the stick/slide state, the tangential force, the total
   // force on i and the elastic energy of the step before (for the ledger)
   enum { H_XI = 0, H_STATE = 3, H_FT = 4, H_FC = 7, H_EPREV = 10, NHISTORY = 11 };
+  // the fix that keeps the friction history: one frictional bumper style per run (its ID must be
+  // the same in the run that reads a restart file as in the one that wrote it)
+  static constexpr const char *HISTORY_ID = "NEIGH_HISTORY_BUMPER";
   // the extra values of single() (compute pair/local p1 ... p6): the overlap L - r, the normal
   // speed, the tangential force on i, the friction state (CementKernel::GroundState)
   enum { S_OVERLAP = 0, S_VN = 1, S_FT = 2, S_STATE = 5, NSINGLE = 6 };

@@ -8,13 +8,13 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   pair_style bumper/kk: pair_style bumper (without friction) on a Kokkos
-   device. See doc/pair_bumper.rst and doc/accelerated.md.
+   pair_style bumper/kk: pair_style bumper on a Kokkos device. See doc/pair_bumper.rst and doc/accelerated.md.
 ------------------------------------------------------------------------- */
 
 #include "pair_bumper_kokkos.h"
 
 #include "bumper.h"
+#include "contact_ledger.h"
 
 #include "atom_kokkos.h"
 #include "atom_masks.h"
@@ -22,9 +22,11 @@
 #include "force.h"
 #include "kokkos.h"
 #include "memory_kokkos.h"
+#include "modify.h"
 #include "neigh_list_kokkos.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "pair_bumper_history_kokkos.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -32,12 +34,13 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 template <class DeviceType>
-PairBumperKokkos<DeviceType>::PairBumperKokkos(LAMMPS *lmp) : PairBumper(lmp), need_dup(0)
+PairBumperKokkos<DeviceType>::PairBumperKokkos(LAMMPS *lmp) :
+    PairBumper(lmp), need_dup(0), fix_historyKK(nullptr), dynamics(0), advance(0), dt_kk(0.0)
 {
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
-  datamask_read = X_MASK | V_MASK | F_MASK | TYPE_MASK | ENERGY_MASK | VIRIAL_MASK;
+  datamask_read = X_MASK | V_MASK | F_MASK | TYPE_MASK | TAG_MASK | ENERGY_MASK | VIRIAL_MASK;
   datamask_modify = F_MASK | ENERGY_MASK | VIRIAL_MASK;
   for (double &s : special_lj) s = 1.0;
 }
@@ -68,16 +71,31 @@ template <class DeviceType> void PairBumperKokkos<DeviceType>::allocate()
 
 /* ----------------------------------------------------------------------
    the host's checks and neighbour request, then that request for KOKKOS:
-   a half list (each pair once, its force added to both atoms)
+   a half list (each pair once, its force added to both atoms); with
+   friction the history fix of KOKKOS, made before the host's init_style()
+   (which would make the plain one)
 ------------------------------------------------------------------------- */
 
 template <class DeviceType> void PairBumperKokkos<DeviceType>::init_style()
 {
-  // before the host's init_style(), which would make the history fix of the plain style
-  if (any_friction())
-    error->all(FLERR, "Pair style bumper/kk: friction (mu_s > 0) is not available on KOKKOS "
-               "(its per-pair history is not on the device):\nuse pair_style bumper or bumper/omp "
-               "in a run without -sf kk");
+  if (any_friction()) {
+    if (force->newton_pair)
+      error->all(FLERR, "Pair style bumper/kk with friction (mu_s > 0) needs newton_pair off: "
+                 "LAMMPS's fix neigh/history/kk, which keeps the contacts' history, requires it");
+    if (!fix_history) {
+      if (modify->get_fix_by_id(HISTORY_ID))
+        error->all(FLERR, "Pair style bumper/kk with friction: fix {} exists already; only one "
+                   "pair_style bumper with friction per run", HISTORY_ID);
+      // (a fix of the package's own, pair_bumper_history_kokkos.h, not a style of the input)
+      const std::string style = (execution_space == Device) ? "BUMPER_HISTORY/KK/DEVICE"
+                                                            : "BUMPER_HISTORY/KK/HOST";
+      (*modify->fix_map)[style] = &FixBumperHistoryKokkos<DeviceType>::creator;
+      fix_history = dynamic_cast<FixNeighHistory *>(modify->add_fix(
+          fmt::format("{} all {} {}", HISTORY_ID, style, (int) NHISTORY), 0));
+      fix_history->pair = this;
+    }
+    fix_historyKK = static_cast<FixNeighHistoryKokkos<DeviceType> *>(fix_history);
+  }
   PairBumper::init_style();
 
   neighflag = lmp->kokkos->neighflag;
@@ -98,7 +116,8 @@ template <class DeviceType> void PairBumperKokkos<DeviceType>::init_style()
 template <class DeviceType> double PairBumperKokkos<DeviceType>::init_one(int i, int j)
 {
   const double cutone = PairBumper::init_one(i, j);
-  const ParamKK p{k[i][j], L[i][j], gamma[i][j], Lsq[i][j]};
+  const ParamKK p{k[i][j],  L[i][j],       gamma[i][j], Lsq[i][j],
+                  kt[i][j], gamma_t[i][j], mu_s[i][j],  mu_d[i][j]};
   k_param.view_host()(i, j) = p;
   k_param.view_host()(j, i) = p;
   k_param.modify_host();
@@ -131,7 +150,18 @@ template <class DeviceType> void PairBumperKokkos<DeviceType>::compute(int eflag
   v = atomKK->k_v.template view<DeviceType>();
   f = atomKK->k_f.template view<DeviceType>();
   type = atomKK->k_type.template view<DeviceType>();
+  tag = atomKK->k_tag.template view<DeviceType>();
   nlocal = atom->nlocal;
+  // as the plain style: the histories advance and the ledger books only in the steps of a run
+  dynamics = (update->whichflag == 1);
+  advance = dynamics && !update->setupflag;
+  dt_kk = update->dt * dt_level;
+  if (friction) {
+    fix_historyKK->k_firstflag.template sync<DeviceType>();
+    fix_historyKK->k_firstvalue.template sync<DeviceType>();
+    d_firsttouch = fix_historyKK->k_firstflag.template view<DeviceType>();
+    d_firsthist = fix_historyKK->k_firstvalue.template view<DeviceType>();
+  }
   for (int m = 0; m < 4; m++) special_lj[m] = force->special_lj[m];
 
   auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
@@ -154,11 +184,15 @@ template <class DeviceType> void PairBumperKokkos<DeviceType>::compute(int eflag
   }
 
   copymode = 1;
-  double power;
+  LoopSums sums;
   if (neighflag == HALFTHREAD)
-    power = force->newton_pair ? launch<HALFTHREAD, 1>(inum) : launch<HALFTHREAD, 0>(inum);
+    sums = force->newton_pair ? launch<HALFTHREAD, 1>(inum) : launch<HALFTHREAD, 0>(inum);
   else
-    power = force->newton_pair ? launch<HALF, 1>(inum) : launch<HALF, 0>(inum);
+    sums = force->newton_pair ? launch<HALF, 1>(inum) : launch<HALF, 0>(inum);
+  if (friction) {
+    fix_historyKK->k_firstflag.template modify<DeviceType>();
+    fix_historyKK->k_firstvalue.template modify<DeviceType>();
+  }
 
   if (need_dup) {
     Kokkos::Experimental::contribute(f, dup_f);
@@ -179,8 +213,6 @@ template <class DeviceType> void PairBumperKokkos<DeviceType>::compute(int eflag
   }
 
   // the ledger as the plain style books it (PairBumper::book())
-  LoopSums sums;
-  sums.power = power;
   book(sums);
 
   if (need_dup) {
@@ -192,39 +224,48 @@ template <class DeviceType> void PairBumperKokkos<DeviceType>::compute(int eflag
 
 /* ----------------------------------------------------------------------
    the loop, compiled for each case as the plain style's: the tallies when
-   asked for, the damped law when some type pair has gamma > 0; returns the
-   dashpots' power (this processor's part)
+   asked for, the damped law when some type pair has gamma > 0, the friction
+   when some has mu_s > 0 (its damping is per type pair); returns this
+   processor's part of what the pairs dissipated
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
 template <int NEIGHFLAG, int NEWTON_PAIR>
-double PairBumperKokkos<DeviceType>::launch(int inum)
+PairBumper::LoopSums PairBumperKokkos<DeviceType>::launch(int inum)
 {
+  if (friction)
+    return evflag ? launch_one<NEIGHFLAG, NEWTON_PAIR, 1, 1, 1>(inum)
+                  : launch_one<NEIGHFLAG, NEWTON_PAIR, 0, 1, 1>(inum);
   if (evflag)
-    return damping ? launch_one<NEIGHFLAG, NEWTON_PAIR, 1, 1>(inum)
-                   : launch_one<NEIGHFLAG, NEWTON_PAIR, 1, 0>(inum);
-  return damping ? launch_one<NEIGHFLAG, NEWTON_PAIR, 0, 1>(inum)
-                 : launch_one<NEIGHFLAG, NEWTON_PAIR, 0, 0>(inum);
+    return damping ? launch_one<NEIGHFLAG, NEWTON_PAIR, 1, 1, 0>(inum)
+                   : launch_one<NEIGHFLAG, NEWTON_PAIR, 1, 0, 0>(inum);
+  return damping ? launch_one<NEIGHFLAG, NEWTON_PAIR, 0, 1, 0>(inum)
+                 : launch_one<NEIGHFLAG, NEWTON_PAIR, 0, 0, 0>(inum);
 }
 
 template <class DeviceType>
-template <int NEIGHFLAG, int NEWTON_PAIR, int EVFLAG, int DAMPING>
-double PairBumperKokkos<DeviceType>::launch_one(int inum)
+template <int NEIGHFLAG, int NEWTON_PAIR, int EVFLAG, int DAMPING, int FRICTION>
+PairBumper::LoopSums PairBumperKokkos<DeviceType>::launch_one(int inum)
 {
-  typedef Kokkos::RangePolicy<DeviceType, TagPairBumperCompute<NEIGHFLAG, NEWTON_PAIR, EVFLAG, DAMPING>>
+  typedef Kokkos::RangePolicy<DeviceType,
+                              TagPairBumperCompute<NEIGHFLAG, NEWTON_PAIR, EVFLAG, DAMPING, FRICTION>>
       Policy;
-  if (!EVFLAG && !DAMPING) {
+  LoopSums sums;
+  if (!EVFLAG && !DAMPING && !FRICTION) {
     Kokkos::parallel_for(Policy(0, inum), *this);
-    return 0.0;
+    return sums;
   }
-  EV_FLOAT ev;
+  EvBumper ev;
   Kokkos::parallel_reduce(Policy(0, inum), *this, ev);
   if (EVFLAG) {
     if (eflag_global) eng_vdwl += static_cast<double>(ev.evdwl);
     if (vflag_global)
       for (int n = 0; n < 6; n++) virial[n] += static_cast<double>(ev.v[n]);
   }
-  return static_cast<double>(ev.ecoul);
+  sums.power = static_cast<double>(ev.ecoul);
+  sums.contact = static_cast<double>(ev.contact);
+  sums.slipped = static_cast<double>(ev.slipped);
+  return sums;
 }
 
 /* ----------------------------------------------------------------------
@@ -233,9 +274,10 @@ double PairBumperKokkos<DeviceType>::launch_one(int inum)
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
-template <int NEIGHFLAG, int NEWTON_PAIR, int EVFLAG, int DAMPING>
+template <int NEIGHFLAG, int NEWTON_PAIR, int EVFLAG, int DAMPING, int FRICTION>
 KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::operator()(
-    TagPairBumperCompute<NEIGHFLAG, NEWTON_PAIR, EVFLAG, DAMPING>, const int &ii, EV_FLOAT &ev) const
+    TagPairBumperCompute<NEIGHFLAG, NEWTON_PAIR, EVFLAG, DAMPING, FRICTION>, const int &ii,
+    EvBumper &ev) const
 {
   // the forces: duplicated per thread on the OpenMP back-end, atomic on a GPU, plain on one thread
   auto v_f = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(dup_f),
@@ -260,6 +302,11 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::operator()(
     const double delz = zi - x(j, 2);
     const double rsq = delx * delx + dely * dely + delz * delz;
     const ParamKK &c = d_param(itype, type[j]);
+    if (FRICTION && c.mu_s != 0.0) {
+      contact_with_friction<NEIGHFLAG, NEWTON_PAIR, EVFLAG>(i, j, jj, c, delx, dely, delz, rsq,
+                                                            fi, ev);
+      continue;
+    }
     if (rsq >= c.Lsq) continue;
 
     double fpair, ebump;
@@ -293,12 +340,102 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::operator()(
 }
 
 template <class DeviceType>
-template <int NEIGHFLAG, int NEWTON_PAIR, int EVFLAG, int DAMPING>
+template <int NEIGHFLAG, int NEWTON_PAIR, int EVFLAG, int DAMPING, int FRICTION>
 KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::operator()(
-    TagPairBumperCompute<NEIGHFLAG, NEWTON_PAIR, EVFLAG, DAMPING> tag, const int &ii) const
+    TagPairBumperCompute<NEIGHFLAG, NEWTON_PAIR, EVFLAG, DAMPING, FRICTION> t, const int &ii) const
 {
-  EV_FLOAT ev;
-  this->operator()(tag, ii, ev);
+  EvBumper ev;
+  this->operator()(t, ii, ev);
+}
+
+/* ----------------------------------------------------------------------
+   a listed pair of a type pair with friction: PairBumper::
+   contact_with_friction() (pair_bumper_impl.h) term for term, its history
+   at (i, jj) of fix neigh/history/kk, the state and the stored energy times
+   sigma (the header says why); with friction the special_bonds weights are
+   0 or 1 (PairBumper::init_style()), and the masked pairs are not listed
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int NEIGHFLAG, int NEWTON_PAIR, int EVFLAG>
+KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::contact_with_friction(
+    int i, int j, int jj, const ParamKK &c, double delx, double dely, double delz, double rsq,
+    double fi[3], EvBumper &ev) const
+{
+  auto v_f = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(dup_f),
+                               decltype(ndup_f)>::get(dup_f, ndup_f);
+  auto a_f = v_f.template access<AtomicDup_v<NEIGHFLAG, DeviceType>>();
+  // the history through the view (its layout is the device's: LayoutLeft on a GPU)
+  int &touch = d_firsttouch(i, jj);
+  double h[NHISTORY];
+  for (int m = 0; m < NHISTORY; m++) h[m] = touch ? d_firsthist(i, NHISTORY * jj + m) : 0.0;
+  const double sigma = (tag[i] < tag[j]) ? 1.0 : -1.0;
+  // counted once over all processors, as the energy
+  const double share = (NEWTON_PAIR || j < nlocal) ? 1.0 : 0.5;
+  const double dv[3] = {v(i, 0) - v(j, 0), v(i, 1) - v(j, 1), v(i, 2) - v(j, 2)};
+
+  if (rsq >= c.Lsq) {
+    if (touch && advance) {
+      const double none[3] = {0.0, 0.0, 0.0};
+      ev.contact += share *
+          CementKernel::contact_step_dissipation(&h[H_FC], none, dv, sigma * h[H_EPREV], 0.0, dt_kk);
+      for (int m = 0; m < NHISTORY; m++) d_firsthist(i, NHISTORY * jj + m) = 0.0;
+      touch = 0;
+    }
+    return;
+  }
+
+  const CementKernel::GroundContact law = CementKernel::bumper_friction_law(
+      CementKernel::Bumper{c.k, c.L, c.gamma},
+      CementKernel::BumperFriction{c.kt, c.gamma_t, c.mu_s, c.mu_d});
+  const double dx[3] = {delx, dely, delz};
+  int state = touch ? static_cast<int>(sigma * h[H_STATE]) : CementKernel::GROUND_FREE;
+  CementKernel::GroundForce gf;
+  CementKernel::bumper_friction_pair(law, c.L, dx, rsq, dv, dt_kk, advance, &h[H_XI], state, gf,
+                                     &h[H_FT]);
+  if (advance) h[H_STATE] = sigma * state;
+  if (advance || touch == 0) touch = 1;
+
+  const double *fc = gf.f;
+  if (advance) {
+    ev.contact += share *
+        CementKernel::contact_step_dissipation(&h[H_FC], fc, dv, sigma * h[H_EPREV], gf.energy,
+                                               dt_kk);
+    ev.slipped += share * gf.slip_work;
+  }
+  if (dynamics) {
+    for (int d = 0; d < 3; d++) {
+      h[H_FC + d] = fc[d];
+      h[H_FT + d] = gf.ft_vec[d];
+    }
+    h[H_EPREV] = sigma * gf.energy;
+  }
+  for (int m = 0; m < NHISTORY; m++) d_firsthist(i, NHISTORY * jj + m) = h[m];
+
+  fi[0] += fc[0];
+  fi[1] += fc[1];
+  fi[2] += fc[2];
+  if (NEWTON_PAIR || j < nlocal) {
+    a_f(j, 0) -= fc[0];
+    a_f(j, 1) -= fc[1];
+    a_f(j, 2) -= fc[2];
+  }
+  if (EVFLAG) ev_tally_xyz<NEIGHFLAG, NEWTON_PAIR>(ev, i, j, gf.energy, fc, delx, dely, delz);
+}
+
+/* ----------------------------------------------------------------------
+   single() reads a pair's friction history through the host's neighbour
+   list, which KOKKOS does not build
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+double PairBumperKokkos<DeviceType>::single(int i, int j, int itype, int jtype, double rsq,
+                                            double factor_coul, double factor_lj, double &fforce)
+{
+  if (friction && mu_s[itype][jtype] > 0.0)
+    error->one(FLERR, "Pair style bumper/kk: single() (compute pair/local, ...) of a type pair "
+               "with friction is not available on KOKKOS: use pair_style bumper for it");
+  return PairBumper::single(i, j, itype, jtype, rsq, factor_coul, factor_lj, fforce);
 }
 
 /* ----------------------------------------------------------------------
@@ -334,6 +471,61 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::ev_tally(EV_FLOAT &ev,
   if (vflag_either) {
     const double vt[6] = {delx * delx * fpair, dely * dely * fpair, delz * delz * fpair,
                           delx * dely * fpair, delx * delz * fpair, dely * delz * fpair};
+    if (vflag_global) {
+      if (NEWTON_PAIR) {
+        for (int n = 0; n < 6; n++) ev.v[n] += vt[n];
+      } else {
+        if (i < nlocal)
+          for (int n = 0; n < 6; n++) ev.v[n] += 0.5 * vt[n];
+        if (j < nlocal)
+          for (int n = 0; n < 6; n++) ev.v[n] += 0.5 * vt[n];
+      }
+    }
+    if (vflag_atom) {
+      auto v_vatom = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(dup_vatom),
+                                       decltype(ndup_vatom)>::get(dup_vatom, ndup_vatom);
+      auto a_vatom = v_vatom.template access<AtomicDup_v<NEIGHFLAG, DeviceType>>();
+      if (NEWTON_PAIR || i < nlocal)
+        for (int n = 0; n < 6; n++) a_vatom(i, n) += 0.5 * vt[n];
+      if (NEWTON_PAIR || j < nlocal)
+        for (int n = 0; n < 6; n++) a_vatom(j, n) += 0.5 * vt[n];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   Pair::ev_tally_xyz(), term for term
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int NEIGHFLAG, int NEWTON_PAIR>
+KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::ev_tally_xyz(EV_FLOAT &ev, int i, int j,
+                                                                      double epair,
+                                                                      const double fi[3],
+                                                                      double delx, double dely,
+                                                                      double delz) const
+{
+  const double vt[6] = {delx * fi[0], dely * fi[1], delz * fi[2],
+                        delx * fi[1], delx * fi[2], dely * fi[2]};
+  if (eflag_either) {
+    if (eflag_global) {
+      if (NEWTON_PAIR) ev.evdwl += epair;
+      else {
+        const double epairhalf = 0.5 * epair;
+        if (i < nlocal) ev.evdwl += epairhalf;
+        if (j < nlocal) ev.evdwl += epairhalf;
+      }
+    }
+    if (eflag_atom) {
+      auto v_eatom = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(dup_eatom),
+                                       decltype(ndup_eatom)>::get(dup_eatom, ndup_eatom);
+      auto a_eatom = v_eatom.template access<AtomicDup_v<NEIGHFLAG, DeviceType>>();
+      const double epairhalf = 0.5 * epair;
+      if (NEWTON_PAIR || i < nlocal) a_eatom[i] += epairhalf;
+      if (NEWTON_PAIR || j < nlocal) a_eatom[j] += epairhalf;
+    }
+  }
+  if (vflag_either) {
     if (vflag_global) {
       if (NEWTON_PAIR) {
         for (int n = 0; n < 6; n++) ev.v[n] += vt[n];

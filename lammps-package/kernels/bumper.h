@@ -157,7 +157,7 @@ struct BumperFriction {
 };
 
 // The contact law of a pair with friction, as a ground contact.
-inline GroundContact bumper_friction_law(const Bumper &p, const BumperFriction &q)
+CEMENT_KERNEL_FUNCTION GroundContact bumper_friction_law(const Bumper &p, const BumperFriction &q)
 {
   GroundContact law;
   law.kn = p.k;
@@ -175,10 +175,11 @@ inline GroundContact bumper_friction_law(const Bumper &p, const BumperFriction &
 // before, for the slip work) are the pair's history, seen from i. out.f is the force on i and
 // out.energy the elastic energy k (L - r)^2/2 + kt |xi|^2/2. At r = 0 there is no direction: no
 // force, the history is kept, the energy is k L^2 / 2 + kt |xi|^2 / 2.
-inline int bumper_friction_pair(const GroundContact &law, double L, const double dx[3],
-                                double rsq, const double dv[3], double dt, bool update,
-                                double xi[3], int &state, GroundForce &out,
-                                const double *ft_prev)
+CEMENT_KERNEL_FUNCTION int bumper_friction_pair(const GroundContact &law, double L,
+                                                const double dx[3], double rsq,
+                                                const double dv[3], double dt, bool update,
+                                                double xi[3], int &state, GroundForce &out,
+                                                const double *ft_prev)
 {
   const double r = std::sqrt(rsq);
   if (r == 0.0) {

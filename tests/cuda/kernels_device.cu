@@ -35,6 +35,14 @@ __global__ void bumper_kernels(const double *in, double *out)
   out[4] = fpair;
   out[5] = bumper_energy(p, in[5]) + bumper_force(p, in[5], in[4]) +
       bumper_force_unclamped(p, in[5], in[4]);
+  // with friction
+  const GroundContact law = bumper_friction_law(p, BumperFriction{in[6], in[7], in[8], in[9]});
+  const double dx[3] = {in[10], in[11], in[12]}, dv[3] = {in[13], in[14], in[15]};
+  double xi[3] = {in[16], in[17], in[18]}, ft_prev[3] = {in[19], in[20], in[21]};
+  int state = static_cast<int>(in[22]);
+  GroundForce gf;
+  out[6] = bumper_friction_pair(law, p.L, dx, in[3], dv, in[23], true, xi, state, gf, ft_prev);
+  out[7] = gf.f[0] + gf.ft_vec[1] + gf.energy + gf.slip_work + xi[2];
 }
 
 // bond_style viscoelastic/kk (KOKKOS/bond_viscoelastic_kokkos.cpp)

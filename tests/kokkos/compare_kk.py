@@ -47,8 +47,10 @@ GROUND = ("fix floor all ground plane z 0 kn 1e5 gamma_n 632.45553203367592 kt 1
           "gamma_t 632.45553203367592 mu_s 0.6 mu_d 0.5")
 # the masses of group a cemented to the ground where they start (breaking as they slide away)
 GROUND_FOUNDATION = GROUND + " foundation a 1e5 1e5 0.001 0.002"
-# refused by bumper/kk (PairBumperKokkos::init_style())
-BUMPER_FRICTION = BUMPER + " kt 300 mu_s 0.5 mu_d 0.4"
+# friction on the like pairs of type 1 and the mixed ones; refused by bumper/kk with newton_pair
+# on (PairBumperKokkos::init_style(): LAMMPS's fix neigh/history/kk needs it off)
+BUMPER_FRICTION = BUMPER.replace("pair_coeff 1 1 500 1.05 0.5",
+                                 "pair_coeff 1 1 500 1.05 0.5 kt 300 gamma_t 0.3 mu_s 0.5 mu_d 0.4")
 # refused by cement/kk (BondCementKokkos::init_style())
 CEMENT_HYBRID = """bond_style hybrid cement store/local brk 1 viscoelastic
 bond_coeff 1 viscoelastic 500 1.0 0.5
@@ -111,7 +113,7 @@ def block(newton, style, steps, out):
          "velocity all create 1e20 4928 loop geom",
          "fix 1 all nve", "timestep 1e-3", "neighbor 0.3 bin",
          "compute d all cement/dissipated",
-         "thermo_style custom step epair ebond press c_d c_d[3]",
+         "thermo_style custom step epair ebond press c_d c_d[3] c_d[5]",
          "thermo_modify format float %.17g", "thermo 1",
          f"dump f all custom 1 {out}/forces.dump id fx fy fz",
          "dump_modify f sort id format float %.17g", f"run {steps} post no"]
@@ -290,7 +292,7 @@ def main():
     # (not under bond_style hybrid/kk: its sub-styles must all be /kk ones with viscoelastic's
     # partial_flag, and of LAMMPS's only quartic/kk has it, which needs a pair style of its own)
     styles = {"viscoelastic": [("", VISCOELASTIC)], "cement": [("", CEMENT)],
-              "bumper": [("", BUMPER)],
+              "bumper": [("", BUMPER), (" (friction)", BUMPER_FRICTION)],
               "ground": [("", GROUND), (" (foundations)", GROUND_FOUNDATION)]}[o.style]
     scene = {"bumper": block, "ground": slope}.get(o.style, bar)
     env = dict(os.environ, OMP_PROC_BIND="false")
@@ -301,10 +303,19 @@ def main():
     try:
         for label, style in styles:
             for newton in ("on", "off"):
+                if label == " (friction)" and newton == "on":
+                    continue    # refused (below)
                 tag = f"{newton}{label.strip(' ()')}"
                 plain = os.path.join(top, f"plain_{tag}")
                 text = scene(newton, style, steps, ".")
                 run(lmp, [], plain, text, env)
+                if label == " (friction)":
+                    # the path must be taken: the friction dissipates
+                    rows = read_thermo(os.path.join(plain, "log.lammps"))
+                    print(f"  plain bumper{label}, newton {newton}: friction dissipated "
+                          f"{rows[-1][6]:.6g} by step {rows[-1][0]:.0f}")
+                    if not rows[-1][6] > 0.0:
+                        fails.append(f"bumper{label}: no friction dissipated")
                 if label == " (foundations)":
                     # the path must be taken: foundations holding at the start, some breaking
                     rows = read_thermo(os.path.join(plain, "log.lammps"))
@@ -340,8 +351,9 @@ def main():
                  bar("on", CEMENT, 10, ".").replace("atom_style bond", "atom_style bond/kk"),
                  "cannot run with KOKKOS on (-k on): use bond_style cement/kk")],
             "bumper": [
-                ("bumper/kk with friction", kk1, block("on", BUMPER_FRICTION, 10, "."),
-                 "Pair style bumper/kk: friction (mu_s > 0) is not available"),
+                ("bumper/kk with friction and newton_pair on", kk1,
+                 block("on", BUMPER_FRICTION, 10, "."),
+                 "Pair style bumper/kk with friction (mu_s > 0) needs newton_pair off"),
                 ("bumper/kk with a full neighbour list",
                  kk1 + ["-pk", "kokkos", "neigh", "full", "newton", "off"],
                  block("off", BUMPER, 10, "."), "Pair style bumper/kk needs a half neighbour list")],
