@@ -24,6 +24,7 @@ are checked too.
 """
 import argparse
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -206,7 +207,8 @@ def run(lmp, args, work, text, env, refused=None):
     os.makedirs(work, exist_ok=True)
     with open(os.path.join(work, "in.bar"), "w") as f:
         f.write(text)
-    cmd = [lmp, "-nocite", "-log", "log.lammps", "-screen", "none", *args, "-in", "in.bar"]
+    cmd = [*(lmp if isinstance(lmp, list) else [lmp]), "-nocite", "-log", "log.lammps", "-screen",
+           "none", *args, "-in", "in.bar"]
     r = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
     if refused is not None:
         log = open(os.path.join(work, "log.lammps")).read()
@@ -218,6 +220,23 @@ def run(lmp, args, work, text, env, refused=None):
             os.path.join(work, "log.lammps")) else ""
         sys.exit(f"FAIL: {' '.join(cmd)} in {work}: exit {r.returncode}\n{r.stdout}{r.stderr}"
                  f"{log[-2000:]}")
+
+
+def on_ranks(lmp, n):
+    """the command that runs LMP_KOKKOS on n MPI ranks: its mpirun, inside the sid chroot where
+    LMP_KOKKOS is tools/setup.sh's wrapper into it (its last line: exec bash .../sid-chroot.sh
+    ROOT LMP "$@")"""
+    mpi = ["env", "OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
+           "OMPI_MCA_pml=ob1", "OMPI_MCA_btl=self,vader,tcp", "mpirun", "-np", str(n),
+           "--oversubscribe"]
+    with open(lmp, "rb") as f:
+        head = f.read(4096)
+    if not head.startswith(b"#!"):
+        return mpi + [lmp]
+    words = shlex.split(head.decode().strip().splitlines()[-1])
+    if words[:2] != ["exec", "bash"] or not words[2].endswith("sid-chroot.sh"):
+        sys.exit(f"FAIL: {lmp}: not a wrapper of tools/setup.sh ({words[:3]})")
+    return ["bash", words[2], words[3]] + mpi + [words[4]]
 
 
 def compare(a, b, style, what):
@@ -277,6 +296,8 @@ def main():
     ap.add_argument("--steps", type=int, default=0,
                     help="default: 300 (viscoelastic), 1500 (cement), 1000 (bumper, ground)")
     ap.add_argument("--keep", action="store_true", help="keep the runs' folders")
+    ap.add_argument("--ranks", type=int, default=2,
+                    help="MPI ranks of the bumper and ground runs on several ranks (1: none)")
     o = ap.parse_args()
     envfile = os.path.join(o.build, "lammps-intree-kokkos.env")
     if not os.path.exists(envfile):
@@ -339,6 +360,24 @@ def main():
                           f"{wf:.3g} of the step's largest force, thermo {we:.3g} of the column's "
                           "largest")
                     fails += f
+        # on 2 MPI ranks, 1 thread each (the /kk forms' exchange of their histories with the
+        # atoms: ground/kk's per-atom DualView, the bumper's per-pair FixNeighHistoryKokkos), the
+        # plain and the /kk style on the same decomposition, newton off (the bumper's friction)
+        if o.style in ("bumper", "ground") and o.ranks > 1:
+            env["OMP_NUM_THREADS"] = "1"
+            label, style = styles[-1]
+            text = scene("off", style, steps, ".")
+            mpi = on_ranks(lmp, o.ranks)
+            plain = os.path.join(top, "plain_ranks")
+            kk = os.path.join(top, "kk_ranks")
+            run(mpi, [], plain, text, env)
+            half = ["-pk", "kokkos", "neigh", "half"] if o.style == "bumper" else []
+            run(mpi, ["-k", "on", "t", "1", "-sf", "kk", *half], kk, text, env)
+            what = f"{o.style}/kk{label}, newton off, {o.ranks} MPI ranks"
+            f, wf, we = compare(plain, kk, o.style, what)
+            print(f"  {what}: steps 0-{min(steps, CHECKED_STEPS)}: largest force difference "
+                  f"{wf:.3g} of the step's largest force, thermo {we:.3g} of the column's largest")
+            fails += f
         # what each /kk style must refuse, on one thread: (case, LAMMPS's arguments, the input,
         # the message that must stop it)
         kk1 = ["-k", "on", "t", "1", "-sf", "kk"]
