@@ -6,7 +6,7 @@ Usage: compare_kk.py BUILD STYLE [--threads 1,2] [--steps N] [--keep]
 
 BUILD is the plugin's build folder, where build/lammps-intree-kokkos.env (LMP_KOKKOS) is written by
 `tools/setup.sh --kokkos`; without it the test reports itself skipped (exit 77). STYLE is
-`viscoelastic`, `cement` or `bumper`. One scene, for the bonds a 10 x 2 x 2 bar of unit masses
+`viscoelastic`, `cement`, `bumper` or `ground`. One scene, for the bonds a 10 x 2 x 2 bar of unit masses
 pulled apart at its ends, for the bumpers a periodic 6 x 6 x 6 block of unit masses pressed
 together (each mass within the threshold of its six neighbours, two types, damped and undamped
 type pairs, a bonded corner whose pairs special_bonds masks), runs in the same LAMMPS with the
@@ -19,8 +19,10 @@ passing through 0). The runs are free: with 2 threads the forces are summed in a
 the trajectories drift apart by rounding, which the breaks amplify (after step 1000 the largest
 difference is printed, not checked). For cement, the bar's middle breaks: the break records
 (step, atoms, zone) must be the same, row for row, over the whole pull, and the positions of the
-breaks agree to 1e-9. For bumper, the refusals of bumper/kk (friction, a full neighbour list)
-are checked too.
+breaks agree to 1e-9. The bumper also with friction (newton off), the ground also with
+foundations; both of those again on --ranks MPI ranks (default 2, 1 thread each) against the plain
+style on the same ranks. The refusals of the /kk styles (bumper/kk with friction and newton on or
+a full neighbour list, cement/kk under hybrid, plain cement with KOKKOS on) are checked too.
 """
 import argparse
 import os
