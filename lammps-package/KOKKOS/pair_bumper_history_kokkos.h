@@ -10,8 +10,8 @@
 /* ----------------------------------------------------------------------
    the friction history of pair_style bumper/kk: LAMMPS's fix
    neigh/history/kk, with room for every atom's partners reserved after
-   each neighbour-list build. Made by PairBumperKokkos::init_style() (not a
-   style of the input).
+   each neighbour-list build, and its restart through the arrays it keeps.
+   Made by PairBumperKokkos::init_style() (not a style of the input).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_BUMPER_HISTORY_KOKKOS_H
@@ -21,6 +21,8 @@
 #include "fix_neigh_history_kokkos.h"
 #include "neigh_list_kokkos.h"
 #include "pair.h"
+
+#include <cstring>
 
 namespace LAMMPS_NS {
 
@@ -32,6 +34,11 @@ namespace LAMMPS_NS {
 // neighbour-list build). Here the room is made beforehand: after each build, at least the
 // number of listed pairs each atom is part of, the most partners it can have at the next
 // exchange.
+// Its restart is the plain fix's (FixNeighHistory), which reads and writes the host's per-atom
+// arrays: here they are the host sides of its DualViews, brought up to date first (copy_arrays()
+// of an atom onto itself syncs them to the host and marks them changed there, the one public way
+// in); and the plain fix's unpack_restart() would put an atom's partners into memory pages of its
+// own, which the KOKKOS fix never reads: here they go into its arrays.
 template <class DeviceType> class FixBumperHistoryKokkos : public FixNeighHistoryKokkos<DeviceType> {
  public:
   FixBumperHistoryKokkos(class LAMMPS *lmp, int narg, char **arg) :
@@ -42,6 +49,38 @@ template <class DeviceType> class FixBumperHistoryKokkos : public FixNeighHistor
   static Fix *creator(class LAMMPS *lmp, int narg, char **arg)
   {
     return new FixBumperHistoryKokkos<DeviceType>(lmp, narg, arg);
+  }
+
+  int size_restart(int i) override
+  {
+    this->copy_arrays(i, i, 0);
+    return FixNeighHistory::size_restart(i);
+  }
+
+  int pack_restart(int i, double *buf) override
+  {
+    this->copy_arrays(i, i, 0);
+    return FixNeighHistory::pack_restart(i, buf);
+  }
+
+  void unpack_restart(int nlocal, int nth) override
+  {
+    double **extra = this->atom->extra;
+    int m = 0;
+    for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+    m++;
+    const int n = static_cast<int>(extra[nlocal][m++]);
+    if (n > this->maxpartner) {
+      this->maxpartner = n + 8;
+      this->grow_arrays(this->atom->nmax);
+    }
+    this->copy_arrays(nlocal, nlocal, 0);
+    this->npartner[nlocal] = n;
+    for (int p = 0; p < n; p++) {
+      this->partner[nlocal][p] = static_cast<tagint>(ubuf(extra[nlocal][m++]).i);
+      memcpy(&this->valuepartner[nlocal][this->dnum * p], &extra[nlocal][m], this->dnumbytes);
+      m += this->dnum;
+    }
   }
 
   void post_neighbor() override

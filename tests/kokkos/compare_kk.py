@@ -152,6 +152,23 @@ def slope(newton, style, steps, out):
     return "\n".join(s) + "\n"
 
 
+def restarted(text, steps):
+    """the scene as two runs: `steps` steps and a restart file, then, from it, the rest (its
+    settings given again, the force dump to forces.dump, the thermo to log.lammps)"""
+    head, _, run_line = text.rstrip("\n").rpartition("\n")
+    total = int(run_line.split()[1])
+    first = head + f"\nrun {steps} post no\nwrite_restart half.rst\n"
+    # (the groups are in the restart file)
+    again = ("pair_style", "pair_coeff", "bond_style", "bond_coeff", "special_bonds",
+             "variable", "fix", "timestep", "neighbor", "compute", "thermo", "dump")
+    lines = head.split("\n")
+    second = [l for l in lines if l.startswith(("newton", "units", "atom_style", "atom_modify",
+                                                 "comm_modify"))]
+    second += ["read_restart half.rst"] + [l for l in lines if l.startswith(again)]
+    second.append(f"run {total - steps} post no")
+    return first, "\n".join(second) + "\n"
+
+
 def read_forces(path):
     """{step: {id: (fx, fy, fz)}}"""
     steps, step, lines = {}, None, open(path).read().split("\n")
@@ -379,6 +396,33 @@ def main():
             f, wf, we = compare(plain, kk, o.style, what)
             print(f"  {what}: steps 0-{min(steps, CHECKED_STEPS)}: largest force difference "
                   f"{wf:.3g} of the step's largest force, thermo {we:.3g} of the column's largest")
+            fails += f
+        # a restart file written halfway and read by the same form: the /kk run from it the same
+        # as the plain one from its own (ground/kk's per-atom history; the bumper's per-pair one,
+        # through the package's FixBumperHistoryKokkos), 1 thread, newton off
+        if o.style in ("bumper", "ground"):
+            env["OMP_NUM_THREADS"] = "1"
+            label, style = styles[-1]
+            first, second = restarted(scene("off", style, steps, "."), steps // 2)
+            half = ["-pk", "kokkos", "neigh", "half"] if o.style == "bumper" else []
+            out = {}
+            for form, args in (("plain", []), ("kk", ["-k", "on", "t", "1", "-sf", "kk", *half])):
+                out[form] = os.path.join(top, f"{form}_restart")
+                run(lmp, args, out[form], first, env)
+                os.replace(os.path.join(out[form], "log.lammps"),
+                           os.path.join(out[form], "first.log"))
+                run(lmp, args, out[form], second, env)
+            log = open(os.path.join(out["kk"], "log.lammps")).read()
+            if "Resetting peratom fix info from restart file" not in log:
+                fails.append(f"{o.style}/kk{label}: the restart file gave no per-atom fix data")
+            what = f"{o.style}/kk{label}, newton off, from a restart file of step {steps // 2}"
+            f, wf, we = compare(out["plain"], out["kk"], o.style, what)
+            print(f"  {what}: steps {steps // 2}-{steps}: largest force difference {wf:.3g} of the "
+                  f"step's largest force, thermo {we:.3g} of the column's largest")
+            if o.style == "bumper":
+                # the forces only: the ledger's first step after the restart differs between the
+                # two forms (doc/accelerated.md, "What is verified where"), printed above
+                f = [x for x in f if "thermo column" not in x]
             fails += f
         # what each /kk style must refuse, on one thread: (case, LAMMPS's arguments, the input,
         # the message that must stop it)
