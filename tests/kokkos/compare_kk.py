@@ -20,8 +20,9 @@ the trajectories drift apart by rounding, which the breaks amplify (after step 1
 difference is printed, not checked). For cement, the bar's middle breaks: the break records
 (step, atoms, zone) must be the same, row for row, over the whole pull, and the positions of the
 breaks agree to 1e-9. The bumper also with friction (newton off), the ground also with
-foundations; both of those again on --ranks MPI ranks (default 2, 1 thread each) against the plain
-style on the same ranks. The refusals of the /kk styles (bumper/kk with friction and newton on or
+foundations; each style's last scene again on --ranks MPI ranks (default 2, 1 thread each)
+against the plain style on the same ranks, and from a restart file written halfway against the
+plain style from its own (newton off; the bumper's ledger is printed, not checked, there). The refusals of the /kk styles (bumper/kk with friction and newton on or
 a full neighbour list, cement/kk under hybrid, plain cement with KOKKOS on) are checked too.
 """
 import argparse
@@ -380,9 +381,10 @@ def main():
                           "largest")
                     fails += f
         # on 2 MPI ranks, 1 thread each (the /kk forms' exchange of their histories with the
-        # atoms: ground/kk's per-atom DualView, the bumper's per-pair FixNeighHistoryKokkos), the
-        # plain and the /kk style on the same decomposition, newton off (the bumper's friction)
-        if o.style in ("bumper", "ground") and o.ranks > 1:
+        # atoms: the bonds' FixBondHistory, ground/kk's per-atom DualView, the bumper's per-pair
+        # FixNeighHistoryKokkos), the plain and the /kk style on the same decomposition, newton
+        # off (the bumper's friction)
+        if o.ranks > 1:
             env["OMP_NUM_THREADS"] = "1"
             label, style = styles[-1]
             text = scene("off", style, steps, ".")
@@ -398,9 +400,9 @@ def main():
                   f"{wf:.3g} of the step's largest force, thermo {we:.3g} of the column's largest")
             fails += f
         # a restart file written halfway and read by the same form: the /kk run from it the same
-        # as the plain one from its own (ground/kk's per-atom history; the bumper's per-pair one,
-        # through the package's FixBumperHistoryKokkos), 1 thread, newton off
-        if o.style in ("bumper", "ground"):
+        # as the plain one from its own (the bonds' history, ground/kk's per-atom one, the
+        # bumper's per-pair one through the package's FixBumperHistoryKokkos), 1 thread, newton off
+        if True:
             env["OMP_NUM_THREADS"] = "1"
             label, style = styles[-1]
             first, second = restarted(scene("off", style, steps, "."), steps // 2)
