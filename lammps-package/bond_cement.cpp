@@ -81,42 +81,52 @@ void measure_far_bonds(int n, char *cbuf, void *ptr)
   }
 }
 
-// a law's values: NINTS ints, then NDOUBLES doubles, whatever its kind (a corrupt node count in a
-// restart file then shifts nothing that follows)
+// a law as values: NINTS ints, then NDOUBLES doubles, whatever its kind (a corrupt node count in
+// a restart file then shifts nothing that follows), as restart files and broadcasts carry it
 constexpr int NINTS = 4;     // kind, relative, set, N
 constexpr int NFIXED = 7;    // r0, gamma, k1, k2, k3, z2, z3; then d_i, F_i of every node slot
 constexpr int NDOUBLES = NFIXED + 2 * CEMENT_MAX_NODES;
 
-void to_values(const CementLaw &p, int *ints, double *values)
-{
-  const int n = (p.kind == CementLaw::NODES) ? p.nodes.n : 0;
-  const int head[NINTS] = {p.kind, p.relative, p.set, n};
-  const double fixed[NFIXED] = {p.r0, p.gamma, p.zones.k1, p.zones.k2, p.zones.k3, p.zones.z2,
-                                p.zones.z3};
-  std::copy(head, head + NINTS, ints);
-  std::copy(fixed, fixed + NFIXED, values);
-  for (int i = 0; i < CEMENT_MAX_NODES; i++) {
-    values[NFIXED + 2 * i] = (i < n) ? p.nodes.d[i] : 0.0;
-    values[NFIXED + 2 * i + 1] = (i < n) ? p.nodes.f[i] : 0.0;
-  }
-}
+struct LawValues {
+  int ints[NINTS] = {0};
+  double values[NDOUBLES] = {0.0};    // node slots beyond N: 0
 
-CementLaw from_values(const int *ints, const double *values)
-{
-  CementLaw p;
-  p.kind = ints[0];
-  p.relative = ints[1];
-  p.set = ints[2];
-  p.nodes.n = ints[3];
-  p.r0 = values[0];
-  p.gamma = values[1];
-  p.zones = {0.0, values[5], values[6], values[2], values[3], values[4]};
-  for (int i = 0; i < p.nodes.n; i++) {
-    p.nodes.d[i] = values[NFIXED + 2 * i];
-    p.nodes.f[i] = values[NFIXED + 2 * i + 1];
+  LawValues() = default;
+  explicit LawValues(const CementLaw &p)
+  {
+    const int n = (p.kind == CementLaw::NODES) ? p.nodes.n : 0;
+    const int head[NINTS] = {p.kind, p.relative, p.set, n};
+    const double fixed[NFIXED] = {p.r0, p.gamma, p.zones.k1, p.zones.k2, p.zones.k3, p.zones.z2,
+                                  p.zones.z3};
+    std::copy(head, head + NINTS, ints);
+    std::copy(fixed, fixed + NFIXED, values);
+    for (int i = 0; i < n; i++) {
+      values[NFIXED + 2 * i] = p.nodes.d[i];
+      values[NFIXED + 2 * i + 1] = p.nodes.f[i];
+    }
   }
-  return p;
-}
+  CementLaw law() const    // N must be in range
+  {
+    CementLaw p;
+    p.kind = ints[0];
+    p.relative = ints[1];
+    p.set = ints[2];
+    p.nodes.n = ints[3];
+    p.r0 = values[0];
+    p.gamma = values[1];
+    p.zones = {0.0, values[5], values[6], values[2], values[3], values[4]};
+    for (int i = 0; i < p.nodes.n; i++) {
+      p.nodes.d[i] = values[NFIXED + 2 * i];
+      p.nodes.f[i] = values[NFIXED + 2 * i + 1];
+    }
+    return p;
+  }
+  void broadcast(MPI_Comm world)    // from processor 0
+  {
+    MPI_Bcast(ints, NINTS, MPI_INT, 0, world);
+    MPI_Bcast(values, NDOUBLES, MPI_DOUBLE, 0, world);
+  }
+};
 
 // the first quantity derived from law p at rest length r0 (1 when set: the relative widths'
 // scale is checked again where the rest lengths are known) that is not finite, or nullptr
@@ -183,9 +193,11 @@ BondCement::~BondCement()
   if (modify->nfix) {
     if (id_fix_dummy_history && modify->get_fix_by_id(id_fix_dummy_history))
       modify->delete_fix(id_fix_dummy_history);
-    Fix *history = history_deleted ? nullptr : modify->get_fix_by_id(id_fix_bond_history);
-    if (history && strcmp(history->style, "CEMENT_HISTORY") == 0) {
-      if (auto *mine = dynamic_cast<FixCementHistory *>(history)) mine->deleted_flag = nullptr;
+    auto *history = history_deleted
+        ? nullptr
+        : dynamic_cast<FixCementHistory *>(modify->get_fix_by_id(id_fix_bond_history));
+    if (history) {
+      history->deleted_flag = nullptr;
       modify->delete_fix(id_fix_bond_history);
     }
   }
@@ -445,13 +457,10 @@ void BondCement::settings(int narg, char **arg)
   while (iarg < narg) {
     if (strcmp(arg[iarg], "mode") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style cement mode", error);
-      if (strcmp(arg[iarg + 1], "irreversible") == 0)
-        stateless = 0;
-      else if (strcmp(arg[iarg + 1], "stateless") == 0)
-        stateless = 1;
-      else
+      if (strcmp(arg[iarg + 1], "irreversible") != 0 && strcmp(arg[iarg + 1], "stateless") != 0)
         error->all(FLERR, "Bond cement: mode {} is unknown (must be irreversible or stateless)",
                    arg[iarg + 1]);
+      stateless = (strcmp(arg[iarg + 1], "stateless") == 0);
       iarg += 2;
     } else if (strcmp(arg[iarg], "store/local") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "bond_style cement store/local", error);
@@ -750,7 +759,9 @@ void BondCement::read_file_entry(CementLaw &p, const char *file, const char *ent
   }
 
   RangeCheck::error_all_from_any(lmp, FLERR, problem);
-  broadcast_law(p);
+  LawValues v(p);
+  v.broadcast(world);
+  p = v.law();
 }
 
 /* ----------------------------------------------------------------------
@@ -773,46 +784,22 @@ std::string BondCement::data_line(int i, const CementLaw &p)
 
 /* ---------------------------------------------------------------------- */
 
-void BondCement::broadcast_law(CementLaw &p)
-{
-  int ints[NINTS];
-  double values[NDOUBLES];
-  to_values(p, ints, values);
-  MPI_Bcast(ints, NINTS, MPI_INT, 0, world);
-  MPI_Bcast(values, NDOUBLES, MPI_DOUBLE, 0, world);
-  p = from_values(ints, values);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void BondCement::write_law(FILE *fp, const CementLaw &p)
-{
-  int ints[NINTS];
-  double values[NDOUBLES];
-  to_values(p, ints, values);
-  fwrite(ints, sizeof(int), NINTS, fp);
-  fwrite(values, sizeof(double), NDOUBLES, fp);
-}
-
-/* ---------------------------------------------------------------------- */
-
 CementLaw BondCement::read_law(FILE *fp, int type)
 {
-  int ints[NINTS];
-  double values[NDOUBLES];
+  LawValues v;
   if (comm->me == 0) {
-    utils::sfread(FLERR, ints, sizeof(int), NINTS, fp, nullptr, error);
-    utils::sfread(FLERR, values, sizeof(double), NDOUBLES, fp, nullptr, error);
+    utils::sfread(FLERR, v.ints, sizeof(int), NINTS, fp, nullptr, error);
+    utils::sfread(FLERR, v.values, sizeof(double), NDOUBLES, fp, nullptr, error);
   }
-  MPI_Bcast(ints, NINTS, MPI_INT, 0, world);
-  MPI_Bcast(values, NDOUBLES, MPI_DOUBLE, 0, world);
+  v.broadcast(world);
   const std::string who = fmt::format("Bond cement: read_restart type {}", type);
-  if (ints[0] == CementLaw::ZONES && ints[3] != 0)
-    error->all(FLERR, "{}: N = {} nodes is out of range (must be 0 for a zones law)", who, ints[3]);
-  if (ints[3] < 0 || ints[3] > CEMENT_MAX_NODES)
-    error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", who, ints[3],
+  const int n = v.ints[3];
+  if (v.ints[0] == CementLaw::ZONES && n != 0)
+    error->all(FLERR, "{}: N = {} nodes is out of range (must be 0 for a zones law)", who, n);
+  if (n < 0 || n > CEMENT_MAX_NODES)
+    error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", who, n,
                CEMENT_MAX_NODES);
-  CementLaw p = from_values(ints, values);
+  CementLaw p = v.law();
   check_law(p, who);
   if (p.kind == CementLaw::NODES) cement_nodes_finalize(p.nodes);
   return p;
@@ -1084,7 +1071,11 @@ void BondCement::read_restart_settings(FILE *fp)
 void BondCement::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  for (int i = 1; i <= atom->nbondtypes; i++) write_law(fp, law[i]);
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    const LawValues v(law[i]);
+    fwrite(v.ints, sizeof(int), NINTS, fp);
+    fwrite(v.values, sizeof(double), NDOUBLES, fp);
+  }
 }
 
 /* ----------------------------------------------------------------------

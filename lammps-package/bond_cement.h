@@ -162,6 +162,9 @@ class BondCement : public Bond {
   template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
   double off_fast_path(int n, double delx, double dely, double delz, double rsq, double r,
                        Pass &pass);
+  template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
+  double force_tail(Pass &pass, int i1, int i2, double gamma, double force_r, double ebond,
+                    double delx, double dely, double delz, double rsq, double r);
   template <bool ENERGY>
   double law_general(int n, int i1, int i2, int type, double r, double &energy, int &zone,
                      std::vector<Change> &found);
@@ -211,10 +214,9 @@ class BondCement : public Bond {
   void read_file_entry(CementLaw &, const char *file, const char *entry);
   void check_law(const CementLaw &, const std::string &who);
   static std::string data_line(int type, const CementLaw &);    // its bond_coeff arguments
-  // a law as values (never struct bytes; doc/bond_cement.rst, "Restart, data file info")
-  static void write_law(FILE *, const CementLaw &);
+  // a restart file holds a law as values (never struct bytes; doc/bond_cement.rst, "Restart,
+  // data file info"), written by write_restart()
   CementLaw read_law(FILE *, int type);
-  void broadcast_law(CementLaw &);    // from processor 0
 };
 
 }    // namespace LAMMPS_NS

@@ -55,10 +55,7 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
 void BondCement::eval(int nfrom, int nto, Pass &pass)
 {
   double **x = atom->x;
-  double **v = atom->v;
-  double **f = pass.f;
   int **bondlist = neighbor->bondlist;
-  const int nlocal = atom->nlocal;
   const CementLaw *laws = law.data();
   unsigned char *state_of = bond_state;
   const FastBond *fast_of = fast_bond;
@@ -95,24 +92,9 @@ void BondCement::eval(int nfrom, int nto, Pass &pass)
       force_r = cement_force_near_rest(r0, fast_of[n].w, r, zone);
     state_of[n] = static_cast<unsigned char>(zone);    // a break counts under the zone before
 
-    double fbond = (r > 0.0) ? force_r / r : 0.0;
-    if (DAMPED)
-      power += dashpot<NEWTON_BOND>(gamma_type[bondlist[n][2]], v, i1, i2, nlocal, delx, dely,
-                                    delz, rsq, r, fbond);
-    // (the force's components made once, before both tests, and the entry's own atoms compared:
-    // so the compiler keeps the indices where the fast path needs them)
-    const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
-    if (NEWTON_BOND || fast_of[n].i1 < nlocal) {
-      f[i1][0] += fx;
-      f[i1][1] += fy;
-      f[i1][2] += fz;
-    }
-    if (NEWTON_BOND || fast_of[n].i2 < nlocal) {
-      f[i2][0] -= fx;
-      f[i2][1] -= fy;
-      f[i2][2] -= fz;
-    }
-    if (EVFLAG) pass.tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
+    power += force_tail<EVFLAG, NEWTON_BOND, DAMPED>(
+        pass, i1, i2, DAMPED ? gamma_type[bondlist[n][2]] : 0.0, force_r, ebond, delx, dely, delz,
+        rsq, r);
   }
   pass.power += power;
 }
@@ -133,8 +115,6 @@ double BondCement::off_fast_path(int n, double delx, double dely, double delz, d
   // (the atoms read here, not passed: passing them costs the fast path two moves per bond)
   const int i1 = neighbor->bondlist[n][0];
   const int i2 = neighbor->bondlist[n][1];
-  double **f = pass.f;
-  const int nlocal = atom->nlocal;
   const CementLaw &p = law[type];
   double ebond = 0.0;
   double force_r;
@@ -151,21 +131,39 @@ double BondCement::off_fast_path(int n, double delx, double dely, double delz, d
     if (zone < 0) return 0.0;    // broken now
     damped = (zone != ZONE_FREE);
   }
+  return force_tail<EVFLAG, NEWTON_BOND, DAMPED>(pass, i1, i2, damped ? gamma_of[type] : 0.0,
+                                                 force_r, ebond, delx, dely, delz, rsq, r);
+}
 
+/* ----------------------------------------------------------------------
+   what every evaluated bond ends with, on and off the fast paths: the force
+   over r, the dashpot (none where gamma is 0), the forces on the atoms this
+   processor updates and the tallies. Returns the dashpot's power.
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
+double BondCement::force_tail(Pass &pass, int i1, int i2, double gamma, double force_r,
+                              double ebond, double delx, double dely, double delz, double rsq,
+                              double r)
+{
+  const int nlocal = atom->nlocal;
   double fbond = (r > 0.0) ? force_r / r : 0.0;
   double power = 0.0;
-  if (DAMPED && damped)
-    power = dashpot<NEWTON_BOND>(gamma_of[type], atom->v, i1, i2, nlocal, delx, dely, delz, rsq,
-                                 r, fbond);
+  if (DAMPED)
+    power = dashpot<NEWTON_BOND>(gamma, atom->v, i1, i2, nlocal, delx, dely, delz, rsq, r, fbond);
+  // (the force's components made once, before both tests: so the compiler keeps the indices
+  // where the fast path needs them)
+  const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
+  double **f = pass.f;
   if (NEWTON_BOND || i1 < nlocal) {
-    f[i1][0] += delx * fbond;
-    f[i1][1] += dely * fbond;
-    f[i1][2] += delz * fbond;
+    f[i1][0] += fx;
+    f[i1][1] += fy;
+    f[i1][2] += fz;
   }
   if (NEWTON_BOND || i2 < nlocal) {
-    f[i2][0] -= delx * fbond;
-    f[i2][1] -= dely * fbond;
-    f[i2][2] -= delz * fbond;
+    f[i2][0] -= fx;
+    f[i2][1] -= fy;
+    f[i2][2] -= fz;
   }
   if (EVFLAG) pass.tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
   return power;

@@ -195,13 +195,12 @@ void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
   count[from_zone] += 1.0;
   if (!records) return;
   double **x = atom->x;
-  double row[FixCementBreakRecords::NRECORD];
-  row[0] = update->ntimestep;
-  row[1] = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-  row[2] = atom->tag[lo];
-  row[3] = atom->tag[hi];
-  for (int d = 0; d < 3; d++) row[4 + d] = 0.5 * (x[lo][d] + x[hi][d]);
-  row[7] = from_zone;
+  const double row[FixCementBreakRecords::NRECORD] = {
+      static_cast<double>(update->ntimestep),
+      update->atime + (update->ntimestep - update->atimestep) * update->dt,
+      static_cast<double>(atom->tag[lo]), static_cast<double>(atom->tag[hi]),
+      0.5 * (x[lo][0] + x[hi][0]), 0.5 * (x[lo][1] + x[hi][1]), 0.5 * (x[lo][2] + x[hi][2]),
+      static_cast<double>(from_zone)};
   records->add(row);
 }
 

@@ -509,17 +509,11 @@ void CementSetReport::first_evaluation(int i1, int i2, int type, const CementLaw
   const bool worse = status > worst[FAILS] ||
       (status == worst[FAILS] && std::fabs(fpair) > std::fabs(worst[FPAIR]));
   if (!worse) return;
-  worst[FPAIR] = fpair;
-  worst[TAG1] = static_cast<double>(std::min(tag[i1], tag[i2]));
-  worst[TAG2] = static_cast<double>(std::max(tag[i1], tag[i2]));
-  worst[TYPE] = type;
-  worst[R] = r;
-  worst[R0] = r0;
-  worst[REACH] = reach;
-  worst[STRENGTH] = strength;
-  worst[THRESHOLD] = threshold;
-  worst[FMID] = fmid;
-  worst[FAILS] = status;
+  const double named[NWORST] = {fpair, static_cast<double>(std::min(tag[i1], tag[i2])),
+                                static_cast<double>(std::max(tag[i1], tag[i2])),
+                                static_cast<double>(type), r, r0, reach, strength, threshold,
+                                fmid, static_cast<double>(status)};
+  std::copy(named, named + NWORST, worst);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -544,12 +538,8 @@ void CementSetReport::report(const char *when)
   nset = npushed = nfailing = natrisk = fcement_max = 0.0;
   std::fill(worst, worst + NWORST, 0.0);
   if (all[0] == 0.0) return;    // nothing set since the last report: keep the last figures
-  last[0] = all[0];
-  last[1] = fmax;
-  last[2] = all[1];
-  last[3] = w[FPAIR];
-  last[4] = all[2];
-  last[5] = all[3];
+  const double figures[6] = {all[0], fmax, all[1], w[FPAIR], all[2], all[3]};
+  std::copy(figures, figures + 6, last);
 
   if (comm->me != 0) return;
   utils::logmesg(lmp, "Bond cement: set {:.0f} bonds at the {}; largest cement force at the set "
