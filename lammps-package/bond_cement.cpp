@@ -584,9 +584,7 @@ CementLaw BondCement::parse_law(int narg, char **arg)
     error->all(FLERR, "{}: law {} is unknown (must be zones, nodes or file)", who, kind);
   }
 
-  check_law(p, who);
-  if (p.kind == CementLaw::NODES) cement_nodes_finalize(p.nodes);
-  return p;
+  return check_law(p, who);
 }
 
 /* ----------------------------------------------------------------------
@@ -628,9 +626,11 @@ void BondCement::parse_law_keywords(CementLaw &p, int narg, char **arg, int iarg
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   law p checked, its node law (if any) finalized
+------------------------------------------------------------------------- */
 
-void BondCement::check_law(const CementLaw &p, const std::string &who)
+CementLaw BondCement::check_law(CementLaw p, const std::string &who)
 {
   const auto shown = [](double value) { return fmt::format("{}", value); };
   if (p.kind == CementLaw::ZONES) {
@@ -644,12 +644,11 @@ void BondCement::check_law(const CementLaw &p, const std::string &who)
     if (p.nodes.n < 2 || p.nodes.n > CEMENT_MAX_NODES)
       error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", who, p.nodes.n,
                  CEMENT_MAX_NODES);
-    CementNodes q = p.nodes;
-    const char *msg = cement_nodes_finalize(q);
+    const char *msg = cement_nodes_finalize(p.nodes);
     if (msg) error->all(FLERR, "{}: bad node law: {}", who, msg);
-    if (q.d[q.n - 1] <= 0.0)
+    if (p.nodes.d[p.nodes.n - 1] <= 0.0)
       error->all(FLERR, "{}: the last node d = {} must lie beyond the rest length (d > 0), else "
-                 "the bond is born broken", who, q.d[q.n - 1]);
+                 "the bond is born broken", who, p.nodes.d[p.nodes.n - 1]);
   } else {
     error->all(FLERR, "{}: law kind {} is unknown (must be zones or nodes)", who, p.kind);
   }
@@ -668,6 +667,7 @@ void BondCement::check_law(const CementLaw &p, const std::string &who)
   if (overflow)
     error->all(FLERR, "{}: {} overflows (is not finite): the law's values are too large", who,
                overflow);
+  return p;
 }
 
 /* ----------------------------------------------------------------------
@@ -701,11 +701,8 @@ void BondCement::read_file_entry(CementLaw &p, const char *file, const char *ent
             if (values.count() != 8)
               throw std::runtime_error(fmt::format(
                   "a zones entry needs 'NAME zones k1 k2 k3 z2 z3 relative|absolute': '{}'", name));
-            q.zones.k1 = values.next_double();
-            q.zones.k2 = values.next_double();
-            q.zones.k3 = values.next_double();
-            q.zones.z2 = values.next_double();
-            q.zones.z3 = values.next_double();
+            for (double *v : {&q.zones.k1, &q.zones.k2, &q.zones.k3, &q.zones.z2, &q.zones.z3})
+              *v = values.next_double();
           } else if (kind == "nodes") {
             if (values.count() != 4)
               throw std::runtime_error(
@@ -799,10 +796,7 @@ CementLaw BondCement::read_law(FILE *fp, int type)
   if (n < 0 || n > CEMENT_MAX_NODES)
     error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", who, n,
                CEMENT_MAX_NODES);
-  CementLaw p = v.law();
-  check_law(p, who);
-  if (p.kind == CementLaw::NODES) cement_nodes_finalize(p.nodes);
-  return p;
+  return check_law(v.law(), who);
 }
 
 /* ---------------------------------------------------------------------- */

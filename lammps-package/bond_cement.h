@@ -212,7 +212,7 @@ class BondCement : public Bond {
   void parse_law_keywords(CementLaw &, int narg, char **arg, int iarg, const std::string &who,
                           bool allow_r0, bool allow_widths);
   void read_file_entry(CementLaw &, const char *file, const char *entry);
-  void check_law(const CementLaw &, const std::string &who);
+  CementLaw check_law(CementLaw, const std::string &who);    // node laws finalized
   static std::string data_line(int type, const CementLaw &);    // its bond_coeff arguments
   // a restart file holds a law as values (never struct bytes; doc/bond_cement.rst, "Restart,
   // data file info"), written by write_restart()
