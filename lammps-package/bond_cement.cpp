@@ -453,35 +453,33 @@ void BondCement::check_history()
 void BondCement::settings(int narg, char **arg)
 {
   if (auto *hybrid = dynamic_cast<BondHybrid *>(force->bond)) check_hybrid_partners(hybrid, narg, arg);
-  int iarg = 0;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "mode") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style cement mode", error);
-      if (strcmp(arg[iarg + 1], "irreversible") != 0 && strcmp(arg[iarg + 1], "stateless") != 0)
+  for (int iarg = 0; iarg < narg;) {
+    const std::string key = arg[iarg];
+    if (key != "mode" && key != "store/local" && key != "special/update")
+      error->all(FLERR, "Bond cement: keyword {} is unknown (expected mode irreversible|stateless, "
+                 "store/local fix-ID N or special/update yes|no)", key);
+    const int nvalues = (key == "store/local") ? 2 : 1;
+    if (iarg + 1 + nvalues > narg)
+      utils::missing_cmd_args(FLERR, "bond_style cement " + key, error);
+    const char *value = arg[iarg + 1];
+    if (key == "mode") {
+      if (strcmp(value, "irreversible") != 0 && strcmp(value, "stateless") != 0)
         error->all(FLERR, "Bond cement: mode {} is unknown (must be irreversible or stateless)",
-                   arg[iarg + 1]);
-      stateless = (strcmp(arg[iarg + 1], "stateless") == 0);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "store/local") == 0) {
-      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "bond_style cement store/local", error);
-      if (!utils::is_id(arg[iarg + 1]))
+                   value);
+      stateless = (strcmp(value, "stateless") == 0);
+    } else if (key == "store/local") {
+      if (!utils::is_id(value))
         error->all(FLERR, "Bond cement: store/local fix-ID {} is not a valid ID (letters, digits "
-                   "and underscores)", arg[iarg + 1]);
+                   "and underscores)", value);
       const int every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
       if (every <= 0)
         error->all(FLERR, "Bond cement: store/local N = {} is out of range (must be > 0)",
                    arg[iarg + 2]);
-      breaks.set_store_local(arg[iarg + 1], every);
-      iarg += 3;
-    } else if (strcmp(arg[iarg], "special/update") == 0) {
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "bond_style cement special/update", error);
-      breaks.set_special_update(utils::logical(FLERR, arg[iarg + 1], false, lmp));
-      iarg += 2;
+      breaks.set_store_local(value, every);
     } else {
-      error->all(FLERR, "Bond cement: keyword {} is unknown (expected mode irreversible|stateless, "
-                 "store/local fix-ID N or special/update yes|no)", arg[iarg]);
+      breaks.set_special_update(utils::logical(FLERR, value, false, lmp));
     }
+    iarg += 1 + nvalues;
   }
   if (domain->box_exist) breaks.add_record_fix();
 }

@@ -18,6 +18,7 @@
 #include "modify.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -151,8 +152,7 @@ void CementBreaks::init_special_update()
                "(bonded pairs excluded from the pair style until their bond breaks)");
   auto fixes = modify->get_fix_by_style("UPDATE_SPECIAL_BONDS");
   if (fix_special) {    // made here before: it must still be there
-    for (auto *f : fixes)
-      if (f == fix_special) return;
+    if (std::find(fixes.begin(), fixes.end(), fix_special) != fixes.end()) return;
     error->all(FLERR, "Bond cement: special/update yes: its fix UPDATE_SPECIAL_BONDS ({}) was "
                "deleted (unfix); it is internal to bond_style cement: never unfix it", id_special);
   }

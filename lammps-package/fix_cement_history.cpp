@@ -54,7 +54,6 @@ void FixCementHistory::pre_exchange()
       c->nbondlist != neighbor->nbondlist)
     return;
   int **bondlist = neighbor->bondlist;
-  double **stored = atom->darray[index];
   for (int n = 0; n < c->nbondlist; n++) {
     const int now = c->state[n];
     const double was = bondstore[n][1];
@@ -63,7 +62,7 @@ void FixCementHistory::pre_exchange()
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     for_each_owned_copy(atom, bondlist[n][0], bondlist[n][1], type,
-                        [&](int a, int m, int) { stored[a][m * ndata + 1] = now; });
+                        [&](int a, int m, int) { update_atom_value(a, m, 1, now); });
   }
 }
 
