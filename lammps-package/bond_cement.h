@@ -163,8 +163,9 @@ class BondCement : public Bond {
   double off_fast_path(int n, double delx, double dely, double delz, double rsq, double r,
                        Pass &pass);
   template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
-  double force_tail(Pass &pass, int i1, int i2, double gamma, double force_r, double ebond,
-                    double delx, double dely, double delz, double rsq, double r);
+  double force_tail(Pass &pass, double **f, double **v, int nlocal, int i1, int i2, double gamma,
+                    double force_r, double ebond, double delx, double dely, double delz,
+                    double rsq, double r);
   template <bool ENERGY>
   double law_general(int n, int i1, int i2, int type, double r, double &energy, int &zone,
                      std::vector<Change> &found);

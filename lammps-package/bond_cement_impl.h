@@ -55,7 +55,10 @@ template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
 void BondCement::eval(int nfrom, int nto, Pass &pass)
 {
   double **x = atom->x;
+  double **v = atom->v;
+  double **f = pass.f;
   int **bondlist = neighbor->bondlist;
+  const int nlocal = atom->nlocal;
   const CementLaw *laws = law.data();
   unsigned char *state_of = bond_state;
   const FastBond *fast_of = fast_bond;
@@ -93,8 +96,8 @@ void BondCement::eval(int nfrom, int nto, Pass &pass)
     state_of[n] = static_cast<unsigned char>(zone);    // a break counts under the zone before
 
     power += force_tail<EVFLAG, NEWTON_BOND, DAMPED>(
-        pass, i1, i2, DAMPED ? gamma_type[bondlist[n][2]] : 0.0, force_r, ebond, delx, dely, delz,
-        rsq, r);
+        pass, f, v, nlocal, i1, i2, DAMPED ? gamma_type[bondlist[n][2]] : 0.0, force_r, ebond,
+        delx, dely, delz, rsq, r);
   }
   pass.power += power;
 }
@@ -131,30 +134,31 @@ double BondCement::off_fast_path(int n, double delx, double dely, double delz, d
     if (zone < 0) return 0.0;    // broken now
     damped = (zone != ZONE_FREE);
   }
-  return force_tail<EVFLAG, NEWTON_BOND, DAMPED>(pass, i1, i2, damped ? gamma_of[type] : 0.0,
-                                                 force_r, ebond, delx, dely, delz, rsq, r);
+  return force_tail<EVFLAG, NEWTON_BOND, DAMPED>(pass, pass.f, atom->v, atom->nlocal, i1, i2,
+                                                 damped ? gamma_of[type] : 0.0, force_r, ebond,
+                                                 delx, dely, delz, rsq, r);
 }
 
 /* ----------------------------------------------------------------------
    what every evaluated bond ends with, on and off the fast paths: the force
    over r, the dashpot (none where gamma is 0), the forces on the atoms this
-   processor updates and the tallies. Returns the dashpot's power.
+   processor updates and the tallies. Returns the dashpot's power. (Inline,
+   and given the arrays the fast path holds: read here, or not inlined, they
+   cost the damped fast path about 5 instructions per bond, callgrind.)
 ------------------------------------------------------------------------- */
 
 template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
-double BondCement::force_tail(Pass &pass, int i1, int i2, double gamma, double force_r,
-                              double ebond, double delx, double dely, double delz, double rsq,
-                              double r)
+inline double BondCement::force_tail(Pass &pass, double **f, double **v, int nlocal, int i1,
+                                     int i2, double gamma, double force_r, double ebond,
+                                     double delx, double dely, double delz, double rsq, double r)
 {
-  const int nlocal = atom->nlocal;
   double fbond = (r > 0.0) ? force_r / r : 0.0;
   double power = 0.0;
   if (DAMPED)
-    power = dashpot<NEWTON_BOND>(gamma, atom->v, i1, i2, nlocal, delx, dely, delz, rsq, r, fbond);
+    power = dashpot<NEWTON_BOND>(gamma, v, i1, i2, nlocal, delx, dely, delz, rsq, r, fbond);
   // (the force's components made once, before both tests: so the compiler keeps the indices
   // where the fast path needs them)
   const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
-  double **f = pass.f;
   if (NEWTON_BOND || i1 < nlocal) {
     f[i1][0] += fx;
     f[i1][1] += fy;
