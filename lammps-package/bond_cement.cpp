@@ -81,42 +81,52 @@ void measure_far_bonds(int n, char *cbuf, void *ptr)
   }
 }
 
-// a law's values: NINTS ints, then NDOUBLES doubles, whatever its kind (a corrupt node count in a
-// restart file then shifts nothing that follows)
+// a law as values: NINTS ints, then NDOUBLES doubles, whatever its kind (a corrupt node count in
+// a restart file then shifts nothing that follows), as restart files and broadcasts carry it
 constexpr int NINTS = 4;     // kind, relative, set, N
 constexpr int NFIXED = 7;    // r0, gamma, k1, k2, k3, z2, z3; then d_i, F_i of every node slot
 constexpr int NDOUBLES = NFIXED + 2 * CEMENT_MAX_NODES;
 
-void to_values(const CementLaw &p, int *ints, double *values)
-{
-  const int n = (p.kind == CementLaw::NODES) ? p.nodes.n : 0;
-  const int head[NINTS] = {p.kind, p.relative, p.set, n};
-  const double fixed[NFIXED] = {p.r0, p.gamma, p.zones.k1, p.zones.k2, p.zones.k3, p.zones.z2,
-                                p.zones.z3};
-  std::copy(head, head + NINTS, ints);
-  std::copy(fixed, fixed + NFIXED, values);
-  for (int i = 0; i < CEMENT_MAX_NODES; i++) {
-    values[NFIXED + 2 * i] = (i < n) ? p.nodes.d[i] : 0.0;
-    values[NFIXED + 2 * i + 1] = (i < n) ? p.nodes.f[i] : 0.0;
-  }
-}
+struct LawValues {
+  int ints[NINTS] = {0};
+  double values[NDOUBLES] = {0.0};    // node slots beyond N: 0
 
-CementLaw from_values(const int *ints, const double *values)
-{
-  CementLaw p;
-  p.kind = ints[0];
-  p.relative = ints[1];
-  p.set = ints[2];
-  p.nodes.n = ints[3];
-  p.r0 = values[0];
-  p.gamma = values[1];
-  p.zones = {0.0, values[5], values[6], values[2], values[3], values[4]};
-  for (int i = 0; i < p.nodes.n; i++) {
-    p.nodes.d[i] = values[NFIXED + 2 * i];
-    p.nodes.f[i] = values[NFIXED + 2 * i + 1];
+  LawValues() = default;
+  explicit LawValues(const CementLaw &p)
+  {
+    const int n = (p.kind == CementLaw::NODES) ? p.nodes.n : 0;
+    const int head[NINTS] = {p.kind, p.relative, p.set, n};
+    const double fixed[NFIXED] = {p.r0, p.gamma, p.zones.k1, p.zones.k2, p.zones.k3, p.zones.z2,
+                                  p.zones.z3};
+    std::copy(head, head + NINTS, ints);
+    std::copy(fixed, fixed + NFIXED, values);
+    for (int i = 0; i < n; i++) {
+      values[NFIXED + 2 * i] = p.nodes.d[i];
+      values[NFIXED + 2 * i + 1] = p.nodes.f[i];
+    }
   }
-  return p;
-}
+  CementLaw law() const    // N must be in range
+  {
+    CementLaw p;
+    p.kind = ints[0];
+    p.relative = ints[1];
+    p.set = ints[2];
+    p.nodes.n = ints[3];
+    p.r0 = values[0];
+    p.gamma = values[1];
+    p.zones = {0.0, values[5], values[6], values[2], values[3], values[4]};
+    for (int i = 0; i < p.nodes.n; i++) {
+      p.nodes.d[i] = values[NFIXED + 2 * i];
+      p.nodes.f[i] = values[NFIXED + 2 * i + 1];
+    }
+    return p;
+  }
+  void broadcast(MPI_Comm world)    // from processor 0
+  {
+    MPI_Bcast(ints, NINTS, MPI_INT, 0, world);
+    MPI_Bcast(values, NDOUBLES, MPI_DOUBLE, 0, world);
+  }
+};
 
 // the first quantity derived from law p at rest length r0 (1 when set: the relative widths'
 // scale is checked again where the rest lengths are known) that is not finite, or nullptr
@@ -183,9 +193,11 @@ BondCement::~BondCement()
   if (modify->nfix) {
     if (id_fix_dummy_history && modify->get_fix_by_id(id_fix_dummy_history))
       modify->delete_fix(id_fix_dummy_history);
-    Fix *history = history_deleted ? nullptr : modify->get_fix_by_id(id_fix_bond_history);
-    if (history && strcmp(history->style, "CEMENT_HISTORY") == 0) {
-      if (auto *mine = dynamic_cast<FixCementHistory *>(history)) mine->deleted_flag = nullptr;
+    auto *history = history_deleted
+        ? nullptr
+        : dynamic_cast<FixCementHistory *>(modify->get_fix_by_id(id_fix_bond_history));
+    if (history) {
+      history->deleted_flag = nullptr;
       modify->delete_fix(id_fix_bond_history);
     }
   }
@@ -441,38 +453,33 @@ void BondCement::check_history()
 void BondCement::settings(int narg, char **arg)
 {
   if (auto *hybrid = dynamic_cast<BondHybrid *>(force->bond)) check_hybrid_partners(hybrid, narg, arg);
-  int iarg = 0;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "mode") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style cement mode", error);
-      if (strcmp(arg[iarg + 1], "irreversible") == 0)
-        stateless = 0;
-      else if (strcmp(arg[iarg + 1], "stateless") == 0)
-        stateless = 1;
-      else
+  for (int iarg = 0; iarg < narg;) {
+    const std::string key = arg[iarg];
+    if (key != "mode" && key != "store/local" && key != "special/update")
+      error->all(FLERR, "Bond cement: keyword {} is unknown (expected mode irreversible|stateless, "
+                 "store/local fix-ID N or special/update yes|no)", key);
+    const int nvalues = (key == "store/local") ? 2 : 1;
+    if (iarg + 1 + nvalues > narg)
+      utils::missing_cmd_args(FLERR, "bond_style cement " + key, error);
+    const char *value = arg[iarg + 1];
+    if (key == "mode") {
+      if (strcmp(value, "irreversible") != 0 && strcmp(value, "stateless") != 0)
         error->all(FLERR, "Bond cement: mode {} is unknown (must be irreversible or stateless)",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "store/local") == 0) {
-      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "bond_style cement store/local", error);
-      if (!utils::is_id(arg[iarg + 1]))
+                   value);
+      stateless = (strcmp(value, "stateless") == 0);
+    } else if (key == "store/local") {
+      if (!utils::is_id(value))
         error->all(FLERR, "Bond cement: store/local fix-ID {} is not a valid ID (letters, digits "
-                   "and underscores)", arg[iarg + 1]);
+                   "and underscores)", value);
       const int every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
       if (every <= 0)
         error->all(FLERR, "Bond cement: store/local N = {} is out of range (must be > 0)",
                    arg[iarg + 2]);
-      breaks.set_store_local(arg[iarg + 1], every);
-      iarg += 3;
-    } else if (strcmp(arg[iarg], "special/update") == 0) {
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "bond_style cement special/update", error);
-      breaks.set_special_update(utils::logical(FLERR, arg[iarg + 1], false, lmp));
-      iarg += 2;
+      breaks.set_store_local(value, every);
     } else {
-      error->all(FLERR, "Bond cement: keyword {} is unknown (expected mode irreversible|stateless, "
-                 "store/local fix-ID N or special/update yes|no)", arg[iarg]);
+      breaks.set_special_update(utils::logical(FLERR, value, false, lmp));
     }
+    iarg += 1 + nvalues;
   }
   if (domain->box_exist) breaks.add_record_fix();
 }
@@ -575,9 +582,7 @@ CementLaw BondCement::parse_law(int narg, char **arg)
     error->all(FLERR, "{}: law {} is unknown (must be zones, nodes or file)", who, kind);
   }
 
-  check_law(p, who);
-  if (p.kind == CementLaw::NODES) cement_nodes_finalize(p.nodes);
-  return p;
+  return check_law(p, who);
 }
 
 /* ----------------------------------------------------------------------
@@ -619,9 +624,11 @@ void BondCement::parse_law_keywords(CementLaw &p, int narg, char **arg, int iarg
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   law p checked, its node law (if any) finalized
+------------------------------------------------------------------------- */
 
-void BondCement::check_law(const CementLaw &p, const std::string &who)
+CementLaw BondCement::check_law(CementLaw p, const std::string &who)
 {
   const auto shown = [](double value) { return fmt::format("{}", value); };
   if (p.kind == CementLaw::ZONES) {
@@ -635,12 +642,11 @@ void BondCement::check_law(const CementLaw &p, const std::string &who)
     if (p.nodes.n < 2 || p.nodes.n > CEMENT_MAX_NODES)
       error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", who, p.nodes.n,
                  CEMENT_MAX_NODES);
-    CementNodes q = p.nodes;
-    const char *msg = cement_nodes_finalize(q);
+    const char *msg = cement_nodes_finalize(p.nodes);
     if (msg) error->all(FLERR, "{}: bad node law: {}", who, msg);
-    if (q.d[q.n - 1] <= 0.0)
+    if (p.nodes.d[p.nodes.n - 1] <= 0.0)
       error->all(FLERR, "{}: the last node d = {} must lie beyond the rest length (d > 0), else "
-                 "the bond is born broken", who, q.d[q.n - 1]);
+                 "the bond is born broken", who, p.nodes.d[p.nodes.n - 1]);
   } else {
     error->all(FLERR, "{}: law kind {} is unknown (must be zones or nodes)", who, p.kind);
   }
@@ -659,6 +665,7 @@ void BondCement::check_law(const CementLaw &p, const std::string &who)
   if (overflow)
     error->all(FLERR, "{}: {} overflows (is not finite): the law's values are too large", who,
                overflow);
+  return p;
 }
 
 /* ----------------------------------------------------------------------
@@ -692,11 +699,8 @@ void BondCement::read_file_entry(CementLaw &p, const char *file, const char *ent
             if (values.count() != 8)
               throw std::runtime_error(fmt::format(
                   "a zones entry needs 'NAME zones k1 k2 k3 z2 z3 relative|absolute': '{}'", name));
-            q.zones.k1 = values.next_double();
-            q.zones.k2 = values.next_double();
-            q.zones.k3 = values.next_double();
-            q.zones.z2 = values.next_double();
-            q.zones.z3 = values.next_double();
+            for (double *v : {&q.zones.k1, &q.zones.k2, &q.zones.k3, &q.zones.z2, &q.zones.z3})
+              *v = values.next_double();
           } else if (kind == "nodes") {
             if (values.count() != 4)
               throw std::runtime_error(
@@ -750,7 +754,9 @@ void BondCement::read_file_entry(CementLaw &p, const char *file, const char *ent
   }
 
   RangeCheck::error_all_from_any(lmp, FLERR, problem);
-  broadcast_law(p);
+  LawValues v(p);
+  v.broadcast(world);
+  p = v.law();
 }
 
 /* ----------------------------------------------------------------------
@@ -773,49 +779,22 @@ std::string BondCement::data_line(int i, const CementLaw &p)
 
 /* ---------------------------------------------------------------------- */
 
-void BondCement::broadcast_law(CementLaw &p)
-{
-  int ints[NINTS];
-  double values[NDOUBLES];
-  to_values(p, ints, values);
-  MPI_Bcast(ints, NINTS, MPI_INT, 0, world);
-  MPI_Bcast(values, NDOUBLES, MPI_DOUBLE, 0, world);
-  p = from_values(ints, values);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void BondCement::write_law(FILE *fp, const CementLaw &p)
-{
-  int ints[NINTS];
-  double values[NDOUBLES];
-  to_values(p, ints, values);
-  fwrite(ints, sizeof(int), NINTS, fp);
-  fwrite(values, sizeof(double), NDOUBLES, fp);
-}
-
-/* ---------------------------------------------------------------------- */
-
 CementLaw BondCement::read_law(FILE *fp, int type)
 {
-  int ints[NINTS];
-  double values[NDOUBLES];
+  LawValues v;
   if (comm->me == 0) {
-    utils::sfread(FLERR, ints, sizeof(int), NINTS, fp, nullptr, error);
-    utils::sfread(FLERR, values, sizeof(double), NDOUBLES, fp, nullptr, error);
+    utils::sfread(FLERR, v.ints, sizeof(int), NINTS, fp, nullptr, error);
+    utils::sfread(FLERR, v.values, sizeof(double), NDOUBLES, fp, nullptr, error);
   }
-  MPI_Bcast(ints, NINTS, MPI_INT, 0, world);
-  MPI_Bcast(values, NDOUBLES, MPI_DOUBLE, 0, world);
+  v.broadcast(world);
   const std::string who = fmt::format("Bond cement: read_restart type {}", type);
-  if (ints[0] == CementLaw::ZONES && ints[3] != 0)
-    error->all(FLERR, "{}: N = {} nodes is out of range (must be 0 for a zones law)", who, ints[3]);
-  if (ints[3] < 0 || ints[3] > CEMENT_MAX_NODES)
-    error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", who, ints[3],
+  const int n = v.ints[3];
+  if (v.ints[0] == CementLaw::ZONES && n != 0)
+    error->all(FLERR, "{}: N = {} nodes is out of range (must be 0 for a zones law)", who, n);
+  if (n < 0 || n > CEMENT_MAX_NODES)
+    error->all(FLERR, "{}: N = {} nodes is out of range (must be 2 to {})", who, n,
                CEMENT_MAX_NODES);
-  CementLaw p = from_values(ints, values);
-  check_law(p, who);
-  if (p.kind == CementLaw::NODES) cement_nodes_finalize(p.nodes);
-  return p;
+  return check_law(v.law(), who);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1084,7 +1063,11 @@ void BondCement::read_restart_settings(FILE *fp)
 void BondCement::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  for (int i = 1; i <= atom->nbondtypes; i++) write_law(fp, law[i]);
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    const LawValues v(law[i]);
+    fwrite(v.ints, sizeof(int), NINTS, fp);
+    fwrite(v.values, sizeof(double), NDOUBLES, fp);
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -18,6 +18,7 @@
 #include "modify.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -151,8 +152,7 @@ void CementBreaks::init_special_update()
                "(bonded pairs excluded from the pair style until their bond breaks)");
   auto fixes = modify->get_fix_by_style("UPDATE_SPECIAL_BONDS");
   if (fix_special) {    // made here before: it must still be there
-    for (auto *f : fixes)
-      if (f == fix_special) return;
+    if (std::find(fixes.begin(), fixes.end(), fix_special) != fixes.end()) return;
     error->all(FLERR, "Bond cement: special/update yes: its fix UPDATE_SPECIAL_BONDS ({}) was "
                "deleted (unfix); it is internal to bond_style cement: never unfix it", id_special);
   }
@@ -195,13 +195,12 @@ void CementBreaks::break_bond(int lo, int hi, int type, int from_zone)
   count[from_zone] += 1.0;
   if (!records) return;
   double **x = atom->x;
-  double row[FixCementBreakRecords::NRECORD];
-  row[0] = update->ntimestep;
-  row[1] = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-  row[2] = atom->tag[lo];
-  row[3] = atom->tag[hi];
-  for (int d = 0; d < 3; d++) row[4 + d] = 0.5 * (x[lo][d] + x[hi][d]);
-  row[7] = from_zone;
+  const double row[FixCementBreakRecords::NRECORD] = {
+      static_cast<double>(update->ntimestep),
+      update->atime + (update->ntimestep - update->atimestep) * update->dt,
+      static_cast<double>(atom->tag[lo]), static_cast<double>(atom->tag[hi]),
+      0.5 * (x[lo][0] + x[hi][0]), 0.5 * (x[lo][1] + x[hi][1]), 0.5 * (x[lo][2] + x[hi][2]),
+      static_cast<double>(from_zone)};
   records->add(row);
 }
 
