@@ -10,6 +10,9 @@
 # against harmonic/kk) is the reference: what KOKKOS's atomic force additions cost on this CPU.
 # Then pair_style bumper against LAMMPS's pair_style soft on the same pairs (Pair section)
 # and fix ground (Modify section), on the lattices of tools/bench/contacts.in.
+# With RT=1 (root: chrt) each LAMMPS process is raised to SCHED_FIFO once its log has begun (its
+# threads, made later, inherit it), so that other jobs of a shared machine keep only the kernel's
+# 5 % of the cores while it runs.
 #   tools/bench/kokkos_vs_omp.sh [N_LATTICE [STEPS [REPS [THREADS]]]]     (defaults 28 200 3 2)
 set -euo pipefail
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -22,6 +25,16 @@ trap 'rm -rf "$work"' EXIT
 cp "$REPO/tools/bench/bonds.in" "$REPO/tools/bench/contacts.in" "$work/"
 cd "$work"
 # the time of a section (Bond, Pair, Modify) in a log's timing breakdown
+# one LAMMPS run (the arguments), raised to SCHED_FIFO with RT=1
+lmp() {
+  if [ "${RT:-0}" != 1 ]; then "$LMP_KOKKOS" "$@" 2>/dev/null; return; fi
+  local log=$3 p    # (the arguments begin: -nocite -log FILE)
+  rm -f "$log"
+  "$LMP_KOKKOS" "$@" 2>/dev/null &
+  for _ in $(seq 1 300); do grep -q "^LAMMPS (" "$log" 2>/dev/null && break; sleep 0.05; done
+  for p in $(pgrep -f "build/lmp -nocite .*-log $log "); do chrt -a -f -p 10 "$p"; done
+  wait $!
+}
 section_time() { sed -n "s/^$2 *| *[^ ]* *| *\([^ ]*\) .*/\1/p" "$1" | sed -n 1p; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b / a }'; }
 export OMP_NUM_THREADS=$t OMP_PROC_BIND=false
@@ -30,10 +43,10 @@ for style in harmonic cement_set viscoelastic_damped; do
   omp=${style}_omp kk=${style}_kk
   [ "$style" != harmonic ] || omp=harmonic kk=harmonic    # (the suffix names it)
   for ((r = 1; r <= reps; r++)); do
-    "$LMP_KOKKOS" -nocite -sf omp -pk omp "$t" -log omp.log -screen none -in bonds.in \
-      -var n "$n" -var steps "$steps" -var reps 1 -var styles "$omp" 2>/dev/null
-    "$LMP_KOKKOS" -nocite -k on t "$t" -sf kk -log kk.log -screen none -in bonds.in \
-      -var n "$n" -var steps "$steps" -var reps 1 -var styles "$kk" 2>/dev/null
+    lmp -nocite -log omp.log -sf omp -pk omp "$t" -screen none -in bonds.in \
+      -var n "$n" -var steps "$steps" -var reps 1 -var styles "$omp"
+    lmp -nocite -log kk.log -k on t "$t" -sf kk -screen none -in bonds.in \
+      -var n "$n" -var steps "$steps" -var reps 1 -var styles "$kk"
     a=$(section_time omp.log Bond) b=$(section_time kk.log Bond)
     echo "$style: omp $a kk $b ratio $(ratio "$a" "$b")"
   done
@@ -43,10 +56,10 @@ for contact in soft bumper ground; do
   section=Pair
   [ "$contact" != ground ] || section=Modify
   for ((r = 1; r <= reps; r++)); do
-    "$LMP_KOKKOS" -nocite -sf omp -pk omp "$t" -log omp.log -screen none -in contacts.in \
-      -var n "$n" -var steps "$steps" -var contact "$contact" 2>/dev/null
-    "$LMP_KOKKOS" -nocite -k on t "$t" -sf kk -log kk.log -screen none -in contacts.in \
-      -var n "$n" -var steps "$steps" -var contact "$contact" 2>/dev/null
+    lmp -nocite -log omp.log -sf omp -pk omp "$t" -screen none -in contacts.in \
+      -var n "$n" -var steps "$steps" -var contact "$contact"
+    lmp -nocite -log kk.log -k on t "$t" -sf kk -screen none -in contacts.in \
+      -var n "$n" -var steps "$steps" -var contact "$contact"
     a=$(section_time omp.log $section) b=$(section_time kk.log $section)
     echo "$contact ($section): omp $a kk $b ratio $(ratio "$a" "$b")"
   done
