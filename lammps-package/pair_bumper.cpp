@@ -43,6 +43,40 @@ using CementKernel::Bumper;
 using CementKernel::GroundContact;
 using CementKernel::GroundForce;
 
+namespace {
+// The friction history: LAMMPS's fix NEIGH_HISTORY (its data, its restart format and its style
+// name, so that restart files are read by either), but for its write_restart(). That one moves
+// the pairs' values from the neighbour list to the atoms again (pre_exchange()), which inside a
+// run (restart every N) is needed; between runs the end of the run has done it (post_run()), and
+// the write_restart command has just remapped the atoms into the box and rebuilt the ghosts, so
+// that the old list's ghost indices name other atoms: the histories of the pairs across a
+// periodic boundary or between processors were written under wrong partners and lost (LAMMPS 4
+// Jul 2026 and 4 Feb 2025, the granular pair styles' history too).
+class FixBumperHistory : public FixNeighHistory {
+ public:
+  FixBumperHistory(LAMMPS *lmp, int narg, char **arg) : FixNeighHistory(lmp, narg, arg)
+  {
+    delete[] style;
+    style = utils::strdup("NEIGH_HISTORY");
+  }
+  static Fix *creator(LAMMPS *lmp, int narg, char **arg)
+  {
+    return new FixBumperHistory(lmp, narg, arg);
+  }
+  void write_restart(FILE *fp) override
+  {
+    if (update->whichflag != 0) {
+      FixNeighHistory::write_restart(fp);
+      return;
+    }
+    if (comm->me == 0) {
+      int size = 0;
+      fwrite(&size, sizeof(int), 1, fp);
+    }
+  }
+};
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 PairBumper::PairBumper(LAMMPS *_lmp) :
@@ -266,8 +300,9 @@ void PairBumper::init_style()
       // pass, gives the ghost atoms' partners memory in the master thread's share only, and
       // crashes with more than one thread (LAMMPS 4 Jul 2026, granular pair styles too); the plain
       // fix's serial pass runs at neighbour builds only)
+      (*modify->fix_map)["BUMPER_HISTORY"] = &FixBumperHistory::creator;
       fix_history = dynamic_cast<FixNeighHistory *>(
-          modify->add_fix(fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, (int) NHISTORY), 0));
+          modify->add_fix(fmt::format("{} all BUMPER_HISTORY {}", HISTORY_ID, (int) NHISTORY), 0));
       fix_history->pair = this;
     }
   } else {

@@ -18,9 +18,11 @@
 #define LMP_PAIR_BUMPER_HISTORY_KOKKOS_H
 
 #include "atom.h"
+#include "comm.h"
 #include "fix_neigh_history_kokkos.h"
 #include "neigh_list_kokkos.h"
 #include "pair.h"
+#include "update.h"
 
 #include <cstring>
 
@@ -49,6 +51,20 @@ template <class DeviceType> class FixBumperHistoryKokkos : public FixNeighHistor
   static Fix *creator(class LAMMPS *lmp, int narg, char **arg)
   {
     return new FixBumperHistoryKokkos<DeviceType>(lmp, narg, arg);
+  }
+
+  // between runs, not the pre_exchange() of the write_restart command (pair_bumper.cpp,
+  // FixBumperHistory, says why)
+  void write_restart(FILE *fp) override
+  {
+    if (this->update->whichflag != 0) {
+      FixNeighHistory::write_restart(fp);
+      return;
+    }
+    if (this->comm->me == 0) {
+      int size = 0;
+      fwrite(&size, sizeof(int), 1, fp);
+    }
   }
 
   int size_restart(int i) override

@@ -22,7 +22,7 @@ difference is printed, not checked). For cement, the bar's middle breaks: the br
 breaks agree to 1e-9. The bumper also with friction (newton off), the ground also with
 foundations; each style's last scene again on --ranks MPI ranks (default 2, 1 thread each)
 against the plain style on the same ranks, and from a restart file written halfway against the
-plain style from its own (newton off; the bumper's ledger is printed, not checked, there). The refusals of the /kk styles (bumper/kk with friction and newton on or
+plain style from its own (newton off). The refusals of the /kk styles (bumper/kk with friction and newton on or
 a full neighbour list, cement/kk under hybrid, plain cement with KOKKOS on) are checked too.
 """
 import argparse
@@ -421,10 +421,6 @@ def main():
             f, wf, we = compare(out["plain"], out["kk"], o.style, what)
             print(f"  {what}: steps {steps // 2}-{steps}: largest force difference {wf:.3g} of the "
                   f"step's largest force, thermo {we:.3g} of the column's largest")
-            if o.style == "bumper":
-                # the forces only: the ledger's first step after the restart differs between the
-                # two forms (doc/accelerated.md, "What is verified where"), printed above
-                f = [x for x in f if "thermo column" not in x]
             fails += f
         # what each /kk style must refuse, on one thread: (case, LAMMPS's arguments, the input,
         # the message that must stop it)
