@@ -96,6 +96,8 @@ class FixCementHistory : public FixBondHistory {
   // reads them (post_neighbor, pre_exchange)
   void (*prepare_bondlist)(void *) = nullptr;
   void *prepare_bondlist_arg = nullptr;
+  // the length of the whole bond list the history was read from (under bond_style hybrid)
+  int whole_list_size() const { return nbondlist_orig; }
   void post_neighbor() override
   {
     if (prepare_bondlist) prepare_bondlist(prepare_bondlist_arg);

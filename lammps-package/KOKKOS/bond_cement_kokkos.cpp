@@ -265,22 +265,48 @@ template <class DeviceType> BondCementKokkos<DeviceType>::~BondCementKokkos()
 }
 
 /* ----------------------------------------------------------------------
-   not under bond_style hybrid: hybrid/kk gathers each sub-style's bonds in
-   no fixed order and leaves the host's bond list whole, while the history's
-   per-bond values (compressed to this style's bonds) follow the host's list
+   a sub-style of bond_style hybrid/kk only (whose sub-lists are Kokkos
+   views: compute() puts this style's in order), not of the host's hybrid
 ------------------------------------------------------------------------- */
 
 template <class DeviceType> void BondCementKokkos<DeviceType>::init_style()
 {
-  if (force->bond != this)
+  if (force->bond != this && !utils::strmatch(force->bond_style, "^hybrid/kk"))
     error->all(FLERR, "Bond cement: cement/kk cannot be a sub-style of bond_style {}: use "
-               "bond_style cement/kk alone, or the plain or /omp forms under hybrid",
+               "bond_style hybrid/kk (or -sf kk), or the plain or /omp forms under hybrid",
                force->bond_style);
   BondCement::init_style();
   if (fix_bond_history) {
     fix_bond_history->prepare_bondlist = &host_bondlist_of;
     fix_bond_history->prepare_bondlist_arg = this;
   }
+}
+
+/* ----------------------------------------------------------------------
+   this style's bonds of the whole list (its host rows, set for the
+   history's post_neighbor(): neighbor->bondlist), in its order, into the
+   sub-list hybrid/kk gave this style (neighborKK->k_bondlist): the same
+   bonds, gathered from it by type
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void BondCementKokkos<DeviceType>::order_sublist()
+{
+  auto &k_sub = neighborKK->k_bondlist;
+  k_sub.sync_host();
+  auto h_sub = k_sub.view_host();
+  int **whole = neighbor->bondlist;
+  const int nwhole = fix_bond_history ? fix_bond_history->whole_list_size() : 0;
+  int n = 0;
+  for (int i = 0; i < nwhole && n < neighbor->nbondlist; i++) {
+    const int type = whole[i][2];
+    if (type <= 0 || type > atom->nbondtypes || !setflag[type]) continue;
+    for (int k = 0; k < 3; k++) h_sub(n, k) = whole[i][k];
+    ++n;
+  }
+  if (n != neighbor->nbondlist)
+    error->one(FLERR, "Bond cement/kk: {} of its bonds in the whole bond list, {} in the list "
+               "bond_style hybrid/kk gave it", n, neighbor->nbondlist);
+  k_sub.modify_host();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -321,6 +347,10 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
     views.vatom = k_vatom.template view<DeviceType>();
   }
 
+  // under bond_style hybrid/kk: its list of this style's bonds, made anew with each new bond list
+  // and gathered in no fixed order, put in the order of the whole list, which the history's
+  // per-bond values (compressed to this style's bonds, FixBondHistory::compress_history()) follow
+  if (force->bond != this && neighbor->ago == 0) order_sublist();
   // the history, the state cache and the fast paths' entries, on the host (the cache is rebuilt
   // from the history only after a new bond list)
   host_bondlist();

@@ -125,6 +125,7 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   // neighbor->bondlist: the host's row pointers into neighborKK->k_bondlist, which LAMMPS's
   // KOKKOS topology build can leave unset; FixBondHistory and this style's host part read them
   void host_bondlist();
+  void order_sublist();
   static void host_bondlist_of(void *style) { static_cast<BondCementKokkos *>(style)->host_bondlist(); }
   void views_to_device(int nbondlist);
   void views_to_host(int nbondlist);

@@ -18,12 +18,14 @@ step's largest force (thermo columns: of the column's largest value over the run
 passing through 0). The runs are free: with 2 threads the forces are summed in another order and
 the trajectories drift apart by rounding, which the breaks amplify (after step 1000 the largest
 difference is printed, not checked). For cement, the bar's middle breaks: the break records
-(step, atoms, zone) must be the same, row for row, over the whole pull, and the positions of the
-breaks agree to 1e-9. The bumper also with friction (newton off), the ground also with
+(step, atoms, zone) must be the same, row for row (those of one step in the order of their atoms),
+over the whole pull, and the positions of the breaks agree to 1e-9; also with the bar's halves
+bound by viscoelastic links under bond_style hybrid (hybrid/kk with cement/kk and viscoelastic/kk). The bumper also with friction (newton off), the ground also with
 foundations; each style's last scene again on --ranks MPI ranks (default 2, 1 thread each)
 against the plain style on the same ranks, and from a restart file written halfway against the
 plain style from its own (newton off). The refusals of the /kk styles (bumper/kk with friction and newton on or
-a full neighbour list, cement/kk under hybrid, plain cement with KOKKOS on) are checked too.
+a full neighbour list, cement/kk under the host's hybrid, plain cement with KOKKOS on) are
+checked too.
 """
 import argparse
 import os
@@ -55,7 +57,7 @@ GROUND_FOUNDATION = GROUND + " foundation a 1e5 1e5 0.001 0.002"
 # on (PairBumperKokkos::init_style(): LAMMPS's fix neigh/history/kk needs it off)
 BUMPER_FRICTION = BUMPER.replace("pair_coeff 1 1 500 1.05 0.5",
                                  "pair_coeff 1 1 500 1.05 0.5 kt 300 gamma_t 0.3 mu_s 0.5 mu_d 0.4")
-# refused by cement/kk (BondCementKokkos::init_style())
+# the bar's halves bound by viscoelastic links, its middle by cement: hybrid/kk with -sf kk
 CEMENT_HYBRID = """bond_style hybrid cement store/local brk 1 viscoelastic
 bond_coeff 1 viscoelastic 500 1.0 0.5
 bond_coeff 2 cement zones 500 500 500 set 0.05 0.01 widths relative gamma 0.5"""
@@ -294,6 +296,10 @@ def compare(a, b, style, what):
                 fails.append(f"{what}: step {ra[0]:.0f}: thermo column {col} {x!r} against {y!r}")
     if style == "cement":
         ba, bb = read_local(os.path.join(a, "breaks.dump")), read_local(os.path.join(b, "breaks.dump"))
+        # within one step the records come in bond-list order, and KOKKOS's topology build, which
+        # gathers the bonds with atomic counters, lists them in another order on several threads:
+        # the records of a step compared in the order of (step, atoms)
+        ba, bb = sorted(ba, key=lambda r: r[:4]), sorted(bb, key=lambda r: r[:4])
         if len(ba) < 4:
             fails.append(f"{what}: only {len(ba)} breaks in the plain run (the middle must break)")
         if len(ba) != len(bb):
@@ -330,9 +336,8 @@ def main():
     if not lmp or not os.access(lmp, os.X_OK):
         sys.exit(f"FAIL: {envfile} names no runnable LMP_KOKKOS")
     steps = o.steps or {"viscoelastic": 300, "cement": 1500, "bumper": 1000, "ground": 1000}[o.style]
-    # (not under bond_style hybrid/kk: its sub-styles must all be /kk ones with viscoelastic's
-    # partial_flag, and of LAMMPS's only quartic/kk has it, which needs a pair style of its own)
-    styles = {"viscoelastic": [("", VISCOELASTIC)], "cement": [("", CEMENT)],
+    styles = {"viscoelastic": [("", VISCOELASTIC)],
+              "cement": [("", CEMENT), (" (hybrid)", CEMENT_HYBRID)],
               "bumper": [("", BUMPER), (" (friction)", BUMPER_FRICTION)],
               "ground": [("", GROUND), (" (foundations)", GROUND_FOUNDATION)]}[o.style]
     scene = {"bumper": block, "ground": slope}.get(o.style, bar)
@@ -427,7 +432,13 @@ def main():
         kk1 = ["-k", "on", "t", "1", "-sf", "kk"]
         refusals = {
             "cement": [
-                ("cement/kk under bond_style hybrid/kk", kk1, bar("on", CEMENT_HYBRID, 10, "."),
+                # (the host's hybrid: its sub-lists are not the views cement/kk puts in order)
+                ("cement/kk under the host's bond_style hybrid", ["-k", "on", "t", "1"],
+                 bar("on", CEMENT_HYBRID.replace("hybrid cement", "hybrid cement/kk")
+                     .replace(" viscoelastic\n", " viscoelastic/kk\n")
+                     .replace("1 viscoelastic ", "1 viscoelastic/kk ")
+                     .replace("2 cement ", "2 cement/kk "), 10, ".")
+                 .replace("atom_style bond", "atom_style bond/kk"),
                  "cement/kk cannot be a sub-style of bond_style hybrid"),
                 # the plain style with KOKKOS on (its history would read an unset host bond list)
                 ("bond_style cement with KOKKOS on", ["-k", "on", "t", "1"],
