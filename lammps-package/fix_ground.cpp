@@ -434,6 +434,7 @@ void FixGround::ground_range(bool setup, int ifrom, int ito, RangeSums &sums)
   int *mask = atom->mask;
   imageint *image = atom->image;
   const double dt = dt_ground;
+  const CementZonesPrepared found_law = cement_prepare(cement);
 
   for (int i = ifrom; i < ito; ++i) {
     if (!(mask[i] & groupbit)) continue;
@@ -475,16 +476,11 @@ void FixGround::ground_range(bool setup, int ifrom, int ito, RangeSums &sums)
       double xu[3];
       domain->unmap(x[i], image[i], xu);
       const double dx[3] = {xu[0] - h[AN0], xu[1] - h[AN1], xu[2] - h[AN2]};
-      const double r = std::sqrt(dot3(dx, dx));
       double ecem;
-      int zone;
-      const double fr = cement_force(cement, r, ecem, zone);
-      if (zone == ZONE_FREE) {
+      if (cement_anchor(found_law, dx, fc, ecem) == ZONE_FREE) {
         h[FOUND] = FOUND_BROKEN;    // for ever
         sums.nbroken += 1.0;
       } else {
-        if (r > 0.0)
-          for (int d = 0; d < 3; ++d) fc[d] += fr * dx[d] / r;
         energy += ecem;
         sums.step[5] += 1.0;
       }

@@ -150,16 +150,11 @@ KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGround
   if (holding) {
     const Few<double, 3> xu = DomainKokkos::unmap(prd, box_h, triclinic, Few<double, 3>(xi), image(i));
     const double dx[3] = {xu[0] - h[AN0], xu[1] - h[AN1], xu[2] - h[AN2]};
-    const double r = sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
     double ecem;
-    int zone;
-    const double fr = cement_force<true>(found_law, r, ecem, zone);
-    if (zone == ZONE_FREE) {
+    if (cement_anchor(found_law, dx, fc, ecem) == ZONE_FREE) {
       h[FOUND] = FOUND_BROKEN;    // for ever
       s.nbroken += 1.0;
     } else {
-      if (r > 0.0)
-        for (int d = 0; d < 3; ++d) fc[d] += fr * dx[d] / r;
       energy += ecem;
       s.step[5] += 1.0;
     }

@@ -439,7 +439,8 @@ double PairBumperKokkos<DeviceType>::single(int i, int j, int itype, int jtype, 
 }
 
 /* ----------------------------------------------------------------------
-   Pair::ev_tally(), term for term
+   Pair::ev_tally() and Pair::ev_tally_xyz(), term for term: the pair's
+   virial from its central force fpair del, or from its force fi on i
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
@@ -449,53 +450,10 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::ev_tally(EV_FLOAT &ev,
                                                                   double delx, double dely,
                                                                   double delz) const
 {
-  if (eflag_either) {
-    if (eflag_global) {
-      if (NEWTON_PAIR) ev.evdwl += epair;
-      else {
-        const double epairhalf = 0.5 * epair;
-        if (i < nlocal) ev.evdwl += epairhalf;
-        if (j < nlocal) ev.evdwl += epairhalf;
-      }
-    }
-    if (eflag_atom) {
-      auto v_eatom = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(dup_eatom),
-                                       decltype(ndup_eatom)>::get(dup_eatom, ndup_eatom);
-      auto a_eatom = v_eatom.template access<AtomicDup_v<NEIGHFLAG, DeviceType>>();
-      const double epairhalf = 0.5 * epair;
-      if (NEWTON_PAIR || i < nlocal) a_eatom[i] += epairhalf;
-      if (NEWTON_PAIR || j < nlocal) a_eatom[j] += epairhalf;
-    }
-  }
-
-  if (vflag_either) {
-    const double vt[6] = {delx * delx * fpair, dely * dely * fpair, delz * delz * fpair,
-                          delx * dely * fpair, delx * delz * fpair, dely * delz * fpair};
-    if (vflag_global) {
-      if (NEWTON_PAIR) {
-        for (int n = 0; n < 6; n++) ev.v[n] += vt[n];
-      } else {
-        if (i < nlocal)
-          for (int n = 0; n < 6; n++) ev.v[n] += 0.5 * vt[n];
-        if (j < nlocal)
-          for (int n = 0; n < 6; n++) ev.v[n] += 0.5 * vt[n];
-      }
-    }
-    if (vflag_atom) {
-      auto v_vatom = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(dup_vatom),
-                                       decltype(ndup_vatom)>::get(dup_vatom, ndup_vatom);
-      auto a_vatom = v_vatom.template access<AtomicDup_v<NEIGHFLAG, DeviceType>>();
-      if (NEWTON_PAIR || i < nlocal)
-        for (int n = 0; n < 6; n++) a_vatom(i, n) += 0.5 * vt[n];
-      if (NEWTON_PAIR || j < nlocal)
-        for (int n = 0; n < 6; n++) a_vatom(j, n) += 0.5 * vt[n];
-    }
-  }
+  const double vt[6] = {delx * delx * fpair, dely * dely * fpair, delz * delz * fpair,
+                        delx * dely * fpair, delx * delz * fpair, dely * delz * fpair};
+  tally<NEIGHFLAG, NEWTON_PAIR>(ev, i, j, epair, vt);
 }
-
-/* ----------------------------------------------------------------------
-   Pair::ev_tally_xyz(), term for term
-------------------------------------------------------------------------- */
 
 template <class DeviceType>
 template <int NEIGHFLAG, int NEWTON_PAIR>
@@ -507,6 +465,15 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::ev_tally_xyz(EV_FLOAT 
 {
   const double vt[6] = {delx * fi[0], dely * fi[1], delz * fi[2],
                         delx * fi[1], delx * fi[2], dely * fi[2]};
+  tally<NEIGHFLAG, NEWTON_PAIR>(ev, i, j, epair, vt);
+}
+
+template <class DeviceType>
+template <int NEIGHFLAG, int NEWTON_PAIR>
+KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::tally(EV_FLOAT &ev, int i, int j,
+                                                               double epair,
+                                                               const double vt[6]) const
+{
   if (eflag_either) {
     if (eflag_global) {
       if (NEWTON_PAIR) ev.evdwl += epair;

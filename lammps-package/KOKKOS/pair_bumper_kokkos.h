@@ -87,6 +87,10 @@ template <class DeviceType> class PairBumperKokkos : public PairBumper {
   KOKKOS_INLINE_FUNCTION void ev_tally_xyz(EV_FLOAT &ev, int i, int j, double epair,
                                            const double fi[3], double delx, double dely,
                                            double delz) const;
+  // what both add: the energy and the pair's virial vt
+  template <int NEIGHFLAG, int NEWTON_PAIR>
+  KOKKOS_INLINE_FUNCTION void tally(EV_FLOAT &ev, int i, int j, double epair,
+                                    const double vt[6]) const;
 
   // the coefficients of a type pair on the device
   struct ParamKK {

@@ -165,6 +165,20 @@ inline double cement_force(const CementZones &p, double r, double &energy, int &
   return cement_force<true>(cement_prepare(p), r, energy, zone);
 }
 
+// A foundation of fix ground: the cement between a mass and its anchor, rest length 0, dx the
+// mass's unwrapped position minus the anchor. Adds the force to f (none at r = 0: no direction)
+// and returns the zone (ZONE_FREE: broken, no force); energy receives the cement's energy.
+CEMENT_KERNEL_FUNCTION int cement_anchor(const CementZonesPrepared &q, const double dx[3],
+                                         double f[3], double &energy)
+{
+  const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+  int zone;
+  const double fr = cement_force<true>(q, r, energy, zone);
+  if (zone != ZONE_FREE && r > 0.0)
+    for (int d = 0; d < 3; ++d) f[d] += fr * dx[d] / r;
+  return zone;
+}
+
 /* ---------------------------------------------------------------------- */
 // The general node law.
 

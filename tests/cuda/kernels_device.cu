@@ -78,6 +78,10 @@ __global__ void ground_kernels(const double *in, double *out)
   out[0] = ground_contact(law, delta, n, v, in[20], true, xi, state, gf, ft_prev);
   out[1] = contact_step_dissipation(ft_prev, gf.f, v, in[21], gf.energy, in[20]);
   out[2] = gf.slip_work + xi[0] + xi[1] + xi[2] + state;
+  // a foundation
+  const CementZones fz{0.0, in[22], in[23], in[24], in[25], in[26]};
+  double fc[3] = {0.0, 0.0, 0.0}, ecem = 0.0;
+  out[3] = cement_anchor(cement_prepare(fz), x, fc, ecem) + fc[0] + ecem;
 }
 
 // bond_style cement/kk (KOKKOS/bond_cement_kokkos.cpp): the fast path, the 4-zone and node

@@ -388,3 +388,26 @@ TEST(CementNodes, BondedExtensionBoundsZonesOneAndTwo)
     }
   }
 }
+
+TEST(CementLaw, AnchorPullsBackAlongItsLineUntilItBreaks)
+{
+  // a foundation (rest length 0): zone 2 at a stretch s < z2 pulls back with k2 s along -dx,
+  // its energy the law's at r = s; beyond the break distance no force and ZONE_FREE
+  const CementZones p{0.0, 0.001, 0.002, 1e5, 1e5, 1e5};
+  const CementZonesPrepared q = cement_prepare(p);
+  const double s = 0.0004, dir[3] = {0.6, 0.0, -0.8};
+  const double dx[3] = {s * dir[0], s * dir[1], s * dir[2]};
+  double f[3] = {1.0, 2.0, 3.0}, e = -1.0;
+  EXPECT_EQ(cement_anchor(q, dx, f, e), ZONE_COHESION);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(f[d], (d + 1.0) - 1e5 * s * dir[d], 1e-12) << d;
+  EXPECT_DOUBLE_EQ(e, E(p, s));
+  const double far[3] = {0.0, 0.0, 0.0031};
+  double g[3] = {0.0, 0.0, 0.0};
+  EXPECT_EQ(cement_anchor(q, far, g, e), ZONE_FREE);
+  EXPECT_EQ(g[0] + g[1] + g[2], 0.0);
+  EXPECT_EQ(e, 0.0);
+  // at the anchor itself: no direction, no force
+  const double at[3] = {0.0, 0.0, 0.0};
+  EXPECT_EQ(cement_anchor(q, at, g, e), ZONE_COHESION);
+  EXPECT_EQ(g[0] + g[1] + g[2], 0.0);
+}
