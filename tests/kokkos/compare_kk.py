@@ -23,7 +23,8 @@ over the whole pull, and the positions of the breaks agree to 1e-9; also with th
 bound by viscoelastic links under bond_style hybrid (hybrid/kk with cement/kk and viscoelastic/kk). The bumper also with friction (newton off), the ground also with
 foundations; each style's last scene again on --ranks MPI ranks (default 2, 1 thread each)
 against the plain style on the same ranks, and from a restart file written halfway against the
-plain style from its own (newton off). The refusals of the /kk styles (bumper/kk with friction and newton on or
+plain style from its own (newton off), whose write_data file at that step must be the plain
+style's text. The bonds' single() (compute bond/local every 100 steps) is compared too. The refusals of the /kk styles (bumper/kk with friction and newton on or
 a full neighbour list, cement/kk under the host's hybrid, plain cement with KOKKOS on) are
 checked too.
 """
@@ -53,6 +54,11 @@ GROUND = ("fix floor all ground plane z 0 kn 1e5 gamma_n 632.45553203367592 kt 1
           "gamma_t 632.45553203367592 mu_s 0.6 mu_d 0.5")
 # the masses of group a cemented to the ground where they start (breaking as they slide away)
 GROUND_FOUNDATION = GROUND + " foundation a 1e5 1e5 0.001 0.002"
+# fix adapt stiffening the type 1 bumpers and softening the mixed ones over the run
+BUMPER_ADAPT = BUMPER + """
+variable k11 equal 500+0.2*step
+variable k12 equal 400-0.1*step
+fix ad all adapt 1 pair bumper k 1 1 v_k11 pair bumper k 1 2 v_k12"""
 # friction on the like pairs of type 1 and the mixed ones; refused by bumper/kk with newton_pair
 # on (PairBumperKokkos::init_style(): LAMMPS's fix neigh/history/kk needs it off)
 BUMPER_FRICTION = BUMPER.replace("pair_coeff 1 1 500 1.05 0.5",
@@ -96,6 +102,9 @@ def bar(newton, style, steps, out):
     if "cement" in style:
         s += [f"dump rec all local 1 {out}/breaks.dump f_brk[*]",
               "dump_modify rec format float %.17g"]
+    # each bond's energy, force and length through the style's single()
+    s += ["compute bl all bond/local engpot force dist",
+          f"dump bl all local 100 {out}/single.dump c_bl[*]", "dump_modify bl format float %.17g"]
     s.append(f"run {steps} post no")
     return "\n".join(s) + "\n"
 
@@ -160,7 +169,7 @@ def restarted(text, steps):
     settings given again, the force dump to forces.dump, the thermo to log.lammps)"""
     head, _, run_line = text.rstrip("\n").rpartition("\n")
     total = int(run_line.split()[1])
-    first = head + f"\nrun {steps} post no\nwrite_restart half.rst\n"
+    first = head + f"\nrun {steps} post no\nwrite_restart half.rst\nwrite_data half.data\n"
     # (the groups are in the restart file)
     again = ("pair_style", "pair_coeff", "bond_style", "bond_coeff", "special_bonds",
              "variable", "fix", "timestep", "neighbor", "compute", "thermo", "dump")
@@ -218,6 +227,24 @@ def read_local(path):
             i += 1
             while i < len(lines) and lines[i] and not lines[i].startswith("ITEM:"):
                 rows.append([float(x) for x in lines[i].split()])
+                i += 1
+        else:
+            i += 1
+    return rows
+
+
+def read_local_steps(path):
+    """the rows of a dump local file as (step, row)"""
+    rows, lines, step = [], open(path).read().split("\n"), 0
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            i += 2
+        elif lines[i].startswith("ITEM: ENTRIES"):
+            i += 1
+            while i < len(lines) and lines[i] and not lines[i].startswith("ITEM:"):
+                rows.append((step, [float(x) for x in lines[i].split()]))
                 i += 1
         else:
             i += 1
@@ -294,6 +321,18 @@ def compare(a, b, style, what):
             worst_e = max(worst_e, rel)
             if rel > TOL and len(fails) < 6:
                 fails.append(f"{what}: step {ra[0]:.0f}: thermo column {col} {x!r} against {y!r}")
+    sa, sb = os.path.join(a, "single.dump"), os.path.join(b, "single.dump")
+    if os.path.exists(sa):
+        # single() (compute bond/local) every 100 steps, the checked ones only
+        ra = [r for r in read_local_steps(sa) if r[0] <= CHECKED_STEPS]
+        rb = [r for r in read_local_steps(sb) if r[0] <= CHECKED_STEPS]
+        scale = max((abs(v) for r in ra for v in r[1]), default=1.0) or 1.0
+        worst = max((abs(x - y) for r, q in zip(ra, rb) for x, y in zip(r[1], q[1])), default=0.0)
+        if len(ra) != len(rb) or worst > TOL * scale:
+            fails.append(f"{what}: single() (compute bond/local) differs: {len(ra)} and {len(rb)} "
+                         f"values, by up to {worst:.3g} of {scale:.3g}")
+        else:
+            print(f"  {what}: single() the same to {worst / scale:.3g} ({len(ra)} bond values)")
     if style == "cement":
         ba, bb = read_local(os.path.join(a, "breaks.dump")), read_local(os.path.join(b, "breaks.dump"))
         # within one step the records come in bond-list order, and KOKKOS's topology build, which
@@ -338,7 +377,8 @@ def main():
     steps = o.steps or {"viscoelastic": 300, "cement": 1500, "bumper": 1000, "ground": 1000}[o.style]
     styles = {"viscoelastic": [("", VISCOELASTIC)],
               "cement": [("", CEMENT), (" (hybrid)", CEMENT_HYBRID)],
-              "bumper": [("", BUMPER), (" (friction)", BUMPER_FRICTION)],
+              "bumper": [("", BUMPER), (" (fix adapt)", BUMPER_ADAPT),
+                         (" (friction)", BUMPER_FRICTION)],
               "ground": [("", GROUND), (" (foundations)", GROUND_FOUNDATION)]}[o.style]
     scene = {"bumper": block, "ground": slope}.get(o.style, bar)
     env = dict(os.environ, OMP_PROC_BIND="false")
@@ -372,6 +412,10 @@ def main():
                         fails.append(f"ground{label}: {held} holding, {broken} broken: the scene "
                                      "does not exercise the foundations")
                 for n in (int(t) for t in o.threads.split(",")):
+                    if label == " (fix adapt)" and n > 1:
+                        # (1 thread, to the bit: on 2 the stiffening block's free runs drift past
+                        # 1e-12 by rounding before step 1000)
+                        continue
                     kk = os.path.join(top, f"kk_{tag}_{n}")
                     env["OMP_NUM_THREADS"] = str(n)
                     # (bumper/kk needs a half list: the default on a CPU, not on a GPU)
@@ -419,6 +463,18 @@ def main():
                 os.replace(os.path.join(out[form], "log.lammps"),
                            os.path.join(out[form], "first.log"))
                 run(lmp, args, out[form], second, env)
+            # the data files written at the same step: the same text but for LAMMPS's header and
+            # the atom style's suffix ("Atoms # bond/kk")
+            data = [open(os.path.join(out[form], "half.data")).read().replace("/kk\n", "\n")
+                    .split("\n")[1:] for form in ("plain", "kk")]
+            if data[0] != data[1]:
+                diff = next(k for k, (x, y) in enumerate(zip(*data)) if x != y) \
+                    if len(data[0]) == len(data[1]) else "(lengths)"
+                fails.append(f"{o.style}/kk{label}: write_data at step {steps // 2}: the data "
+                             f"file differs from the plain style's (line {diff})")
+            else:
+                print(f"  {o.style}/kk{label}: write_data at step {steps // 2}: the same data "
+                      f"file as the plain style's ({len(data[0])} lines)")
             log = open(os.path.join(out["kk"], "log.lammps")).read()
             if "Resetting peratom fix info from restart file" not in log:
                 fails.append(f"{o.style}/kk{label}: the restart file gave no per-atom fix data")
