@@ -51,7 +51,7 @@ namespace {
 // the write_restart command has just remapped the atoms into the box and rebuilt the ghosts, so
 // that the old list's ghost indices name other atoms: the histories of the pairs across a
 // periodic boundary or between processors were written under wrong partners and lost (LAMMPS 4
-// Jul 2026 and 4 Feb 2025, the granular pair styles' history too).
+// Jul 2026 and 4 Feb 2025; the granular pair styles keep theirs in the same fix).
 class FixBumperHistory : public FixNeighHistory {
  public:
   FixBumperHistory(LAMMPS *lmp, int narg, char **arg) : FixNeighHistory(lmp, narg, arg)
