@@ -8,7 +8,8 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   pair_style bumper/kk: pair_style bumper on a Kokkos device. See doc/pair_bumper.rst and doc/accelerated.md.
+   pair_style bumper/kk: pair_style bumper on a Kokkos device.
+   See doc/pair_bumper.rst and doc/accelerated.md.
 ------------------------------------------------------------------------- */
 
 #include "pair_bumper_kokkos.h"
