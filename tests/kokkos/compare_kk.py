@@ -24,7 +24,8 @@ bound by viscoelastic links under bond_style hybrid (hybrid/kk with cement/kk an
 foundations; each style's last scene again on --ranks MPI ranks (default 2, 1 thread each)
 against the plain style on the same ranks, and from a restart file written halfway against the
 plain style from its own (newton off), whose write_data file at that step must be the plain
-style's text. The bonds' single() (compute bond/local every 100 steps) is compared too. The refusals of the /kk styles (bumper/kk with friction and newton on or
+style's text. The bonds' single() (compute bond/local every 100 steps) is compared too, and
+fix adapt on each style's coefficients (1 thread). The refusals of the /kk styles (bumper/kk with friction and newton on or
 a full neighbour list, cement/kk under the host's hybrid, plain cement with KOKKOS on) are
 checked too.
 """
@@ -63,6 +64,15 @@ fix ad all adapt 1 pair bumper k 1 1 v_k11 pair bumper k 1 2 v_k12"""
 # on (PairBumperKokkos::init_style(): LAMMPS's fix neigh/history/kk needs it off)
 BUMPER_FRICTION = BUMPER.replace("pair_coeff 1 1 500 1.05 0.5",
                                  "pair_coeff 1 1 500 1.05 0.5 kt 300 gamma_t 0.3 mu_s 0.5 mu_d 0.4")
+# fix adapt on the links: stiffer and less damped within the halves over the pull
+VISCOELASTIC_ADAPT = VISCOELASTIC + """
+variable k1 equal 500+1.0*step
+variable g1 equal 0.5-0.001*step
+fix ad all adapt 1 bond viscoelastic k 1 v_k1 bond viscoelastic gamma 1 v_g1"""
+# fix adapt on the cement's dashpots
+CEMENT_ADAPT = CEMENT + """
+variable g2 equal 0.5+0.002*step
+fix ad all adapt 1 bond cement gamma 2 v_g2"""
 # the bar's halves bound by viscoelastic links, its middle by cement: hybrid/kk with -sf kk
 CEMENT_HYBRID = """bond_style hybrid cement store/local brk 1 viscoelastic
 bond_coeff 1 viscoelastic 500 1.0 0.5
@@ -375,8 +385,9 @@ def main():
     if not lmp or not os.access(lmp, os.X_OK):
         sys.exit(f"FAIL: {envfile} names no runnable LMP_KOKKOS")
     steps = o.steps or {"viscoelastic": 300, "cement": 1500, "bumper": 1000, "ground": 1000}[o.style]
-    styles = {"viscoelastic": [("", VISCOELASTIC)],
-              "cement": [("", CEMENT), (" (hybrid)", CEMENT_HYBRID)],
+    styles = {"viscoelastic": [("", VISCOELASTIC), (" (fix adapt)", VISCOELASTIC_ADAPT)],
+              "cement": [("", CEMENT), (" (fix adapt)", CEMENT_ADAPT),
+                         (" (hybrid)", CEMENT_HYBRID)],
               "bumper": [("", BUMPER), (" (fix adapt)", BUMPER_ADAPT),
                          (" (friction)", BUMPER_FRICTION)],
               "ground": [("", GROUND), (" (foundations)", GROUND_FOUNDATION)]}[o.style]
