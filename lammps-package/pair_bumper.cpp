@@ -45,13 +45,8 @@ using CementKernel::GroundForce;
 
 namespace {
 // The friction history: LAMMPS's fix NEIGH_HISTORY (its data, its restart format and its style
-// name, so that restart files are read by either), but for its write_restart(). That one moves
-// the pairs' values from the neighbour list to the atoms again (pre_exchange()), which inside a
-// run (restart every N) is needed; between runs the end of the run has done it (post_run()), and
-// the write_restart command has just remapped the atoms into the box and rebuilt the ghosts, so
-// that the old list's ghost indices name other atoms: the histories of the pairs across a
-// periodic boundary or between processors were written under wrong partners and lost (LAMMPS 4
-// Jul 2026 and 4 Feb 2025; the granular pair styles keep theirs in the same fix).
+// name, so that restart files are read by either), but for its write_restart()
+// (PairBumper::write_history_restart() says why).
 class FixBumperHistory : public FixNeighHistory {
  public:
   FixBumperHistory(LAMMPS *lmp, int narg, char **arg) : FixNeighHistory(lmp, narg, arg)
@@ -65,17 +60,34 @@ class FixBumperHistory : public FixNeighHistory {
   }
   void write_restart(FILE *fp) override
   {
-    if (update->whichflag != 0) {
-      FixNeighHistory::write_restart(fp);
-      return;
-    }
-    if (comm->me == 0) {
-      int size = 0;
-      fwrite(&size, sizeof(int), 1, fp);
-    }
+    static_cast<PairBumper *>(pair)->write_history_restart(this, fp);
   }
 };
 }    // namespace
+
+/* ----------------------------------------------------------------------
+   the history fix's write_restart(): LAMMPS's (FixNeighHistory) moves the
+   pairs' values from the neighbour list to the atoms again (pre_exchange()),
+   which inside a run (restart every N) is needed; between runs the end of
+   the run has done it (post_run()), and the write_restart command has just
+   remapped the atoms into the box and rebuilt the ghosts, so that the old
+   list's ghost indices name other atoms: the histories of the pairs across a
+   periodic boundary or between processors were written under wrong partners
+   and lost (LAMMPS 4 Jul 2026 and 4 Feb 2025; the granular pair styles keep
+   theirs in the same fix). Between runs the values are written as they are.
+------------------------------------------------------------------------- */
+
+void PairBumper::write_history_restart(FixNeighHistory *fix, FILE *fp)
+{
+  if (update->whichflag != 0) {
+    fix->FixNeighHistory::write_restart(fp);
+    return;
+  }
+  if (comm->me == 0) {
+    int size = 0;
+    fwrite(&size, sizeof(int), 1, fp);
+  }
+}
 
 /* ---------------------------------------------------------------------- */
 

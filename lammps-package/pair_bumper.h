@@ -53,6 +53,9 @@ class PairBumper : public Pair {
   // the fix that keeps the friction history: one frictional bumper style per run (its ID must be
   // the same in the run that reads a restart file as in the one that wrote it)
   static constexpr const char *HISTORY_ID = "NEIGH_HISTORY_BUMPER";
+  // the write_restart() of the history fix (the plain one, FixBumperHistory in pair_bumper.cpp,
+  // and the KOKKOS one, KOKKOS/pair_bumper_history_kokkos.h)
+  void write_history_restart(class FixNeighHistory *fix, FILE *fp);
   // the extra values of single() (compute pair/local p1 ... p6): the overlap L - r, the normal
   // speed, the tangential force on i, the friction state (CementKernel::GroundState)
   enum { S_OVERLAP = 0, S_VN = 1, S_FT = 2, S_STATE = 5, NSINGLE = 6 };

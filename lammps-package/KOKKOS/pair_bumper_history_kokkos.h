@@ -18,11 +18,9 @@
 #define LMP_PAIR_BUMPER_HISTORY_KOKKOS_H
 
 #include "atom.h"
-#include "comm.h"
 #include "fix_neigh_history_kokkos.h"
 #include "neigh_list_kokkos.h"
-#include "pair.h"
-#include "update.h"
+#include "pair_bumper.h"
 
 #include <cstring>
 
@@ -53,18 +51,10 @@ template <class DeviceType> class FixBumperHistoryKokkos : public FixNeighHistor
     return new FixBumperHistoryKokkos<DeviceType>(lmp, narg, arg);
   }
 
-  // between runs, not the pre_exchange() of the write_restart command (pair_bumper.cpp,
-  // FixBumperHistory, says why)
+  // between runs, not the pre_exchange() of the write_restart command (as the plain style's)
   void write_restart(FILE *fp) override
   {
-    if (this->update->whichflag != 0) {
-      FixNeighHistory::write_restart(fp);
-      return;
-    }
-    if (this->comm->me == 0) {
-      int size = 0;
-      fwrite(&size, sizeof(int), 1, fp);
-    }
+    static_cast<PairBumper *>(this->pair)->write_history_restart(this, fp);
   }
 
   int size_restart(int i) override
