@@ -2,32 +2,35 @@
 # SPDX-License-Identifier: GPL-2.0-only (lammps-cement, see LICENSE)
 """The /kk styles against the plain ones, with the LAMMPS of tools/setup.sh --kokkos.
 
-Usage: compare_kk.py BUILD STYLE [--threads 1,2] [--steps N] [--keep]
+Usage: compare_kk.py BUILD STYLE [--threads 1,2] [--steps N] [--ranks 2] [--keep]
 
-BUILD is the plugin's build folder, where build/lammps-intree-kokkos.env (LMP_KOKKOS) is written by
-`tools/setup.sh --kokkos`; without it the test reports itself skipped (exit 77). STYLE is
-`viscoelastic`, `cement`, `bumper` or `ground`. One scene, for the bonds a 10 x 2 x 2 bar of unit masses
-pulled apart at its ends, for the bumpers a periodic 6 x 6 x 6 block of unit masses pressed
-together (each mass within the threshold of its six neighbours, two types, damped and undamped
-type pairs, a bonded corner whose pairs special_bonds masks), runs in the same LAMMPS with the
-plain style and with `-k on t N -sf kk`, newton (bond or pair) on and off,
-N threads of the KOKKOS back-end (OpenMP; Debian's Kokkos has no Serial back-end, so "Serial" is
-OpenMP with 1 thread). Each run dumps every atom's force and the bond energy, pressure and
-dissipation ledger (compute cement/dissipated, the pair styles' part too) at every step; over the first 1000 steps they must agree to 1e-12 of the
-step's largest force (thermo columns: of the column's largest value over the run, the pressure
-passing through 0). The runs are free: with 2 threads the forces are summed in another order and
-the trajectories drift apart by rounding, which the breaks amplify (after step 1000 the largest
-difference is printed, not checked). For cement, the bar's middle breaks: the break records
-(step, atoms, zone) must be the same, row for row (those of one step in the order of their atoms),
-over the whole pull, and the positions of the breaks agree to 1e-9; also with the bar's halves
-bound by viscoelastic links under bond_style hybrid (hybrid/kk with cement/kk and viscoelastic/kk). The bumper also with friction (newton off), the ground also with
-foundations; each style's last scene again on --ranks MPI ranks (default 2, 1 thread each)
-against the plain style on the same ranks, and from a restart file written halfway against the
-plain style from its own (newton off), whose write_data file at that step must be the plain
-style's text. The bonds' single() (compute bond/local every 100 steps) is compared too, and
-fix adapt on each style's coefficients (1 thread). The refusals of the /kk styles (bumper/kk with friction and newton on or
-a full neighbour list, cement/kk under the host's hybrid, plain cement with KOKKOS on) are
-checked too.
+BUILD is the plugin's build folder, where build/lammps-intree-kokkos.env (LMP_KOKKOS) is written
+by `tools/setup.sh --kokkos`; without it the test reports itself skipped (exit 77). STYLE is
+`viscoelastic`, `cement`, `bumper` or `ground`. One scene per style: for the bonds a 10 x 2 x 2
+bar of unit masses pulled apart at its ends, for the bumpers a periodic 6 x 6 x 6 block of unit
+masses pressed together (each mass within the threshold of its six neighbours, two types, damped
+and undamped type pairs, a bonded corner whose pairs special_bonds masks), for the ground point
+masses dropped and launched on a tilted plane. Each runs in the same LAMMPS with the plain style
+and with `-k on t N -sf kk`, newton (bond or pair) on and off, N threads of the KOKKOS back-end
+(OpenMP; Debian's Kokkos has no Serial back-end, so "Serial" is OpenMP with 1 thread). Each run
+dumps every atom's force and the energy, pressure and dissipation ledger (compute
+cement/dissipated, the pair styles' part too) at every step; over the first 1000 steps they must
+agree to 1e-12 of the step's largest force (thermo columns: of the column's largest value over
+the run, the pressure passing through 0). The runs are free: with 2 threads the forces are
+summed in another order and the trajectories drift apart by rounding, which the breaks amplify
+(after step 1000 the largest difference is printed, not checked).
+For cement, the bar's middle breaks: the break records (step, atoms, zone) must be the same, row
+for row (those of one step in the order of their atoms), over the whole pull, and the positions
+of the breaks agree to 1e-9; also with the bar's halves bound by viscoelastic links under
+bond_style hybrid (hybrid/kk with cement/kk and viscoelastic/kk). The bumper also with friction
+(newton off), the ground also with foundations; the bonds and the bumper with fix adapt on their
+coefficients (1 thread). Each style's last scene runs again on --ranks MPI ranks (default 2,
+1 thread each) against the plain style on the same ranks, and from a restart file written
+halfway against the plain style from its own (newton off), whose write_data file at that step
+must be the plain style's text. The bonds' single() (compute bond/local every 100 steps) is
+compared too. The refusals of the /kk styles (bumper/kk with friction and newton on, its single()
+with friction, a full neighbour list; cement/kk under the host's hybrid; plain cement with KOKKOS
+on) are checked as well.
 """
 import argparse
 import os
@@ -515,6 +518,12 @@ def main():
                 ("bumper/kk with friction and newton_pair on", kk1,
                  block("on", BUMPER_FRICTION, 10, "."),
                  "Pair style bumper/kk with friction (mu_s > 0) needs newton_pair off"),
+                ("single() of bumper/kk with friction (compute pair/local)",
+                 kk1 + ["-pk", "kokkos", "neigh", "half"],
+                 block("off", BUMPER_FRICTION, 10, ".").replace(
+                     "run 10 post no", "compute pl all pair/local eng\n"
+                     "dump pl all local 1 pl.dump c_pl\nrun 10 post no"),
+                 "Pair style bumper/kk: single() (compute pair/local, ...) of a type pair with friction"),
                 ("bumper/kk with a full neighbour list",
                  kk1 + ["-pk", "kokkos", "neigh", "full", "newton", "off"],
                  block("off", BUMPER, 10, "."), "Pair style bumper/kk needs a half neighbour list")],
