@@ -69,6 +69,13 @@ void run_serial_then_parallel(const std::string &block, const std::vector<std::s
 // style, the velocities and the run.
 std::string two_type_block(const std::string &newton);
 
+// A pressed periodic 6x6x6 block of unit masses on a unit lattice (atom_style bond, every mass
+// within the bumpers' threshold of its six neighbours; friction on the type 1 pairs, type 2 on
+// the half x > 3, a bonded corner whose pairs special_bonds masks), displaced and moving at
+// random, with nve; the caller adds `newton` before it and the runs after it. The restart
+// tests of the friction's history on 1 and 2 ranks.
+std::string pressed_friction_block();
+
 // The 1-vs-2-ranks check of that block, for newton on and off: two_type_block(newton) + `scene`
 // run on rank 0 alone, then on both ranks (run_serial_then_parallel). On rank 0 it expects 1
 // and 2 processors and the same positions of the 216 atoms to 1e-10; the caller checks the

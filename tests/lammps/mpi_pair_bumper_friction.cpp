@@ -7,13 +7,17 @@
    It comes WITHOUT ANY WARRANTY; see that licence for details.
 ------------------------------------------------------------------------- */
 
-// pair_style bumper with friction on 1 and 2 MPI ranks: the same trajectory and the same ledger
-//. The friction history of a pair lives in fix NEIGH_HISTORY and must follow its
-// atoms across processors and neighbour-list rebuilds. Run as `mpirun -np 2`: rank 0 first runs
+// pair_style bumper with friction on 1 and 2 MPI ranks: the same trajectory and the same
+// ledger, and restart files written and read on 2 ranks. The friction history of a pair lives in
+// fix NEIGH_HISTORY and must follow its atoms across processors and neighbour-list rebuilds. Run as `mpirun -np 2`: rank 0 first runs
 // the scene alone (MPI_COMM_SELF), then both ranks run it together.
 #include "cement_test.h"
 
+#include "comm.h"
+
 #include <cmath>
+#include <cstdio>
+#include <unistd.h>
 
 using namespace CementTest;
 
@@ -50,4 +54,39 @@ TEST(PairBumperFrictionMPI, SameTrajectoryAndLedgerOnOneAndTwoRanks)
       EXPECT_GT(serial[0], 1.0);                   // the bumpers are at work
       EXPECT_GT(serial[2], 0.05 * serial[1]);      // and slide
     }
+}
+
+TEST(PairBumperFrictionMPI, RestartOnTwoRanksKeepsTheSpringsBetweenRanks)
+{
+  // the pressed block of the 1-rank restart test (pressed_friction_block()) on 2 ranks, written
+  // by the write_restart command after a run and read back on 2 ranks: the history of the pairs
+  // across the processors' border and the box's faces comes back with them, so the forces and
+  // the energy are those of a run 0 without the file, on the same 2 ranks (with LAMMPS's own
+  // write_restart of the history fix, pe was 647.33 J against 650.97 J)
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  int id = me ? 0 : ::getpid();    // one file name for both ranks
+  MPI_Bcast(&id, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  const std::string file = "/tmp/cement-friction-mpi-" + std::to_string(id) + ".restart";
+  for (const char *newton : {"on", "off"}) {
+    const std::string block = std::string("newton ") + newton + "\n" + pressed_friction_block();
+    auto *lmp = make_lammps(MPI_COMM_WORLD);
+    commands(lmp, block + "run 200 post no\nrun 0 post no");
+    const double pe = equal(lmp, "pe");
+    const auto f = gather(lmp, "f");
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    commands(lmp, block + "run 200 post no\nwrite_restart " + file);
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    commands(lmp, std::string("newton ") + newton + "\nread_restart " + file +
+                      "\ncomm_modify vel yes\nspecial_bonds lj/coul 0 1 1\ntimestep 1e-3\n"
+                      "fix 1 all nve\nneighbor 0.3 bin\nthermo 0\nrun 0 post no");
+    EXPECT_EQ(lmp->comm->nprocs, 2);
+    EXPECT_NEAR(equal(lmp, "pe"), pe, 1e-12 * std::fabs(pe)) << "newton " << newton;
+    EXPECT_LT(max_abs_diff(f, gather(lmp, "f")), 1e-10) << "newton " << newton;
+    delete lmp;
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (me == 0) std::remove(file.c_str());
+  }
 }

@@ -272,20 +272,7 @@ TEST_F(PairBumperFriction, RestartKeepsTheSpringsAcrossPeriodicBoundaries)
   // those across the box's faces too, gives the same forces and energy as a run 0 without the
   // file (before, 74 pairs with a ghost partner came back without their springs: pe 624.19 J
   // against 626.10 J)
-  const std::string block =
-      "units si\natom_style bond\natom_modify map array\nboundary p p p\ncomm_modify vel yes\n"
-      "lattice sc 1.0\nregion box block 0 6 0 6 0 6\n"
-      "create_box 2 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 12\n"
-      "create_atoms 1 box\nregion half block 3 6 INF INF INF INF\nset region half type 2\n"
-      "mass * 1.0\npair_style bumper 1.2\n"
-      "pair_coeff 1 1 500 1.05 0.5 kt 300 gamma_t 0.3 mu_s 0.5 mu_d 0.4\n"
-      "pair_coeff 2 2 300 1.1 0.0\npair_coeff 1 2 400 1.08 0.2\nbond_style viscoelastic\n"
-      "bond_coeff 1 500 1.0 0.5\nspecial_bonds lj/coul 0 1 1\n"
-      "region corner block -0.1 2.1 -0.1 2.1 -0.1 2.1 units box\ngroup corner region corner\n"
-      "create_bonds many corner corner 1 0.99 1.01\n"
-      "displace_atoms all random 0.02 0.02 0.02 1234 units box\n"
-      "velocity all create 1e20 4928 loop geom\nfix 1 all nve\ntimestep 1e-3\n"
-      "neighbor 0.3 bin\nthermo 0\n";
+  const std::string block = pressed_friction_block();
   for (const char *newton : {"on", "off"}) {
     // the reference without the file (writing it had spoilt the history in memory too)
     restart_instance();
