@@ -17,6 +17,7 @@ PairStyle(bumper,PairBumper);
 #define LMP_PAIR_BUMPER_H
 
 #include "pair.h"
+#include "bumper.h"
 #include "dissipation_ledger.h"
 
 #include <array>
@@ -47,9 +48,14 @@ class PairBumper : public Pair {
   void transfer_history(double *, double *, int, int) override;
 
   // the per-pair history of a contact with friction (fix NEIGH_HISTORY, seen from atom i of
-  // the pair): the tangential spring, the stick/slide state, the tangential force, the total
-  // force on i and the elastic energy of the step before (for the ledger)
-  enum { H_XI = 0, H_STATE = 3, H_FT = 4, H_FC = 7, H_EPREV = 10, NHISTORY = 11 };
+  // the pair: CementKernel::BumperHistory, kernels/bumper.h)
+  enum {
+    H_XI = CementKernel::BUMPER_H_XI,
+    H_STATE = CementKernel::BUMPER_H_STATE,
+    H_FT = CementKernel::BUMPER_H_FT,
+    H_EPREV = CementKernel::BUMPER_H_EPREV,
+    NHISTORY = CementKernel::BUMPER_NHISTORY
+  };
   // the fix that keeps the friction history: one frictional bumper style per run (its ID must be
   // the same in the run that reads a restart file as in the one that wrote it)
   static constexpr const char *HISTORY_ID = "NEIGH_HISTORY_BUMPER";

@@ -74,15 +74,9 @@ void PairBumper::bump(int i, int j, const Param &c, double factor_lj, double del
 
 /* ----------------------------------------------------------------------
    a listed pair of a type pair with friction: the ground's contact law on
-   the relative motion (kernels/bumper.h, bumper_friction_pair()), its
-   history h in fix NEIGH_HISTORY (touch: its "touching" flag), its force
-   added to fi and to j. The ledger of fix ground (kernels/contact_ledger.h):
-   what the contact took out of the motion over the step goes to `contact`,
-   the slider's share of it to `slipped`; a contact that has just ended books
-   the work of its last force, then its history is cleared. At the set-up of
-   a run (advance false) the force comes from the stored history, which is
-   not advanced, and nothing is booked; outside the dynamics (minimization)
-   nothing is stored either.
+   the relative motion and the ledger of fix ground, one step of it
+   (kernels/bumper.h, bumper_friction_leave() and _step()), its history h in fix
+   NEIGH_HISTORY (touch: its "touching" flag), its force added to fi and to j
 ------------------------------------------------------------------------- */
 
 template <int EVFLAG, int NEWTON_PAIR, class Tally>
@@ -96,15 +90,8 @@ void PairBumper::contact_with_friction(int i, int j, int itype, int jtype, const
   // counted once over all processors, as ev_tally() counts the energy
   const double share = (NEWTON_PAIR || j < nlocal) ? 1.0 : 0.5;
   const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-
   if (rsq >= Lsq_ij) {
-    if (touch && advance) {
-      static constexpr double none[3] = {0.0, 0.0, 0.0};
-      contact += share * CementKernel::contact_step_dissipation(&h[H_FC], none, dv, h[H_EPREV],
-                                                                0.0, dt);
-      for (int m = 0; m < NHISTORY; m++) h[m] = 0.0;
-      touch = 0;
-    }
+    CementKernel::bumper_friction_leave(dv, dt, advance, 1.0, share, h, touch, contact);
     return;
   }
 
@@ -113,29 +100,10 @@ void PairBumper::contact_with_friction(int i, int j, int itype, int jtype, const
       CementKernel::BumperFriction{kt[itype][jtype], gamma_t[itype][jtype], mu_s[itype][jtype],
                                    mu_d[itype][jtype]});
   const double dx[3] = {delx, dely, delz};
-  int state = touch ? static_cast<int>(h[H_STATE]) : CementKernel::GROUND_FREE;
-  if (!touch)
-    for (int m = 0; m < NHISTORY; m++) h[m] = 0.0;
   GroundForce gf;
-  CementKernel::bumper_friction_pair(law, c.L, dx, rsq, dv, dt, advance, &h[H_XI], state, gf,
-                                     &h[H_FT]);
-  if (advance) h[H_STATE] = state;
-  if (advance || touch == 0) touch = 1;
-
+  CementKernel::bumper_friction_step(law, c.L, dx, rsq, dv, dt, dynamics, advance, 1.0, share, h,
+                                     touch, gf, contact, slipped);
   const double *fc = gf.f;
-  if (advance) {
-    contact += share * CementKernel::contact_step_dissipation(&h[H_FC], fc, dv, h[H_EPREV],
-                                                              gf.energy, dt);
-    slipped += share * gf.slip_work;
-  }
-  if (dynamics) {
-    for (int d = 0; d < 3; d++) {
-      h[H_FC + d] = fc[d];
-      h[H_FT + d] = gf.ft_vec[d];
-    }
-    h[H_EPREV] = gf.energy;
-  }
-
   fi[0] += fc[0];
   fi[1] += fc[1];
   fi[2] += fc[2];

@@ -350,11 +350,11 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::operator()(
 }
 
 /* ----------------------------------------------------------------------
-   a listed pair of a type pair with friction: PairBumper::
-   contact_with_friction() (pair_bumper_impl.h) term for term, its history
-   at (i, jj) of fix neigh/history/kk, the state and the stored energy times
-   sigma (the header says why); with friction the special_bonds weights are
-   0 or 1 (PairBumper::init_style()), and the masked pairs are not listed
+   a listed pair of a type pair with friction: the plain style's step
+   (kernels/bumper.h, bumper_friction_leave() and _step()), its history at (i, jj) of fix
+   neigh/history/kk, the state and the stored energy times sigma (the header
+   says why); with friction the special_bonds weights are 0 or 1
+   (PairBumper::init_style()), and the masked pairs are not listed
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
@@ -374,15 +374,9 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::contact_with_friction(
   // counted once over all processors, as the energy
   const double share = (NEWTON_PAIR || j < nlocal) ? 1.0 : 0.5;
   const double dv[3] = {v(i, 0) - v(j, 0), v(i, 1) - v(j, 1), v(i, 2) - v(j, 2)};
-
   if (rsq >= c.Lsq) {
-    if (touch && advance) {
-      const double none[3] = {0.0, 0.0, 0.0};
-      ev.contact += share *
-          CementKernel::contact_step_dissipation(&h[H_FC], none, dv, sigma * h[H_EPREV], 0.0, dt_kk);
+    if (CementKernel::bumper_friction_leave(dv, dt_kk, advance, sigma, share, h, touch, ev.contact))
       for (int m = 0; m < NHISTORY; m++) d_firsthist(i, NHISTORY * jj + m) = 0.0;
-      touch = 0;
-    }
     return;
   }
 
@@ -390,29 +384,12 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::contact_with_friction(
       CementKernel::Bumper{c.k, c.L, c.gamma},
       CementKernel::BumperFriction{c.kt, c.gamma_t, c.mu_s, c.mu_d});
   const double dx[3] = {delx, dely, delz};
-  int state = touch ? static_cast<int>(sigma * h[H_STATE]) : CementKernel::GROUND_FREE;
   CementKernel::GroundForce gf;
-  CementKernel::bumper_friction_pair(law, c.L, dx, rsq, dv, dt_kk, advance, &h[H_XI], state, gf,
-                                     &h[H_FT]);
-  if (advance) h[H_STATE] = sigma * state;
-  if (advance || touch == 0) touch = 1;
-
-  const double *fc = gf.f;
-  if (advance) {
-    ev.contact += share *
-        CementKernel::contact_step_dissipation(&h[H_FC], fc, dv, sigma * h[H_EPREV], gf.energy,
-                                               dt_kk);
-    ev.slipped += share * gf.slip_work;
-  }
-  if (dynamics) {
-    for (int d = 0; d < 3; d++) {
-      h[H_FC + d] = fc[d];
-      h[H_FT + d] = gf.ft_vec[d];
-    }
-    h[H_EPREV] = sigma * gf.energy;
-  }
+  CementKernel::bumper_friction_step(law, c.L, dx, rsq, dv, dt_kk, dynamics, advance, sigma, share,
+                                     h, touch, gf, ev.contact, ev.slipped);
   for (int m = 0; m < NHISTORY; m++) d_firsthist(i, NHISTORY * jj + m) = h[m];
 
+  const double *fc = gf.f;
   fi[0] += fc[0];
   fi[1] += fc[1];
   fi[2] += fc[2];

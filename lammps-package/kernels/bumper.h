@@ -24,6 +24,7 @@
 #ifndef CEMENT_KERNEL_BUMPER_H
 #define CEMENT_KERNEL_BUMPER_H
 
+#include "contact_ledger.h"
 #include "ground_contact.h"
 #include "kernel_function.h"
 
@@ -190,6 +191,75 @@ CEMENT_KERNEL_FUNCTION int bumper_friction_pair(const GroundContact &law, double
   }
   const double n[3] = {dx[0] / r, dx[1] / r, dx[2] / r};
   return ground_contact(law, L - r, n, dv, dt, update, xi, state, out, ft_prev);
+}
+
+// The history of a pair with friction, as the pair styles keep it between steps (11 values of
+// fix NEIGH_HISTORY per pair, seen from atom i): the tangential spring xi, the stick/slide state,
+// the tangential force, the whole force on i and the elastic energy of the step before (the
+// last two for the ledger).
+enum BumperHistory : int {
+  BUMPER_H_XI = 0,
+  BUMPER_H_STATE = 3,
+  BUMPER_H_FT = 4,
+  BUMPER_H_FC = 7,
+  BUMPER_H_EPREV = 10,
+  BUMPER_NHISTORY = 11
+};
+
+// One step of a listed pair with friction and its history h (BumperHistory) with its
+// "touching" flag, and the ledger of fix ground (contact_ledger.h): what the contact took out
+// of the motion over the step is added to `contact`, the slider's share of it to `slipped`,
+// each times `share` (1, or 1/2 for a pair a processor sees with a ghost partner and newton
+// off). At the set-up of a run (advance false) the force comes from the stored history, which
+// is not advanced, and nothing is booked; outside the dynamics (a minimization) nothing is
+// stored either. The state and the stored energy are kept times sigma (+1 or -1): a history
+// handed to the partner negated as a whole (KOKKOS's fix neigh/history/kk) then keeps them as
+// they are.
+// A pair beyond reach (rsq >= L^2): a contact that has just ended books the work of its last
+// force, then its history is cleared and touch is 0; returns whether it ended (h changed).
+CEMENT_KERNEL_FUNCTION bool bumper_friction_leave(const double dv[3], double dt, bool advance,
+                                                  double sigma, double share, double *h,
+                                                  int &touch, double &contact)
+{
+  if (!(touch && advance)) return false;
+  const double none[3] = {0.0, 0.0, 0.0};
+  contact += share *
+      contact_step_dissipation(&h[BUMPER_H_FC], none, dv, sigma * h[BUMPER_H_EPREV], 0.0, dt);
+  for (int m = 0; m < BUMPER_NHISTORY; m++) h[m] = 0.0;
+  touch = 0;
+  return true;
+}
+
+// A pair within reach (rsq < L^2): its force bumper_friction_pair() gives (in gf), its history
+// advanced.
+CEMENT_KERNEL_FUNCTION void bumper_friction_step(const GroundContact &law, double L,
+                                                 const double dx[3], double rsq,
+                                                 const double dv[3], double dt, bool dynamics,
+                                                 bool advance, double sigma, double share, double *h,
+                                                 int &touch, GroundForce &gf, double &contact,
+                                                 double &slipped)
+{
+  int state = GROUND_FREE;
+  if (touch) state = static_cast<int>(sigma * h[BUMPER_H_STATE]);
+  else
+    for (int m = 0; m < BUMPER_NHISTORY; m++) h[m] = 0.0;
+  bumper_friction_pair(law, L, dx, rsq, dv, dt, advance, &h[BUMPER_H_XI], state, gf,
+                       &h[BUMPER_H_FT]);
+  if (advance) h[BUMPER_H_STATE] = sigma * state;
+  if (advance || touch == 0) touch = 1;
+
+  if (advance) {
+    contact += share *
+        contact_step_dissipation(&h[BUMPER_H_FC], gf.f, dv, sigma * h[BUMPER_H_EPREV], gf.energy, dt);
+    slipped += share * gf.slip_work;
+  }
+  if (dynamics) {
+    for (int d = 0; d < 3; d++) {
+      h[BUMPER_H_FC + d] = gf.f[d];
+      h[BUMPER_H_FT + d] = gf.ft_vec[d];
+    }
+    h[BUMPER_H_EPREV] = sigma * gf.energy;
+  }
 }
 
 // Mixing of the friction of unlike types: the tangential spring and dashpot in series as the

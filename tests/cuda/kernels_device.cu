@@ -43,6 +43,15 @@ __global__ void bumper_kernels(const double *in, double *out)
   GroundForce gf;
   out[6] = bumper_friction_pair(law, p.L, dx, in[3], dv, in[23], true, xi, state, gf, ft_prev);
   out[7] = gf.f[0] + gf.ft_vec[1] + gf.energy + gf.slip_work + xi[2];
+  // the step of a listed pair and its history (BumperHistory), with the ledger
+  double h[BUMPER_NHISTORY];
+  for (int m = 0; m < BUMPER_NHISTORY; m++) h[m] = in[24 + m];
+  int touch = static_cast<int>(in[35]);
+  double contact = 0.0, slipped = 0.0;
+  bumper_friction_step(law, p.L, dx, in[3], dv, in[23], true, true, in[36], 0.5, h, touch, gf,
+                       contact, slipped);
+  out[8] = bumper_friction_leave(dv, in[23], true, in[36], 0.5, h, touch, contact) + contact +
+      slipped + h[BUMPER_H_EPREV];
 }
 
 // bond_style viscoelastic/kk (KOKKOS/bond_viscoelastic_kokkos.cpp)
