@@ -166,51 +166,12 @@ struct BondCementKokkosLoop {
     auto v_f = ScatterViewHelper<NeedDup_v<NEIGHFLAG, DeviceType>, decltype(w.dup_f),
                                  decltype(w.ndup_f)>::get(w.dup_f, w.ndup_f);
     auto a_f = v_f.template access<AtomicDup_v<NEIGHFLAG, DeviceType>>();
-    const double fx = delx * fbond, fy = dely * fbond, fz = delz * fbond;
-    if (NEWTON_BOND || i1 < w.nlocal) {
-      a_f(i1, 0) += fx;
-      a_f(i1, 1) += fy;
-      a_f(i1, 2) += fz;
-    }
-    if (NEWTON_BOND || i2 < w.nlocal) {
-      a_f(i2, 0) -= fx;
-      a_f(i2, 1) -= fy;
-      a_f(i2, 2) -= fz;
-    }
+    bond_add_forces_kokkos<NEWTON_BOND>(a_f, w.nlocal, i1, i2, delx * fbond, dely * fbond,
+                                        delz * fbond);
     if (!EVFLAG) return;
-    if (w.eflag_either) {
-      if (w.eflag_global) {
-        if (NEWTON_BOND) ev.evdwl += ebond;
-        else {
-          if (i1 < w.nlocal) ev.evdwl += 0.5 * ebond;
-          if (i2 < w.nlocal) ev.evdwl += 0.5 * ebond;
-        }
-      }
-      if (w.eflag_atom) {
-        if (NEWTON_BOND || i1 < w.nlocal) w.eatom(i1) += 0.5 * ebond;
-        if (NEWTON_BOND || i2 < w.nlocal) w.eatom(i2) += 0.5 * ebond;
-      }
-    }
-    if (w.vflag_either) {
-      const double vt[6] = {delx * delx * fbond, dely * dely * fbond, delz * delz * fbond,
-                            delx * dely * fbond, delx * delz * fbond, dely * delz * fbond};
-      if (w.vflag_global) {
-        if (NEWTON_BOND) {
-          for (int k = 0; k < 6; k++) ev.v[k] += vt[k];
-        } else {
-          if (i1 < w.nlocal)
-            for (int k = 0; k < 6; k++) ev.v[k] += 0.5 * vt[k];
-          if (i2 < w.nlocal)
-            for (int k = 0; k < 6; k++) ev.v[k] += 0.5 * vt[k];
-        }
-      }
-      if (w.vflag_atom) {
-        if (NEWTON_BOND || i1 < w.nlocal)
-          for (int k = 0; k < 6; k++) w.vatom(i1, k) += 0.5 * vt[k];
-        if (NEWTON_BOND || i2 < w.nlocal)
-          for (int k = 0; k < 6; k++) w.vatom(i2, k) += 0.5 * vt[k];
-      }
-    }
+    const double vt[6] = {delx * delx * fbond, dely * dely * fbond, delz * delz * fbond,
+                          delx * dely * fbond, delx * delz * fbond, dely * delz * fbond};
+    bond_ev_tally_kokkos<NEWTON_BOND>(ev, w.tally, w.nlocal, i1, i2, ebond, vt, w.eatom, w.vatom);
   }
 };
 
@@ -260,8 +221,7 @@ BondCementKokkos<DeviceType>::BondCementKokkos(LAMMPS *lmp) : BondCement(lmp)
 template <class DeviceType> BondCementKokkos<DeviceType>::~BondCementKokkos()
 {
   if (fix_bond_history && !history_deleted) fix_bond_history->prepare_bondlist = nullptr;
-  memoryKK->destroy_kokkos(k_eatom, eatom);
-  memoryKK->destroy_kokkos(k_vatom, vatom);
+  atom_tally.destroy(memoryKK, eatom, vatom);
 }
 
 /* ----------------------------------------------------------------------
@@ -332,20 +292,8 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
 {
   ev_init(eflag_in, vflag_in, 0);
 
-  if (eflag_atom) {
-    if ((int) k_eatom.extent(0) < maxeatom) {
-      memoryKK->destroy_kokkos(k_eatom, eatom);
-      memoryKK->create_kokkos(k_eatom, eatom, maxeatom, "bond:eatom");
-    } else Kokkos::deep_copy(k_eatom.template view<DeviceType>(), 0.0);
-    views.eatom = k_eatom.template view<DeviceType>();
-  }
-  if (vflag_atom) {
-    if ((int) k_vatom.extent(0) < maxvatom) {
-      memoryKK->destroy_kokkos(k_vatom, vatom);
-      memoryKK->create_kokkos(k_vatom, vatom, maxvatom, "bond:vatom");
-    } else Kokkos::deep_copy(k_vatom.template view<DeviceType>(), 0.0);
-    views.vatom = k_vatom.template view<DeviceType>();
-  }
+  atom_tally.prepare(memoryKK, eflag_atom, vflag_atom, maxeatom, maxvatom, eatom, vatom,
+                     views.eatom, views.vatom);
 
   // under bond_style hybrid/kk: its list of this style's bonds, made anew with each new bond list
   // and gathered in no fixed order, put in the order of the whole list, which the history's
@@ -365,12 +313,7 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
   views.bondlist = neighborKK->k_bondlist.template view<DeviceType>();
   views.nlocal = atom->nlocal;
   views.stateless = stateless;
-  views.eflag_either = eflag_either;
-  views.eflag_global = eflag_global;
-  views.eflag_atom = eflag_atom;
-  views.vflag_either = vflag_either;
-  views.vflag_global = vflag_global;
-  views.vflag_atom = vflag_atom;
+  views.tally = {eflag_either, eflag_global, eflag_atom, vflag_either, vflag_global, vflag_atom};
 
   // a bond list is not a neighbour list, but its forces need the same care: HALF (one thread)
   // adds them directly, HALFTHREAD into a copy per thread (OpenMP) or atomically (a GPU)
@@ -389,14 +332,7 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
     views.dup_f = {};
   }
 
-  if (eflag_atom) {
-    k_eatom.template modify<DeviceType>();
-    k_eatom.sync_host();
-  }
-  if (vflag_atom) {
-    k_vatom.template modify<DeviceType>();
-    k_vatom.sync_host();
-  }
+  atom_tally.to_host(eflag_atom, vflag_atom);
 
   // the changes to the host, in list order, and made there as the plain style makes them (the
   // first evaluation of an instant-set bond checks its rest length first, as law_general() does)

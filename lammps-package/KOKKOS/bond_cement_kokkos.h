@@ -19,6 +19,7 @@ BondStyle(cement/kk/host,BondCementKokkos<LMPHostType>);
 #define LMP_BOND_CEMENT_KOKKOS_H
 
 #include "bond_cement.h"
+#include "bond_tally_kokkos.h"
 #include "kokkos_type.h"
 
 #include <type_traits>
@@ -92,23 +93,17 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
     DeviceView<const CementLaw *> law;
     DeviceView<const int *> fast_form, nodes_kend;
     DeviceView<const double *> nodes_dfast, gamma;
-    Kokkos::View<KK_ACC_FLOAT *, Kokkos::LayoutRight, typename KKDevice<DeviceType>::value,
-                 Kokkos::MemoryTraits<Kokkos::Atomic>>
-        eatom;
-    Kokkos::View<KK_ACC_FLOAT *[6], LMPDeviceLayout, typename KKDevice<DeviceType>::value,
-                 Kokkos::MemoryTraits<Kokkos::Atomic>>
-        vatom;
+    typename BondAtomTallyKokkos<DeviceType>::EAtom eatom;
+    typename BondAtomTallyKokkos<DeviceType>::VAtom vatom;
     int nlocal, stateless;
-    int eflag_either, eflag_global, eflag_atom, vflag_either, vflag_global, vflag_atom;
+    BondTallyFlags tally;
   };
 
  protected:
   class NeighborKokkos *neighborKK;
   Views views;
 
-  typedef typename KKDevice<DeviceType>::value KKDeviceType;
-  TransformView<KK_ACC_FLOAT *, double *, Kokkos::LayoutRight, KKDeviceType> k_eatom;
-  TransformView<KK_ACC_FLOAT *[6], double *[6], LMPDeviceLayout, KKDeviceType> k_vatom;
+  BondAtomTallyKokkos<DeviceType> atom_tally;
 
   // the device copies (HOST_ACCESSIBLE false) of the per-bond and per-type arrays
   DeviceView<unsigned char *> d_state;

@@ -44,10 +44,7 @@ BondViscoelasticKokkos<DeviceType>::BondViscoelasticKokkos(LAMMPS *lmp) :
 
 template <class DeviceType> BondViscoelasticKokkos<DeviceType>::~BondViscoelasticKokkos()
 {
-  if (!copymode) {
-    memoryKK->destroy_kokkos(k_eatom, eatom);
-    memoryKK->destroy_kokkos(k_vatom, vatom);
-  }
+  if (!copymode) atom_tally.destroy(memoryKK, eatom, vatom);
 }
 
 /* ----------------------------------------------------------------------
@@ -87,20 +84,9 @@ template <class DeviceType> void BondViscoelasticKokkos<DeviceType>::compute(int
 {
   ev_init(eflag_in, vflag_in, 0);
 
-  if (eflag_atom) {
-    if ((int) k_eatom.extent(0) < maxeatom) {
-      memoryKK->destroy_kokkos(k_eatom, eatom);
-      memoryKK->create_kokkos(k_eatom, eatom, maxeatom, "bond:eatom");
-      d_eatom = k_eatom.template view<DeviceType>();
-    } else Kokkos::deep_copy(d_eatom, 0.0);
-  }
-  if (vflag_atom) {
-    if ((int) k_vatom.extent(0) < maxvatom) {
-      memoryKK->destroy_kokkos(k_vatom, vatom);
-      memoryKK->create_kokkos(k_vatom, vatom, maxvatom, "bond:vatom");
-      d_vatom = k_vatom.template view<DeviceType>();
-    } else Kokkos::deep_copy(d_vatom, 0.0);
-  }
+  atom_tally.prepare(memoryKK, eflag_atom, vflag_atom, maxeatom, maxvatom, eatom, vatom, d_eatom,
+                     d_vatom);
+  tally_flags = {eflag_either, eflag_global, eflag_atom, vflag_either, vflag_global, vflag_atom};
 
   // as the plain style: undamped links read no velocity
   bool damped = false;
@@ -129,14 +115,7 @@ template <class DeviceType> void BondViscoelasticKokkos<DeviceType>::compute(int
   copymode = 0;
   if (need_dup) dup_f = {};
 
-  if (eflag_atom) {
-    k_eatom.template modify<DeviceType>();
-    k_eatom.sync_host();
-  }
-  if (vflag_atom) {
-    k_vatom.template modify<DeviceType>();
-    k_vatom.sync_host();
-  }
+  atom_tally.to_host(eflag_atom, vflag_atom);
 
   if (update->whichflag == 1) ledger.add(power, update->setupflag ? 0.0 : update->dt * dt_level);
 }
@@ -209,18 +188,14 @@ KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::operator()(
     CementKernel::link_spring(law, dx, fi, EVFLAG ? &ebond : nullptr);
   }
 
-  if (NEWTON_BOND || i1 < nlocal) {
-    a_f(i1, 0) += fi[0];
-    a_f(i1, 1) += fi[1];
-    a_f(i1, 2) += fi[2];
-  }
-  if (NEWTON_BOND || i2 < nlocal) {
-    a_f(i2, 0) -= fi[0];
-    a_f(i2, 1) -= fi[1];
-    a_f(i2, 2) -= fi[2];
-  }
+  bond_add_forces_kokkos<NEWTON_BOND>(a_f, nlocal, i1, i2, fi[0], fi[1], fi[2]);
 
-  if (EVFLAG) ev_tally_xyz<NEWTON_BOND>(ev, i1, i2, eflag_either ? ebond : 0.0, fi, dx);
+  // Bond::ev_tally_xyz(): the isotropic damping of a zero-length link is not central
+  if (EVFLAG) {
+    const double vt[6] = {dx[0] * fi[0], dx[1] * fi[1], dx[2] * fi[2],
+                          dx[0] * fi[1], dx[0] * fi[2], dx[1] * fi[2]};
+    bond_ev_tally_kokkos<NEWTON_BOND>(ev, tally_flags, nlocal, i1, i2, ebond, vt, d_eatom, d_vatom);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -232,53 +207,6 @@ KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::operator()(
 {
   EV_FLOAT ev;
   this->operator()(tag, n, ev);
-}
-
-/* ----------------------------------------------------------------------
-   Bond::ev_tally_xyz(), term for term
-------------------------------------------------------------------------- */
-
-template <class DeviceType>
-template <int NEWTON_BOND>
-KOKKOS_INLINE_FUNCTION void BondViscoelasticKokkos<DeviceType>::ev_tally_xyz(
-    EV_FLOAT &ev, int i, int j, double ebond, const double fi[3], const double del[3]) const
-{
-  if (eflag_either) {
-    if (eflag_global) {
-      if (NEWTON_BOND) ev.evdwl += ebond;
-      else {
-        const double ebondhalf = 0.5 * ebond;
-        if (i < nlocal) ev.evdwl += ebondhalf;
-        if (j < nlocal) ev.evdwl += ebondhalf;
-      }
-    }
-    if (eflag_atom) {
-      const double ebondhalf = 0.5 * ebond;
-      if (NEWTON_BOND || i < nlocal) d_eatom[i] += ebondhalf;
-      if (NEWTON_BOND || j < nlocal) d_eatom[j] += ebondhalf;
-    }
-  }
-
-  if (vflag_either) {
-    const double vt[6] = {del[0] * fi[0], del[1] * fi[1], del[2] * fi[2],
-                          del[0] * fi[1], del[0] * fi[2], del[1] * fi[2]};
-    if (vflag_global) {
-      if (NEWTON_BOND) {
-        for (int n = 0; n < 6; n++) ev.v[n] += vt[n];
-      } else {
-        if (i < nlocal)
-          for (int n = 0; n < 6; n++) ev.v[n] += 0.5 * vt[n];
-        if (j < nlocal)
-          for (int n = 0; n < 6; n++) ev.v[n] += 0.5 * vt[n];
-      }
-    }
-    if (vflag_atom) {
-      if (NEWTON_BOND || i < nlocal)
-        for (int n = 0; n < 6; n++) d_vatom(i, n) += 0.5 * vt[n];
-      if (NEWTON_BOND || j < nlocal)
-        for (int n = 0; n < 6; n++) d_vatom(j, n) += 0.5 * vt[n];
-    }
-  }
 }
 
 /* ---------------------------------------------------------------------- */

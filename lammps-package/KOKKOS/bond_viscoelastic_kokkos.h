@@ -18,6 +18,7 @@ BondStyle(viscoelastic/kk/host,BondViscoelasticKokkos<LMPHostType>);
 #ifndef LMP_BOND_VISCOELASTIC_KOKKOS_H
 #define LMP_BOND_VISCOELASTIC_KOKKOS_H
 
+#include "bond_tally_kokkos.h"
 #include "bond_viscoelastic.h"
 #include "kokkos_type.h"
 
@@ -57,11 +58,6 @@ template <class DeviceType> class BondViscoelasticKokkos : public BondViscoelast
   KOKKOS_INLINE_FUNCTION void
   operator()(TagBondViscoelasticCompute<NEIGHFLAG, NEWTON_BOND, EVFLAG, DAMPED>, const int &) const;
 
-  // Bond::ev_tally_xyz() on the device: the isotropic damping of a zero-length link is not central
-  template <int NEWTON_BOND>
-  KOKKOS_INLINE_FUNCTION void ev_tally_xyz(EV_FLOAT &ev, int i, int j, double ebond,
-                                           const double fi[3], const double del[3]) const;
-
  protected:
   // the kernels compute in double: the /kk form needs LAMMPS's default KOKKOS precision
   static_assert(std::is_same<KK_FLOAT, double>::value && std::is_same<KK_ACC_FLOAT, double>::value,
@@ -84,12 +80,10 @@ template <class DeviceType> class BondViscoelasticKokkos : public BondViscoelast
   KKScatterView<KK_ACC_FLOAT *[3], typename DAT::t_kkacc_1d_3::array_layout, KKDeviceType,
                 KKScatterSum, KKScatterNonDuplicated>
       ndup_f;
-  TransformView<KK_ACC_FLOAT *, double *, Kokkos::LayoutRight, KKDeviceType> k_eatom;
-  TransformView<KK_ACC_FLOAT *[6], double *[6], LMPDeviceLayout, KKDeviceType> k_vatom;
-  Kokkos::View<KK_ACC_FLOAT *, Kokkos::LayoutRight, KKDeviceType, Kokkos::MemoryTraits<Kokkos::Atomic>>
-      d_eatom;
-  Kokkos::View<KK_ACC_FLOAT *[6], LMPDeviceLayout, KKDeviceType, Kokkos::MemoryTraits<Kokkos::Atomic>>
-      d_vatom;
+  BondAtomTallyKokkos<DeviceType> atom_tally;
+  typename BondAtomTallyKokkos<DeviceType>::EAtom d_eatom;
+  typename BondAtomTallyKokkos<DeviceType>::VAtom d_vatom;
+  BondTallyFlags tally_flags;
 
   int nlocal;
 

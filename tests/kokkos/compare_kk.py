@@ -14,7 +14,8 @@ masses dropped and launched on a tilted plane. Each runs in the same LAMMPS with
 and with `-k on t N -sf kk`, newton (bond or pair) on and off, N threads of the KOKKOS back-end
 (OpenMP; Debian's Kokkos has no Serial back-end, so "Serial" is OpenMP with 1 thread). Each run
 dumps every atom's force and the energy, pressure and dissipation ledger (compute
-cement/dissipated, the pair styles' part too) at every step; over the first 1000 steps they must
+cement/dissipated, the pair styles' part too) at every step, the bonds also each atom's share of
+their energy and virial (compute pe/atom, stress/atom) every 10 steps; over the first 1000 steps they must
 agree to 1e-12 of the step's largest force (thermo columns: of the column's largest value over
 the run, the pressure passing through 0). The runs are free: with 2 threads the forces are
 summed in another order and the trajectories drift apart by rounding, which the breaks amplify
@@ -115,6 +116,10 @@ def bar(newton, style, steps, out):
     if "cement" in style:
         s += [f"dump rec all local 1 {out}/breaks.dump f_brk[*]",
               "dump_modify rec format float %.17g"]
+    # each atom's share of the bonds' energy and virial (eflag_atom, vflag_atom), every 10 steps
+    s += ["compute pea all pe/atom bond", "compute sa all stress/atom NULL bond",
+          f"dump pa all custom 10 {out}/peratom.dump id c_pea c_sa[*]",
+          "dump_modify pa sort id format float %.17g"]
     # each bond's energy, force and length through the style's single()
     s += ["compute bl all bond/local engpot force dist",
           f"dump bl all local 100 {out}/single.dump c_bl[*]", "dump_modify bl format float %.17g"]
@@ -195,7 +200,7 @@ def restarted(text, steps):
 
 
 def read_forces(path):
-    """{step: {id: (fx, fy, fz)}}"""
+    """{step: {id: (the dump's columns after id)}}: (fx, fy, fz) of forces.dump"""
     steps, step, lines = {}, None, open(path).read().split("\n")
     i = 0
     while i < len(lines):
@@ -207,7 +212,7 @@ def read_forces(path):
             i += 1
             while i < len(lines) and lines[i] and not lines[i].startswith("ITEM:"):
                 w = lines[i].split()
-                steps[step][int(w[0])] = tuple(float(x) for x in w[1:4])
+                steps[step][int(w[0])] = tuple(float(x) for x in w[1:])
                 i += 1
         else:
             i += 1
@@ -301,8 +306,36 @@ def on_ranks(lmp, n):
     return ["bash", words[2], words[3]] + mpi + [words[4]]
 
 
-def compare(a, b, style, what):
-    """the largest relative differences of forces and thermo; failures as messages"""
+def compare_peratom(a, b, what, checked):
+    """the bonds' per-atom energy and virial (peratom.dump, where the scene writes one): each
+    column within 1e-12 of its largest value over the checked steps (as the thermo columns),
+    where `checked`; else printed only (on 2 threads the free runs drift apart by rounding, and
+    a mass's share of the energy, a difference of nearly equal terms, drifts past 1e-12 before
+    step 1000: 1.5e-12 with newton_bond off)"""
+    pa, pb = os.path.join(a, "peratom.dump"), os.path.join(b, "peratom.dump")
+    if not os.path.exists(pa) and not os.path.exists(pb):
+        return []
+    da, db = read_forces(pa), read_forces(pb)
+    if sorted(da) != sorted(db) or not da:
+        return [f"{what}: per-atom energy and virial: dumped steps differ"]
+    steps = [s for s in sorted(da) if s <= CHECKED_STEPS]
+    ncol = len(next(iter(da[steps[0]].values())))
+    worst = 0.0
+    for col in range(ncol):
+        scale = max(abs(v[col]) for s in steps for v in da[s].values()) or 1.0
+        for step in steps:
+            diff = max(abs(da[step][i][col] - db[step][i][col]) for i in da[step])
+            worst = max(worst, diff / scale)
+    if checked and worst > TOL:
+        return [f"{what}: per-atom energy and virial differ by {worst:.3g} of their largest"]
+    print(f"  {what}: per-atom energy and virial within {worst:.3g} of their largest"
+          f"{'' if checked else ' (not checked)'}")
+    return []
+
+
+def compare(a, b, style, what, exact=True):
+    """the largest relative differences of forces and thermo; failures as messages (the
+    per-atom tallies only where the runs are exact: not exact on several threads)"""
     fails = []
     fa, fb = read_forces(os.path.join(a, "forces.dump")), read_forces(os.path.join(b, "forces.dump"))
     if sorted(fa) != sorted(fb):
@@ -321,6 +354,7 @@ def compare(a, b, style, what):
     if late_f > 0.0:
         print(f"  {what}: after step {CHECKED_STEPS}: forces differ by up to {late_f:.3g} of the "
               "step's largest (not checked)")
+    fails += compare_peratom(a, b, what, exact)
     ta, tb = read_thermo(os.path.join(a, "log.lammps")), read_thermo(os.path.join(b, "log.lammps"))
     if len(ta) != len(tb) or not ta:
         return fails + [f"{what}: thermo rows {len(ta)} and {len(tb)}"], worst_f, 0.0
@@ -438,7 +472,7 @@ def main():
                     what = (f"{o.style}/kk{label}, newton{'_bond' if scene is bar else ''} "
                             f"{newton}, {n} thread"
                             f"{'s' if n > 1 else ''}")
-                    f, wf, we = compare(plain, kk, o.style, what)
+                    f, wf, we = compare(plain, kk, o.style, what, exact=(n == 1))
                     print(f"  {what}: steps 0-{min(steps, CHECKED_STEPS)}: largest force difference "
                           f"{wf:.3g} of the step's largest force, thermo {we:.3g} of the column's "
                           "largest")
