@@ -458,52 +458,11 @@ void FixGround::ground_range(bool setup, int ifrom, int ito, RangeSums &sums)
     if (!(delta > 0.0) && h[STATE] == GROUND_FREE && h[FOUND] != FOUND_HOLD && h[EPREV] == 0.0 &&
         h[FC0] == 0.0 && h[FC1] == 0.0 && h[FC2] == 0.0)
       continue;
-    int state = static_cast<int>(h[STATE]);
-    GroundForce gf;
-    ground_contact(law, delta, n, v[i], dt, !setup, &h[XI0], state, gf, &h[FT0]);
-    if (!setup) h[STATE] = state;
-
-    double fc[3] = {gf.f[0], gf.f[1], gf.f[2]};
-    double energy = gf.energy;
-    if (gf.state != GROUND_FREE) {
-      sums.step[0] += 1.0;
-      if (gf.state == GROUND_STICK) sums.step[1] += 1.0;
-      sums.step[2] += gf.fn;
-      sums.step[3] += gf.ft;
-    }
-
-    if (h[FOUND] == FOUND_HOLD) {
-      double xu[3];
-      domain->unmap(x[i], image[i], xu);
-      const double dx[3] = {xu[0] - h[AN0], xu[1] - h[AN1], xu[2] - h[AN2]};
-      double ecem;
-      if (cement_anchor(found_law, dx, fc, ecem) == ZONE_FREE) {
-        h[FOUND] = FOUND_BROKEN;    // for ever
-        sums.nbroken += 1.0;
-      } else {
-        energy += ecem;
-        sums.step[5] += 1.0;
-      }
-    }
-
+    double xu[3], fc[3];
+    const bool holding = (h[FOUND] == FOUND_HOLD);
+    if (holding) domain->unmap(x[i], image[i], xu);
+    ground_mass_step(law, found_law, delta, n, v[i], holding ? xu : nullptr, dt, setup, h, fc, sums);
     for (int d = 0; d < 3; ++d) f[i][d] += fc[d];
-    sums.step[4] += energy;
-
-    // the ledger: friction is what the sliders took (>= 0, exactly 0 on a frictionless ground
-    // or while everything sticks); the rest of what the contact took out of the mass over the
-    // step is the dashpots' (with the integrator's rounding where the contact begins and ends)
-    if (!setup) {
-      const double dtotal = contact_step_dissipation(&h[FC0], fc, v[i], h[EPREV], energy, dt);
-      sums.fric += gf.slip_work;
-      sums.damp += dtotal - gf.slip_work;
-    }
-    h[FC0] = fc[0];
-    h[FC1] = fc[1];
-    h[FC2] = fc[2];
-    h[EPREV] = energy;
-    h[FT0] = gf.ft_vec[0];
-    h[FT1] = gf.ft_vec[1];
-    h[FT2] = gf.ft_vec[2];
   }
 }
 

@@ -23,6 +23,7 @@ FixStyle(ground,FixGround);
 
 #include "cement_law.h"
 #include "ground_contact.h"
+#include "ground_step.h"
 
 namespace LAMMPS_NS {
 
@@ -62,6 +63,11 @@ class FixGround : public Fix {
   // per-atom history columns (restart files written before FT0-FT2 existed hold the first
   // NHIST_V1)
   enum { XI0, XI1, XI2, STATE, FC0, FC1, FC2, EPREV, AN0, AN1, AN2, FOUND, FT0, FT1, FT2, NHIST };
+  static_assert((int) XI0 == CementKernel::GH_XI0 && (int) STATE == CementKernel::GH_STATE &&
+                    (int) FC0 == CementKernel::GH_FC0 && (int) EPREV == CementKernel::GH_EPREV &&
+                    (int) AN0 == CementKernel::GH_AN0 && (int) FOUND == CementKernel::GH_FOUND &&
+                    (int) FT0 == CementKernel::GH_FT0 && (int) NHIST == CementKernel::GH_NHIST,
+                "the columns of kernels/ground_step.h (ground_mass_step())");
   static constexpr int NHIST_V1 = 12;
   static_assert(FC0 == STATE + 1 && FC1 == STATE + 2 && FC2 == STATE + 3 && EPREV == STATE + 4,
                 "zero_bits() reads STATE..EPREV as one run of columns");
@@ -76,7 +82,11 @@ class FixGround : public Fix {
     }
     return acc == 0;
   }
-  enum { FOUND_NONE = 0, FOUND_HOLD = 1, FOUND_BROKEN = 2 };
+  enum {
+    FOUND_NONE = CementKernel::GROUND_FOUND_NONE,
+    FOUND_HOLD = CementKernel::GROUND_FOUND_HOLD,
+    FOUND_BROKEN = CementKernel::GROUND_FOUND_BROKEN
+  };
 
   int geometry;
   int dim, side_lo;
@@ -106,17 +116,7 @@ class FixGround : public Fix {
 
   // what a pass over some of the fix's atoms adds up: this step's sums (as step_local), what
   // the contacts dissipated (friction, dashpots) and the foundations that broke
-  struct RangeSums {
-    double step[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    double fric = 0.0, damp = 0.0, nbroken = 0.0;
-    void add(const RangeSums &o)
-    {
-      for (int m = 0; m < 6; ++m) step[m] += o.step[m];
-      fric += o.fric;
-      damp += o.damp;
-      nbroken += o.nbroken;
-    }
-  };
+  typedef CementKernel::GroundStepSums RangeSums;
   // the contact, friction and foundation forces of a step (or a set-up), over all local atoms
   virtual void ground_forces(bool setup);
   // the forces on local atoms ifrom..ito-1 (each written by this pass alone: shared out among

@@ -14,8 +14,7 @@
 
 #include "fix_ground_kokkos.h"
 
-#include "contact_ledger.h"
-#include "ground_contact.h"
+#include "ground_step.h"
 
 #include "atom_kokkos.h"
 #include "atom_masks.h"
@@ -88,7 +87,7 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool
   d_hist = k_hist.template view<DeviceType>();
   setup_kk = setup ? 1 : 0;
 
-  Sums sums;
+  RangeSums sums;
   copymode = 1;
   Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, TagFixGroundKokkos>(0, atom->nlocal),
                           *this, sums);
@@ -96,12 +95,7 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool
   atomKK->modified(execution_space, datamask_modify);
   k_hist.template modify<DeviceType>();
 
-  RangeSums range;
-  for (int m = 0; m < 6; ++m) range.step[m] = sums.step[m];
-  range.fric = sums.fric;
-  range.damp = sums.damp;
-  range.nbroken = sums.nbroken;
-  book(range);
+  book(sums);
 }
 
 /* ----------------------------------------------------------------------
@@ -110,7 +104,7 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool
 
 template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGroundKokkos,
-                                                                    const int &i, Sums &s) const
+                                                                    const int &i, RangeSums &s) const
 {
   if (!(mask[i] & groupbit)) return;
   double *h = &d_hist(i, 0);
@@ -134,47 +128,14 @@ KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGround
     return;
 
   const double vi[3] = {v(i, 0), v(i, 1), v(i, 2)};
-  int state = static_cast<int>(h[STATE]);
-  GroundForce gf;
-  ground_contact(law, delta, n, vi, dt_ground, !setup_kk, &h[XI0], state, gf, &h[FT0]);
-  if (!setup_kk) h[STATE] = state;
-
-  if (gf.state != GROUND_FREE) {
-    s.step[0] += 1.0;
-    if (gf.state == GROUND_STICK) s.step[1] += 1.0;
-    s.step[2] += gf.fn;
-    s.step[3] += gf.ft;
-  }
-  double fc[3] = {gf.f[0], gf.f[1], gf.f[2]};
-  double energy = gf.energy;
+  double xu[3], fc[3];
   if (holding) {
-    const Few<double, 3> xu = DomainKokkos::unmap(prd, box_h, triclinic, Few<double, 3>(xi), image(i));
-    const double dx[3] = {xu[0] - h[AN0], xu[1] - h[AN1], xu[2] - h[AN2]};
-    double ecem;
-    if (cement_anchor(found_law, dx, fc, ecem) == ZONE_FREE) {
-      h[FOUND] = FOUND_BROKEN;    // for ever
-      s.nbroken += 1.0;
-    } else {
-      energy += ecem;
-      s.step[5] += 1.0;
-    }
+    const Few<double, 3> u = DomainKokkos::unmap(prd, box_h, triclinic, Few<double, 3>(xi), image(i));
+    for (int d = 0; d < 3; ++d) xu[d] = u[d];
   }
-
+  ground_mass_step(law, found_law, delta, n, vi, holding ? xu : nullptr, dt_ground, setup_kk, h, fc,
+                   s);
   for (int d = 0; d < 3; ++d) f(i, d) += fc[d];
-  s.step[4] += energy;
-
-  if (!setup_kk) {
-    const double dtotal = contact_step_dissipation(&h[FC0], fc, vi, h[EPREV], energy, dt_ground);
-    s.fric += gf.slip_work;
-    s.damp += dtotal - gf.slip_work;
-  }
-  h[FC0] = fc[0];
-  h[FC1] = fc[1];
-  h[FC2] = fc[2];
-  h[EPREV] = energy;
-  h[FT0] = gf.ft_vec[0];
-  h[FT1] = gf.ft_vec[1];
-  h[FT2] = gf.ft_vec[2];
 }
 
 /* ----------------------------------------------------------------------

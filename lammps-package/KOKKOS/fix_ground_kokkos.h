@@ -40,24 +40,8 @@ template <class DeviceType> class FixGroundKokkos : public FixGround {
   typedef DeviceType device_type;
   typedef ArrayTypes<DeviceType> AT;
 
-  // what the loop adds up: this step's sums (FixGround::step_local), what the contacts dissipated
-  // by friction and by their dashpots, the foundations that broke
-  struct Sums {
-    double step[6], fric, damp, nbroken;
-    KOKKOS_INLINE_FUNCTION Sums() :
-        step{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, fric(0.0), damp(0.0), nbroken(0.0)
-    {
-    }
-    KOKKOS_INLINE_FUNCTION Sums &operator+=(const Sums &o)
-    {
-      for (int m = 0; m < 6; ++m) step[m] += o.step[m];
-      fric += o.fric;
-      damp += o.damp;
-      nbroken += o.nbroken;
-      return *this;
-    }
-  };
-  typedef Sums value_type;
+  // what the loop adds up (FixGround::RangeSums, kernels/ground_step.h)
+  typedef RangeSums value_type;
 
   FixGroundKokkos(class LAMMPS *, int, char **);
   ~FixGroundKokkos() override;
@@ -70,7 +54,7 @@ template <class DeviceType> class FixGroundKokkos : public FixGround {
   int pack_restart(int, double *) override;
   void unpack_restart(int, int) override;
 
-  KOKKOS_INLINE_FUNCTION void operator()(TagFixGroundKokkos, const int &, Sums &) const;
+  KOKKOS_INLINE_FUNCTION void operator()(TagFixGroundKokkos, const int &, RangeSums &) const;
 
  protected:
   // the kernels compute in double: the /kk form needs LAMMPS's default KOKKOS precision

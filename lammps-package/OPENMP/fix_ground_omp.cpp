@@ -52,6 +52,6 @@ void FixGroundOMP::ground_forces(bool setup)
   }
 
   RangeSums sums;
-  for (const auto &s : sums_thr) sums.add(s);
+  for (const auto &s : sums_thr) sums += s;
   book(sums);
 }

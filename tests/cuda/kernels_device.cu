@@ -19,6 +19,7 @@
 #include "cement_state.h"
 #include "contact_ledger.h"
 #include "ground_contact.h"
+#include "ground_step.h"
 #include "viscoelastic_link.h"
 
 using namespace CementKernel;
@@ -91,6 +92,13 @@ __global__ void ground_kernels(const double *in, double *out)
   const CementZones fz{0.0, in[22], in[23], in[24], in[25], in[26]};
   double fc[3] = {0.0, 0.0, 0.0}, ecem = 0.0;
   out[3] = cement_anchor(cement_prepare(fz), x, fc, ecem) + fc[0] + ecem;
+  // a mass's whole step, with its history and sums (kernels/ground_step.h)
+  double h[GH_NHIST];
+  for (int m = 0; m < GH_NHIST; m++) h[m] = in[27 + m];
+  GroundStepSums sums;
+  ground_mass_step(law, cement_prepare(fz), delta, n, v, x, in[20], false, h, fc, sums);
+  sums += GroundStepSums();
+  out[4] = fc[2] + h[GH_EPREV] + sums.step[4] + sums.fric + sums.damp + sums.nbroken;
 }
 
 // bond_style cement/kk (KOKKOS/bond_cement_kokkos.cpp): the fast path, the 4-zone and node
