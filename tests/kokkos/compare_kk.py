@@ -14,8 +14,8 @@ masses dropped and launched on a tilted plane. Each runs in the same LAMMPS with
 and with `-k on t N -sf kk`, newton (bond or pair) on and off, N threads of the KOKKOS back-end
 (OpenMP; Debian's Kokkos has no Serial back-end, so "Serial" is OpenMP with 1 thread). Each run
 dumps every atom's force and the energy, pressure and dissipation ledger (compute
-cement/dissipated, the pair styles' part too) at every step, the bonds also each atom's share of
-their energy and virial (compute pe/atom, stress/atom) every 10 steps; over the first 1000 steps they must
+cement/dissipated, the pair styles' part too) at every step, the bonds and the bumpers also each
+atom's share of their energy and virial (compute pe/atom, stress/atom) every 10 steps; over the first 1000 steps they must
 agree to 1e-12 of the step's largest force (thermo columns: of the column's largest value over
 the run, the pressure passing through 0). The runs are free: with 2 threads the forces are
 summed in another order and the trajectories drift apart by rounding, which the breaks amplify
@@ -149,7 +149,11 @@ def block(newton, style, steps, out):
          "thermo_style custom step epair ebond press c_d c_d[3] c_d[5]",
          "thermo_modify format float %.17g", "thermo 1",
          f"dump f all custom 1 {out}/forces.dump id fx fy fz",
-         "dump_modify f sort id format float %.17g", f"run {steps} post no"]
+         "dump_modify f sort id format float %.17g",
+         # each atom's share of the bumpers' energy and virial (eflag_atom, vflag_atom)
+         "compute pea all pe/atom pair", "compute sa all stress/atom NULL pair",
+         f"dump pa all custom 10 {out}/peratom.dump id c_pea c_sa[*]",
+         "dump_modify pa sort id format float %.17g", f"run {steps} post no"]
     return "\n".join(s) + "\n"
 
 
@@ -307,7 +311,7 @@ def on_ranks(lmp, n):
 
 
 def compare_peratom(a, b, what, checked):
-    """the bonds' per-atom energy and virial (peratom.dump, where the scene writes one): each
+    """the per-atom energy and virial (peratom.dump, where the scene writes one): each
     column within 1e-12 of its largest value over the checked steps (as the thermo columns),
     where `checked`; else printed only (on 2 threads the free runs drift apart by rounding, and
     a mass's share of the energy, a difference of nearly equal terms, drifts past 1e-12 before
