@@ -103,21 +103,25 @@ template <class DeviceType> struct BondAtomTallyKokkos {
                double *&eatom, double **&vatom, EAtom &d_eatom, VAtom &d_vatom)
   {
     if (eflag_atom) {
-      if ((int) k_eatom.extent(0) < maxeatom) {
-        memoryKK->destroy_kokkos(k_eatom, eatom);
-        memoryKK->create_kokkos(k_eatom, eatom, maxeatom, "bond:eatom");
-      } else
-        Kokkos::deep_copy(k_eatom.template view<DeviceType>(), 0.0);
+      grow_or_zero(memoryKK, k_eatom, eatom, maxeatom, "bond:eatom");
       d_eatom = k_eatom.template view<DeviceType>();
     }
     if (vflag_atom) {
-      if ((int) k_vatom.extent(0) < maxvatom) {
-        memoryKK->destroy_kokkos(k_vatom, vatom);
-        memoryKK->create_kokkos(k_vatom, vatom, maxvatom, "bond:vatom");
-      } else
-        Kokkos::deep_copy(k_vatom.template view<DeviceType>(), 0.0);
+      grow_or_zero(memoryKK, k_vatom, vatom, maxvatom, "bond:vatom");
       d_vatom = k_vatom.template view<DeviceType>();
     }
+  }
+
+  // a per-atom array with room for n atoms, zero
+  template <class TView, class HostArray>
+  static void grow_or_zero(MemoryKokkos *memoryKK, TView &k, HostArray &host, int n,
+                           const char *name)
+  {
+    if ((int) k.extent(0) < n) {
+      memoryKK->destroy_kokkos(k, host);
+      memoryKK->create_kokkos(k, host, n, name);
+    } else
+      Kokkos::deep_copy(k.template view<DeviceType>(), 0.0);
   }
 
   // after the loop
