@@ -20,7 +20,6 @@
 
 #include "range_checks.h"
 #include "contact_friction.h"
-#include "contact_ledger.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -461,7 +460,8 @@ void FixGround::ground_range(bool setup, int ifrom, int ito, RangeSums &sums)
     double xu[3], fc[3];
     const bool holding = (h[FOUND] == FOUND_HOLD);
     if (holding) domain->unmap(x[i], image[i], xu);
-    ground_mass_step(law, found_law, delta, n, v[i], holding ? xu : nullptr, dt, setup, h, fc, sums);
+    ground_mass_step(law, found_law, delta, n, v[i], holding ? xu : nullptr, dt, setup, h, fc,
+                     sums);
     for (int d = 0; d < 3; ++d) f[i][d] += fc[d];
   }
 }

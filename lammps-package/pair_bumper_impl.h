@@ -19,7 +19,6 @@
 #include "pair_bumper.h"
 
 #include "bumper.h"
-#include "contact_ledger.h"
 
 #include "atom.h"
 #include "fix_neigh_history.h"

@@ -104,7 +104,8 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool
 
 template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGroundKokkos,
-                                                                    const int &i, RangeSums &s) const
+                                                                    const int &i,
+                                                                    RangeSums &s) const
 {
   if (!(mask[i] & groupbit)) return;
   double *h = &d_hist(i, 0);
@@ -130,7 +131,8 @@ KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGround
   const double vi[3] = {v(i, 0), v(i, 1), v(i, 2)};
   double xu[3], fc[3];
   if (holding) {
-    const Few<double, 3> u = DomainKokkos::unmap(prd, box_h, triclinic, Few<double, 3>(xi), image(i));
+    const Few<double, 3> u =
+        DomainKokkos::unmap(prd, box_h, triclinic, Few<double, 3>(xi), image(i));
     for (int d = 0; d < 3; ++d) xu[d] = u[d];
   }
   ground_mass_step(law, found_law, delta, n, vi, holding ? xu : nullptr, dt_ground, setup_kk, h, fc,

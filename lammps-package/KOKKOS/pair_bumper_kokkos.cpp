@@ -15,7 +15,6 @@
 #include "pair_bumper_kokkos.h"
 
 #include "bumper.h"
-#include "contact_ledger.h"
 
 #include "atom_kokkos.h"
 #include "atom_masks.h"
@@ -351,10 +350,10 @@ KOKKOS_INLINE_FUNCTION void PairBumperKokkos<DeviceType>::operator()(
 
 /* ----------------------------------------------------------------------
    a listed pair of a type pair with friction: the plain style's step
-   (kernels/bumper.h, bumper_friction_leave() and _step()), its history at (i, jj) of fix
-   neigh/history/kk, the state and the stored energy times sigma (the header
-   says why); with friction the special_bonds weights are 0 or 1
-   (PairBumper::init_style()), and the masked pairs are not listed
+   (kernels/bumper.h, bumper_friction_leave() and _step()), its history at
+   (i, jj) of fix neigh/history/kk, the state and the stored energy times
+   sigma (the header says why); with friction the special_bonds weights are
+   0 or 1 (PairBumper::init_style()), and the masked pairs are not listed
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>

@@ -235,9 +235,9 @@ CEMENT_KERNEL_FUNCTION bool bumper_friction_leave(const double dv[3], double dt,
 CEMENT_KERNEL_FUNCTION void bumper_friction_step(const GroundContact &law, double L,
                                                  const double dx[3], double rsq,
                                                  const double dv[3], double dt, bool dynamics,
-                                                 bool advance, double sigma, double share, double *h,
-                                                 int &touch, GroundForce &gf, double &contact,
-                                                 double &slipped)
+                                                 bool advance, double sigma, double share,
+                                                 double *h, int &touch, GroundForce &gf,
+                                                 double &contact, double &slipped)
 {
   int state = GROUND_FREE;
   if (touch) state = static_cast<int>(sigma * h[BUMPER_H_STATE]);
@@ -250,7 +250,8 @@ CEMENT_KERNEL_FUNCTION void bumper_friction_step(const GroundContact &law, doubl
 
   if (advance) {
     contact += share *
-        contact_step_dissipation(&h[BUMPER_H_FC], gf.f, dv, sigma * h[BUMPER_H_EPREV], gf.energy, dt);
+        contact_step_dissipation(&h[BUMPER_H_FC], gf.f, dv, sigma * h[BUMPER_H_EPREV], gf.energy,
+                                 dt);
     slipped += share * gf.slip_work;
   }
   if (dynamics) {

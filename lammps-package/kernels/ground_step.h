@@ -39,7 +39,11 @@ enum GroundHistory : int {
   GH_FT0 = 12,
   GH_NHIST = 15
 };
-enum GroundFoundation : int { GROUND_FOUND_NONE = 0, GROUND_FOUND_HOLD = 1, GROUND_FOUND_BROKEN = 2 };
+enum GroundFoundation : int {
+  GROUND_FOUND_NONE = 0,
+  GROUND_FOUND_HOLD = 1,
+  GROUND_FOUND_BROKEN = 2
+};
 
 // What a step sums over masses: step[] the contacts, those sticking, the sum of the normal
 // forces, of the tangential ones, the elastic energy (contacts and foundations), the

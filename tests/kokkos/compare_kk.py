@@ -15,11 +15,12 @@ and with `-k on t N -sf kk`, newton (bond or pair) on and off, N threads of the 
 (OpenMP; Debian's Kokkos has no Serial back-end, so "Serial" is OpenMP with 1 thread). Each run
 dumps every atom's force and the energy, pressure and dissipation ledger (compute
 cement/dissipated, the pair styles' part too) at every step, the bonds and the bumpers also each
-atom's share of their energy and virial (compute pe/atom, stress/atom) every 10 steps; over the first 1000 steps they must
-agree to 1e-12 of the step's largest force (thermo columns: of the column's largest value over
-the run, the pressure passing through 0). The runs are free: with 2 threads the forces are
-summed in another order and the trajectories drift apart by rounding, which the breaks amplify
-(after step 1000 the largest difference is printed, not checked).
+atom's share of their energy and virial (compute pe/atom, stress/atom) every 10 steps; over the
+first 1000 steps they must agree to 1e-12 of the step's largest force (thermo and per-atom
+columns: of the column's largest value over the run, the pressure passing through 0). The runs
+are free: with 2 threads the forces are summed in another order and the trajectories drift apart
+by rounding, which the breaks amplify (after step 1000 the largest difference is printed, not
+checked; on 2 threads the per-atom columns are printed only).
 For cement, the bar's middle breaks: the break records (step, atoms, zone) must be the same, row
 for row (those of one step in the order of their atoms), over the whole pull, and the positions
 of the breaks agree to 1e-9; also with the bar's halves bound by viscoelastic links under

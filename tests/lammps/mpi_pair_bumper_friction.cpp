@@ -9,8 +9,9 @@
 
 // pair_style bumper with friction on 1 and 2 MPI ranks: the same trajectory and the same
 // ledger, and restart files written and read on 2 ranks. The friction history of a pair lives in
-// fix NEIGH_HISTORY and must follow its atoms across processors and neighbour-list rebuilds. Run as `mpirun -np 2`: rank 0 first runs
-// the scene alone (MPI_COMM_SELF), then both ranks run it together.
+// fix NEIGH_HISTORY and must follow its atoms across processors and neighbour-list rebuilds.
+// Run as `mpirun -np 2`: rank 0 first runs the scene alone (MPI_COMM_SELF), then both ranks run
+// it together.
 #include "cement_test.h"
 
 #include "comm.h"

@@ -95,9 +95,11 @@ TEST(BumperFriction, StepAndLeaveBookTheSlideAndTheLastEnergy)
   // step takes mu fn u dt out of the motion, all of it the slider's; the pair then leaves at
   // once: its last step books the elastic energy it held, kn d^2/2 + kt xi^2/2, less the
   // half-step work of its last force, and its history is cleared
-  const GroundContact law = bumper_friction_law(Bumper{1000.0, 1.0, 0.0}, BumperFriction{800.0, 0.0, 0.5, 0.5});
+  const GroundContact law =
+      bumper_friction_law(Bumper{1000.0, 1.0, 0.0}, BumperFriction{800.0, 0.0, 0.5, 0.5});
   const double dt = 1e-3, u = 0.01, dx[3] = {0.99, 0.0, 0.0}, dv[3] = {0.0, u, 0.0};
-  double h[BUMPER_NHISTORY] = {}, contact = 0.0, slipped = 0.0, contact_1000 = 0.0, slipped_1000 = 0.0;
+  double h[BUMPER_NHISTORY] = {}, contact = 0.0, slipped = 0.0;
+  double contact_1000 = 0.0, slipped_1000 = 0.0;
   int touch = 0;
   GroundForce gf;
   for (int step = 1; step <= 2000; ++step) {
@@ -114,9 +116,11 @@ TEST(BumperFriction, StepAndLeaveBookTheSlideAndTheLastEnergy)
   EXPECT_NEAR(gf.f[1], -5.0, 1e-12);
   EXPECT_NEAR(contact - contact_1000, 1000 * 0.5 * 10.0 * u * dt, 1e-12);
   EXPECT_NEAR(slipped - slipped_1000, contact - contact_1000, 1e-12);
-  EXPECT_NEAR(0.5 * 800.0 * dot3(&h[BUMPER_H_XI], &h[BUMPER_H_XI]), 0.5 * 800.0 * std::pow(5.0 / 800.0, 2), 1e-12);
+  EXPECT_NEAR(0.5 * 800.0 * dot3(&h[BUMPER_H_XI], &h[BUMPER_H_XI]),
+              0.5 * 800.0 * std::pow(5.0 / 800.0, 2), 1e-12);
 
-  const double before = contact, held = 0.5 * 1000.0 * 1e-4 + 0.5 * 800.0 * std::pow(5.0 / 800.0, 2);
+  const double before = contact;
+  const double held = 0.5 * 1000.0 * 1e-4 + 0.5 * 800.0 * std::pow(5.0 / 800.0, 2);
   EXPECT_TRUE(bumper_friction_leave(dv, dt, true, 1.0, 1.0, h, touch, contact));
   EXPECT_NEAR(contact - before, held - 0.5 * dt * (-5.0 * u), 1e-12);
   EXPECT_EQ(touch, 0);
