@@ -158,8 +158,8 @@ const char *overflow_of(const CementLaw &p, double r0)
 
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), stateless(0), dt_level(1.0), any_damped(0), bond_state(nullptr),
-    fast_bond(nullptr), maxbond_state(0),
-    fast_bonds_stale(1), compressed(0), id_fix_dummy_history(nullptr), id_fix_bond_history(nullptr),
+    bond_stored(nullptr), bond_rest(nullptr), fast_bond(nullptr), maxbond_state(0),
+    fast_bonds_stale(1), id_fix_dummy_history(nullptr), id_fix_bond_history(nullptr),
     fix_bond_history(nullptr), history_deleted(0), breaks(_lmp, "BOND_CEMENT_HISTORY"),
     set_report(_lmp)
 {
@@ -175,9 +175,9 @@ BondCement::BondCement(LAMMPS *_lmp) :
   single_extra = CementCompat::bond_single_extra_for(dynamic_cast<BondHybrid *>(force->bond), 4);
   svector = new double[4];
 
-  // the per-bond rest length and zone live in a FixBondHistory. It can only be made once
-  // the bonds exist, so a placeholder keeps its place in the fix list (as BondBPM does);
-  // its ID is fixed so that a restart file finds its per-atom data again
+  // the per-bond rest length and zone live in a FixBondHistory's per-atom arrays. It can only
+  // be made once the bonds exist, so a placeholder keeps its place in the fix list (as BondBPM
+  // does); its ID is fixed so that a restart file finds its per-atom data again
   id_fix_bond_history = utils::strdup("BOND_CEMENT_HISTORY");
   id_fix_dummy_history = utils::strdup(fmt::format("BOND_CEMENT_DUMMY_{}", instance_total));
   modify->add_fix(fmt::format("{} all DUMMY ", id_fix_dummy_history));
@@ -204,6 +204,8 @@ BondCement::~BondCement()
   delete[] id_fix_dummy_history;
   delete[] id_fix_bond_history;
   memory->destroy(bond_state);
+  memory->destroy(bond_stored);
+  memory->destroy(bond_rest);
   memory->sfree(fast_bond);
   if (allocated && !copymode) memory->destroy(setflag);
 }
@@ -217,12 +219,10 @@ void BondCement::compute(int eflag, int vflag)
   PlainPass pass{{atom->f, &changes, 0.0}, this};
   run_pass(0, neighbor->nbondlist, pass);
   after_passes(pass.power);
-  end_compute();
 }
 
 /* ----------------------------------------------------------------------
-   what every step does before the loop: the history (compressed to this
-   style's bonds under bond_style hybrid), the state cache and the fast
+   what every step does before the loop: the state cache and the fast
    paths' entries; false when no bonds can exist
 ------------------------------------------------------------------------- */
 
@@ -230,12 +230,6 @@ bool BondCement::begin_compute()
 {
   if (history_deleted) check_history();
   if (!fix_bond_history) return false;
-
-  compressed = 0;
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    if (!setflag[i]) compressed = 1;
-  if (compressed) fix_bond_history->compress_history();
-  state_cache.full_list = !compressed;
   refresh_bond_state();
   if (fast_bonds_stale) refresh_fast_bonds();
   return true;
@@ -257,31 +251,42 @@ void BondCement::after_passes(double power)
 }
 
 /* ----------------------------------------------------------------------
-   rebuild the per-bond state cache from the history after the bond list
-   has been rebuilt (FixBondHistory::post_neighbor() has then refreshed
-   bondstore from the per-atom arrays)
+   after the bond list has been rebuilt: each bond's rest length and state
+   from the per-atom history (at the owned copies: with newton_bond off
+   both hold the same values), the state cache, the fast paths' entries
 ------------------------------------------------------------------------- */
 
 void BondCement::refresh_bond_state()
 {
   const int nbondlist = neighbor->nbondlist;
-  if (neighbor->ncalls == state_cache.ncalls && nbondlist == state_cache.nbondlist) return;
+  const bigint built = fix_bond_history->list_builds();
+  if (built == state_cache.built && nbondlist == state_cache.nbondlist) return;
   if (nbondlist > maxbond_state || !fast_bond) {
     maxbond_state = nbondlist + nbondlist / 4 + 1;
     memory->destroy(bond_state);
     memory->create(bond_state, maxbond_state, "bond:bond_state");
+    memory->destroy(bond_stored);
+    memory->create(bond_stored, maxbond_state, "bond:bond_stored");
+    memory->destroy(bond_rest);
+    memory->create(bond_rest, maxbond_state, "bond:bond_rest");
     memory->sfree(fast_bond);
     fast_bond = static_cast<FastBond *>(
         memory->smalloc(sizeof(FastBond) * maxbond_state, "bond:fast_bond"));
   }
   int **bondlist = neighbor->bondlist;
-  double **bondstore = fix_bond_history->bondstore;
   watched.clear();
   size_t fresh = 0;    // never evaluated: each a change at its first evaluation
   for (int n = 0; n < nbondlist; n++) {
-    const int state = static_cast<int>(bondstore[n][1]);
-    bond_state[n] = static_cast<unsigned char>(state);
     const int type = bondlist[n][2];
+    double r0 = 0.0, stored = 0.0;
+    if (type > 0)
+      for_each_owned_copy(atom, bondlist[n][0], bondlist[n][1], type, [&](int a, int m, int) {
+        r0 = fix_bond_history->get_atom_value(a, m, 0);
+        stored = fix_bond_history->get_atom_value(a, m, 1);
+      });
+    const int state = static_cast<int>(stored);
+    bond_rest[n] = r0;
+    bond_state[n] = bond_stored[n] = static_cast<unsigned char>(state);
     if (type > 0 && !state) fresh++;
     if (type > 0 && fast_form[type] == FAST_NODES && !cement_state_near_rest(state))
       watched.push_back(n);
@@ -289,24 +294,25 @@ void BondCement::refresh_bond_state()
   // (one allocation for the set's changes: a growing vector holds two copies at once)
   if (fresh > 4096) changes.reserve(changes.size() + fresh);
   state_cache.state = bond_state;
-  state_cache.ncalls = neighbor->ncalls;
+  state_cache.stored = bond_stored;
+  state_cache.fast = fast_bond;
+  state_cache.built = built;
   state_cache.nbondlist = nbondlist;
   refresh_fast_bonds();
 }
 
 /* ----------------------------------------------------------------------
    every bond's fast path entry (see FastBond), from the state cache and the
-   bond store
+   rest lengths
 ------------------------------------------------------------------------- */
 
 void BondCement::refresh_fast_bonds()
 {
   fast_bonds_stale = 0;
   int **bondlist = neighbor->bondlist;
-  double **bondstore = fix_bond_history->bondstore;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     const int type = bondlist[n][2];
-    if (type > 0 && bondstore) fast_bond_entry(n, type, bondstore[n][0], bond_state[n]);
+    if (type > 0) fast_bond_entry(n, type, bond_rest[n], bond_state[n]);
     else fast_bond_entry(n, 0, 0.0, 0);
     fast_bond[n].i1 = bondlist[n][0];
     fast_bond[n].i2 = bondlist[n][1];
@@ -382,9 +388,8 @@ void BondCement::check_watched()
 
 void BondCement::store_state(int n, int lo, int hi, int type, double r0, int state)
 {
-  double **bondstore = fix_bond_history->bondstore;
-  bondstore[n][0] = r0;
-  bondstore[n][1] = state;
+  bond_rest[n] = r0;
+  bond_stored[n] = static_cast<unsigned char>(state);
 
   // stateless: separations and re-assemblies are counted once over all processors, where the
   // stored state changes at the copy of the lower-ID atom (newton_bond off) or the only copy
@@ -1185,5 +1190,5 @@ double BondCement::memory_usage()
 {
   const double per_type = sizeof(CementLaw) + 2 * sizeof(int) + 3 * sizeof(double);
   return (double) (atom->nbondtypes + 1) * per_type +
-      (double) maxbond_state * (sizeof(unsigned char) + sizeof(FastBond));
+      (double) maxbond_state * (2 * sizeof(unsigned char) + sizeof(double) + sizeof(FastBond));
 }

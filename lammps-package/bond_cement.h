@@ -82,11 +82,13 @@ class BondCement : public Bond {
   std::vector<double> gamma_of;    // per type: law[type].gamma, 0 where unset (extract "gamma")
   int any_damped;
 
-  // Per bond of the current bond list, rebuilt with it (refresh_bond_state(): a new
-  // neighbor->ncalls or list length; doc/CONTRIBUTING.md, "Surprises", on the fast path):
+  // Per bond of the current bond list, rebuilt with it (refresh_bond_state(): a new build
+  // counted by fix CEMENT_HISTORY; doc/CONTRIBUTING.md, "Surprises", on the fast path):
   //  - bond_state: the zone at the last evaluation (0: never), + SEPARATED in stateless mode
   //    (kernels/cement_state.h): a cache of the history's state. Every change but 1 <-> 2 goes
   //    to the history too (apply()); fix CEMENT_HISTORY copies 1 <-> 2 before atoms migrate.
+  //  - bond_rest, bond_stored: the rest length and state the per-atom history holds, read
+  //    from it at each new list (the history keeps no per-bond copy of its own).
   //  - fast_bond: all the 4-zone fast path reads: the rest length, the cohesion width (relative
   //    widths scaled as cement_law_zones() does: the same bits), the slopes of zones 1-2 negated
   //    (indexed by the zone) and the atoms. z2 = -inf sends a bond through law_general() (no
@@ -95,17 +97,14 @@ class BondCement : public Bond {
   //    (check_watched()): the node law's fast path records no change of state.
   //  - changes: what must outlive the loop (a first evaluation, a stored change of state, a
   //    break), applied after it in list order (per thread in the OPENMP form).
-  struct FastBond {
-    double r0;
-    double w[3];    // z2, -k1, -k2
-    int i1, i2;     // bondlist[n][0], [1]
-  };
+  using FastBond = CementKernel::CementFastBond;
   struct Change {
     int n;    // in the bond list, whose entry gives the atoms and the type
     unsigned char previous, state;
     double r0, r;
   };
-  unsigned char *bond_state;
+  unsigned char *bond_state, *bond_stored;
+  double *bond_rest;
   FastBond *fast_bond;
   int maxbond_state;
   int fast_bonds_stale;    // the coefficients changed since fast_bond was built
@@ -148,15 +147,10 @@ class BondCement : public Bond {
     }
   };
   // compute(): begin_compute(), run_pass() over (parts of) the list (bond_cement_impl.h),
-  // after_passes() (the ledger, the changes in list order, the watched bonds), end_compute()
+  // after_passes() (the ledger, the changes in list order, the watched bonds)
   template <class Pass> void run_pass(int nfrom, int nto, Pass &pass);
   void after_passes(double power);
   bool begin_compute();
-  void end_compute()
-  {
-    if (compressed) fix_bond_history->uncompress_history();
-  }
-  int compressed;    // this step's history is compressed to this style's bonds (hybrid)
   template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>
   void eval(int nfrom, int nto, Pass &pass);
   template <int EVFLAG, int NEWTON_BOND, int DAMPED, class Pass>

@@ -38,31 +38,52 @@ FixCementHistory::FixCementHistory(LAMMPS *_lmp, int narg, char **arg) :
 }
 
 /* ----------------------------------------------------------------------
-   the zones 1 <-> 2 of the bond style's state cache into the history (the
-   bond store and the per-atom arrays of the owned copies), before atoms
-   migrate and the bond list is rebuilt: every other change of state was
-   stored when it happened. This history is made with update_flag 0 (the
-   style writes the per-atom arrays itself), so FixBondHistory's own
-   pre_exchange() copies nothing
+   after each build of the bond list: counted, so that the bond style knows
+   its per-bond arrays are stale (neighbor->ncalls is reset at each run's
+   set-up, and a list of the same length may hold the bonds in another
+   order: the atoms are sorted at the set-up). FixBondHistory's copy of the
+   per-atom values into one per bond of the list is not made: the bond
+   style reads them itself
+------------------------------------------------------------------------- */
+
+void FixCementHistory::post_neighbor()
+{
+  if (prepare_bondlist) prepare_bondlist(prepare_bondlist_arg);
+  nwhole = neighbor->nbondlist;
+  nbuilds++;
+}
+
+/* ----------------------------------------------------------------------
+   the zones 1 <-> 2 of the bond style's state cache into the per-atom
+   arrays of the owned copies, before atoms migrate and the bond list is
+   rebuilt: every other change of state was stored when it happened. This
+   history is made with update_flag 0 (the style writes the per-atom arrays
+   itself), so FixBondHistory's own pre_exchange() copies nothing
 ------------------------------------------------------------------------- */
 
 void FixCementHistory::pre_exchange()
 {
   if (prepare_bondlist) prepare_bondlist(prepare_bondlist_arg);
   const CementStateCache *c = state_cache;
-  if (!c || !c->state || !c->full_list || !bondstore || c->ncalls != neighbor->ncalls ||
-      c->nbondlist != neighbor->nbondlist)
-    return;
-  int **bondlist = neighbor->bondlist;
+  if (!c || !c->state || c->built != nbuilds) return;
+  const tagint *tag = atom->tag;
   for (int n = 0; n < c->nbondlist; n++) {
-    const int now = c->state[n];
-    const double was = bondstore[n][1];
-    if (!((now == 1 || now == 2) && (was == 1.0 || was == 2.0) && was != now)) continue;
-    bondstore[n][1] = now;
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;
-    for_each_owned_copy(atom, bondlist[n][0], bondlist[n][1], type,
-                        [&](int a, int m, int) { update_atom_value(a, m, 1, now); });
+    const int now = c->state[n], was = c->stored[n];
+    if (!(cement_state_near_rest(now) && cement_state_near_rest(was) && was != now)) continue;
+    c->stored[n] = now;
+    // the copies held at its two atoms
+    const tagint t[2] = {tag[c->fast[n].i1], tag[c->fast[n].i2]};
+    for (int k = 0; k < 2; k++) {
+      const int a = atom->map(t[k]);
+      if (a < 0 || a >= atom->nlocal) continue;
+      for (int m = 0; m < atom->num_bond[a]; m++) {
+        const int type = atom->bond_type[a][m];
+        if (atom->bond_atom[a][m] == t[1 - k] && type > 0 && setflag[type]) {
+          update_atom_value(a, m, 1, now);
+          break;
+        }
+      }
+    }
   }
 }
 

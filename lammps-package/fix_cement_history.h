@@ -20,20 +20,23 @@ FixStyle(CEMENT_HISTORY,FixCementHistory);
 
 #include "cement_breaks.h"
 #include "cement_law.h"
+#include "cement_state.h"
 
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
-// The bond style's per-bond state cache for the current bond list (see BondCement::bond_state):
-// zones 1 <-> 2 are kept there only, and copied into the history before atoms migrate or a
-// file is written, so that the per-atom history knows them exactly.
+// The bond style's per-bond state cache for its current bond list (see BondCement::bond_state;
+// under bond_style hybrid, the sub-style's list): zones 1 <-> 2 are kept there only, and copied
+// into the history before atoms migrate or a file is written, so that the per-atom history
+// knows them exactly.
 struct CementStateCache {
   const unsigned char *state = nullptr;
+  unsigned char *stored = nullptr;    // the state the history holds
+  const CementKernel::CementFastBond *fast = nullptr;    // the atoms of each bond
   int nbondlist = -1;    // the list the cache was built for: its length and
-  bigint ncalls = -1;    // neighbor->ncalls then
-  int full_list = 0;     // 0 under bond_style hybrid (the cache indexes the sub-style's list)
+  bigint built = -1;     // FixCementHistory::list_builds() then
 };
 
 // The paper's property P1 (setting the cement adds no force, section 5.1), checked when each
@@ -72,11 +75,13 @@ class CementSetReport : protected Pointers {
   double pair_force_at(int i1, int i2, double r, double fnow) const;
 };
 
-// The per-bond history of bond_style cement (rest length, state): LAMMPS's FixBondHistory,
-// made by BondCement::init_style(), plus what it does not keep: minimization (its bond store
-// is made in post_neighbor() only), the breaks' counts and records in restart files, the
-// "Cement Bonds" data file sections (doc/bond_cement.rst, "Restart, data file info"). It also
-// reports the set after each set-up and at the end of each run.
+// The per-bond history of bond_style cement (rest length, state): the per-atom arrays of
+// LAMMPS's FixBondHistory, made by BondCement::init_style(), which reads them at each new bond
+// list into its own per-bond arrays (for its bonds only: FixBondHistory's copies for the whole
+// list and for bond_style hybrid's sub-list are not made). Plus what FixBondHistory does not
+// keep: the breaks' counts and records in restart files, the "Cement Bonds" data file sections
+// (doc/bond_cement.rst, "Restart, data file info"). It also reports the set after each set-up
+// and at the end of each run.
 class FixCementHistory : public FixBondHistory {
  public:
   FixCementHistory(class LAMMPS *, int, char **);
@@ -96,13 +101,12 @@ class FixCementHistory : public FixBondHistory {
   // reads them (post_neighbor, pre_exchange)
   void (*prepare_bondlist)(void *) = nullptr;
   void *prepare_bondlist_arg = nullptr;
-  // the length of the whole bond list the history was read from (under bond_style hybrid)
-  int whole_list_size() const { return nbondlist_orig; }
-  void post_neighbor() override
-  {
-    if (prepare_bondlist) prepare_bondlist(prepare_bondlist_arg);
-    FixBondHistory::post_neighbor();
-  }
+  // the length of the whole bond list at its last build (under bond_style hybrid), and the
+  // number of builds so far
+  int whole_list_size() const { return nwhole; }
+  bigint list_builds() const { return nbuilds; }
+  void post_neighbor() override;
+  void setup_post_neighbor() override { post_neighbor(); }
   // the set report: the bonds set by the set-up's force computation, reported after it
   void setup(int) override
   {
@@ -147,6 +151,8 @@ class FixCementHistory : public FixBondHistory {
   void check_states(int stateless);
 
  private:
+  int nwhole = 0;
+  bigint nbuilds = 0;
   int max_bonds = 0;     // bonds written for the atom with the most
   int ncol = 0;          // values per atom in the current section: 3 per bond
   bigint nwritten = 0;   // bonds written

@@ -117,7 +117,7 @@ struct BondCementKokkosLoop {
   {
     const CementLaw &p = w.law(type);
     const int previous = w.state(n);
-    const double r0 = cement_rest_length(p, previous != 0, w.store(n, 0), r);
+    const double r0 = cement_rest_length(p, previous != 0, w.rest(n), r);
     const double force_r = cement_law_force<EVFLAG>(p, r0, r, energy, zone);
     const int state = cement_next_state(previous, zone, w.stateless);
     w.state(n) = static_cast<unsigned char>(state);
@@ -296,8 +296,8 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
                      views.eatom, views.vatom);
 
   // under bond_style hybrid/kk: its list of this style's bonds, made anew with each new bond list
-  // and gathered in no fixed order, put in the order of the whole list, which the history's
-  // per-bond values (compressed to this style's bonds, FixBondHistory::compress_history()) follow
+  // and gathered in no fixed order, put in the order of the whole list, as bond_style hybrid's
+  // (the forces are summed in the plain style's order)
   if (force->bond != this && neighbor->ago == 0) order_sublist();
   // the history, the state cache and the fast paths' entries, on the host (the cache is rebuilt
   // from the history only after a new bond list)
@@ -355,7 +355,6 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::compute(int eflag
     neighborKK->k_bondlist.modify_host();
     atomKK->modified(Host, BOND_MASK);
   }
-  end_compute();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -428,8 +427,7 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::views_to_device(i
     views.gamma = DeviceView<const double *>(gamma_of.data(), ntypes);
     views.state = DeviceView<unsigned char *>(bond_state, nbondlist);
     views.fast = DeviceView<FastBond *>(fast_bond, nbondlist);
-    double *store = (nbondlist > 0) ? fix_bond_history->bondstore[0] : nullptr;
-    views.store = DeviceView<double **>(store, nbondlist, 2);
+    views.rest = DeviceView<double *>(bond_rest, nbondlist);
   } else {
     to_device<false>(views.law, d_law, law.data(), ntypes, "bond:law");
     to_device<false>(views.fast_form, d_fast_form, fast_form.data(), ntypes, "bond:fast_form");
@@ -438,11 +436,7 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::views_to_device(i
     to_device<false>(views.gamma, d_gamma, gamma_of.data(), ntypes, "bond:gamma");
     to_device<false>(views.state, d_state, bond_state, nbondlist, "bond:state");
     to_device<false>(views.fast, d_fast, fast_bond, nbondlist, "bond:fast_bond");
-    if ((int) d_store.extent(0) < nbondlist) d_store = DeviceView<double **>("bond:store", nbondlist + nbondlist / 4 + 1, 2);
-    if (nbondlist > 0)
-      Kokkos::deep_copy(Kokkos::subview(d_store, std::make_pair(0, nbondlist), Kokkos::ALL),
-                        HostView<double **>(fix_bond_history->bondstore[0], nbondlist, 2));
-    views.store = d_store;
+    to_device<false>(views.rest, d_rest, bond_rest, nbondlist, "bond:rest");
   }
   if ((int) d_change.extent(0) < nbondlist) {
     d_change = DeviceView<DeviceChange *>("bond:change", nbondlist + nbondlist / 4 + 1);

@@ -86,7 +86,7 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
     typename AT::t_int_2d_lr bondlist;
     DeviceView<unsigned char *> state;
     DeviceView<FastBond *> fast;
-    DeviceView<double **> store;    // the history's bondstore: rest length, state
+    DeviceView<double *> rest;    // the rest lengths the history holds
     DeviceView<DeviceChange *> change;
     DeviceView<unsigned char *> flag;    // 1 where change() holds this step's change
     DeviceView<int> nfound;              // how many
@@ -108,7 +108,7 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   // the device copies (HOST_ACCESSIBLE false) of the per-bond and per-type arrays
   DeviceView<unsigned char *> d_state;
   DeviceView<FastBond *> d_fast;
-  DeviceView<double **> d_store;
+  DeviceView<double *> d_rest;
   DeviceView<DeviceChange *> d_change;
   DeviceView<unsigned char *> d_flag;    // all 0 between steps
   DeviceView<int> d_nfound;
@@ -118,7 +118,7 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   DeviceView<double *> d_nodes_dfast, d_gamma;
 
   // neighbor->bondlist: the host's row pointers into neighborKK->k_bondlist, which LAMMPS's
-  // KOKKOS topology build can leave unset; FixBondHistory and this style's host part read them
+  // KOKKOS topology build can leave unset; this style's host part reads them
   void host_bondlist();
   void order_sublist();
   static void host_bondlist_of(void *style) { static_cast<BondCementKokkos *>(style)->host_bondlist(); }

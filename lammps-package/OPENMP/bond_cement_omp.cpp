@@ -67,7 +67,6 @@ void BondCementOMP::compute(int eflag, int vflag)
     release_changes(changes_thr[t]);
   }
   after_passes(power);
-  end_compute();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -29,6 +29,14 @@ namespace CementKernel {
 
 constexpr int CEMENT_SEPARATED = 10;    // added to the zone of a separated bond (stateless)
 
+// What bond_style cement's 4-zone fast path reads of a bond of its list: the rest length, the
+// cohesion width, the slopes of zones 1-2 negated (indexed by the zone) and the atoms
+struct CementFastBond {
+  double r0;
+  double w[3];    // z2, -k1, -k2
+  int i1, i2;     // bondlist[n][0], [1]
+};
+
 CEMENT_KERNEL_FUNCTION bool cement_state_near_rest(int state)
 {
   return state == ZONE_STOP || state == ZONE_COHESION;

@@ -162,6 +162,32 @@ TEST_F(BondCement, InstantSetTakesTheBondsOwnLength)
   EXPECT_NEAR(equal("c_r0"), 0.95, 1e-14);
 }
 
+// The per-bond arrays (state, rest length, fast path) follow the bond list, and must be read
+// again at each of its builds, even one of the same length: LAMMPS resets neighbor->ncalls at
+// each run's set-up. Here a bond breaks, another is made in its place between two `run 0`
+// (one bond in the list both times): it is set at its own length, not taken for the broken one.
+TEST_F(BondCement, ABondMadeInPlaceOfABrokenOneIsSetAtItsOwnLength)
+{
+  commands("units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+           "region box block -3 3 -1 1 -1 1\n"
+           "create_box 1 box bond/types 1 extra/bond/per/atom 2\nmass 1 1.0\n"
+           "create_atoms 1 single -0.5 0 0\ncreate_atoms 1 single 0.5 0 0\nbond_style cement\n"
+           "bond_coeff 1 zones 500 500 500 set 0.2 0.02 widths relative\n"
+           "create_bonds single/bond 1 1 2\ncompute nb all cement/breaks\n"
+           "compute bl all bond/local dist b1\ncompute r0 all reduce max c_bl[2] inputs local\n"
+           "variable f equal fx[2]\nthermo_style custom step pe c_nb v_f c_r0\n"
+           "run 0 post no\nset atom 2 x 2.0\nrun 0 post no\n");
+  ASSERT_EQ(equal("c_nb"), 1.0);
+  commands("set atom 2 x 0.4\ncreate_bonds single/bond 1 1 2\nrun 0 post no");
+  const CementZones p = cement_zones_relative(0.9, 0.2, 0.02, K, K, K);
+  EXPECT_NEAR(equal("pe"), -cement_break_energy(p), 1e-12);
+  EXPECT_NEAR(fx2(), 0.0, 1e-12);
+  EXPECT_NEAR(equal("c_r0"), 0.9, 1e-14);
+  commands("set atom 2 x 0.45\nrun 0 post no");
+  EXPECT_NEAR(fx2(), law(p, 0.95), 1e-9 * K);
+  EXPECT_EQ(equal("c_nb"), 1.0);
+}
+
 TEST_F(BondCement, NewCoefficientsBetweenRunsReachTheFastPath)
 {
   // the loop reads each bond's rest length, cohesion width and slopes from a per-bond cache
