@@ -15,6 +15,7 @@
 
 #include "gmock/gmock.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -497,6 +498,55 @@ TEST_F(BondCement, DataFileKeepsCapturedRestLengthsUnderHybrid)
   EXPECT_NEAR(equal("pe"), pe_went_on, 1e-12 * std::fabs(pe_went_on));
   EXPECT_EQ(equal("c_ct"), ct_went_on - broken);
   std::remove(data.c_str());
+}
+
+// The zones 1 <-> 2 live in the style's per-list cache and reach the per-atom history before a
+// file is written: under bond_style hybrid too, where the style's list is a sub-list. The same
+// block plain and under hybrid (its viscoelastic type unused: the same bonds, the same motion)
+// writes the same "Cement Bonds" sections, states 1 and 2 among them.
+TEST_F(BondCement, DataFileStatesAreTheSameUnderHybrid)
+{
+  std::string sections[2];
+  for (int hybrid = 0; hybrid < 2; ++hybrid) {
+    restart_instance();
+    std::string scene = history_scene(0);
+    if (hybrid) {
+      const auto style = scene.find("bond_style cement");
+      scene.replace(style, scene.find("special_bonds") - style,
+                    "bond_style hybrid viscoelastic cement\n"
+                    "bond_coeff 1 cement zones 800 500 300 set 0.2 0.05 widths relative\n"
+                    "bond_coeff 2 viscoelastic 20 1.414 0\n");
+    }
+    commands(scene);
+    const std::string data =
+        CEMENT_BINARY_DIR "/tests/cement_states_hybrid" + std::to_string(hybrid) + ".data";
+    commands("run 30 post no\nwrite_data " + data);
+    std::ifstream in(data);
+    std::string line;
+    bool inside = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("Cement Bonds", 0) == 0) inside = true;
+      else if (inside && !line.empty() && !std::isdigit(static_cast<unsigned char>(line[0])))
+        inside = false;
+      if (inside && !line.empty() && std::isdigit(static_cast<unsigned char>(line[0])))
+        sections[hybrid] += line + "\n";
+    }
+    std::remove(data.c_str());
+  }
+  ASSERT_FALSE(sections[0].empty());
+  EXPECT_EQ(sections[0], sections[1]);
+  // both zones are there: each row is an ID, then partner, r0, state per bond
+  int nzone[3] = {0, 0, 0};
+  std::istringstream rows(sections[0]);
+  for (std::string row; std::getline(rows, row);) {
+    std::istringstream values(row);
+    double id, partner, r0, state;
+    values >> id;
+    while (values >> partner >> r0 >> state)
+      if (partner > 0 && state >= 1 && state <= 2) nzone[static_cast<int>(state)]++;
+  }
+  EXPECT_GT(nzone[1], 0);
+  EXPECT_GT(nzone[2], 0);
 }
 
 TEST_F(BondCement, DataFileWithoutRecipeIsAClearErrorOrSetsAgain)
