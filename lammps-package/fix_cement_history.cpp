@@ -63,7 +63,6 @@ void FixCementHistory::post_neighbor()
 
 void FixCementHistory::pre_exchange()
 {
-  if (prepare_bondlist) prepare_bondlist(prepare_bondlist_arg);
   const CementStateCache *c = state_cache;
   if (!c || !c->state || c->built != nbuilds) return;
   const tagint *tag = atom->tag;

@@ -97,8 +97,8 @@ class FixCementHistory : public FixBondHistory {
   void min_pre_exchange() override { pre_exchange(); }
   void min_post_neighbor() override { post_neighbor(); }
   // set by a bond style whose bond list is built elsewhere (cement/kk: LAMMPS's KOKKOS topology
-  // build can leave the host's row pointers neighbor->bondlist unset), run before the history
-  // reads them (post_neighbor, pre_exchange)
+  // build can leave the host's row pointers neighbor->bondlist unset), run after each build of
+  // the whole list (post_neighbor), when the style is to read its rows later
   void (*prepare_bondlist)(void *) = nullptr;
   void *prepare_bondlist_arg = nullptr;
   // the length of the whole bond list at its last build (under bond_style hybrid), and the
