@@ -276,14 +276,26 @@ void BondCement::refresh_bond_state()
   int **bondlist = neighbor->bondlist;
   watched.clear();
   size_t fresh = 0;    // never evaluated: each a change at its first evaluation
+  const auto read = [&](int a, int m, double &r0, double &stored) {
+    r0 = fix_bond_history->get_atom_value(a, m, 0);
+    stored = fix_bond_history->get_atom_value(a, m, 1);
+  };
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
     double r0 = 0.0, stored = 0.0;
-    if (type > 0)
-      for_each_owned_copy(atom, bondlist[n][0], bondlist[n][1], type, [&](int a, int m, int) {
-        r0 = fix_bond_history->get_atom_value(a, m, 0);
-        stored = fix_bond_history->get_atom_value(a, m, 1);
-      });
+    // LAMMPS lists a bond at the owned atom that holds it, first: read there, in list order
+    // (no map lookup); else at the owned copies
+    const int i1 = bondlist[n][0];
+    int m = -1;
+    if (type > 0 && i1 < atom->nlocal)
+      for (int k = 0; k < atom->num_bond[i1] && m < 0; k++)
+        if (atom->bond_atom[i1][k] == atom->tag[bondlist[n][1]] && atom->bond_type[i1][k] == type)
+          m = k;
+    if (m >= 0)
+      read(i1, m, r0, stored);
+    else if (type > 0)
+      for_each_owned_copy(atom, i1, bondlist[n][1], type,
+                          [&](int a, int k, int) { read(a, k, r0, stored); });
     const int state = static_cast<int>(stored);
     bond_rest[n] = r0;
     bond_state[n] = bond_stored[n] = static_cast<unsigned char>(state);
