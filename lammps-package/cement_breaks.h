@@ -17,21 +17,27 @@
 
 namespace LAMMPS_NS {
 
-// Calls fn(a, m, k) for the copy of bond i1-i2 (of this type) held in the bond list of each of
-// its two atoms that this processor owns: a the local index, m the slot in a's bond list, k = 0
-// for i1 and 1 for i2 (the style, its breaks and its history find a bond's slots this way).
-template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type, F &&fn)
+// Calls fn(a, m, k) for the copy of bond i1-i2 (of a type `accept` takes) held in the bond list
+// of each of its two atoms that this processor owns: a the local index, m the slot in a's bond
+// list, k = 0 for i1 and 1 for i2 (the style, its breaks and its history find a bond's slots
+// this way).
+template <class A, class F>
+void for_each_owned_copy_if(Atom *atom, int i1, int i2, A &&accept, F &&fn)
 {
   const tagint t[2] = {atom->tag[i1], atom->tag[i2]};
   for (int k = 0; k < 2; k++) {
     const int a = atom->map(t[k]);
     if (a < 0 || a >= atom->nlocal) continue;
     for (int m = 0; m < atom->num_bond[a]; m++)
-      if (atom->bond_atom[a][m] == t[1 - k] && atom->bond_type[a][m] == type) {
+      if (atom->bond_atom[a][m] == t[1 - k] && accept(atom->bond_type[a][m])) {
         fn(a, m, k);
         break;
       }
   }
+}
+template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type, F &&fn)
+{
+  for_each_owned_copy_if(atom, i1, i2, [type](int t) { return t == type; }, fn);
 }
 
 // What a break of bond_style cement does besides stopping the force: the bond turns type 0 (as

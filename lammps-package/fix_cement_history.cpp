@@ -65,24 +65,13 @@ void FixCementHistory::pre_exchange()
 {
   const CementStateCache *c = state_cache;
   if (!c || !c->state || c->built != nbuilds) return;
-  const tagint *tag = atom->tag;
   for (int n = 0; n < c->nbondlist; n++) {
     const int now = c->state[n], was = c->stored[n];
     if (!(cement_state_near_rest(now) && cement_state_near_rest(was) && was != now)) continue;
     c->stored[n] = now;
-    // the copies held at its two atoms
-    const tagint t[2] = {tag[c->fast[n].i1], tag[c->fast[n].i2]};
-    for (int k = 0; k < 2; k++) {
-      const int a = atom->map(t[k]);
-      if (a < 0 || a >= atom->nlocal) continue;
-      for (int m = 0; m < atom->num_bond[a]; m++) {
-        const int type = atom->bond_type[a][m];
-        if (atom->bond_atom[a][m] == t[1 - k] && type > 0 && setflag[type]) {
-          update_atom_value(a, m, 1, now);
-          break;
-        }
-      }
-    }
+    for_each_owned_copy_if(
+        atom, c->fast[n].i1, c->fast[n].i2, [&](int type) { return type > 0 && setflag[type]; },
+        [&](int a, int m, int) { update_atom_value(a, m, 1, now); });
   }
 }
 
