@@ -309,6 +309,8 @@ void BondCement::refresh_bond_state()
   state_cache.stored = bond_stored;
   state_cache.fast = fast_bond;
   state_cache.built = built;
+  state_cache.nlocal = atom->nlocal;
+  state_cache.nghost = atom->nghost;
   state_cache.nbondlist = nbondlist;
   refresh_fast_bonds();
 }

@@ -64,7 +64,9 @@ void FixCementHistory::post_neighbor()
 void FixCementHistory::pre_exchange()
 {
   const CementStateCache *c = state_cache;
-  if (!c || !c->state || c->built != nbuilds) return;
+  if (!c || !c->state || c->built != nbuilds || c->nlocal != atom->nlocal ||
+      c->nghost != atom->nghost)
+    return;
   for (int n = 0; n < c->nbondlist; n++) {
     const int now = c->state[n], was = c->stored[n];
     if (!(cement_state_near_rest(now) && cement_state_near_rest(was) && was != now)) continue;

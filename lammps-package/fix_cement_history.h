@@ -37,6 +37,7 @@ struct CementStateCache {
   const CementKernel::CementFastBond *fast = nullptr;    // the atoms of each bond
   int nbondlist = -1;    // the list the cache was built for: its length and
   bigint built = -1;     // FixCementHistory::list_builds() then
+  int nlocal = -1, nghost = -1;    // the atoms then (create_atoms, delete_atoms move them)
 };
 
 // The paper's property P1 (setting the cement adds no force, section 5.1), checked when each
