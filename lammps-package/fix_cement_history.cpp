@@ -77,10 +77,15 @@ void FixCementHistory::pre_exchange()
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the zones 1 <-> 2 into the per-atom arrays while the atoms are those of
+   the run (a command after it may add or delete atoms), then what a file
+   written after the run needs
+------------------------------------------------------------------------- */
 
 void FixCementHistory::post_run()
 {
+  pre_exchange();
   update_wd_section();
   if (set_report) set_report->report("run");
   if (breaks && update->whichflag == 2) breaks->end_minimize();
