@@ -286,16 +286,15 @@ void BondCement::refresh_bond_state()
     // LAMMPS lists a bond at the owned atom that holds it, first: read there, in list order
     // (no map lookup); else at the owned copies
     const int i1 = bondlist[n][0];
-    int m = -1;
-    if (type > 0 && i1 < atom->nlocal)
-      for (int k = 0; k < atom->num_bond[i1] && m < 0; k++)
-        if (atom->bond_atom[i1][k] == atom->tag[bondlist[n][1]] && atom->bond_type[i1][k] == type)
-          m = k;
+    const auto of_type = [type](int t) { return t == type; };
+    const int m = (type > 0 && i1 < atom->nlocal)
+        ? bond_slot_if(atom, i1, atom->tag[bondlist[n][1]], of_type)
+        : -1;
     if (m >= 0)
       read(i1, m, r0, stored);
     else if (type > 0)
-      for_each_owned_copy(atom, i1, bondlist[n][1], type,
-                          [&](int a, int k, int) { read(a, k, r0, stored); });
+      for_each_owned_copy_if(atom, i1, bondlist[n][1], of_type,
+                             [&](int a, int k, int) { read(a, k, r0, stored); });
     const int state = static_cast<int>(stored);
     bond_rest[n] = r0;
     bond_state[n] = bond_stored[n] = static_cast<unsigned char>(state);

@@ -21,6 +21,14 @@ namespace LAMMPS_NS {
 // of each of its two atoms that this processor owns: a the local index, m the slot in a's bond
 // list, k = 0 for i1 and 1 for i2 (the style, its breaks and its history find a bond's slots
 // this way).
+// the first slot of owned atom a's bond list holding a bond to `partner` of a type `accept`
+// takes, or -1
+template <class A> int bond_slot_if(const Atom *atom, int a, tagint partner, A &&accept)
+{
+  for (int m = 0; m < atom->num_bond[a]; m++)
+    if (atom->bond_atom[a][m] == partner && accept(atom->bond_type[a][m])) return m;
+  return -1;
+}
 template <class A, class F>
 void for_each_owned_copy_if(Atom *atom, int i1, int i2, A &&accept, F &&fn)
 {
@@ -28,11 +36,8 @@ void for_each_owned_copy_if(Atom *atom, int i1, int i2, A &&accept, F &&fn)
   for (int k = 0; k < 2; k++) {
     const int a = atom->map(t[k]);
     if (a < 0 || a >= atom->nlocal) continue;
-    for (int m = 0; m < atom->num_bond[a]; m++)
-      if (atom->bond_atom[a][m] == t[1 - k] && accept(atom->bond_type[a][m])) {
-        fn(a, m, k);
-        break;
-      }
+    const int m = bond_slot_if(atom, a, t[1 - k], accept);
+    if (m >= 0) fn(a, m, k);
   }
 }
 template <class F> void for_each_owned_copy(Atom *atom, int i1, int i2, int type, F &&fn)

@@ -164,18 +164,15 @@ void FixCementHistory::import_rows(int n, char *cbuf, void *ptr)
     for (int k = 0; k < 2; k++) {
       const int a = atom->map(rows[e].id[k]);
       if (a < 0 || a >= atom->nlocal) continue;
-      for (int m = 0; m < atom->num_bond[a]; m++) {
-        const int type = atom->bond_type[a][m];
-        if (atom->bond_atom[a][m] != rows[e].id[1 - k] || type <= 0 || !fix->setflag[type])
-          continue;
-        char &given = fix->given[a][m];
-        if (given) rows[e].twice = 1;
-        given = 1;
-        fix->update_atom_value(a, m, 0, rows[e].r0);
-        fix->update_atom_value(a, m, 1, rows[e].state);
-        rows[e].found = 1;
-        break;
-      }
+      const int m = bond_slot_if(atom, a, rows[e].id[1 - k],
+                                 [&](int type) { return type > 0 && fix->setflag[type]; });
+      if (m < 0) continue;
+      char &given = fix->given[a][m];
+      if (given) rows[e].twice = 1;
+      given = 1;
+      fix->update_atom_value(a, m, 0, rows[e].r0);
+      fix->update_atom_value(a, m, 1, rows[e].state);
+      rows[e].found = 1;
     }
 }
 
