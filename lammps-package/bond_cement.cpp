@@ -276,13 +276,14 @@ void BondCement::refresh_bond_state()
   int **bondlist = neighbor->bondlist;
   watched.clear();
   size_t fresh = 0;    // never evaluated: each a change at its first evaluation
-  const auto read = [&](int a, int m, double &r0, double &stored) {
-    r0 = fix_bond_history->get_atom_value(a, m, 0);
-    stored = fix_bond_history->get_atom_value(a, m, 1);
+  const auto read = [&](int a, int m, double &r0, int &stored) {
+    r0 = fix_bond_history->rest(a, m);
+    stored = fix_bond_history->state(a, m);
   };
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
-    double r0 = 0.0, stored = 0.0;
+    double r0 = 0.0;
+    int state = 0;
     // LAMMPS lists a bond at the owned atom that holds it, first: read there, in list order
     // (no map lookup); else at the owned copies
     const int i1 = bondlist[n][0];
@@ -291,11 +292,10 @@ void BondCement::refresh_bond_state()
         ? bond_slot_if(atom, i1, atom->tag[bondlist[n][1]], of_type)
         : -1;
     if (m >= 0)
-      read(i1, m, r0, stored);
+      read(i1, m, r0, state);
     else if (type > 0)
       for_each_owned_copy_if(atom, i1, bondlist[n][1], of_type,
-                             [&](int a, int k, int) { read(a, k, r0, stored); });
-    const int state = static_cast<int>(stored);
+                             [&](int a, int k, int) { read(a, k, r0, state); });
     bond_rest[n] = r0;
     bond_state[n] = bond_stored[n] = static_cast<unsigned char>(state);
     if (type > 0 && !state) fresh++;
@@ -408,12 +408,12 @@ void BondCement::store_state(int n, int lo, int hi, int type, double r0, int sta
   // stored state changes at the copy of the lower-ID atom (newton_bond off) or the only copy
   for_each_owned_copy(atom, lo, hi, type, [&](int a, int m, int k) {
     if (stateless && (force->newton_bond || k == 0)) {
-      const int old = static_cast<int>(fix_bond_history->get_atom_value(a, m, 1));
+      const int old = fix_bond_history->state(a, m);
       breaks.count[CementBreaks::NSEPARATIONS] += cement_state_separates(old, state);
       breaks.count[CementBreaks::NREASSEMBLIES] += cement_state_reassembles(old, state);
     }
-    fix_bond_history->update_atom_value(a, m, 0, r0);
-    fix_bond_history->update_atom_value(a, m, 1, state);
+    fix_bond_history->set_rest(a, m, r0);
+    fix_bond_history->set_state(a, m, state);
   });
 }
 
@@ -863,7 +863,7 @@ void BondCement::init_history()
   check_history();
   if (!fix_bond_history && atom->bond_per_atom > 0) {
     auto *newfix = modify->replace_fix(
-        id_fix_dummy_history, fmt::format("{} all CEMENT_HISTORY 0 2", id_fix_bond_history), 1);
+        id_fix_dummy_history, fmt::format("{} all CEMENT_HISTORY 0 1", id_fix_bond_history), 1);
     fix_bond_history = dynamic_cast<FixCementHistory *>(newfix);
     delete[] id_fix_dummy_history;
     id_fix_dummy_history = nullptr;
@@ -1121,9 +1121,8 @@ void BondCement::write_data(FILE *fp)
 
 double BondCement::rest_length(int a, int m, int type, double r)
 {
-  const bool captured = fix_bond_history && fix_bond_history->get_atom_value(a, m, 1) != 0.0;
-  return cement_rest_length(law[type], captured,
-                            captured ? fix_bond_history->get_atom_value(a, m, 0) : 0.0, r);
+  const bool captured = fix_bond_history && fix_bond_history->state(a, m) != 0;
+  return cement_rest_length(law[type], captured, captured ? fix_bond_history->rest(a, m) : 0.0, r);
 }
 
 /* ----------------------------------------------------------------------

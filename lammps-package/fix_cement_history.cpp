@@ -16,6 +16,8 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "pair.h"
 #include "update.h"
@@ -35,6 +37,31 @@ FixCementHistory::FixCementHistory(LAMMPS *_lmp, int narg, char **arg) :
 {
   setflag = nullptr;    // set by the bond style (FixBondHistory leaves it unset)
   wd_section = 0;    // until some cement bond has a state worth writing
+}
+
+/* ----------------------------------------------------------------------
+   the per-atom arrays, in place of FixBondHistory's (ndata doubles per
+   slot): the rest lengths, and the states packed CEMENT_STATES_PER_WORD to
+   an int
+------------------------------------------------------------------------- */
+
+void FixCementHistory::post_constructor()
+{
+  id_fix = utils::strdup(id + std::string("_FIX_PROP_ATOM"));
+  id_array = utils::strdup(std::string("d2_") + id);
+  const int nwords = cement_state_words(nbond);
+  modify->add_fix(fmt::format("{} {} property/atom {} {} i2_{}_state {} writedata no", id_fix,
+                              group->names[igroup], id_array, nbond, id, nwords));
+  int flag, cols;
+  index = atom->find_custom(&id_array[3], flag, cols);
+  index_state = atom->find_custom((id + std::string("_state")).c_str(), flag, cols);
+}
+
+void FixCementHistory::set_arrays(int i)
+{
+  const int nwords = cement_state_words(nbond);
+  for (int m = 0; m < nbond; m++) atom->darray[index][i][m] = 0.0;
+  for (int w = 0; w < nwords; w++) atom->iarray[index_state][i][w] = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -73,7 +100,7 @@ void FixCementHistory::pre_exchange()
     c->stored[n] = now;
     for_each_owned_copy_if(
         atom, c->fast[n].i1, c->fast[n].i2, [&](int type) { return type > 0 && setflag[type]; },
-        [&](int a, int m, int) { update_atom_value(a, m, 1, now); });
+        [&](int a, int m, int) { set_state(a, m, now); });
   }
 }
 
@@ -92,15 +119,20 @@ void FixCementHistory::post_run()
 }
 
 /* ----------------------------------------------------------------------
-   FixBondHistory's stored_flag, then the breaks' restart values (summed and
-   gathered over all processors: Modify::write_restart() calls this on every
-   processor, Bond::write_restart() runs on processor 0 only)
+   the layout of the per-atom arrays, FixBondHistory's stored_flag, then the
+   breaks' restart values (summed and gathered over all processors:
+   Modify::write_restart() calls this on every processor,
+   Bond::write_restart() runs on processor 0 only). Files written before the
+   layout was recorded begin with the flag (0 or 1) and hold two doubles per
+   slot: they are refused, since their states would be read as rest lengths
 ------------------------------------------------------------------------- */
+
+static constexpr double PACKED_STATES = -2.0;
 
 void FixCementHistory::write_restart(FILE *fp)
 {
   pre_exchange();    // as FixBondHistory::write_restart()
-  std::vector<double> list = {(double) stored_flag};
+  std::vector<double> list = {PACKED_STATES, (double) stored_flag};
   if (breaks) {
     const std::vector<double> values = breaks->restart_values();
     list.insert(list.end(), values.begin(), values.end());
@@ -119,10 +151,14 @@ void FixCementHistory::write_restart(FILE *fp)
 void FixCementHistory::restart(char *buf)
 {
   auto *list = (double *) buf;
-  if (list[0] != 0.0 && list[0] != 1.0)
-    error->all(FLERR, "Bond cement: corrupt restart file (history flag {})", list[0]);
-  stored_flag = static_cast<int>(list[0]);
-  CementBreaks::unpack(list + 1, saved, error);
+  if (list[0] == 0.0 || list[0] == 1.0)
+    error->all(FLERR, "Bond cement: the restart file keeps the bond history in the layout of an "
+               "earlier version; read it there and write_data (doc: Restart, data file info)");
+  if (list[0] != PACKED_STATES || (list[1] != 0.0 && list[1] != 1.0))
+    error->all(FLERR, "Bond cement: corrupt restart file (history layout {}, flag {})", list[0],
+               list[1]);
+  stored_flag = static_cast<int>(list[1]);
+  CementBreaks::unpack(list + 2, saved, error);
   restored = true;
 }
 
@@ -170,8 +206,8 @@ void FixCementHistory::import_rows(int n, char *cbuf, void *ptr)
       char &given = fix->given[a][m];
       if (given) rows[e].twice = 1;
       given = 1;
-      fix->update_atom_value(a, m, 0, rows[e].r0);
-      fix->update_atom_value(a, m, 1, rows[e].state);
+      fix->set_rest(a, m, rows[e].r0);
+      fix->set_state(a, m, static_cast<int>(rows[e].state));
       rows[e].found = 1;
     }
 }
@@ -262,8 +298,8 @@ void FixCementHistory::check_states(int stateless)
     for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
       const int type = atom->bond_type[i][m];
       if (type <= 0 || !setflag[type]) continue;
-      const double r0 = get_atom_value(i, m, 0);
-      const double state = get_atom_value(i, m, 1);
+      const double r0 = rest(i, m);
+      const int state = this->state(i, m);
       if (!stateless && state > CEMENT_SEPARATED &&
           (force->newton_bond || atom->tag[i] < atom->bond_atom[i][m]))
         nseparated++;
@@ -296,7 +332,7 @@ bool FixCementHistory::written_here(int i, int m)
   const int type = atom->bond_type[i][m];
   if (type <= 0 || !setflag || !setflag[type]) return false;
   if (!force->newton_bond && atom->bond_atom[i][m] < atom->tag[i]) return false;
-  return get_atom_value(i, m, 1) != 0.0;
+  return state(i, m) != 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -352,8 +388,8 @@ void FixCementHistory::write_data_section_pack(int mth, double **buf)
       if (!written_here(i, m)) continue;
       if (k >= first && k < last) {
         buf[i][col++] = ubuf(atom->bond_atom[i][m]).d;
-        buf[i][col++] = get_atom_value(i, m, 0);
-        buf[i][col++] = get_atom_value(i, m, 1);
+        buf[i][col++] = rest(i, m);
+        buf[i][col++] = state(i, m);
       }
       k++;
     }

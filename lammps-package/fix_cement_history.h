@@ -76,10 +76,12 @@ class CementSetReport : protected Pointers {
   double pair_force_at(int i1, int i2, double r, double fnow) const;
 };
 
-// The per-bond history of bond_style cement (rest length, state): the per-atom arrays of
-// LAMMPS's FixBondHistory, made by BondCement::init_style(), which reads them at each new bond
-// list into its own per-bond arrays (for its bonds only: FixBondHistory's copies for the whole
-// list and for bond_style hybrid's sub-list are not made). Plus what FixBondHistory does not
+// The per-bond history of bond_style cement (rest length, state), per atom and bond slot as
+// LAMMPS's FixBondHistory keeps it, in a fix property/atom that travels with the atoms: one
+// double per slot for the rest length, the states packed 8 to an int (cement_state.h).
+// BondCement::init_style() makes it; the style reads it at each new bond list into its own
+// per-bond arrays (for its bonds only: FixBondHistory's copies for the whole list and for
+// bond_style hybrid's sub-list are not made). Plus what FixBondHistory does not
 // keep: the breaks' counts and records in restart files, the "Cement Bonds" data file sections
 // (doc/bond_cement.rst, "Restart, data file info"). It also reports the set after each set-up
 // and at the end of each run.
@@ -94,6 +96,22 @@ class FixCementHistory : public FixBondHistory {
   {
     return FixBondHistory::setmask() | FixConst::MIN_PRE_EXCHANGE | FixConst::MIN_POST_NEIGHBOR;
   }
+  void post_constructor() override;
+  void set_arrays(int) override;
+  double memory_usage() override { return 0.0; }    // the property/atom fix counts its arrays
+
+  // the history of bond slot m of atom i
+  double rest(int i, int m) const { return atom->darray[index][i][m]; }
+  int state(int i, int m) const
+  {
+    return CementKernel::cement_packed_state(atom->iarray[index_state][i], m);
+  }
+  void set_rest(int i, int m, double r0) { atom->darray[index][i][m] = r0; }
+  void set_state(int i, int m, int value)
+  {
+    CementKernel::cement_pack_state(atom->iarray[index_state][i], m, value);
+  }
+
   void pre_exchange() override;
   void min_pre_exchange() override { pre_exchange(); }
   void min_post_neighbor() override { post_neighbor(); }
@@ -152,6 +170,7 @@ class FixCementHistory : public FixBondHistory {
   void check_states(int stateless);
 
  private:
+  int index_state = -1;    // the states' array (the rest lengths': FixBondHistory's index)
   int nwhole = 0;
   bigint nbuilds = 0;
   int max_bonds = 0;     // bonds written for the atom with the most
