@@ -158,7 +158,7 @@ const char *overflow_of(const CementLaw &p, double r0)
 
 BondCement::BondCement(LAMMPS *_lmp) :
     Bond(_lmp), stateless(0), dt_level(1.0), any_damped(0), bond_state(nullptr),
-    bond_stored(nullptr), bond_rest(nullptr), fast_bond(nullptr), maxbond_state(0),
+    bond_stored(nullptr), fast_bond(nullptr), maxbond_state(0),
     fast_bonds_stale(1), id_fix_dummy_history(nullptr), id_fix_bond_history(nullptr),
     fix_bond_history(nullptr), history_deleted(0), breaks(_lmp, "BOND_CEMENT_HISTORY"),
     set_report(_lmp)
@@ -205,7 +205,6 @@ BondCement::~BondCement()
   delete[] id_fix_bond_history;
   memory->destroy(bond_state);
   memory->destroy(bond_stored);
-  memory->destroy(bond_rest);
   memory->sfree(fast_bond);
   if (allocated && !copymode) memory->destroy(setflag);
 }
@@ -267,8 +266,6 @@ void BondCement::refresh_bond_state()
     memory->create(bond_state, maxbond_state, "bond:bond_state");
     memory->destroy(bond_stored);
     memory->create(bond_stored, maxbond_state, "bond:bond_stored");
-    memory->destroy(bond_rest);
-    memory->create(bond_rest, maxbond_state, "bond:bond_rest");
     memory->sfree(fast_bond);
     fast_bond = static_cast<FastBond *>(
         memory->smalloc(sizeof(FastBond) * maxbond_state, "bond:fast_bond"));
@@ -296,7 +293,7 @@ void BondCement::refresh_bond_state()
     else if (type > 0)
       for_each_owned_copy_if(atom, i1, bondlist[n][1], of_type,
                              [&](int a, int k, int) { read(a, k, r0, state); });
-    bond_rest[n] = r0;
+    fast_bond[n].r0 = r0;
     bond_state[n] = bond_stored[n] = static_cast<unsigned char>(state);
     if (type > 0 && !state) fresh++;
     if (type > 0 && fast_form[type] == FAST_NODES && !cement_state_near_rest(state))
@@ -325,7 +322,7 @@ void BondCement::refresh_fast_bonds()
   int **bondlist = neighbor->bondlist;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     const int type = bondlist[n][2];
-    if (type > 0) fast_bond_entry(n, type, bond_rest[n], bond_state[n]);
+    if (type > 0) fast_bond_entry(n, type, fast_bond[n].r0, bond_state[n]);
     else fast_bond_entry(n, 0, 0.0, 0);
     fast_bond[n].i1 = bondlist[n][0];
     fast_bond[n].i2 = bondlist[n][1];
@@ -401,7 +398,6 @@ void BondCement::check_watched()
 
 void BondCement::store_state(int n, int lo, int hi, int type, double r0, int state)
 {
-  bond_rest[n] = r0;
   bond_stored[n] = static_cast<unsigned char>(state);
 
   // stateless: separations and re-assemblies are counted once over all processors, where the
@@ -1202,5 +1198,5 @@ double BondCement::memory_usage()
 {
   const double per_type = sizeof(CementLaw) + 2 * sizeof(int) + 3 * sizeof(double);
   return (double) (atom->nbondtypes + 1) * per_type +
-      (double) maxbond_state * (2 * sizeof(unsigned char) + sizeof(double) + sizeof(FastBond));
+      (double) maxbond_state * (2 * sizeof(unsigned char) + sizeof(FastBond));
 }

@@ -87,9 +87,10 @@ class BondCement : public Bond {
   //  - bond_state: the zone at the last evaluation (0: never), + SEPARATED in stateless mode
   //    (kernels/cement_state.h): a cache of the history's state. Every change but 1 <-> 2 goes
   //    to the history too (apply()); fix CEMENT_HISTORY copies 1 <-> 2 before atoms migrate.
-  //  - bond_rest, bond_stored: the rest length and state the per-atom history holds, read
-  //    from it at each new list (the history keeps no per-bond copy of its own).
-  //  - fast_bond: all the 4-zone fast path reads: the rest length, the cohesion width (relative
+  //  - bond_stored: the state the per-atom history holds, read from it at each new list (the
+  //    history keeps no per-bond copy of its own).
+  //  - fast_bond: all the 4-zone fast path reads: the rest length (of every bond: the history's
+  //    for a set law, read at each new list, else the law's), the cohesion width (relative
   //    widths scaled as cement_law_zones() does: the same bits), the slopes of zones 1-2 negated
   //    (indexed by the zone) and the atoms. z2 = -inf sends a bond through law_general() (no
   //    4-zone law, never computed, not in zone 1 or 2), which keeps the entry up to date.
@@ -104,7 +105,6 @@ class BondCement : public Bond {
     double r0, r;
   };
   unsigned char *bond_state, *bond_stored;
-  double *bond_rest;
   FastBond *fast_bond;
   int maxbond_state;
   int fast_bonds_stale;    // the coefficients changed since fast_bond was built
@@ -124,8 +124,8 @@ class BondCement : public Bond {
   void fast_bond_entry(int n, int type, double r0, int state)
   {
     const bool zones = fast_form[type] == FAST_ZONES && static_cast<unsigned>(state - 1) <= 1u;
-    if (zones && !law[type].set) r0 = law[type].r0;    // as fix adapt left it
-    fast_bond[n].r0 = zones ? r0 : 0.0;
+    if (!law[type].set) r0 = law[type].r0;    // as fix adapt left it
+    fast_bond[n].r0 = r0;
     fast_bond[n].w[0] = zones ? CementKernel::cement_law_zones(law[type], r0).z2 : -HUGE_VAL;
     fast_bond[n].w[CementKernel::ZONE_STOP] = zones ? -law[type].zones.k1 : 0.0;
     fast_bond[n].w[CementKernel::ZONE_COHESION] = zones ? -law[type].zones.k2 : 0.0;

@@ -186,7 +186,7 @@ double BondCement::law_general(int n, int i1, int i2, int type, double r, double
 {
   const CementLaw &p = law[type];
   const int previous = bond_state[n];
-  const double r0 = cement_rest_length(p, previous != 0, bond_rest[n], r);
+  const double r0 = cement_rest_length(p, previous != 0, fast_bond[n].r0, r);
   if (!previous && p.set) check_set_rest_length(i1, i2, type, r0);
   const double force_r = cement_law_force<ENERGY>(p, r0, r, energy, zone);
 

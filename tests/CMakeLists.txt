@@ -249,8 +249,11 @@ else()
 endif()
 option(CEMENT_TEST_IN_TREE "test the package built inside LAMMPS (a second LAMMPS build)" ${_in_tree_default})
 if(CEMENT_TEST_IN_TREE)
+  # without LD_LIBRARY_PATH: build/lammps.env puts the plugin's liblammps.so there, which the
+  # in-tree lmp would load in place of its own (which has CEMENT); each lmp finds its own by RUNPATH
   add_test(NAME intree.examples
-    COMMAND ${PROJECT_SOURCE_DIR}/tools/setup.sh --in-tree -- ${CMAKE_CURRENT_SOURCE_DIR}/intree/run_examples.sh
+    COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH
+            ${PROJECT_SOURCE_DIR}/tools/setup.sh --in-tree -- ${CMAKE_CURRENT_SOURCE_DIR}/intree/run_examples.sh
             ${PROJECT_BINARY_DIR})
   # the build and the 2-rank runs take both cores; started first (COST), as the longest test
   set_tests_properties(intree.examples PROPERTIES LABELS intree TIMEOUT 3600 PROCESSORS 2 COST 10000

@@ -117,7 +117,7 @@ struct BondCementKokkosLoop {
   {
     const CementLaw &p = w.law(type);
     const int previous = w.state(n);
-    const double r0 = cement_rest_length(p, previous != 0, w.rest(n), r);
+    const double r0 = cement_rest_length(p, previous != 0, w.fast(n).r0, r);
     const double force_r = cement_law_force<EVFLAG>(p, r0, r, energy, zone);
     const int state = cement_next_state(previous, zone, w.stateless);
     w.state(n) = static_cast<unsigned char>(state);
@@ -140,8 +140,8 @@ struct BondCementKokkosLoop {
   {
     const CementLaw &p = w.law(type);
     const bool zones = w.fast_form(type) == 1 && static_cast<unsigned>(state - 1) <= 1u;
-    if (zones && !p.set) r0 = p.r0;
-    w.fast(n).r0 = zones ? r0 : 0.0;
+    if (!p.set) r0 = p.r0;
+    w.fast(n).r0 = r0;
     w.fast(n).w[0] = zones ? cement_law_zones(p, r0).z2 : -HUGE_VAL;
     w.fast(n).w[ZONE_STOP] = zones ? -p.zones.k1 : 0.0;
     w.fast(n).w[ZONE_COHESION] = zones ? -p.zones.k2 : 0.0;
@@ -427,7 +427,6 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::views_to_device(i
     views.gamma = DeviceView<const double *>(gamma_of.data(), ntypes);
     views.state = DeviceView<unsigned char *>(bond_state, nbondlist);
     views.fast = DeviceView<FastBond *>(fast_bond, nbondlist);
-    views.rest = DeviceView<double *>(bond_rest, nbondlist);
   } else {
     to_device<false>(views.law, d_law, law.data(), ntypes, "bond:law");
     to_device<false>(views.fast_form, d_fast_form, fast_form.data(), ntypes, "bond:fast_form");
@@ -436,7 +435,6 @@ template <class DeviceType> void BondCementKokkos<DeviceType>::views_to_device(i
     to_device<false>(views.gamma, d_gamma, gamma_of.data(), ntypes, "bond:gamma");
     to_device<false>(views.state, d_state, bond_state, nbondlist, "bond:state");
     to_device<false>(views.fast, d_fast, fast_bond, nbondlist, "bond:fast_bond");
-    to_device<false>(views.rest, d_rest, bond_rest, nbondlist, "bond:rest");
   }
   if ((int) d_change.extent(0) < nbondlist) {
     d_change = DeviceView<DeviceChange *>("bond:change", nbondlist + nbondlist / 4 + 1);

@@ -27,14 +27,14 @@ BondStyle(cement/kk/host,BondCementKokkos<LMPHostType>);
 namespace LAMMPS_NS {
 
 // bond_style cement on a Kokkos device. The force loop and the laws' decisions run there, one
-// bond per work item (BondCementKokkosLoop): the per-bond state (zone), the fast-path entries and
-// the rest lengths are device views, and each bond's change that must outlive the loop (a first
-// evaluation, a stored change of state, a break) is written at its own index in a device view,
-// then gathered on the device in bond-list order (a scan). Only those changes go to the host,
-// where BondCement::apply() makes them in list order, as the plain style does: the history's
-// per-atom arrays (FixBondHistory), the topology (atom->bond_type), the special lists (BPM's
-// fix update/special/bonds), the set report and the break records are LAMMPS host structures,
-// which have no KOKKOS form.
+// bond per work item (BondCementKokkosLoop): the per-bond state (zone) and the fast-path entries
+// (with each bond's rest length) are device views, and each bond's change that must outlive the
+// loop (a first evaluation, a stored change of state, a break) is written at its own index in a
+// device view, then gathered on the device in bond-list order (a scan). Only those changes go
+// to the host, where BondCement::apply() makes them in list order, as the plain style does: the
+// history's per-atom arrays (fix CEMENT_HISTORY), the topology (atom->bond_type), the special
+// lists (BPM's fix update/special/bonds), the set report and the break records are LAMMPS host
+// structures, which have no KOKKOS form.
 template <class DeviceType> class BondCementKokkos : public BondCement {
  public:
   typedef DeviceType device_type;
@@ -86,7 +86,6 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
     typename AT::t_int_2d_lr bondlist;
     DeviceView<unsigned char *> state;
     DeviceView<FastBond *> fast;
-    DeviceView<double *> rest;    // the rest lengths the history holds
     DeviceView<DeviceChange *> change;
     DeviceView<unsigned char *> flag;    // 1 where change() holds this step's change
     DeviceView<int> nfound;              // how many
@@ -108,7 +107,6 @@ template <class DeviceType> class BondCementKokkos : public BondCement {
   // the device copies (HOST_ACCESSIBLE false) of the per-bond and per-type arrays
   DeviceView<unsigned char *> d_state;
   DeviceView<FastBond *> d_fast;
-  DeviceView<double *> d_rest;
   DeviceView<DeviceChange *> d_change;
   DeviceView<unsigned char *> d_flag;    // all 0 between steps
   DeviceView<int> d_nfound;
