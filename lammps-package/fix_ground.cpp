@@ -61,7 +61,8 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), geometry(PLANE), dim(2), side_lo(1), coord(0.0), center{0.0, 0.0, 0.0},
     radius(0.0), foundation_flag(0), foundation_groupbit(0), foundation_igroup(-1),
     foundation_check_pending(0), anchor_after_restart(0), restart_nhist(NHIST),
-    restart_bad_local(0.0), restart_bad_tag(0), restart_lost_local(0.0), hist(nullptr),
+    restart_bad_local(0.0), restart_bad_tag(0), restart_lost_local(0.0), row(nullptr),
+    pool(nullptr), maxrows(0), nmax_row(0),
     started(0),
     dissip_fric_local(0.0), dissip_damp_local(0.0),
     nbroken_local(0.0), step_local{}, step_all{}, dissip_all{}, nbroken_all(0.0), reduced(0),
@@ -84,6 +85,7 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
   // atoms made after the fix (create_atoms, read_data add) start with an empty history: without
   // it their rows are whatever memory->grow left there, and a restart file carries that
   create_attribute = 1;
+  maxexchange = NHIST + 1;    // pack_exchange(): a count, then the history if the atom has one
 
   // positive number (strict = require > 0) read from arg[iarg], named for the error message
   auto number = [&](int iarg, const char *name, bool strict) {
@@ -208,8 +210,9 @@ FixGround::FixGround(LAMMPS *_lmp, int narg, char **arg) :
   for (int i = 0; i < nlocal; ++i) {
     set_arrays(i);
     if (foundation_flag && (atom->mask[i] & groupbit) && (atom->mask[i] & foundation_groupbit)) {
-      domain->unmap(atom->x[i], atom->image[i], &hist[i][AN0]);
-      hist[i][FOUND] = FOUND_HOLD;
+      double *h = take_row(i);
+      domain->unmap(atom->x[i], atom->image[i], &h[AN0]);
+      h[FOUND] = FOUND_HOLD;
     }
   }
 }
@@ -272,7 +275,8 @@ FixGround::~FixGround()
   if (copymode) return;
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(hist);
+  memory->destroy(row);
+  memory->destroy(pool);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -290,6 +294,8 @@ int FixGround::setmask()
 
 void FixGround::init()
 {
+  collect_rows();
+
   // what the restart file gave each atom (read one atom at a time, reported together here)
   double bad = 0.0;
   MPI_Allreduce(&restart_bad_local, &bad, 1, MPI_DOUBLE, MPI_SUM, world);
@@ -407,6 +413,7 @@ void FixGround::min_post_force(int /*vflag*/)
 
 void FixGround::ground_forces(bool setup)
 {
+  assign_rows();
   RangeSums sums;
   ground_range(setup, 0, atom->nlocal, sums);
   book(sums);
@@ -436,8 +443,8 @@ void FixGround::ground_range(bool setup, int ifrom, int ito, RangeSums &sums)
   const CementZonesPrepared found_law = cement_prepare(cement);
 
   for (int i = ifrom; i < ito; ++i) {
-    if (!(mask[i] & groupbit)) continue;
-    double *h = hist[i];
+    if (!(mask[i] & groupbit) || row[i] < 0) continue;
+    double *h = pool[row[i]];
     // the same skip as below, tested first and cheaply on a plane: the stored state, contact
     // force and energy (adjacent columns) all zero bits, no foundation, the penetration without
     // its normal (a stored -0.0 goes through the kernel, which gives the same zeros, and is +0.0
@@ -512,8 +519,9 @@ void FixGround::check_foundations()
   double count_local[2] = {0.0, 0.0}, count[2];    // anchored, of which away from the ground
   double far_local[2] = {0.0, BIG}, far[2];        // farthest away, nearest (as -nearest)
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit) || hist[i][FOUND] != FOUND_HOLD) continue;
-    double a[3] = {hist[i][AN0], hist[i][AN1], hist[i][AN2]}, n[3];
+    const double *h = history(i);
+    if (!(atom->mask[i] & groupbit) || h[FOUND] != FOUND_HOLD) continue;
+    double a[3] = {h[AN0], h[AN1], h[AN2]}, n[3];
     domain->remap(a);
     const double delta = (geometry == PLANE) ? ground_plane(a, dim, coord, side_lo, n)
                                              : ground_sphere(a, center, radius, n);
@@ -609,7 +617,7 @@ void FixGround::write_restart(FILE *fp)
   reduce_output();
   double holding_local = 0.0, holding = 0.0;
   for (int i = 0; i < atom->nlocal; ++i)
-    if ((atom->mask[i] & groupbit) && hist[i][FOUND] == FOUND_HOLD) holding_local += 1.0;
+    if ((atom->mask[i] & groupbit) && history(i)[FOUND] == FOUND_HOLD) holding_local += 1.0;
   MPI_Allreduce(&holding_local, &holding, 1, MPI_DOUBLE, MPI_SUM, world);
 
   double list[R_SIZE];
@@ -747,21 +755,112 @@ void FixGround::restart(char *buf)
 
 double FixGround::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * NHIST * sizeof(double);
+  return static_cast<double>(nmax_row) * sizeof(int) +
+      static_cast<double>(maxrows) * NHIST * sizeof(double);
 }
 
-/* ---------------------------------------------------------------------- */
+const double FixGround::empty_history[NHIST] = {0.0};
+
+/* ----------------------------------------------------------------------
+   the rows of the history (see the header)
+------------------------------------------------------------------------- */
+
+void FixGround::grow_pool(int n)
+{
+  memory->grow(pool, n, NHIST, "fix_ground:pool");
+}
+
+double *FixGround::take_row(int i)
+{
+  if (free_rows.empty()) {
+    const int n = maxrows + std::max(1024, maxrows / 2);
+    grow_pool(n);
+    for (int r = n - 1; r >= maxrows; --r) free_rows.push_back(r);
+    maxrows = n;
+  }
+  row[i] = free_rows.back();
+  free_rows.pop_back();
+  double *h = pool[row[i]];
+  for (int k = 0; k < NHIST; ++k) h[k] = 0.0;
+  return h;
+}
+
+void FixGround::release_row(int i)
+{
+  if (row[i] < 0) return;
+  free_rows.push_back(row[i]);
+  row[i] = -1;
+}
+
+void FixGround::store_history(int i, const double *h)
+{
+  if (zero_bits(h, NHIST)) {
+    release_row(i);
+    return;
+  }
+  double *mine = (row[i] >= 0) ? pool[row[i]] : take_row(i);
+  for (int k = 0; k < NHIST; ++k) mine[k] = h[k];
+}
+
+bool FixGround::touches(int i) const
+{
+  double n[3];
+  const double *x = atom->x[i];
+  const double delta = (geometry == PLANE) ? ground_plane(x, dim, coord, side_lo, n)
+                                           : ground_sphere(x, center, radius, n);
+  return delta > 0.0;
+}
+
+// before each force pass: a row for each mass of the group that touches the ground; the row
+// of one that does not, whose history is all +0.0, back to the free list (the pass skips such
+// a mass, with or without a row: the forces, the histories and the sums are the same bits)
+void FixGround::assign_rows()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    if (row[i] < 0) {
+      if (touches(i)) take_row(i);
+    } else if (zero_bits(pool[row[i]], NHIST) && !touches(i)) {
+      release_row(i);
+    }
+  }
+}
+
+// the rows of atoms deleted without their rows given back (delete_atoms of the last atom, lost
+// atoms): every row that no local atom holds goes back to the free list
+void FixGround::collect_rows()
+{
+  std::vector<char> held(maxrows, 0);
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (row[i] >= 0) held[row[i]] = 1;
+  free_rows.clear();
+  for (int r = maxrows - 1; r >= 0; --r)
+    if (!held[r]) free_rows.push_back(r);
+}
+
+/* ----------------------------------------------------------------------
+   the per-atom part: an index, the rows travel with it. A slot left by an
+   atom that moved (copy_arrays) or left (pack_exchange) may still name a row
+   another atom holds: a new atom there is given no row (set_arrays,
+   unpack_exchange, unpack_restart), never the old one's
+------------------------------------------------------------------------- */
 
 void FixGround::grow_arrays(int nmax)
 {
-  memory->grow(hist, nmax, NHIST, "fix_ground:hist");
+  memory->grow(row, nmax, "fix_ground:row");
+  for (int i = nmax_row; i < nmax; ++i) row[i] = -1;
+  nmax_row = nmax;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixGround::copy_arrays(int i, int j, int /*delflag*/)
+void FixGround::copy_arrays(int i, int j, int delflag)
 {
-  for (int k = 0; k < NHIST; ++k) hist[j][k] = hist[i][k];
+  // j's atom is deleted (its row, unless packed for another processor already, is freed)
+  if (delflag && i != j) release_row(j);
+  row[j] = row[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -770,32 +869,44 @@ void FixGround::copy_arrays(int i, int j, int /*delflag*/)
 
 void FixGround::set_arrays(int i)
 {
-  for (int k = 0; k < NHIST; ++k) hist[i][k] = 0.0;
+  row[i] = -1;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGround::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < NHIST; ++k) buf[k] = hist[i][k];
-  return NHIST;
+  // the atom leaves this processor: its row is given back here
+  if (row[i] < 0) {
+    buf[0] = 0.0;
+    return 1;
+  }
+  buf[0] = NHIST;
+  const double *h = pool[row[i]];
+  for (int k = 0; k < NHIST; ++k) buf[k + 1] = h[k];
+  release_row(i);
+  return NHIST + 1;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGround::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < NHIST; ++k) hist[nlocal][k] = buf[k];
-  return NHIST;
+  row[nlocal] = -1;
+  if (buf[0] == 0.0) return 1;
+  double *h = take_row(nlocal);
+  for (int k = 0; k < NHIST; ++k) h[k] = buf[k + 1];
+  return NHIST + 1;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixGround::pack_restart(int i, double *buf)
 {
-  // buf[0] is the count, as the other fixes expect
+  // buf[0] is the count, as the other fixes expect; an atom without a row writes zeros
   buf[0] = NHIST + 1;
-  for (int k = 0; k < NHIST; ++k) buf[k + 1] = hist[i][k];
+  const double *h = history(i);
+  for (int k = 0; k < NHIST; ++k) buf[k + 1] = h[k];
   return NHIST + 1;
 }
 
@@ -807,8 +918,7 @@ void FixGround::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
   const double count = extra[nlocal][m++];
-  double *h = hist[nlocal];
-  set_arrays(nlocal);
+  double h[NHIST] = {0.0};
   // the values are checked here and reported together by init(): this runs on one rank
   bool bad = (count != restart_nhist + 1);
   if (!bad) {
@@ -822,7 +932,7 @@ void FixGround::unpack_restart(int nlocal, int nth)
       bad = true;
   }
   if (bad) {
-    set_arrays(nlocal);
+    release_row(nlocal);
     if (restart_bad_local == 0.0 || atom->tag[nlocal] < restart_bad_tag)
       restart_bad_tag = atom->tag[nlocal];
     restart_bad_local += 1.0;
@@ -837,6 +947,7 @@ void FixGround::unpack_restart(int nlocal, int nth)
     domain->unmap(atom->x[nlocal], atom->image[nlocal], &h[AN0]);
     h[FOUND] = FOUND_HOLD;
   }
+  store_history(nlocal, h);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -20,6 +20,7 @@ FixStyle(ground,FixGround);
 
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "cement_law.h"
 #include "ground_contact.h"
@@ -71,11 +72,12 @@ class FixGround : public Fix {
   static constexpr int NHIST_V1 = 12;
   static_assert(FC0 == STATE + 1 && FC1 == STATE + 2 && FC2 == STATE + 3 && EPREV == STATE + 4,
                 "zero_bits() reads STATE..EPREV as one run of columns");
-  // the five columns STATE, FC0, FC1, FC2, EPREV from h all +0.0 (zero bit patterns)
-  static bool zero_bits(const double *h)
+  // the n columns from h all +0.0 (zero bit patterns): by default the five STATE, FC0, FC1,
+  // FC2, EPREV
+  static bool zero_bits(const double *h, int n = 5)
   {
     uint64_t acc = 0;
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k < n; ++k) {
       uint64_t b;
       std::memcpy(&b, &h[k], sizeof(b));
       acc |= b;
@@ -101,7 +103,25 @@ class FixGround : public Fix {
   tagint restart_bad_tag;          // the first of them
   double restart_lost_local;       // holding foundations in the file that this fix does not have
 
-  double **hist;    // per-atom history, NHIST columns
+  // The per-atom history, NHIST values a mass, kept for the masses that touch the ground, or
+  // did at the last step, or hold a foundation: row[i] (-1: none, a history of +0.0 bits) into
+  // the rows of pool. assign_rows() gives a row to each mass that touches the ground before
+  // each force pass, and takes it back from a mass that does not touch it and whose history is
+  // all +0.0 again (the pass would skip it): the passes only read and write rows, so that the
+  // OPENMP and KOKKOS forms share the pass out. Most masses of a wall never touch the ground.
+  int *row;
+  double **pool;
+  int maxrows, nmax_row;
+  std::vector<int> free_rows;
+  static const double empty_history[NHIST];
+  const double *history(int i) const { return row[i] >= 0 ? pool[row[i]] : empty_history; }
+  double *take_row(int i);    // a row of zeros for atom i (which has none)
+  void release_row(int i);
+  void store_history(int i, const double *h);    // h into atom i's history (a row if not zero)
+  bool touches(int i) const;                      // the penetration > 0, as the pass finds it
+  void assign_rows();
+  void collect_rows();    // rows no local atom holds (deleted atoms) back to the free list
+  virtual void grow_pool(int n);
   int started;      // 1 once a first set-up has been done (saved in restarts)
 
   // ledgers: local parts since the fix was defined (summed over ranks on output)

@@ -37,14 +37,21 @@ FixGroundKokkos<DeviceType>::FixGroundKokkos(LAMMPS *lmp, int narg, char **arg) 
   datamask_read = X_MASK | V_MASK | F_MASK | MASK_MASK | IMAGE_MASK;
   datamask_modify = F_MASK;
 
-  // the plain constructor's history (zero, but the foundations' anchors) into the DualView
-  double **plain = hist;
-  hist = nullptr;
-  grow_arrays(atom->nmax);
-  for (int i = 0; i < atom->nlocal; ++i)
-    for (int k = 0; k < NHIST; ++k) k_hist.view_host()(i, k) = plain[i][k];
-  k_hist.modify_host();
-  memory->destroy(plain);
+  // the plain constructor's history (the foundations' rows) into the DualViews
+  int *plain_row = row;
+  double **plain_pool = pool;
+  const int plain_nmax = nmax_row, plain_rows = maxrows;
+  row = nullptr;
+  pool = nullptr;
+  nmax_row = 0;
+  grow_arrays(plain_nmax);
+  grow_pool(plain_rows);
+  for (int i = 0; i < plain_nmax; ++i) row[i] = plain_row[i];
+  for (int r = 0; r < plain_rows; ++r)
+    for (int k = 0; k < NHIST; ++k) pool[r][k] = plain_pool[r][k];
+  modify_host();
+  memory->destroy(plain_row);
+  memory->destroy(plain_pool);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -52,8 +59,10 @@ FixGroundKokkos<DeviceType>::FixGroundKokkos(LAMMPS *lmp, int narg, char **arg) 
 template <class DeviceType> FixGroundKokkos<DeviceType>::~FixGroundKokkos()
 {
   if (copymode) return;
-  memoryKK->destroy_kokkos(k_hist, hist);
-  hist = nullptr;
+  memoryKK->destroy_kokkos(k_row, row);
+  memoryKK->destroy_kokkos(k_pool, pool);
+  row = nullptr;
+  pool = nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -62,7 +71,7 @@ template <class DeviceType> FixGroundKokkos<DeviceType>::~FixGroundKokkos()
 
 template <class DeviceType> void FixGroundKokkos<DeviceType>::init()
 {
-  k_hist.sync_host();
+  sync_host();
   FixGround::init();
 }
 
@@ -73,8 +82,14 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::init()
 
 template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool setup)
 {
+  // the rows on the host (FixGround::assign_rows()), then the pass on the device
+  atomKK->sync(Host, X_MASK | MASK_MASK);
+  sync_host();
+  assign_rows();
+  modify_host();
   atomKK->sync(execution_space, datamask_read);
-  k_hist.template sync<DeviceType>();
+  k_row.template sync<DeviceType>();
+  k_pool.template sync<DeviceType>();
   x = atomKK->k_x.template view<DeviceType>();
   v = atomKK->k_v.template view<DeviceType>();
   f = atomKK->k_f.template view<DeviceType>();
@@ -84,7 +99,8 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool
   box_h = Few<double, 6>(domain->h);
   triclinic = domain->triclinic;
   found_law = cement_prepare(cement);
-  d_hist = k_hist.template view<DeviceType>();
+  d_row = k_row.template view<DeviceType>();
+  d_pool = k_pool.template view<DeviceType>();
   setup_kk = setup ? 1 : 0;
 
   RangeSums sums;
@@ -93,7 +109,7 @@ template <class DeviceType> void FixGroundKokkos<DeviceType>::ground_forces(bool
                           *this, sums);
   copymode = 0;
   atomKK->modified(execution_space, datamask_modify);
-  k_hist.template modify<DeviceType>();
+  k_pool.template modify<DeviceType>();
 
   book(sums);
 }
@@ -107,8 +123,9 @@ KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGround
                                                                     const int &i,
                                                                     RangeSums &s) const
 {
-  if (!(mask[i] & groupbit)) return;
-  double *h = &d_hist(i, 0);
+  const int r = d_row(i);
+  if (!(mask[i] & groupbit) || r < 0) return;
+  double *h = &d_pool(r, 0);
   const double xi[3] = {x(i, 0), x(i, 1), x(i, 2)};
   // the plain fix's skips: on a plane, the stored state, contact force and energy all +0.0 and
   // the mass above the ground; anywhere, above the ground now and at the last step
@@ -141,57 +158,69 @@ KOKKOS_INLINE_FUNCTION void FixGroundKokkos<DeviceType>::operator()(TagFixGround
 }
 
 /* ----------------------------------------------------------------------
-   the per-atom history: a DualView whose host side is `hist`; the plain
-   fix's code reads and writes it on the host
+   the per-atom history: DualViews whose host sides are `row` and `pool`;
+   the plain fix's code reads and writes them on the host
 ------------------------------------------------------------------------- */
 
 template <class DeviceType> void FixGroundKokkos<DeviceType>::grow_arrays(int nmax)
 {
-  k_hist.sync_host();
-  memoryKK->grow_kokkos(k_hist, hist, nmax, NHIST, "fix_ground:hist");
-  d_hist = k_hist.template view<DeviceType>();
-  k_hist.modify_host();
+  k_row.sync_host();
+  memoryKK->grow_kokkos(k_row, row, nmax, "fix_ground:row");
+  for (int i = nmax_row; i < nmax; ++i) row[i] = -1;
+  nmax_row = nmax;
+  d_row = k_row.template view<DeviceType>();
+  k_row.modify_host();
+}
+
+template <class DeviceType> void FixGroundKokkos<DeviceType>::grow_pool(int n)
+{
+  k_pool.sync_host();
+  memoryKK->grow_kokkos(k_pool, pool, n, NHIST, "fix_ground:pool");
+  d_pool = k_pool.template view<DeviceType>();
+  k_pool.modify_host();
 }
 
 template <class DeviceType> void FixGroundKokkos<DeviceType>::copy_arrays(int i, int j, int delflag)
 {
-  k_hist.sync_host();
+  k_row.sync_host();
   FixGround::copy_arrays(i, j, delflag);
-  k_hist.modify_host();
+  k_row.modify_host();
 }
 
 template <class DeviceType> void FixGroundKokkos<DeviceType>::set_arrays(int i)
 {
-  k_hist.sync_host();
+  k_row.sync_host();
   FixGround::set_arrays(i);
-  k_hist.modify_host();
+  k_row.modify_host();
 }
 
 template <class DeviceType> int FixGroundKokkos<DeviceType>::pack_exchange(int i, double *buf)
 {
-  k_hist.sync_host();
-  return FixGround::pack_exchange(i, buf);
+  sync_host();
+  const int m = FixGround::pack_exchange(i, buf);
+  k_row.modify_host();
+  return m;
 }
 
 template <class DeviceType> int FixGroundKokkos<DeviceType>::unpack_exchange(int nlocal, double *buf)
 {
-  k_hist.sync_host();
+  sync_host();
   const int m = FixGround::unpack_exchange(nlocal, buf);
-  k_hist.modify_host();
+  modify_host();
   return m;
 }
 
 template <class DeviceType> int FixGroundKokkos<DeviceType>::pack_restart(int i, double *buf)
 {
-  k_hist.sync_host();
+  sync_host();
   return FixGround::pack_restart(i, buf);
 }
 
 template <class DeviceType> void FixGroundKokkos<DeviceType>::unpack_restart(int nlocal, int nth)
 {
-  k_hist.sync_host();
+  sync_host();
   FixGround::unpack_restart(nlocal, nth);
-  k_hist.modify_host();
+  modify_host();
 }
 
 /* ---------------------------------------------------------------------- */

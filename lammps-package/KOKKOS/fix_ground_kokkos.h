@@ -32,9 +32,11 @@ struct TagFixGroundKokkos {};
 // spring/self/kk): one atom per work item, its contact and foundation force and history written
 // by that item alone, the step's sums and the ledgers reduced. The laws are the plain fix's
 // (kernels/ground_contact.h, kernels/cement_law.h, kernels/contact_ledger.h), so that an atom
-// gets the same force bit for bit. The per-atom history is a DualView whose host side is the
-// plain fix's `hist`: the plain fix's exchange, sort (copy_arrays), restart and foundation checks
-// read and move it on the host, each marked as a change there.
+// gets the same force bit for bit. The per-atom history's index and rows are DualViews whose
+// host sides are the plain fix's `row` and `pool`: the plain fix's exchange, sort (copy_arrays),
+// restart, foundation checks and assign_rows() read and move them on the host, each marked as a
+// change there (on a GPU the rows would then be copied at each step: the back-ends this is
+// tested on, OpenMP and Serial, share the host's memory).
 template <class DeviceType> class FixGroundKokkos : public FixGround {
  public:
   typedef DeviceType device_type;
@@ -53,6 +55,7 @@ template <class DeviceType> class FixGroundKokkos : public FixGround {
   int unpack_exchange(int, double *) override;
   int pack_restart(int, double *) override;
   void unpack_restart(int, int) override;
+  void grow_pool(int) override;
 
   KOKKOS_INLINE_FUNCTION void operator()(TagFixGroundKokkos, const int &, RangeSums &) const;
 
@@ -72,8 +75,20 @@ template <class DeviceType> class FixGroundKokkos : public FixGround {
   Few<double, 6> box_h;
   int triclinic;
   CementKernel::CementZonesPrepared found_law;    // the foundations' cement law
-  DAT::tdual_kkfloat_2d_lr k_hist;
-  typename AT::t_kkfloat_2d_lr d_hist;
+  DAT::tdual_int_1d k_row;
+  typename AT::t_int_1d d_row;
+  DAT::tdual_kkfloat_2d_lr k_pool;
+  typename AT::t_kkfloat_2d_lr d_pool;
+  void sync_host()
+  {
+    k_row.sync_host();
+    k_pool.sync_host();
+  }
+  void modify_host()
+  {
+    k_row.modify_host();
+    k_pool.modify_host();
+  }
   int setup_kk;    // the set-up of a run or a minimization: the history is not advanced
 };
 

@@ -27,6 +27,7 @@ FixGroundOMP::FixGroundOMP(LAMMPS *_lmp, int narg, char **arg) : FixGround(_lmp,
 
 void FixGroundOMP::ground_forces(bool setup)
 {
+  assign_rows();    // serial: the threads then write only the rows of their own atoms
   const int nlocal = atom->nlocal;
   const int nthreads = comm->nthreads;
   sums_thr.assign(nthreads, RangeSums());

@@ -11,6 +11,10 @@
 // bounces, the energy ledger, restarts, foundations and bad input.
 #include "cement_test.h"
 
+#include "fix.h"
+#include "ground_step.h"
+#include "modify.h"
+
 #include "gmock/gmock.h"
 
 #include <cmath>
@@ -619,6 +623,69 @@ TEST_F(FixGround, SlideStateSurvivesRunsAndRestarts)
     EXPECT_EQ(equal("f_floor[2]"), 1.0) << gt;    // it stops as before
   }
   std::remove(restart.c_str());
+}
+
+TEST_F(FixGround, HistoriesFollowTheirMassesThroughDeletionsSortsAndNewAtoms)
+{
+  // The history is kept only for masses that touch the ground (a row each): sliders, masses
+  // that touch down later, atoms deleted mid-slide and atoms created where deleted ones were.
+  // Deleting every other slider (delete_atoms moves the last atom into the hole) and sorting
+  // every 7 steps must leave every other mass's motion bit for bit as in the run without them,
+  // and an atom created afterwards must start with an empty history, not a deleted one's.
+  auto scene = [](bool shuffle) {
+    std::string s = "units si\natom_style atomic\natom_modify map array sort " +
+        std::string(shuffle ? "7 0.5" : "0 0.0") +
+        "\nboundary p p f\nregion box block -5 5 -1 1 -1 1\ncreate_box 1 box\nmass 1 1.0\n";
+    for (int i = 0; i < 20; ++i)    // sliders, then masses that touch down later
+      s += "create_atoms 1 single " + num(-4.5 + 0.45 * i) + " " + num(-0.9 + 0.09 * i) +
+          " 1e-6 units box\n";
+    for (int i = 0; i < 10; ++i)
+      s += "create_atoms 1 single " + num(-4.3 + 0.9 * i) + " 0.5 " + num(0.05 + 0.01 * i) +
+          " units box\n";
+    s += "group sliders id 1:20\ngroup odd id 1:19:2\n" + ground(0, -1, SLIDE_LAW) +
+        "timestep 1e-4\nrun 2000 post no\nvariable vx atom 0.5+0.1*id\n"
+        "velocity sliders set v_vx 0 0\nrun 1000 post no\n";
+    if (shuffle) s += "delete_atoms group odd compress no\n";
+    s += "create_atoms 1 single -4.5 -0.9 1e-6 units box\n"
+         "create_atoms 1 single 0.45 0.1 1e-6 units box\nrun 3000 post no\n";
+    return s;
+  };
+  commands(scene(false));
+  std::vector<double> plain;
+  for (int id = 1; id <= 32; ++id)
+    if (id > 20 || id % 2 == 0)
+      for (const char *c : {"x", "y", "z", "vx"})
+        plain.push_back(equal(std::string(c) + "[" + std::to_string(id) + "]"));
+  restart_instance();
+  commands(scene(true));
+  ASSERT_EQ(equal("count(all)"), 22.0);
+  size_t k = 0;
+  for (int id = 1; id <= 32; ++id)
+    if (id > 20 || id % 2 == 0)
+      for (const char *c : {"x", "y", "z", "vx"})
+        EXPECT_EQ(equal(std::string(c) + "[" + std::to_string(id) + "]"), plain[k++])
+            << c << " of atom " << id;
+  // the later masses touched down, the new atoms slid nowhere (they started at rest)
+  EXPECT_LT(equal("z[25]"), 1e-3);
+  EXPECT_NEAR(equal("x[31]"), -4.5, 1e-9);
+  EXPECT_NEAR(equal("x[32]"), 0.45, 1e-9);
+}
+
+TEST_F(FixGround, KeepsHistoriesOnlyForTheMassesThatTouch)
+{
+  // a block of 12,000 masses standing on its bottom layer of 400: the fix's memory follows
+  // the 400 (and a reserve of rows), not the 12,000
+  commands("units si\natom_style atomic\natom_modify map array\nboundary p p f\n"
+           "lattice sc 0.1\nregion box block 0 20 0 20 -1 31\ncreate_box 1 box\n"
+           "region block block 0 20 0 20 0 29.5\ncreate_atoms 1 region block\nmass 1 1.0\n"
+           "displace_atoms all move 0 0 -1e-6 units box\n"
+           "fix floor all ground plane z 0 kn 1e5\nfix 1 all nve\ntimestep 1e-4\nrun 0 post no");
+  ASSERT_EQ(equal("count(all)"), 12000.0);
+  EXPECT_EQ(equal("f_floor[1]"), 400.0);
+  const double bytes = lmp->modify->get_fix_by_id("floor")->memory_usage();
+  const double dense = 12000.0 * CementKernel::GH_NHIST * sizeof(double);
+  EXPECT_LT(bytes, 0.25 * dense) << bytes << " bytes";
+  EXPECT_GT(bytes, 400.0 * CementKernel::GH_NHIST * sizeof(double)) << bytes << " bytes";
 }
 
 TEST_F(FixGround, RestartChecksTheGroundAndKeepsFoundations)
