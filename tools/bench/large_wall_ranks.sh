@@ -10,7 +10,9 @@
 #   tools/bench/large_wall_ranks.sh COLUMNS T_STRIKE TAG [MODES] [THPS]
 #   e.g. tools/bench/large_wall_ranks.sh 1887 0.02 A "r1 r2 t2" "0 1"
 # MODES: r1 (1 rank, core 0, the other core spun), r1n (1 rank, the other core left to others),
-# r2 (2 ranks), t2 (1 rank, -sf omp -pk omp 2). THPS: 0 (default malloc), 1 (huge pages).
+# r2 (2 ranks), t2 (1 rank, -sf omp -pk omp 2), h2 (two independent 1-rank runs of the whole
+# wall at once, one on each core: what the machine gives two ranks that never communicate, the
+# ceiling of r2's efficiency, r1's loop / h2's). THPS: 0 (default malloc), 1 (huge pages).
 # BYMODE=1: each mode without and with huge pages in turn (else all modes without, then with).
 # The restart file (DIR/wCOLUMNS.restart, DIR=${OUT:-/tmp/large_wall_ranks}) is written first
 # if missing: the wall of 10 rows, settled for 0.05 s, cemented.
@@ -48,10 +50,20 @@ one() {   # name, huge pages (0/1), mode
        raise "$name"; wait %1 ;;
     t2) GLIBC_TUNABLES=$tun mpirun -np 1 --bind-to none -x GLIBC_TUNABLES -x OMP_NUM_THREADS=2 "$LMP" -sf omp -pk omp 2 "${run[@]}" > "$name.out" 2>&1 &
        raise "$name"; wait %1 ;;
-    *) echo "unknown mode $mode (r1, r1n, r2, t2)" >&2; exit 2 ;;
+    h2) local k
+       for k in 0 1; do
+         GLIBC_TUNABLES=$tun mpirun -np 1 --cpu-set $k --bind-to core -x GLIBC_TUNABLES "$LMP" \
+           -log none -in "$scene" "${C[@]}" -var name "${name}_$k" > "${name}_$k.out" 2>&1 &
+       done
+       raise "${name}_0"; raise "${name}_1"; wait
+       report "${name}_0" "$2" "$mode"; report "${name}_1" "$2" "$mode"; return ;;
+    *) echo "unknown mode $mode (r1, r1n, r2, t2, h2)" >&2; exit 2 ;;
   esac
-  local log=$name/log.lammps
-  echo "$name masses $(grep -o 'masses [0-9]*' "$name.out" | tail -1 | cut -d' ' -f2) mode $mode hugepages $2" \
+  report "$name" "$2" "$mode"
+}
+report() {   # name, huge pages, mode: one line from the run's log
+  local name=$1 log=$1/log.lammps
+  echo "$name masses $(grep -o 'masses [0-9]*' "$name.out" | tail -1 | cut -d' ' -f2) mode $3 hugepages $2" \
     "loop $(grep 'Loop time' "$log" | tail -1 | awk '{print $4, "s", $9, "steps"}')" \
     "bond [$(grep '^Bond  ' "$log" | tail -1 | awk -F'|' '{print $2 $3 $4}' | tr -s ' ')]" \
     "comm [$(grep '^Comm  ' "$log" | tail -1 | awk -F'|' '{print $2 $3 $4}' | tr -s ' ')] $(date -u +%H:%M:%S)"
