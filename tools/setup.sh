@@ -88,9 +88,10 @@ DEB_PACKAGES=(build-essential cmake pkg-config xz-utils ca-certificates
 say() { printf '[setup] %s\n' "$*" >&2; }
 die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
 
-ensure_packages() {
-  local missing=() p
-  for p in "${DEB_PACKAGES[@]}"; do
+ensure_packages() {   # [PACKAGE...]: these, else DEB_PACKAGES
+  local missing=() p want=("$@")
+  [ $# -gt 0 ] || want=("${DEB_PACKAGES[@]}")
+  for p in "${want[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -292,7 +293,7 @@ provide_sid_chroot() {
   exec 8>"$dir.lock"
   flock -n 8 || { say "waiting for another clone's build of $dir (its lock)"; flock 8; }
   if [ ! -f "$dir/.complete" ]; then
-    command -v debootstrap >/dev/null || DEB_PACKAGES=(debootstrap) ensure_packages
+    command -v debootstrap >/dev/null || ensure_packages debootstrap
     uri=$(debian_uri || true)
     [ -n "$uri" ] || die "no Debian archive found in /etc/apt/sources*: cannot build the $SID_SUITE chroot for Kokkos.
   Or use a Kokkos >= 5.1.0 installed with the OpenMP and Serial back-ends: KOKKOS_DIR=/its/prefix $0 --kokkos"

@@ -38,24 +38,26 @@ raise() {
   for p in $(pgrep -f "lmp .*-var name $1( |$)"); do chrt -a -f -p 10 "$p"; done
 }
 one() {   # name, huge pages (0/1), mode
-  local name=$1 tun="" mode=$3
+  local name=$1 tun="" mode=$3 pid
   [ "$2" = 1 ] && tun="glibc.malloc.hugetlb=1"
   local run=(-log none -in "$scene" "${C[@]}" -var name "$name")
   case $mode in
     r1|r1n) GLIBC_TUNABLES=$tun mpirun -np 1 --cpu-set 0 --bind-to core -x GLIBC_TUNABLES "$LMP" "${run[@]}" > "$name.out" 2>&1 &
+       pid=$!
        raise "$name"
        if [ "$mode" = r1 ]; then chrt -f 10 taskset -c 1 sh -c 'while :; do :; done' > /dev/null 2>&1 & sp=$!; fi
-       wait %1; [ -z "$sp" ] || kill "$sp"; sp= ;;
+       wait $pid; [ -z "$sp" ] || kill "$sp"; sp= ;;
     r2) GLIBC_TUNABLES=$tun mpirun -np 2 --bind-to core -x GLIBC_TUNABLES "$LMP" "${run[@]}" > "$name.out" 2>&1 &
-       raise "$name"; wait %1 ;;
+       pid=$!; raise "$name"; wait $pid ;;
     t2) GLIBC_TUNABLES=$tun mpirun -np 1 --bind-to none -x GLIBC_TUNABLES -x OMP_NUM_THREADS=2 "$LMP" -sf omp -pk omp 2 "${run[@]}" > "$name.out" 2>&1 &
-       raise "$name"; wait %1 ;;
-    h2) local k
+       pid=$!; raise "$name"; wait $pid ;;
+    h2) local k pids=()
        for k in 0 1; do
          GLIBC_TUNABLES=$tun mpirun -np 1 --cpu-set $k --bind-to core -x GLIBC_TUNABLES "$LMP" \
            -log none -in "$scene" "${C[@]}" -var name "${name}_$k" > "${name}_$k.out" 2>&1 &
+         pids+=($!)
        done
-       raise "${name}_0"; raise "${name}_1"; wait
+       raise "${name}_0"; raise "${name}_1"; wait "${pids[@]}"
        report "${name}_0" "$2" "$mode"; report "${name}_1" "$2" "$mode"; return ;;
     *) echo "unknown mode $mode (r1, r1n, r2, t2, h2)" >&2; exit 2 ;;
   esac
