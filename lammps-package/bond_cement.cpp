@@ -299,8 +299,30 @@ void BondCement::refresh_bond_state()
     if (type > 0 && fast_form[type] == FAST_NODES && !cement_state_near_rest(state))
       watched.push_back(n);
   }
-  // (one allocation for the set's changes: a growing vector holds two copies at once)
+  // (one allocation for the set's changes: a growing vector holds two copies at once; and the
+  // history's rows for the atoms that will hold their first state, all at once)
   if (fresh > 4096) changes.reserve(changes.size() + fresh);
+  if (fresh > 0) {
+    std::vector<char> counted(atom->nlocal, 0);
+    int need = 0, most = 0;
+    for (int n = 0; n < nbondlist; n++) {
+      if (bondlist[n][2] <= 0 || bond_state[n] != 0) continue;
+      // the atom that holds the bond (first in LAMMPS's list), and with newton_bond off the other
+      for (int k = 0; k < (force->newton_bond ? 1 : 2); k++) {
+        const int a = bondlist[n][k];
+        if (a >= atom->nlocal || counted[a]) continue;
+        counted[a] = 1;
+        if (!fix_bond_history->has_row(a)) need++;
+        int held = 0;
+        for (int m = 0; m < atom->num_bond[a]; m++) {
+          const int t = atom->bond_type[a][m];
+          held += t > 0 && setflag[t];
+        }
+        most = MAX(most, held);
+      }
+    }
+    fix_bond_history->reserve(need, most);
+  }
   state_cache.state = bond_state;
   state_cache.stored = bond_stored;
   state_cache.fast = fast_bond;
@@ -408,8 +430,8 @@ void BondCement::store_state(int n, int lo, int hi, int type, double r0, int sta
       breaks.count[CementBreaks::NSEPARATIONS] += cement_state_separates(old, state);
       breaks.count[CementBreaks::NREASSEMBLIES] += cement_state_reassembles(old, state);
     }
-    fix_bond_history->set_rest(a, m, r0);
-    fix_bond_history->set_state(a, m, state);
+    if (cement_state_breaks(state, stateless)) fix_bond_history->forget(a, m);
+    else fix_bond_history->store(a, m, r0, state);
   });
 }
 

@@ -17,6 +17,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "pair.h"
@@ -24,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -37,31 +39,305 @@ FixCementHistory::FixCementHistory(LAMMPS *_lmp, int narg, char **arg) :
 {
   setflag = nullptr;    // set by the bond style (FixBondHistory leaves it unset)
   wd_section = 0;    // until some cement bond has a state worth writing
+  restart_peratom = 1;
+  maxexchange = 1;    // a count, then 3 values per entry (grows with the rows' width)
+  maxexchange_dynamic = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+FixCementHistory::~FixCementHistory()
+{
+  if (deleted_flag) *deleted_flag = 1;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(row);
+  memory->sfree(partner_pool);
+  memory->sfree(state_pool);
+  memory->sfree(rest_pool);
+}
+
+double FixCementHistory::memory_usage()
+{
+  return static_cast<double>(nmax_row) * sizeof(int) +
+      static_cast<double>(maxrows) * width *
+      (sizeof(tagint) + sizeof(unsigned char) + sizeof(double)) +
+      static_cast<double>(free_rows.capacity()) * sizeof(int);
 }
 
 /* ----------------------------------------------------------------------
-   the per-atom arrays, in place of FixBondHistory's (ndata doubles per
-   slot): the rest lengths, and the states packed CEMENT_STATES_PER_WORD to
-   an int
+   the rows (see the header)
 ------------------------------------------------------------------------- */
 
-void FixCementHistory::post_constructor()
+void FixCementHistory::resize_pool(int rows, int entries)
 {
-  id_fix = utils::strdup(id + std::string("_FIX_PROP_ATOM"));
-  id_array = utils::strdup(std::string("d2_") + id);
-  const int nwords = cement_state_words(nbond);
-  modify->add_fix(fmt::format("{} {} property/atom {} {} i2_{}_state {} writedata no", id_fix,
-                              group->names[igroup], id_array, nbond, id, nwords));
-  int flag, cols;
-  index = atom->find_custom(&id_array[3], flag, cols);
-  index_state = atom->find_custom((id + std::string("_state")).c_str(), flag, cols);
+  const auto bytes = [](int n, int w, std::size_t size) {
+    return static_cast<bigint>(n) * w * static_cast<bigint>(size);
+  };
+  if (entries != width) {    // a new stride: the rows handed out are copied entry by entry
+    auto *p = static_cast<tagint *>(memory->smalloc(bytes(rows, entries, sizeof(tagint)),
+                                                    "cement/history:partner"));
+    auto *s = static_cast<unsigned char *>(memory->smalloc(bytes(rows, entries, 1),
+                                                           "cement/history:state"));
+    auto *r = static_cast<double *>(memory->smalloc(bytes(rows, entries, sizeof(double)),
+                                                    "cement/history:rest"));
+    for (int k = 0; k < rows; k++)
+      for (int c = 0; c < entries; c++) {
+        const bool old = k < nused && c < width;
+        const bigint from = static_cast<bigint>(k) * width + c;
+        const bigint to = static_cast<bigint>(k) * entries + c;
+        p[to] = old ? partner_pool[from] : 0;
+        s[to] = old ? state_pool[from] : 0;
+        r[to] = old ? rest_pool[from] : 0.0;
+      }
+    memory->sfree(partner_pool);
+    memory->sfree(state_pool);
+    memory->sfree(rest_pool);
+    partner_pool = p;
+    state_pool = s;
+    rest_pool = r;
+    width = entries;
+  } else {
+    partner_pool = static_cast<tagint *>(memory->srealloc(
+        partner_pool, bytes(rows, width, sizeof(tagint)), "cement/history:partner"));
+    state_pool = static_cast<unsigned char *>(
+        memory->srealloc(state_pool, bytes(rows, width, 1), "cement/history:state"));
+    rest_pool = static_cast<double *>(
+        memory->srealloc(rest_pool, bytes(rows, width, sizeof(double)), "cement/history:rest"));
+  }
+  maxrows = rows;
+  maxexchange = 1 + 3 * width;
+}
+
+void FixCementHistory::reserve(int rows, int entries)
+{
+  const int need = std::max(maxrows, nused + rows - static_cast<int>(free_rows.size()));
+  if (need > maxrows || entries > width) resize_pool(need, std::max({width, entries, 1}));
+}
+
+int FixCementHistory::take_row(int i)
+{
+  if (free_rows.empty() && nused == maxrows)
+    resize_pool(maxrows + std::max(1024, maxrows / 2), std::max(width, 1));
+  int r;
+  if (!free_rows.empty()) {
+    r = free_rows.back();
+    free_rows.pop_back();
+  } else {
+    r = nused++;
+  }
+  row[i] = r;
+  const bigint first = static_cast<bigint>(r) * width;
+  for (int c = 0; c < width; c++) {
+    partner_pool[first + c] = 0;
+    state_pool[first + c] = 0;
+    rest_pool[first + c] = 0.0;
+  }
+  return r;
+}
+
+void FixCementHistory::release_row(int i)
+{
+  if (row[i] < 0) return;
+  free_rows.push_back(row[i]);
+  row[i] = -1;
+}
+
+int FixCementHistory::entries_of(int i) const
+{
+  if (row[i] < 0) return 0;
+  int n = 0;
+  for (int c = 0; c < width; c++) n += partner_pool[row[i] * width + c] != 0;
+  return n;
+}
+
+// an entry whose partner no longer shares a cement bond with i (removed by delete_bonds, or
+// the partner deleted): free. A bond turned off (negative type) keeps its history for undo
+void FixCementHistory::tidy(int i)
+{
+  if (row[i] < 0 || !setflag) return;
+  const int first = row[i] * width;
+  for (int e = first; e < first + width; e++) {
+    if (partner_pool[e] == 0) continue;
+    const int m = bond_slot_if(atom, i, partner_pool[e], [&](int type) {
+      const int t = std::abs(type);
+      return t > 0 && setflag && setflag[t];
+    });
+    if (m < 0) {
+      partner_pool[e] = 0;
+      state_pool[e] = 0;
+      rest_pool[e] = 0.0;
+    }
+  }
+  if (entries_of(i) == 0) release_row(i);
+}
+
+int FixCementHistory::new_entry(int i, tagint partner)
+{
+  if (row[i] < 0) take_row(i);
+  for (int pass = 0; pass < 2; pass++) {
+    const int first = row[i] * width;
+    for (int e = first; e < first + width; e++)
+      if (partner_pool[e] == 0) {
+        partner_pool[e] = partner;
+        return e;
+      }
+    if (pass == 0) {
+      tidy(i);
+      if (row[i] < 0) take_row(i);
+    }
+  }
+  // every entry in use: one more for every row
+  resize_pool(maxrows, width + 1);
+  const int e = row[i] * width + width - 1;
+  partner_pool[e] = partner;
+  return e;
+}
+
+void FixCementHistory::store(int i, int m, double r0, int value)
+{
+  const tagint partner = atom->bond_atom[i][m];
+  int e = entry(i, partner);
+  if (e < 0) e = new_entry(i, partner);
+  state_pool[e] = static_cast<unsigned char>(value);
+  rest_pool[e] = r0;
+}
+
+void FixCementHistory::store_state(int i, int m, int value, double r0)
+{
+  const int e = entry(i, atom->bond_atom[i][m]);
+  if (e < 0) store(i, m, r0, value);
+  else state_pool[e] = static_cast<unsigned char>(value);
+}
+
+void FixCementHistory::forget(int i, int m)
+{
+  const int e = entry(i, atom->bond_atom[i][m]);
+  if (e < 0) return;
+  partner_pool[e] = 0;
+  state_pool[e] = 0;
+  rest_pool[e] = 0.0;
+  if (entries_of(i) == 0) release_row(i);
+}
+
+/* ----------------------------------------------------------------------
+   the per-atom part: an index, the rows travel with it. A slot left by an
+   atom that moved (copy_arrays) or left (pack_exchange) may still name a row
+   another atom holds: a new atom there is given no row (set_arrays,
+   unpack_exchange, unpack_restart), never the old one's
+------------------------------------------------------------------------- */
+
+void FixCementHistory::grow_arrays(int nmax)
+{
+  memory->grow(row, nmax, "cement/history:row");
+  for (int i = nmax_row; i < nmax; i++) row[i] = -1;
+  nmax_row = nmax;
+}
+
+void FixCementHistory::copy_arrays(int i, int j, int delflag)
+{
+  if (delflag && i != j) release_row(j);
+  row[j] = row[i];
 }
 
 void FixCementHistory::set_arrays(int i)
 {
-  const int nwords = cement_state_words(nbond);
-  for (int m = 0; m < nbond; m++) atom->darray[index][i][m] = 0.0;
-  for (int w = 0; w < nwords; w++) atom->iarray[index_state][i][w] = 0;
+  row[i] = -1;
+}
+
+// atom i's entries, 3 values each (partner, state, rest length), from buf[0]: how many values
+int FixCementHistory::pack_entries(int i, double *buf) const
+{
+  int n = 0;
+  if (row[i] < 0) return n;
+  const int first = row[i] * width;
+  for (int e = first; e < first + width; e++) {
+    if (partner_pool[e] == 0) continue;
+    buf[n++] = ubuf(partner_pool[e]).d;
+    buf[n++] = state_pool[e];
+    buf[n++] = rest_pool[e];
+  }
+  return n;
+}
+
+// the atom leaves this processor: a count of entries, the entries; its row is given back here
+int FixCementHistory::pack_exchange(int i, double *buf)
+{
+  const int n = pack_entries(i, buf + 1);
+  release_row(i);
+  buf[0] = n / 3;
+  return 1 + n;
+}
+
+int FixCementHistory::unpack_exchange(int nlocal, double *buf)
+{
+  row[nlocal] = -1;
+  const int n = static_cast<int>(buf[0]);
+  if (n == 0) return 1;
+  if (n > width) resize_pool(maxrows, n);
+  const int first = take_row(nlocal) * width;
+  for (int c = 0; c < n; c++) {
+    partner_pool[first + c] = static_cast<tagint>(ubuf(buf[1 + 3 * c]).i);
+    state_pool[first + c] = static_cast<unsigned char>(buf[2 + 3 * c]);
+    rest_pool[first + c] = buf[3 + 3 * c];
+  }
+  return 1 + 3 * n;
+}
+
+// buf[0] is the count of values, as the other fixes expect, then 3 values per entry
+int FixCementHistory::pack_restart(int i, double *buf)
+{
+  const int n = 1 + pack_entries(i, buf + 1);
+  buf[0] = n;
+  return n;
+}
+
+// checked here, one atom at a time, and reported together by check_states()
+void FixCementHistory::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const double count = extra[nlocal][m++];
+  row[nlocal] = -1;
+  const int nvalues = static_cast<int>(count) - 1;
+  const auto bad = [&](const std::string &what) {
+    if (restart_problem.empty())
+      restart_problem = fmt::format("Bond cement: atom {} has {} in its history in the restart "
+                                    "file: corrupt restart file?", atom->tag[nlocal], what);
+    restart_bad++;
+    release_row(nlocal);
+  };
+  if (count != std::floor(count) || nvalues < 0 || nvalues % 3 != 0 ||
+      nvalues / 3 > atom->bond_per_atom)
+    return bad(fmt::format("{} values (expected 3 per bond, at most {} bonds)", count - 1,
+                           atom->bond_per_atom));
+  if (nvalues / 3 > width) resize_pool(std::max(maxrows, 1), nvalues / 3);
+  for (int c = 0; c < nvalues / 3; c++) {
+    const tagint partner = static_cast<tagint>(ubuf(extra[nlocal][m + 3 * c]).i);
+    const double state = extra[nlocal][m + 3 * c + 1], r0 = extra[nlocal][m + 3 * c + 2];
+    if (partner < 1 || partner > atom->map_tag_max || !cement_state_valid(state) ||
+        !std::isfinite(r0) || r0 < 0.0)
+      return bad(fmt::format("partner {} state {} rest length {} (expected an atom ID, state 0 "
+                             "to 4 or 11 to 14, r0 finite and >= 0)", partner, state, r0));
+    int e = entry(nlocal, partner);
+    if (e >= 0)
+      return bad(fmt::format("two entries for partner {}", partner));
+    e = new_entry(nlocal, partner);
+    state_pool[e] = static_cast<unsigned char>(state);
+    rest_pool[e] = r0;
+  }
+}
+
+int FixCementHistory::size_restart(int i)
+{
+  return 1 + 3 * entries_of(i);
+}
+
+int FixCementHistory::maxsize_restart()
+{
+  return 1 + 3 * width;
 }
 
 /* ----------------------------------------------------------------------
@@ -100,7 +376,7 @@ void FixCementHistory::pre_exchange()
     c->stored[n] = now;
     for_each_owned_copy_if(
         atom, c->fast[n].i1, c->fast[n].i2, [&](int type) { return type > 0 && setflag[type]; },
-        [&](int a, int m, int) { set_state(a, m, now); });
+        [&](int a, int m, int) { store_state(a, m, now, c->fast[n].r0); });
   }
 }
 
@@ -122,17 +398,18 @@ void FixCementHistory::post_run()
    the layout of the per-atom arrays, FixBondHistory's stored_flag, then the
    breaks' restart values (summed and gathered over all processors:
    Modify::write_restart() calls this on every processor,
-   Bond::write_restart() runs on processor 0 only). Files written before the
-   layout was recorded begin with the flag (0 or 1) and hold two doubles per
-   slot: they are refused, since their states would be read as rest lengths
+   Bond::write_restart() runs on processor 0 only). Earlier layouts kept the
+   history per bond slot, in a fix property/atom: files written before the
+   layout was recorded begin with the flag (0 or 1), then came -2 (states
+   packed). They are refused: their values are not where this layout reads
 ------------------------------------------------------------------------- */
 
-static constexpr double PACKED_STATES = -2.0;
+static constexpr double PARTNER_ROWS = -3.0;
 
 void FixCementHistory::write_restart(FILE *fp)
 {
   pre_exchange();    // as FixBondHistory::write_restart()
-  std::vector<double> list = {PACKED_STATES, (double) stored_flag};
+  std::vector<double> list = {PARTNER_ROWS, (double) stored_flag};
   if (breaks) {
     const std::vector<double> values = breaks->restart_values();
     list.insert(list.end(), values.begin(), values.end());
@@ -151,10 +428,10 @@ void FixCementHistory::write_restart(FILE *fp)
 void FixCementHistory::restart(char *buf)
 {
   auto *list = (double *) buf;
-  if (list[0] == 0.0 || list[0] == 1.0)
+  if (list[0] == 0.0 || list[0] == 1.0 || list[0] == -2.0)
     error->all(FLERR, "Bond cement: the restart file keeps the bond history in the layout of an "
                "earlier version; read it there and write_data (doc: Restart, data file info)");
-  if (list[0] != PACKED_STATES || (list[1] != 0.0 && list[1] != 1.0))
+  if (list[0] != PARTNER_ROWS || (list[1] != 0.0 && list[1] != 1.0))
     error->all(FLERR, "Bond cement: corrupt restart file (history layout {}, flag {})", list[0],
                list[1]);
   stored_flag = static_cast<int>(list[1]);
@@ -206,8 +483,7 @@ void FixCementHistory::import_rows(int n, char *cbuf, void *ptr)
       char &given = fix->given[a][m];
       if (given) rows[e].twice = 1;
       given = 1;
-      fix->set_rest(a, m, rows[e].r0);
-      fix->set_state(a, m, static_cast<int>(rows[e].state));
+      fix->store(a, m, rows[e].r0, static_cast<int>(rows[e].state));
       rows[e].found = 1;
     }
 }
@@ -292,7 +568,34 @@ void FixCementHistory::import_data_sections()
 
 void FixCementHistory::check_states(int stateless)
 {
-  std::string problem;
+  std::string problem = restart_problem;
+  restart_problem.clear();
+  bigint nbad = 0;
+  MPI_Allreduce(&restart_bad, &nbad, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  restart_bad = 0;
+  if (nbad > 0)
+    RangeCheck::error_all_from_any(
+        lmp, FLERR, problem.empty() ? problem : fmt::format("{} ({} atoms)", problem, nbad));
+
+  // the entries of bonds gone since (delete_bonds remove, delete_atoms bond yes), then one
+  // history per pair of atoms: two cement bonds between the same two atoms would share it
+  for (int i = 0; i < atom->nlocal; i++) tidy(i);
+  for (int i = 0; i < atom->nlocal && problem.empty(); i++)
+    for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
+      const int type = std::abs(atom->bond_type[i][m]);
+      if (type == 0 || !setflag[type]) continue;
+      for (int k = m + 1; k < atom->num_bond[i]; k++) {
+        const int other = std::abs(atom->bond_type[i][k]);
+        if (other != 0 && setflag[other] && atom->bond_atom[i][k] == atom->bond_atom[i][m]) {
+          problem = fmt::format("Bond cement: atoms {} and {} are joined by two cement bonds "
+                                "(types {} and {}): at most one cement bond per pair of atoms",
+                                atom->tag[i], atom->bond_atom[i][m], type, other);
+          break;
+        }
+      }
+    }
+  RangeCheck::error_all_from_any(lmp, FLERR, problem);
+
   bigint nseparated = 0;
   for (int i = 0; i < atom->nlocal && problem.empty(); i++)
     for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {

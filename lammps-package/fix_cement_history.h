@@ -76,9 +76,11 @@ class CementSetReport : protected Pointers {
   double pair_force_at(int i1, int i2, double r, double fnow) const;
 };
 
-// The per-bond history of bond_style cement (rest length, state), per atom and bond slot as
-// LAMMPS's FixBondHistory keeps it, in a fix property/atom that travels with the atoms: one
-// double per slot for the rest length, the states packed 8 to an int (cement_state.h).
+// The per-bond history of bond_style cement (rest length, state), per atom: each owned atom
+// that holds cement bonds has a row of entries in a pool, one entry per bond, named by the
+// partner's ID (not by the bond's slot: LAMMPS's delete_bonds remove, delete_atoms bond yes and
+// fix bond/break move bonds between slots and tell only the fixes of style BOND_HISTORY, whose
+// layout FixBondHistory fixes). Rows travel with their atoms (exchange, sort, restart).
 // BondCement::init_style() makes it; the style reads it at each new bond list into its own
 // per-bond arrays (for its bonds only: FixBondHistory's copies for the whole list and for
 // bond_style hybrid's sub-list are not made). Plus what FixBondHistory does not
@@ -88,29 +90,47 @@ class CementSetReport : protected Pointers {
 class FixCementHistory : public FixBondHistory {
  public:
   FixCementHistory(class LAMMPS *, int, char **);
-  ~FixCementHistory() override
-  {
-    if (deleted_flag) *deleted_flag = 1;
-  }
+  ~FixCementHistory() override;
   int setmask() override
   {
     return FixBondHistory::setmask() | FixConst::MIN_PRE_EXCHANGE | FixConst::MIN_POST_NEIGHBOR;
   }
-  void post_constructor() override;
-  void set_arrays(int) override;
-  double memory_usage() override { return 0.0; }    // the property/atom fix counts its arrays
+  void post_constructor() override {}    // no fix property/atom: the rows below
+  double memory_usage() override;
 
-  // the history of bond slot m of atom i
-  double rest(int i, int m) const { return atom->darray[index][i][m]; }
+  // the history of bond slot m of owned atom i: rest length and state (0 if it has none)
+  double rest(int i, int m) const
+  {
+    const int e = entry(i, atom->bond_atom[i][m]);
+    return e < 0 ? 0.0 : rest_pool[e];
+  }
   int state(int i, int m) const
   {
-    return CementKernel::cement_packed_state(atom->iarray[index_state][i], m);
+    const int e = entry(i, atom->bond_atom[i][m]);
+    return e < 0 ? 0 : state_pool[e];
   }
-  void set_rest(int i, int m, double r0) { atom->darray[index][i][m] = r0; }
-  void set_state(int i, int m, int value)
-  {
-    CementKernel::cement_pack_state(atom->iarray[index_state][i], m, value);
-  }
+  // both at once
+  void store(int i, int m, double r0, int state);
+  // the state only (an entry made with rest length r0 if the bond has none)
+  void store_state(int i, int m, int state, double r0);
+  // a broken bond's history is done: its entry goes (a bond made later between the same two
+  // atoms is a new bond)
+  void forget(int i, int m);
+  // room for rows for `rows` more atoms, of `entries` entries each, so that the set (every
+  // bond's first evaluation) grows the pool once
+  void reserve(int rows, int entries);
+  bool has_row(int i) const { return row[i] >= 0; }
+
+  // the per-atom part (Atom::GROW and RESTART callbacks)
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
 
   void pre_exchange() override;
   void min_pre_exchange() override { pre_exchange(); }
@@ -170,7 +190,35 @@ class FixCementHistory : public FixBondHistory {
   void check_states(int stateless);
 
  private:
-  int index_state = -1;    // the states' array (the rest lengths': FixBondHistory's index)
+  // the rows: atom i's in row[i] (-1: none), `width` entries each, entry e = row * width + c:
+  // partner ID (0: free), state, rest length. Rows are taken when an atom's bond first stores
+  // a state and given back when its last entry goes; the width grows to the most cement bonds
+  // an atom holds
+  int *row = nullptr;
+  int nmax_row = 0;
+  int width = 0, maxrows = 0, nused = 0;    // rows [0, nused) handed out at least once
+  std::vector<int> free_rows;
+  tagint *partner_pool = nullptr;
+  unsigned char *state_pool = nullptr;
+  double *rest_pool = nullptr;
+  int entry(int i, tagint partner) const
+  {
+    if (row[i] < 0) return -1;
+    const int first = row[i] * width;
+    for (int e = first; e < first + width; e++)
+      if (partner_pool[e] == partner) return e;
+    return -1;
+  }
+  int new_entry(int i, tagint partner);    // a free entry of i's row (taken, widened, tidied)
+  int take_row(int i);
+  void release_row(int i);
+  void resize_pool(int rows, int entries);
+  int entries_of(int i) const;
+  int pack_entries(int i, double *buf) const;
+  void tidy(int i);    // entries whose partner holds no cement bond with i any more go
+  // what unpack_restart() found unusable, reported by check_states()
+  bigint restart_bad = 0;
+  std::string restart_problem;
   int nwhole = 0;
   bigint nbuilds = 0;
   int max_bonds = 0;     // bonds written for the atom with the most

@@ -89,34 +89,6 @@ inline int cement_state_reassembles(int previous, int state)
   return previous > CEMENT_SEPARATED && state < CEMENT_SEPARATED;
 }
 
-// The states of an atom's bond slots packed CEMENT_STATES_PER_WORD to an int (fix
-// CEMENT_HISTORY's per-atom array): every state fits in CEMENT_STATE_BITS bits (0-14)
-constexpr int CEMENT_STATE_BITS = 4;
-constexpr int CEMENT_STATES_PER_WORD = 8;
-constexpr unsigned CEMENT_STATE_MASK = (1u << CEMENT_STATE_BITS) - 1u;
-
-// the words that hold nslot states
-inline int cement_state_words(int nslot)
-{
-  return (nslot + CEMENT_STATES_PER_WORD - 1) / CEMENT_STATES_PER_WORD;
-}
-
-inline int cement_packed_state(const int *words, int m)
-{
-  const auto word = static_cast<unsigned>(words[m / CEMENT_STATES_PER_WORD]);
-  return static_cast<int>((word >> (CEMENT_STATE_BITS * (m % CEMENT_STATES_PER_WORD))) &
-                          CEMENT_STATE_MASK);
-}
-
-// value: 0 to CEMENT_STATE_MASK (the slots beside keep theirs)
-inline void cement_pack_state(int *words, int m, int value)
-{
-  int &word = words[m / CEMENT_STATES_PER_WORD];
-  const int shift = CEMENT_STATE_BITS * (m % CEMENT_STATES_PER_WORD);
-  word = static_cast<int>((static_cast<unsigned>(word) & ~(CEMENT_STATE_MASK << shift)) |
-                          ((static_cast<unsigned>(value) & CEMENT_STATE_MASK) << shift));
-}
-
 }    // namespace CementKernel
 
 #endif

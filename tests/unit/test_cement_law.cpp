@@ -412,29 +412,3 @@ TEST(CementLaw, AnchorPullsBackAlongItsLineUntilItBreaks)
   EXPECT_EQ(cement_anchor(q, at, g, e), ZONE_COHESION);
   EXPECT_EQ(g[0] + g[1] + g[2], 0.0);
 }
-
-// the packed states of fix CEMENT_HISTORY against one int per slot: every slot of three words
-// takes every value, in an order that writes each word's slots over one another, and keeps it
-// while the others change (a shift or mask one bit off shows as a slot beside it changing)
-TEST(CementState, PackedStatesKeepEachSlotApart)
-{
-  constexpr int nslot = 21;
-  ASSERT_EQ(cement_state_words(nslot), 3);
-  ASSERT_EQ(cement_state_words(8), 1);
-  ASSERT_EQ(cement_state_words(9), 2);
-  int words[3] = {0, 0, 0};
-  int plain[nslot] = {0};
-  unsigned seed = 12345u;
-  for (int step = 0; step < 20000; step++) {
-    seed = seed * 1103515245u + 12345u;
-    const int m = static_cast<int>((seed >> 16) % nslot);
-    const int value = static_cast<int>((seed >> 8) % (CEMENT_STATE_MASK + 1));
-    cement_pack_state(words, m, value);
-    plain[m] = value;
-    for (int k = 0; k < nslot; k++) ASSERT_EQ(cement_packed_state(words, k), plain[k]) << k;
-  }
-  // the highest state a history holds, in the sign bit's slot too
-  for (int m = 0; m < nslot; m++) cement_pack_state(words, m, CEMENT_SEPARATED + ZONE_FREE);
-  for (int m = 0; m < nslot; m++) EXPECT_EQ(cement_packed_state(words, m), 14);
-  EXPECT_LT(words[0], 0);    // slot 7 holds bit 31
-}
