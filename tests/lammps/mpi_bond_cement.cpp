@@ -198,6 +198,64 @@ TEST(BondCementMPIMigration, RestLengthsMoveWithTheAtoms)
   EXPECT_NEAR(pe_before, pe_after, 1e-10 * std::fabs(pe_before));
 }
 
+// Removing the broken bonds (delete_bonds ... remove) changes nothing, on 2 ranks: the bar is
+// set off the lattice, and its weak bonds are made first, so that they sit in the first bond
+// slots of their atoms, and their removal moves the intact bonds held after them into their
+// slots. The intact bonds keep their own rest lengths and states (not the removed ones'): the
+// forces right after the removal and 300 steps on, with more breaks, are those of the same run
+// without the removal.
+TEST(BondCementMPIRemoval, RemovingBrokenBondsChangesNothing)
+{
+  for (int newton = 0; newton < 2; ++newton) {
+    SCOPED_TRACE("newton_bond " + std::to_string(newton));
+    std::string s = scene(newton, 0.0, dump_name(2, newton, 0) + ".rm");
+    const std::string weak = "create_bonds many left right 2 0.99 1.01\n";
+    const auto at = s.find(weak);
+    ASSERT_NE(at, std::string::npos);
+    s.erase(at, weak.size());
+    s.insert(s.find("create_bonds many left left"), weak);
+    // set off the lattice: every bond its own rest length (a moved bond read with another's
+    // history pulls at rest)
+    s.insert(s.find("compute nb all"), "displace_atoms all random 0.05 0.05 0.05 8123 units box\n");
+    std::vector<double> f[2][2];
+    double pe[2][2], nbonds[2][2], nbroken[2] = {0.0, 0.0};
+    for (int remove = 0; remove < 2; ++remove) {
+      auto *lmp = make_lammps(MPI_COMM_WORLD);
+      commands(lmp, s);
+      EXPECT_EQ(lmp->comm->nprocs, 2);
+      nbroken[remove] = equal(lmp, "c_nb");
+      if (remove) commands(lmp, "delete_bonds all bond 2 remove");
+      commands(lmp, "run 0 post no");
+      f[remove][0] = gather(lmp, "f");
+      pe[remove][0] = equal(lmp, "pe");
+      nbonds[remove][0] = equal(lmp, "bonds");
+      commands(lmp, "run 300 post no");
+      f[remove][1] = gather(lmp, "f");
+      pe[remove][1] = equal(lmp, "pe");
+      nbonds[remove][1] = equal(lmp, "bonds");
+      delete lmp;
+    }
+    ASSERT_GE(nbroken[0], 4.0);    // the weak plane at least
+    EXPECT_EQ(nbroken[1], nbroken[0]);
+    EXPECT_EQ(nbonds[1][0], nbonds[0][0] - nbroken[0]);    // type-0 bonds are counted until removed
+    for (int when = 0; when < 2; ++when) {
+      ASSERT_EQ(f[0][when].size(), f[1][when].size());
+      double fmax = 0.0;
+      for (size_t i = 0; i < f[0][when].size(); ++i) {
+        EXPECT_NEAR(f[1][when][i], f[0][when][i], 1e-9) << "component " << i << ", " << when;
+        fmax = std::max(fmax, std::fabs(f[0][when][i]));
+      }
+      EXPECT_GT(fmax, 0.1) << when;    // the bar is loaded: a wrong rest length shows
+      EXPECT_NEAR(pe[1][when], pe[0][when], 1e-9 * std::max(1.0, std::fabs(pe[0][when])));
+    }
+  }
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0)
+    for (int newton = 0; newton < 2; ++newton)
+      std::remove((dump_name(2, newton, 0) + ".rm").c_str());
+}
+
 // stateless: nothing breaks, the weak plane separates (4 bonds reach zone 4), counted once on
 // 1 and 2 ranks, newton_bond off and on
 TEST(BondCementMPIStateless, SeparationsCountedOnce)
