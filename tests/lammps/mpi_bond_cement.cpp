@@ -202,8 +202,7 @@ TEST(BondCementMPIMigration, RestLengthsMoveWithTheAtoms)
 // set off the lattice, and its weak bonds are made first, so that they sit in the first bond
 // slots of their atoms, and their removal moves the intact bonds held after them into their
 // slots. The intact bonds keep their own rest lengths and states (not the removed ones'): the
-// forces right after the removal and 300 steps on, with more breaks, are those of the same run
-// without the removal.
+// forces right after the removal and 300 steps on are those of the same run without it.
 TEST(BondCementMPIRemoval, RemovingBrokenBondsChangesNothing)
 {
   for (int newton = 0; newton < 2; ++newton) {
