@@ -304,8 +304,8 @@ void FixCementHistory::unpack_restart(int nlocal, int nth)
   const int nvalues = static_cast<int>(count) - 1;
   const auto bad = [&](const std::string &what) {
     if (restart_problem.empty())
-      restart_problem = fmt::format("Bond cement: atom {} has {} in its history in the restart "
-                                    "file: corrupt restart file?", atom->tag[nlocal], what);
+      restart_problem = fmt::format("Bond cement: corrupt restart file? The history of atom {} "
+                                    "holds {}", atom->tag[nlocal], what);
     restart_bad++;
     release_row(nlocal);
   };
@@ -575,7 +575,9 @@ void FixCementHistory::check_states(int stateless)
   restart_bad = 0;
   if (nbad > 0)
     RangeCheck::error_all_from_any(
-        lmp, FLERR, problem.empty() ? problem : fmt::format("{} ({} atoms)", problem, nbad));
+        lmp, FLERR,
+        problem.empty() || nbad == 1 ? problem
+                                     : fmt::format("{}; and {} more atoms", problem, nbad - 1));
 
   // the entries of bonds gone since (delete_bonds remove, delete_atoms bond yes), then one
   // history per pair of atoms: two cement bonds between the same two atoms would share it

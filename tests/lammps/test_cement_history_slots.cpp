@@ -24,6 +24,9 @@
 #include "gmock/gmock.h"
 
 #include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
 #include <array>
 #include <cstdio>
 #include <string>
@@ -316,4 +319,50 @@ TEST_F(CementHistorySlots, KeepsHistoriesOnlyForTheAtomsThatHoldCement)
                                         CementKernel::cement_zones_relative(1.0, 0.2, 0.02, 500.0,
                                                                             500.0, 500.0)),
               1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// what a restart file brings back of the history is checked
+
+TEST_F(CementHistorySlots, CorruptHistoryInARestartFileIsAnError)
+{
+  // the entry of bond 1-2 in the file (partner, state, r0) made unusable: a NaN rest length, a
+  // state no bond has; read back, each is an error naming the atom and the value, not a NaN
+  // force or a state the law does not know
+  const std::string file = CEMENT_BINARY_DIR "/tests/cement_slots_corrupt.restart";
+  const double d = 1.05 - 0.1;
+  const double r0 = std::sqrt(d * d);    // the bond's length as the style computes it
+  const std::string scene =
+      "units si\natom_style bond\natom_modify map array\nboundary f f f\n"
+      "region box block -3 3 -3 3 -3 3\ncreate_box 1 box bond/types 1 extra/bond/per/atom 2\n"
+      "mass 1 1.0\ncreate_atoms 1 single 0.1 0 0\ncreate_atoms 1 single 1.05 0 0\n"
+      "pair_style zero 3.5\npair_coeff * *\nbond_style cement\nbond_coeff 1 " + SET_COEFF + "\n"
+      "create_bonds single/bond 1 1 2\nrun 0 post no\nwrite_restart " + file + "\n";
+  for (const int field : {0, 1}) {    // 0: r0, 1: the state before it
+    SCOPED_TRACE(field ? "state" : "rest length");
+    restart_instance();
+    commands(scene);
+    std::string bytes;
+    {
+      std::ifstream in(file, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::string pattern(reinterpret_cast<const char *>(&r0), sizeof(double));
+    const auto at = bytes.find(pattern);
+    ASSERT_NE(at, std::string::npos);
+    ASSERT_EQ(bytes.find(pattern, at + 1), std::string::npos);    // the entry's only
+    const double bad = field ? 99.0 : std::nan("");
+    bytes.replace(field ? at - sizeof(double) : at, sizeof(double),
+                  std::string(reinterpret_cast<const char *>(&bad), sizeof(double)));
+    {
+      std::ofstream out(file, std::ios::binary | std::ios::trunc);
+      out << bytes;
+    }
+    restart_instance();
+    const std::string message = error_of("read_restart " + file + "\npair_style zero 3.5\n"
+                                         "pair_coeff * *\nrun 0 post no");
+    EXPECT_THAT(message, ::testing::HasSubstr("corrupt restart file?"));
+    EXPECT_THAT(message, ::testing::HasSubstr(field ? "state 99" : "rest length nan"));
+  }
+  std::remove(file.c_str());
 }
