@@ -20,6 +20,7 @@ BondStyle(cement,BondCement);
 
 #include "cement_breaks.h"
 #include "cement_law.h"
+#include "cement_set_report.h"
 #include "dissipation_ledger.h"
 #include "fix_cement_history.h"
 

@@ -8,7 +8,7 @@
 ------------------------------------------------------------------------- */
 
 // The outputs people expect from a cement scene: the set check of bond_style cement
-// (property P1, fix_cement_history.h), compute cement/damage/atom, compute cement/fragments, the
+// (property P1, cement_set_report.h), compute cement/damage/atom, compute cement/fragments, the
 // named columns of the break records, and the scenes' output folders.
 #include "cement_test.h"
 
