@@ -274,8 +274,7 @@ void BondCement::refresh_bond_state()
   watched.clear();
   size_t fresh = 0;    // never evaluated: each a change at its first evaluation
   const auto read = [&](int a, int m, double &r0, int &stored) {
-    r0 = fix_bond_history->rest(a, m);
-    stored = fix_bond_history->state(a, m);
+    fix_bond_history->history(a, m, r0, stored);
   };
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
@@ -1139,8 +1138,10 @@ void BondCement::write_data(FILE *fp)
 
 double BondCement::rest_length(int a, int m, int type, double r)
 {
-  const bool captured = fix_bond_history && fix_bond_history->state(a, m) != 0;
-  return cement_rest_length(law[type], captured, captured ? fix_bond_history->rest(a, m) : 0.0, r);
+  double r0 = 0.0;
+  int state = 0;
+  if (fix_bond_history) fix_bond_history->history(a, m, r0, state);
+  return cement_rest_length(law[type], state != 0, r0, r);
 }
 
 /* ----------------------------------------------------------------------

@@ -127,12 +127,7 @@ int FixCementHistory::take_row(int i)
     r = nused++;
   }
   row[i] = r;
-  const bigint first = static_cast<bigint>(r) * width;
-  for (int c = 0; c < width; c++) {
-    partner_pool[first + c] = 0;
-    state_pool[first + c] = 0;
-    rest_pool[first + c] = 0.0;
-  }
+  for (int c = 0; c < width; c++) clear_entry(r * width + c);
   return r;
 }
 
@@ -161,13 +156,9 @@ void FixCementHistory::tidy(int i)
     if (partner_pool[e] == 0) continue;
     const int m = bond_slot_if(atom, i, partner_pool[e], [&](int type) {
       const int t = std::abs(type);
-      return t > 0 && setflag && setflag[t];
+      return t > 0 && setflag[t];
     });
-    if (m < 0) {
-      partner_pool[e] = 0;
-      state_pool[e] = 0;
-      rest_pool[e] = 0.0;
-    }
+    if (m < 0) clear_entry(e);
   }
   if (entries_of(i) == 0) release_row(i);
 }
@@ -214,9 +205,7 @@ void FixCementHistory::forget(int i, int m)
 {
   const int e = entry(i, atom->bond_atom[i][m]);
   if (e < 0) return;
-  partner_pool[e] = 0;
-  state_pool[e] = 0;
-  rest_pool[e] = 0.0;
+  clear_entry(e);
   if (entries_of(i) == 0) release_row(i);
 }
 

@@ -63,7 +63,13 @@ class FixCementHistory : public FixBondHistory {
   void post_constructor() override {}    // no fix property/atom: the rows below
   double memory_usage() override;
 
-  // the history of bond slot m of owned atom i: rest length and state (0 if it has none)
+  // the history of bond slot m of owned atom i: rest length and state (0 and 0 if it has none)
+  void history(int i, int m, double &r0, int &state) const
+  {
+    const int e = entry(i, atom->bond_atom[i][m]);
+    r0 = e < 0 ? 0.0 : rest_pool[e];
+    state = e < 0 ? 0 : state_pool[e];
+  }
   double rest(int i, int m) const
   {
     const int e = entry(i, atom->bond_atom[i][m]);
@@ -175,6 +181,12 @@ class FixCementHistory : public FixBondHistory {
     return -1;
   }
   int new_entry(int i, tagint partner);    // a free entry of i's row (taken, widened, tidied)
+  void clear_entry(int e)
+  {
+    partner_pool[e] = 0;
+    state_pool[e] = 0;
+    rest_pool[e] = 0.0;
+  }
   int take_row(int i);
   void release_row(int i);
   void resize_pool(int rows, int entries);
