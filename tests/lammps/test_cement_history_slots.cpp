@@ -326,9 +326,10 @@ TEST_F(CementHistorySlots, KeepsHistoriesOnlyForTheAtomsThatHoldCement)
 
 TEST_F(CementHistorySlots, CorruptHistoryInARestartFileIsAnError)
 {
-  // the entry of bond 1-2 in the file (partner, state, r0) made unusable: a NaN rest length, a
-  // state no bond has; read back, each is an error naming the atom and the value, not a NaN
-  // force or a state the law does not know
+  // atom 1's history in the file (a count of values, then partner, state, r0 per bond) made
+  // unusable: a NaN rest length, a state no bond has, a count that is not 3 per bond; read
+  // back, each is an error naming the atom and the value, not a NaN force, a state the law does
+  // not know or values read out of place
   const std::string file = CEMENT_BINARY_DIR "/tests/cement_slots_corrupt.restart";
   const double d = 1.05 - 0.1;
   const double r0 = std::sqrt(d * d);    // the bond's length as the style computes it
@@ -338,8 +339,15 @@ TEST_F(CementHistorySlots, CorruptHistoryInARestartFileIsAnError)
       "mass 1 1.0\ncreate_atoms 1 single 0.1 0 0\ncreate_atoms 1 single 1.05 0 0\n"
       "pair_style zero 3.5\npair_coeff * *\nbond_style cement\nbond_coeff 1 " + SET_COEFF + "\n"
       "create_bonds single/bond 1 1 2\nrun 0 post no\nwrite_restart " + file + "\n";
-  for (const int field : {0, 1}) {    // 0: r0, 1: the state before it
-    SCOPED_TRACE(field ? "state" : "rest length");
+  // the field's place before r0 (in doubles), the value written there, what the error says
+  const struct {
+    int before;
+    double value;
+    const char *says;
+  } cases[] = {{0, std::nan(""), "rest length nan"}, {1, 99.0, "state 99"},
+               {3, 5.0, "4 values (expected 3 per bond"}};
+  for (const auto &field : cases) {
+    SCOPED_TRACE(field.says);
     restart_instance();
     commands(scene);
     std::string bytes;
@@ -351,9 +359,8 @@ TEST_F(CementHistorySlots, CorruptHistoryInARestartFileIsAnError)
     const auto at = bytes.find(pattern);
     ASSERT_NE(at, std::string::npos);
     ASSERT_EQ(bytes.find(pattern, at + 1), std::string::npos);    // the entry's only
-    const double bad = field ? 99.0 : std::nan("");
-    bytes.replace(field ? at - sizeof(double) : at, sizeof(double),
-                  std::string(reinterpret_cast<const char *>(&bad), sizeof(double)));
+    bytes.replace(at - field.before * sizeof(double), sizeof(double),
+                  std::string(reinterpret_cast<const char *>(&field.value), sizeof(double)));
     {
       std::ofstream out(file, std::ios::binary | std::ios::trunc);
       out << bytes;
@@ -362,7 +369,8 @@ TEST_F(CementHistorySlots, CorruptHistoryInARestartFileIsAnError)
     const std::string message = error_of("read_restart " + file + "\npair_style zero 3.5\n"
                                          "pair_coeff * *\nrun 0 post no");
     EXPECT_THAT(message, ::testing::HasSubstr("corrupt restart file?"));
-    EXPECT_THAT(message, ::testing::HasSubstr(field ? "state 99" : "rest length nan"));
+    EXPECT_THAT(message, ::testing::HasSubstr(field.says));
+    EXPECT_THAT(message, ::testing::HasSubstr("history of atom 1"));
   }
   std::remove(file.c_str());
 }
