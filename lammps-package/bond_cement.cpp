@@ -175,7 +175,7 @@ BondCement::BondCement(LAMMPS *_lmp) :
   single_extra = CementCompat::bond_single_extra_for(dynamic_cast<BondHybrid *>(force->bond), 4);
   svector = new double[4];
 
-  // the per-bond rest length and zone live in a FixBondHistory's per-atom arrays. It can only
+  // the per-bond rest length and state live in fix CEMENT_HISTORY's per-atom rows. It can only
   // be made once the bonds exist, so a placeholder keeps its place in the fix list (as BondBPM
   // does); its ID is fixed so that a restart file finds its per-atom data again
   id_fix_bond_history = utils::strdup("BOND_CEMENT_HISTORY");
@@ -1210,7 +1210,7 @@ void *BondCement::extract(const char *str, int &dim)
   dim = 1;
   // per bond type: the damping along the bond while bonded (for fix dt/advisor)
   if (strcmp(str, "gamma") == 0) return (void *) gamma_of.data();
-  // the last set report's figures (CementSetReport::last, fix_cement_history.h)
+  // the last set report's figures (CementSetReport::last, cement_set_report.h)
   if (strcmp(str, "set_check") == 0) return (void *) set_report.last;
   return nullptr;
 }

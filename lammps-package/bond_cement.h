@@ -35,8 +35,8 @@ using CementKernel::CementLaw;    // one bond type's law (kernels/cement_law.h)
 // The breakable, instant-set cement of Luciani & Godard (1997), section 5 and Figure 10: the
 // laws (kernels/cement_law.h) read and checked, the force loop with its fast paths and the
 // per-bond state cache (kernels/cement_state.h). It uses, one way: cement_breaks (what a break
-// does) and fix CEMENT_HISTORY (the per-bond rest length and state, the data file sections, the
-// set report).
+// does), cement_set_report (property P1 at the set) and fix CEMENT_HISTORY (the per-bond rest
+// length and state, the data file sections).
 class BondCement : public Bond {
  public:
   BondCement(class LAMMPS *);

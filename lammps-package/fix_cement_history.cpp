@@ -591,8 +591,9 @@ void FixCementHistory::check_states(int stateless)
     for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
       const int type = atom->bond_type[i][m];
       if (type <= 0 || !setflag[type]) continue;
-      const double r0 = rest(i, m);
-      const int state = this->state(i, m);
+      double r0;
+      int state;
+      history(i, m, r0, state);
       if (!stateless && state > CEMENT_SEPARATED &&
           (force->newton_bond || atom->tag[i] < atom->bond_atom[i][m]))
         nseparated++;
@@ -680,9 +681,12 @@ void FixCementHistory::write_data_section_pack(int mth, double **buf)
     for (int m = 0; m < atom->num_bond[i]; m++) {
       if (!written_here(i, m)) continue;
       if (k >= first && k < last) {
+        double r0;
+        int state;
+        history(i, m, r0, state);
         buf[i][col++] = ubuf(atom->bond_atom[i][m]).d;
-        buf[i][col++] = rest(i, m);
-        buf[i][col++] = state(i, m);
+        buf[i][col++] = r0;
+        buf[i][col++] = state;
       }
       k++;
     }

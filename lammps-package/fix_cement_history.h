@@ -70,11 +70,6 @@ class FixCementHistory : public FixBondHistory {
     r0 = e < 0 ? 0.0 : rest_pool[e];
     state = e < 0 ? 0 : state_pool[e];
   }
-  double rest(int i, int m) const
-  {
-    const int e = entry(i, atom->bond_atom[i][m]);
-    return e < 0 ? 0.0 : rest_pool[e];
-  }
   int state(int i, int m) const
   {
     const int e = entry(i, atom->bond_atom[i][m]);

@@ -24,7 +24,9 @@ checked; on 2 threads the per-atom columns are printed only).
 For cement, the bar's middle breaks: the break records (step, atoms, zone) must be the same, row
 for row (those of one step in the order of their atoms), over the whole pull, and the positions
 of the breaks agree to 1e-9; also with the bar's halves bound by viscoelastic links under
-bond_style hybrid (hybrid/kk with cement/kk and viscoelastic/kk). The bumper also with friction
+bond_style hybrid (hybrid/kk with cement/kk and viscoelastic/kk); and with the broken middle
+bonds removed (delete_bonds ... remove) at step 1250, which moves other bonds into their slots,
+compared over the whole run on 1 thread. The bumper also with friction
 (newton off), the ground also with foundations; the bonds and the bumper with fix adapt on their
 coefficients (1 thread). Each style's last scene runs again on --ranks MPI ranks (default 2,
 1 thread each) against the plain style on the same ranks, and from a restart file written
@@ -204,6 +206,20 @@ def restarted(text, steps):
     return first, "\n".join(second) + "\n"
 
 
+def removed_middle(text, at):
+    """the bar with its middle bonds made first, and at step `at` (after they broke) the broken
+    bonds between the middle atoms removed: delete_bonds removes the bonds of type <= 0 between
+    atoms of its group (the type 2 bonds it turns off first are broken already)"""
+    later = "create_bonds many left left 1 0.99 1.01\ncreate_bonds many right right 1 0.99 1.01\n"
+    middle = "create_bonds many left right 2 0.99 1.01\n"
+    assert later + middle in text
+    text = text.replace(later + middle, middle + later)
+    head, _, run_line = text.rstrip("\n").rpartition("\n")
+    total = int(run_line.split()[1])
+    return (head + f"\nrun {at} post no\ngroup mid id 5 6 15 16 25 26 35 36\n"
+            f"delete_bonds mid bond 2 remove\nrun {total - at} post no\n")
+
+
 def read_forces(path):
     """{step: {id: (the dump's columns after id)}}: (fx, fy, fz) of forces.dump"""
     steps, step, lines = {}, None, open(path).read().split("\n")
@@ -338,9 +354,10 @@ def compare_peratom(a, b, what, checked):
     return []
 
 
-def compare(a, b, style, what, exact=True):
-    """the largest relative differences of forces and thermo; failures as messages (the
-    per-atom tallies only where the runs are exact: not exact on several threads)"""
+def compare(a, b, style, what, exact=True, upto=CHECKED_STEPS):
+    """the largest relative differences of forces and thermo up to step `upto`; failures as
+    messages (the per-atom tallies only where the runs are exact: not exact on several
+    threads)"""
     fails = []
     fa, fb = read_forces(os.path.join(a, "forces.dump")), read_forces(os.path.join(b, "forces.dump"))
     if sorted(fa) != sorted(fb):
@@ -350,14 +367,14 @@ def compare(a, b, style, what, exact=True):
         scale = max(max(abs(c) for c in f) for f in fa[step].values())
         diff = max(max(abs(x - y) for x, y in zip(fa[step][i], fb[step][i])) for i in fa[step])
         rel = diff / scale if scale > 0 else diff
-        if step > CHECKED_STEPS:
+        if step > upto:
             late_f = max(late_f, rel)
             continue
         worst_f = max(worst_f, rel)
         if rel > TOL and len(fails) < 3:
             fails.append(f"{what}: step {step}: forces differ by {rel:.3g} of the largest")
     if late_f > 0.0:
-        print(f"  {what}: after step {CHECKED_STEPS}: forces differ by up to {late_f:.3g} of the "
+        print(f"  {what}: after step {upto}: forces differ by up to {late_f:.3g} of the "
               "step's largest (not checked)")
     fails += compare_peratom(a, b, what, exact)
     ta, tb = read_thermo(os.path.join(a, "log.lammps")), read_thermo(os.path.join(b, "log.lammps"))
@@ -366,7 +383,7 @@ def compare(a, b, style, what, exact=True):
     worst_e = 0.0
     scales = [max(abs(r[c]) for r in ta) or 1.0 for c in range(len(ta[0]))]
     for ra, rb in zip(ta, tb):
-        if ra[0] > CHECKED_STEPS:
+        if ra[0] > upto:
             continue
         for col, (x, y) in enumerate(zip(ra[1:], rb[1:]), start=1):
             rel = abs(x - y) / scales[col]
@@ -376,8 +393,8 @@ def compare(a, b, style, what, exact=True):
     sa, sb = os.path.join(a, "single.dump"), os.path.join(b, "single.dump")
     if os.path.exists(sa):
         # single() (compute bond/local) every 100 steps, the checked ones only
-        ra = [r for r in read_local_steps(sa) if r[0] <= CHECKED_STEPS]
-        rb = [r for r in read_local_steps(sb) if r[0] <= CHECKED_STEPS]
+        ra = [r for r in read_local_steps(sa) if r[0] <= upto]
+        rb = [r for r in read_local_steps(sb) if r[0] <= upto]
         scale = max((abs(v) for r in ra for v in r[1]), default=1.0) or 1.0
         worst = max((abs(x - y) for r, q in zip(ra, rb) for x, y in zip(r[1], q[1])), default=0.0)
         if len(ra) != len(rb) or worst > TOL * scale:
@@ -536,6 +553,28 @@ def main():
             print(f"  {what}: steps {steps // 2}-{steps}: largest force difference {wf:.3g} of the "
                   f"step's largest force, thermo {we:.3g} of the column's largest")
             fails += f
+        # the cement's history after `delete_bonds ... remove`: the middle bonds made first (so
+        # the first of their atoms' bonds), broken by step 1250, removed (the atoms' other bonds
+        # move into their slots), then the pull goes on: cement/kk as the plain style, 1 thread
+        if o.style == "cement":
+            env["OMP_NUM_THREADS"] = "1"
+            for newton in ("on", "off"):
+                text = removed_middle(bar(newton, CEMENT, steps, "."), 1250)
+                out = {}
+                for form, args in (("plain", []), ("kk", ["-k", "on", "t", "1", "-sf", "kk"])):
+                    out[form] = os.path.join(top, f"{form}_removal_{newton}")
+                    run(lmp, args, out[form], text, env)
+                rows = read_thermo(os.path.join(out["plain"], "log.lammps"))
+                if "  72 total bonds, 72 turned on" not in open(os.path.join(out["plain"],
+                                                                      "log.lammps")).read():
+                    fails.append(f"cement (removal), newton_bond {newton}: the 4 broken middle "
+                                 "bonds were not removed")
+                what = f"cement/kk (removal), newton_bond {newton}, 1 thread"
+                f, wf, we = compare(out["plain"], out["kk"], o.style, what, upto=steps)
+                print(f"  {what}: steps 0-{steps}: largest force difference "
+                      f"{wf:.3g} of the step's largest force, thermo {we:.3g} of the column's "
+                      f"largest; {rows[-1][4]:.0f} breaks")
+                fails += f
         # what each /kk style must refuse, on one thread: (case, LAMMPS's arguments, the input,
         # the message that must stop it)
         kk1 = ["-k", "on", "t", "1", "-sf", "kk"]

@@ -72,8 +72,9 @@ struct Lockstep {
   double max_rel_energy = 0.0;
 };
 
+// the plain style on `scene` against the OPENMP form on `omp_scene` (the same, by default)
 Lockstep lockstep(const std::string &scene, const char *omp_style, int nthreads, int steps,
-                  const std::vector<std::string> &values)
+                  const std::vector<std::string> &values, const std::string &omp_scene = "")
 {
   // one after the other (two instances must not coexist: LAMMPS 4 Feb 2025 registers a plugin's
   // styles in the first instance that loads it only), each step's forces and values kept
@@ -83,8 +84,9 @@ Lockstep lockstep(const std::string &scene, const char *omp_style, int nthreads,
   auto run = [&](bool accelerated) {
     Record rec;
     auto *lmp = make_lammps();
-    commands(lmp, (accelerated ? "package omp " + std::to_string(nthreads) + "\nsuffix omp\n"
-                               : std::string()) + scene);
+    commands(lmp, accelerated ? "package omp " + std::to_string(nthreads) + "\nsuffix omp\n" +
+                      (omp_scene.empty() ? scene : omp_scene)
+                              : scene);
     if (accelerated) {
       // (a sub-style of bond_style hybrid goes by its name without the suffix)
       const std::string name(omp_style), plain_name = name.substr(0, name.rfind("/omp"));
@@ -323,3 +325,43 @@ TEST(OmpStyles, BondCementMatchesThePlainStyleAndBreaksTheSameBonds)
       }
 }
 
+
+// The history follows each bond when `delete_bonds ... remove` closes the gap a broken bond
+// leaves in an atom's bond list (the atom's last bond moves into the freed slot). Here the
+// middle bonds are made first, so that they are the first of their atoms' bonds, and break:
+// removed, every atom's other bonds move. From there the OPENMP form must go on as the plain
+// style does without the removal: the same forces, energy, ledger and count of breaks.
+TEST(OmpStyles, BondCementAfterRemovingBrokenBondsMatchesThePlainStyleWithout)
+{
+  if (!have_openmp()) GTEST_SKIP() << "LAMMPS without its OPENMP package";
+  const std::string later = "create_bonds many left left 1 0.99 1.01\n"
+                            "create_bonds many right right 1 0.99 1.01\n";
+  const std::string middle = "create_bonds many left right 2 0.99 1.01\n";
+  for (const char *newton : {"on", "off"}) {
+    std::string scene = bar(newton, CEMENT);
+    const auto at = scene.find(later + middle);
+    ASSERT_NE(at, std::string::npos) << "the bar's bonds are made in another order";
+    scene.replace(at, later.size() + middle.size(), middle + later);
+    // the 4 middle bonds break at about step 1150 (their zone 3 ends at 1.06 r0)
+    scene += "run 1250 post no\n";
+    // (delete_bonds removes the bonds of type <= 0 between atoms of its group: the middle's;
+    // the type 2 it turns off first are broken already)
+    const std::string removed = scene + "group mid id 5 6 15 16 25 26 35 36\n"
+                                        "delete_bonds mid bond 2 remove\n";
+    {    // atom 5 held 5-6 (the middle), 5-15 and 5-25 in that order: 5-25 moved into slot 0
+      auto *lmp = make_lammps();
+      commands(lmp, removed);
+      EXPECT_EQ(equal(lmp, "c_nb"), 4.0) << newton;
+      EXPECT_EQ(equal(lmp, "bonds"), 72.0) << newton;
+      delete lmp;
+    }
+    for (const int nthreads : {1, 2}) {
+      const std::string what = std::string("newton_bond ") + newton + ", " +
+          std::to_string(nthreads) + " threads";
+      const auto r = lockstep(scene, "cement/omp", nthreads, 50, {"ebond", "c_d", "c_nb"},
+                              removed);
+      EXPECT_LT(r.max_rel_force, 1e-12) << what;
+      EXPECT_LT(r.max_rel_energy, 1e-12) << what;
+    }
+  }
+}
