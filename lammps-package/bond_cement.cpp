@@ -260,6 +260,7 @@ void BondCement::refresh_bond_state()
   const int nbondlist = neighbor->nbondlist;
   const bigint built = fix_bond_history->list_builds();
   if (built == state_cache.built && nbondlist == state_cache.nbondlist) return;
+  fix_bond_history->tidy_if_bonds_changed();
   if (nbondlist > maxbond_state || !fast_bond) {
     maxbond_state = nbondlist + nbondlist / 4 + 1;
     memory->destroy(bond_state);

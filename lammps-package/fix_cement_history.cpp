@@ -570,6 +570,7 @@ void FixCementHistory::check_states(int stateless)
   // the entries of bonds gone since (delete_bonds remove, delete_atoms bond yes), then one
   // history per pair of atoms: two cement bonds between the same two atoms would share it
   for (int i = 0; i < atom->nlocal; i++) tidy(i);
+  nbonds_tidied = atom->nbonds;
   for (int i = 0; i < atom->nlocal && problem.empty(); i++)
     for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
       const int type = std::abs(atom->bond_type[i][m]);

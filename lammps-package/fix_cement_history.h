@@ -86,6 +86,15 @@ class FixCementHistory : public FixBondHistory {
   // bond's first evaluation) grows the pool once
   void reserve(int rows, int entries);
   bool has_row(int i) const { return row[i] >= 0; }
+  // at each new bond list: if bonds were removed or made since the last look (fix bond/break,
+  // fix bond/create during a run: atom->nbonds changed), the entries of the bonds gone go, so
+  // that a bond made again between the same two atoms is new
+  void tidy_if_bonds_changed()
+  {
+    if (atom->nbonds == nbonds_tidied) return;
+    for (int i = 0; i < atom->nlocal; i++) tidy(i);
+    nbonds_tidied = atom->nbonds;
+  }
 
   // the per-atom part (Atom::GROW and RESTART callbacks)
   void grow_arrays(int) override;
@@ -188,6 +197,7 @@ class FixCementHistory : public FixBondHistory {
   int entries_of(int i) const;
   int pack_entries(int i, double *buf) const;
   void tidy(int i);    // entries whose partner holds no cement bond with i any more go
+  bigint nbonds_tidied = -1;    // atom->nbonds at the last tidy of every row
   // what unpack_restart() found unusable, reported by check_states()
   bigint restart_bad = 0;
   std::string restart_problem;

@@ -12,7 +12,9 @@
    break counts) must survive data files and restarts, shared by
    the serial test (test_bond_cement.cpp) and the 2-rank one
    (mpi_bond_cement.cpp): the script, the read-back recipe of
-   doc/bond_cement.rst, and the bond-by-bond table to compare.
+   doc/bond_cement.rst, and the bond-by-bond table to compare; the star
+   of bonds whose slots LAMMPS moves (test_cement_history_slots.cpp,
+   mpi_bond_cement.cpp).
 ------------------------------------------------------------------------- */
 
 #ifndef CEMENT_TEST_HISTORY_SCENE_H
@@ -27,6 +29,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace CementTest {
 
@@ -130,6 +133,42 @@ inline std::string read_back(int newton_bond, const std::string &data_file,
 
 // energy, force, rest length and zone of every unbroken bond, by its atom IDs (lower first),
 // from single() through compute bond/local; complete on rank 0 only
+using Position = std::array<double, 3>;
+
+// unit masses at `at` (IDs 1, 2, ... in order) in a closed box, pair_style zero 3.5 (every mass
+// a ghost of every other), one cement bond type, bonds 1-p for each p of `partners` made in
+// that order (so that atom 1 holds them in slots 0, 1, ...; with newton_bond off their
+// partners hold a copy each), set by a first run 0. compute nb = cement/breaks.
+inline std::string star(const std::string &newton_bond, const std::string &style_args,
+                        const std::string &coeff, const std::vector<Position> &at,
+                        const std::vector<int> &partners)
+{
+  std::string s = "newton on " + newton_bond + "\nunits si\natom_style bond\n"
+                  "atom_modify map array\nboundary f f f\nregion box block -3 3 -3 3 -3 3\n"
+                  "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n"
+                  "mass 1 1.0\n";
+  for (const Position &p : at)
+    s += "create_atoms 1 single " + num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
+  s += "pair_style zero 3.5\npair_coeff * *\nbond_style cement" +
+      (style_args.empty() ? std::string() : " " + style_args) + "\nbond_coeff 1 " + coeff + "\n";
+  for (int p : partners) s += "create_bonds single/bond 1 1 " + std::to_string(p) + "\n";
+  s += "compute nb all cement/breaks\nthermo_style custom step pe c_nb\n";
+  if (style_args.find("stateless") != std::string::npos) s += "thermo_modify lost/bond ignore\n";
+  return s + "run 0 post no\n";
+}
+
+// fix bond/break and fix bond/create in one run on the star of bonds 1-2 (set at 0.95, slot 0)
+// and 1-3 (set at 0.9): 1-2 is removed at step 1 (atom 2 pulled to 1.15, beyond the fix's 1.1,
+// short of the cement's r2 = 1.159), atom 2 comes back at 1 m/s and 1-2 is made again at step 9
+// at 1.06, where it must set anew: fix bb and bc count 1 each
+inline std::string broken_and_made_again(const std::string &newton_bond)
+{
+  return star(newton_bond, "", "zones 500 500 500 set 0.2 0.02 widths relative",
+              {{0.0, 0.0, 0.0}, {0.95, 0.0, 0.0}, {-0.9, 0.0, 0.0}}, {2, 3}) +
+      "set atom 2 x 1.15\ngroup two id 2\ntimestep 0.01\nfix mv two move linear -1 0 0\n"
+      "fix bb all bond/break 1 1 1.1\nfix bc all bond/create 1 1 1 1.06 1\nrun 12 post no\n";
+}
+
 using BondRow = std::array<double, 4>;
 using BondTable = std::map<std::pair<int, int>, BondRow>;
 inline BondTable bond_table(LAMMPS_NS::LAMMPS *lmp, const std::string &dump)

@@ -255,6 +255,31 @@ TEST(BondCementMPIRemoval, RemovingBrokenBondsChangesNothing)
       std::remove((dump_name(2, newton, 0) + ".rm").c_str());
 }
 
+// fix bond/break and fix bond/create in one run (broken_and_made_again(), the star split between
+// the ranks: bond 1-3 crosses them): the bond made again sets anew, the other keeps its own
+TEST(BondCementMPIRemoval, ABondMadeAgainDuringARunSetsAnew)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const std::string dump = CEMENT_BINARY_DIR "/tests/mpi_bond_create.dump";
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton_bond " + newton);
+    auto *lmp = make_lammps(MPI_COMM_WORLD);
+    commands(lmp, broken_and_made_again(newton));
+    EXPECT_EQ(lmp->comm->nprocs, 2);
+    EXPECT_EQ(equal(lmp, "f_bb[2]"), 1.0);
+    EXPECT_EQ(equal(lmp, "f_bc[2]"), 1.0);
+    commands(lmp, "unfix bb\nunfix bc\nunfix mv");
+    const BondTable table = bond_table(lmp, dump);
+    delete lmp;
+    ASSERT_EQ(table.size(), 2u);
+    EXPECT_NEAR(table.at({1, 2})[2], 1.06, 1e-9) << "rest length of the new bond 1-2";
+    EXPECT_NEAR(table.at({1, 3})[2], 0.9, 1e-14) << "rest length of 1-3";
+    EXPECT_NEAR(table.at({1, 3})[1], 0.0, 1e-12) << "force of 1-3";
+  }
+  if (me == 0) std::remove(dump.c_str());
+}
+
 // stateless: nothing breaks, the weak plane separates (4 bonds reach zone 4), counted once on
 // 1 and 2 ranks, newton_bond off and on
 TEST(BondCementMPIStateless, SeparationsCountedOnce)

@@ -36,35 +36,12 @@ using namespace CementTest;
 
 namespace {
 
-using Position = std::array<double, 3>;
 
 // r0 set at each bond's own length (instant set), widths relative to it: z2 = 0.2 r0,
 // z3 = 0.02 r0, k1 = k2 = k3 = 500
 const std::string SET_COEFF = "zones 500 500 500 set 0.2 0.02 widths relative";
 // a fixed rest length 1.0, the same widths (r2 = 1.22)
 const std::string FIXED_COEFF = "zones 500 500 500 1.0 0.2 0.02 widths relative";
-
-// unit masses at `at` (IDs 1, 2, ... in order) in a closed box, pair_style zero 3.5 (every mass
-// a ghost of every other), one cement bond type, bonds 1-p for each p of `partners` made in
-// that order (so that atom 1 holds them in slots 0, 1, ...; with newton_bond off their
-// partners hold a copy each), set by a first run 0. compute nb = cement/breaks.
-std::string star(const std::string &newton_bond, const std::string &style_args,
-                 const std::string &coeff, const std::vector<Position> &at,
-                 const std::vector<int> &partners)
-{
-  std::string s = "newton on " + newton_bond + "\nunits si\natom_style bond\n"
-                  "atom_modify map array\nboundary f f f\nregion box block -3 3 -3 3 -3 3\n"
-                  "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n"
-                  "mass 1 1.0\n";
-  for (const Position &p : at)
-    s += "create_atoms 1 single " + num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
-  s += "pair_style zero 3.5\npair_coeff * *\nbond_style cement" +
-      (style_args.empty() ? std::string() : " " + style_args) + "\nbond_coeff 1 " + coeff + "\n";
-  for (int p : partners) s += "create_bonds single/bond 1 1 " + std::to_string(p) + "\n";
-  s += "compute nb all cement/breaks\nthermo_style custom step pe c_nb\n";
-  if (style_args.find("stateless") != std::string::npos) s += "thermo_modify lost/bond ignore\n";
-  return s + "run 0 post no\n";
-}
 
 // the scene of the first tests: atom 1 at x = 0 holds bond 1-2 (set at 0.95) in slot 0 and
 // bond 1-3 (set at 0.9) in slot 1; atom 2 is then pulled to x = 2, which breaks 1-2
@@ -157,6 +134,54 @@ TEST_F(CementHistorySlots, DeletingAPartnerAtomLeavesTheOtherBondsTheirRestLengt
     expect_no_force(lmp, {1, 3, 4, 5});
     EXPECT_EQ(equal("c_nb"), 0.0);
     std::remove(dump_file("delete_atoms").c_str());
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// fix bond/break, during a run
+
+TEST_F(CementHistorySlots, FixBondBreakDuringARunLeavesTheShiftedBondItsOwnHistory)
+{
+  // fix bond/break removes bond 1-2 (slot 0) at step 1 and shifts 1-3 into slot 0, with no init
+  // between: the next force computation already reads 1-3 by its partner (by slot it read rest
+  // 0.95, zone 1, and pushed atom 3 with 25 N). Atom 2 is pulled to 1.15: beyond the fix's 1.1,
+  // within the cement's reach (r2 = 1.22 x 0.95 = 1.159), so the cement itself does not break
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton_bond " + newton);
+    restart_instance();
+    commands(star(newton, "", SET_COEFF, {{0.0, 0.0, 0.0}, {0.95, 0.0, 0.0}, {-0.9, 0.0, 0.0}},
+                  {2, 3}));
+    commands("set atom 2 x 1.15\nfix bb all bond/break 1 1 1.1\nrun 1 post no");
+    ASSERT_EQ(equal("bonds"), 1.0);
+    EXPECT_EQ(equal("f_bb[2]"), 1.0);    // broken by the fix, over the run
+    expect_no_force(lmp, {1, 2, 3});
+    EXPECT_EQ(equal("c_nb"), 0.0);
+    commands("unfix bb");
+    const BondTable table = bond_table(lmp, dump_file("bond_break"));
+    EXPECT_EQ(table.size(), 1u);
+    expect_at_rest(table, 1, 3, 0.9);
+    std::remove(dump_file("bond_break").c_str());
+  }
+}
+
+TEST_F(CementHistorySlots, ABondBrokenByFixBondBreakAndMadeAgainByFixBondCreateSetsAnew)
+{
+  // (see broken_and_made_again()) without the tidy at the new bond list the new bond read the
+  // removed one's rest length 0.95 (and pulled 40 N at 1.03)
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton_bond " + newton);
+    restart_instance();
+    commands(broken_and_made_again(newton));
+    ASSERT_EQ(equal("f_bb[2]"), 1.0);
+    ASSERT_EQ(equal("f_bc[2]"), 1.0);
+    ASSERT_EQ(equal("bonds"), 2.0);
+    commands("unfix bb\nunfix bc\nunfix mv");
+    const BondTable table = bond_table(lmp, dump_file("bond_create"));
+    const auto it = table.find({1, 2});
+    ASSERT_NE(it, table.end());
+    EXPECT_NEAR(it->second[2], 1.06, 1e-9) << "rest length of the new bond 1-2";
+    expect_at_rest(table, 1, 3, 0.9);
+    std::remove(dump_file("bond_create").c_str());
   }
 }
 
