@@ -136,6 +136,11 @@ def main():
     ap.add_argument("--lammps", help="a LAMMPS src/ folder, for BPM's lines")
     ap.add_argument("--list", action="store_true", help="each function's lines")
     o = ap.parse_args()
+    if o.lammps:
+        missing = [f for f in BPM + BPM_HEADERS if not os.path.isfile(os.path.join(o.lammps, f))]
+        if missing:
+            ap.error(f"--lammps {o.lammps}: not a LAMMPS src/ folder with the BPM package "
+                     f"(no {missing[0]})")
     per_duty = {duty: 0 for duty in DUTIES}
     unassigned, outside = [], 0
     for f in SOURCES:
