@@ -260,7 +260,7 @@ void BondCement::refresh_bond_state()
   const int nbondlist = neighbor->nbondlist;
   const bigint built = fix_bond_history->list_builds();
   if (built == state_cache.built && nbondlist == state_cache.nbondlist) return;
-  fix_bond_history->tidy_if_bonds_changed();
+  fix_bond_history->tidy_at_new_list();
   if (nbondlist > maxbond_state || !fast_bond) {
     maxbond_state = nbondlist + nbondlist / 4 + 1;
     memory->destroy(bond_state);
@@ -893,6 +893,7 @@ void BondCement::init_history()
   fix_bond_history->set_report = &set_report;
   fix_bond_history->state_cache = &state_cache;
   fix_bond_history->deleted_flag = &history_deleted;
+  fix_bond_history->topology_fixes = !modify->get_fix_by_style("^bond/").empty();
   if (fix_bond_history->restored) {    // after read_restart: the breaks go on from the file's
     breaks.restore(fix_bond_history->saved);
     fix_bond_history->restored = false;

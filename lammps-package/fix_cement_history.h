@@ -86,12 +86,15 @@ class FixCementHistory : public FixBondHistory {
   // bond's first evaluation) grows the pool once
   void reserve(int rows, int entries);
   bool has_row(int i) const { return row[i] >= 0; }
-  // at each new bond list: if bonds were removed or made since the last look (fix bond/break,
-  // fix bond/create during a run: atom->nbonds changed), the entries of the bonds gone go, so
-  // that a bond made again between the same two atoms is new
-  void tidy_if_bonds_changed()
+  // at each new bond list, when bonds may have been removed during the run: the entries of the
+  // bonds gone go, so that a bond made again between the same two atoms is new. Always while a
+  // fix of LAMMPS that changes bonds during a run is defined (bond/break, bond/create,
+  // bond/swap, bond/react: topology_fixes, set at init: a break and a creation in one step
+  // leave atom->nbonds as it was), else when atom->nbonds changed
+  bool topology_fixes = false;
+  void tidy_at_new_list()
   {
-    if (atom->nbonds == nbonds_tidied) return;
+    if (!topology_fixes && atom->nbonds == nbonds_tidied) return;
     for (int i = 0; i < atom->nlocal; i++) tidy(i);
     nbonds_tidied = atom->nbonds;
   }

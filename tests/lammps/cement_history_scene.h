@@ -160,11 +160,17 @@ inline std::string star(const std::string &newton_bond, const std::string &style
 // fix bond/break and fix bond/create in one run on the star of bonds 1-2 (set at 0.95, slot 0)
 // and 1-3 (set at 0.9): 1-2 is removed at step 1 (atom 2 pulled to 1.15, beyond the fix's 1.1,
 // short of the cement's r2 = 1.159), atom 2 comes back at 1 m/s and 1-2 is made again at step 9
-// at 1.06, where it must set anew: fix bb and bc count 1 each
-inline std::string broken_and_made_again(const std::string &newton_bond)
+// at 1.06, where it must set anew: fix bb and bc count 1 each. With `another`, atoms 4 and 5,
+// 1.0 apart, are bonded by fix bond/create at step 1 too: the number of bonds does not change
+// at the break (fix bc counts 2)
+inline std::string broken_and_made_again(const std::string &newton_bond, bool another = false)
 {
-  return star(newton_bond, "", "zones 500 500 500 set 0.2 0.02 widths relative",
-              {{0.0, 0.0, 0.0}, {0.95, 0.0, 0.0}, {-0.9, 0.0, 0.0}}, {2, 3}) +
+  std::vector<Position> at = {{0.0, 0.0, 0.0}, {0.95, 0.0, 0.0}, {-0.9, 0.0, 0.0}};
+  if (another) {
+    at.push_back({0.0, 1.5, 0.0});
+    at.push_back({0.0, 2.5, 0.0});
+  }
+  return star(newton_bond, "", "zones 500 500 500 set 0.2 0.02 widths relative", at, {2, 3}) +
       "set atom 2 x 1.15\ngroup two id 2\ntimestep 0.01\nfix mv two move linear -1 0 0\n"
       "fix bb all bond/break 1 1 1.1\nfix bc all bond/create 1 1 1 1.06 1\nrun 12 post no\n";
 }

@@ -262,21 +262,22 @@ TEST(BondCementMPIRemoval, ABondMadeAgainDuringARunSetsAnew)
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   const std::string dump = CEMENT_BINARY_DIR "/tests/mpi_bond_create.dump";
-  for (const std::string newton : {"on", "off"}) {
-    SCOPED_TRACE("newton_bond " + newton);
-    auto *lmp = make_lammps(MPI_COMM_WORLD);
-    commands(lmp, broken_and_made_again(newton));
-    EXPECT_EQ(lmp->comm->nprocs, 2);
-    EXPECT_EQ(equal(lmp, "f_bb[2]"), 1.0);
-    EXPECT_EQ(equal(lmp, "f_bc[2]"), 1.0);
-    commands(lmp, "unfix bb\nunfix bc\nunfix mv");
-    const BondTable table = bond_table(lmp, dump);
-    delete lmp;
-    ASSERT_EQ(table.size(), 2u);
-    EXPECT_NEAR(table.at({1, 2})[2], 1.06, 1e-9) << "rest length of the new bond 1-2";
-    EXPECT_NEAR(table.at({1, 3})[2], 0.9, 1e-14) << "rest length of 1-3";
-    EXPECT_NEAR(table.at({1, 3})[1], 0.0, 1e-12) << "force of 1-3";
-  }
+  for (const std::string newton : {"on", "off"})
+    for (const bool another : {false, true}) {
+      SCOPED_TRACE("newton_bond " + newton + (another ? ", another bond made at the break" : ""));
+      auto *lmp = make_lammps(MPI_COMM_WORLD);
+      commands(lmp, broken_and_made_again(newton, another));
+      EXPECT_EQ(lmp->comm->nprocs, 2);
+      EXPECT_EQ(equal(lmp, "f_bb[2]"), 1.0);
+      EXPECT_EQ(equal(lmp, "f_bc[2]"), another ? 2.0 : 1.0);
+      commands(lmp, "unfix bb\nunfix bc\nunfix mv");
+      const BondTable table = bond_table(lmp, dump);
+      delete lmp;
+      ASSERT_EQ(table.size(), another ? 3u : 2u);
+      EXPECT_NEAR(table.at({1, 2})[2], 1.06, 1e-9) << "rest length of the new bond 1-2";
+      EXPECT_NEAR(table.at({1, 3})[2], 0.9, 1e-14) << "rest length of 1-3";
+      EXPECT_NEAR(table.at({1, 3})[1], 0.0, 1e-12) << "force of 1-3";
+    }
   if (me == 0) std::remove(dump.c_str());
 }
 

@@ -167,22 +167,25 @@ TEST_F(CementHistorySlots, FixBondBreakDuringARunLeavesTheShiftedBondItsOwnHisto
 TEST_F(CementHistorySlots, ABondBrokenByFixBondBreakAndMadeAgainByFixBondCreateSetsAnew)
 {
   // (see broken_and_made_again()) without the tidy at the new bond list the new bond read the
-  // removed one's rest length 0.95 (and pulled 40 N at 1.03)
-  for (const std::string newton : {"on", "off"}) {
-    SCOPED_TRACE("newton_bond " + newton);
-    restart_instance();
-    commands(broken_and_made_again(newton));
-    ASSERT_EQ(equal("f_bb[2]"), 1.0);
-    ASSERT_EQ(equal("f_bc[2]"), 1.0);
-    ASSERT_EQ(equal("bonds"), 2.0);
-    commands("unfix bb\nunfix bc\nunfix mv");
-    const BondTable table = bond_table(lmp, dump_file("bond_create"));
-    const auto it = table.find({1, 2});
-    ASSERT_NE(it, table.end());
-    EXPECT_NEAR(it->second[2], 1.06, 1e-9) << "rest length of the new bond 1-2";
-    expect_at_rest(table, 1, 3, 0.9);
-    std::remove(dump_file("bond_create").c_str());
-  }
+  // removed one's rest length 0.95 (and pulled 40 N at 1.03); with another bond made at the
+  // break, the number of bonds is the same before and after it
+  for (const std::string newton : {"on", "off"})
+    for (const bool another : {false, true}) {
+      SCOPED_TRACE("newton_bond " + newton + (another ? ", another bond made at the break" : ""));
+      restart_instance();
+      commands(broken_and_made_again(newton, another));
+      ASSERT_EQ(equal("f_bb[2]"), 1.0);
+      ASSERT_EQ(equal("f_bc[2]"), another ? 2.0 : 1.0);
+      ASSERT_EQ(equal("bonds"), another ? 3.0 : 2.0);
+      commands("unfix bb\nunfix bc\nunfix mv");
+      const BondTable table = bond_table(lmp, dump_file("bond_create"));
+      const auto it = table.find({1, 2});
+      ASSERT_NE(it, table.end());
+      EXPECT_NEAR(it->second[2], 1.06, 1e-9) << "rest length of the new bond 1-2";
+      expect_at_rest(table, 1, 3, 0.9);
+      if (another) expect_at_rest(table, 4, 5, 1.0);
+      std::remove(dump_file("bond_create").c_str());
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
