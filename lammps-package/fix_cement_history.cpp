@@ -163,6 +163,12 @@ void FixCementHistory::tidy(int i)
   if (entries_of(i) == 0) release_row(i);
 }
 
+void FixCementHistory::tidy_all()
+{
+  for (int i = 0; i < atom->nlocal; i++) tidy(i);
+  nbonds_tidied = atom->nbonds;
+}
+
 int FixCementHistory::new_entry(int i, tagint partner)
 {
   if (row[i] < 0) take_row(i);
@@ -569,8 +575,7 @@ void FixCementHistory::check_states(int stateless)
 
   // the entries of bonds gone since (delete_bonds remove, delete_atoms bond yes), then one
   // history per pair of atoms: two cement bonds between the same two atoms would share it
-  for (int i = 0; i < atom->nlocal; i++) tidy(i);
-  nbonds_tidied = atom->nbonds;
+  tidy_all();
   for (int i = 0; i < atom->nlocal && problem.empty(); i++)
     for (int m = 0; m < atom->num_bond[i] && problem.empty(); m++) {
       const int type = std::abs(atom->bond_type[i][m]);

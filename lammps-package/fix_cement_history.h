@@ -72,8 +72,10 @@ class FixCementHistory : public FixBondHistory {
   }
   int state(int i, int m) const
   {
-    const int e = entry(i, atom->bond_atom[i][m]);
-    return e < 0 ? 0 : state_pool[e];
+    double r0;
+    int value;
+    history(i, m, r0, value);
+    return value;
   }
   // both at once
   void store(int i, int m, double r0, int state);
@@ -94,9 +96,7 @@ class FixCementHistory : public FixBondHistory {
   bool topology_fixes = false;
   void tidy_at_new_list()
   {
-    if (!topology_fixes && atom->nbonds == nbonds_tidied) return;
-    for (int i = 0; i < atom->nlocal; i++) tidy(i);
-    nbonds_tidied = atom->nbonds;
+    if (topology_fixes || atom->nbonds != nbonds_tidied) tidy_all();
   }
 
   // the per-atom part (Atom::GROW and RESTART callbacks)
@@ -200,7 +200,8 @@ class FixCementHistory : public FixBondHistory {
   int entries_of(int i) const;
   int pack_entries(int i, double *buf) const;
   void tidy(int i);    // entries whose partner holds no cement bond with i any more go
-  bigint nbonds_tidied = -1;    // atom->nbonds at the last tidy of every row
+  void tidy_all();      // every owned atom's
+  bigint nbonds_tidied = -1;    // atom->nbonds at the last tidy_all()
   // what unpack_restart() found unusable, reported by check_states()
   bigint restart_bad = 0;
   std::string restart_problem;

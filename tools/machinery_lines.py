@@ -54,6 +54,7 @@ DUTIES = {
         FixCementHistory::~FixCementHistory FixCementHistory::memory_usage
         FixCementHistory::resize_pool FixCementHistory::reserve FixCementHistory::take_row
         FixCementHistory::release_row FixCementHistory::entries_of FixCementHistory::tidy
+        FixCementHistory::tidy_all
         FixCementHistory::new_entry FixCementHistory::store FixCementHistory::store_state
         FixCementHistory::forget FixCementHistory::grow_arrays FixCementHistory::copy_arrays
         FixCementHistory::set_arrays FixCementHistory::pack_entries FixCementHistory::pack_exchange
